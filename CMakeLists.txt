@@ -1,0 +1,105 @@
+cmake_minimum_required(VERSION 3.22)
+
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/VERSION" ARTIS_VERSION LIMIT_COUNT 1)
+# C is enabled because find_package(HDF5) needs it.
+project(artis VERSION ${ARTIS_VERSION} LANGUAGES C CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(ARTIS_MASTER_PROJECT ON)
+else()
+  set(ARTIS_MASTER_PROJECT OFF)
+endif()
+
+option(ARTIS_BUILD_TESTS "Build the GoogleTest suite" ${ARTIS_MASTER_PROJECT})
+option(ARTIS_BUILD_PYTHON "Build the Python module _artis" ${ARTIS_MASTER_PROJECT})
+option(ARTIS_BUILD_APPS "Build the command-line apps" ON)
+option(ARTIS_BUILD_BENCHMARKS "Build the benchmark apps" ${ARTIS_MASTER_PROJECT})
+option(ARTIS_INSTALL "Generate the install target" ${ARTIS_MASTER_PROJECT})
+option(ARTIS_WERROR "Treat compiler warnings as errors" OFF)
+option(ARTIS_ASAN "Build with AddressSanitizer and UBSan" OFF)
+option(ARTIS_USE_XFEATURES2D
+       "Use OpenCV's non-free SURF where an OpenCV with xfeatures2d is found" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+include(GNUInstallDirs)
+include(ArtisHelpers)
+
+# ---- Dependencies (all from Debian 12 packages) -----------------------------
+find_package(OpenCV 4.6 REQUIRED
+             COMPONENTS core imgproc imgcodecs videoio video features2d dnn)
+find_package(OpenCV QUIET COMPONENTS xfeatures2d)
+if(ARTIS_USE_XFEATURES2D AND TARGET opencv_xfeatures2d)
+  set(ARTIS_HAVE_XFEATURES2D ON)
+else()
+  set(ARTIS_HAVE_XFEATURES2D OFF)
+endif()
+message(STATUS "ARTiS: OpenCV ${OpenCV_VERSION}, xfeatures2d SURF: ${ARTIS_HAVE_XFEATURES2D}")
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Ceres 2.1 REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+if(ARTIS_BUILD_APPS)
+  find_package(CLI11 2.1 REQUIRED)
+endif()
+
+# HDF5's FindModule gives variables; wrap them in one imported target.
+if(NOT TARGET artis_hdf5)
+  add_library(artis_hdf5 INTERFACE)
+  target_include_directories(artis_hdf5 SYSTEM INTERFACE ${HDF5_INCLUDE_DIRS})
+  target_link_libraries(artis_hdf5 INTERFACE ${HDF5_C_LIBRARIES})
+  target_compile_definitions(artis_hdf5 INTERFACE ${HDF5_DEFINITIONS})
+endif()
+
+configure_file(include/artis/util/version.h.in
+               ${CMAKE_CURRENT_BINARY_DIR}/include/artis/util/version.h @ONLY)
+
+add_subdirectory(src/artis)
+
+if(ARTIS_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+
+if(ARTIS_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest 1.12 REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(ARTIS_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+if(ARTIS_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
+# ---- Install / export --------------------------------------------------------
+if(ARTIS_INSTALL)
+  include(CMakePackageConfigHelpers)
+  install(DIRECTORY include/artis DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+          FILES_MATCHING PATTERN "*.h")
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/artis/util/version.h
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/artis/util)
+  install(EXPORT artisTargets NAMESPACE artis::
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/artis)
+  configure_package_config_file(cmake/artisConfig.cmake.in
+      ${CMAKE_CURRENT_BINARY_DIR}/artisConfig.cmake
+      INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/artis)
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/artisConfigVersion.cmake
+      VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/artisConfig.cmake
+                ${CMAKE_CURRENT_BINARY_DIR}/artisConfigVersion.cmake
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/artis)
+endif()

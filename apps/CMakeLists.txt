@@ -1,0 +1,33 @@
+# Thin command-line apps. Each command lives in <cmd>_command.cc as
+# `int Run<Cmd>(int argc, char** argv)` (flags -> Options -> library call);
+# artis_<cmd> is a two-line main around it, and `artis <cmd> ...` dispatches.
+set(ARTIS_COMMANDS synth features match eval online)
+set(command_sources app_util.cc)
+set(command_defs "")
+set(present_commands "")
+foreach(cmd ${ARTIS_COMMANDS})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${cmd}_command.cc)
+    list(APPEND command_sources ${cmd}_command.cc)
+    list(APPEND present_commands ${cmd})
+    string(TOUPPER ${cmd} upper)
+    list(APPEND command_defs ARTIS_COMMAND_${upper})
+  endif()
+endforeach()
+
+add_library(artis_apps STATIC ${command_sources})
+target_include_directories(artis_apps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(artis_apps PUBLIC artis::artis CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(artis_apps PUBLIC ${command_defs})
+artis_set_warnings(artis_apps)
+
+foreach(cmd ${present_commands})
+  string(SUBSTRING ${cmd} 0 1 first)
+  string(TOUPPER ${first} first)
+  string(SUBSTRING ${cmd} 1 -1 rest)
+  set(ARTIS_COMMAND_FUNCTION Run${first}${rest})
+  configure_file(app_main.cc.in ${CMAKE_CURRENT_BINARY_DIR}/artis_${cmd}_main.cc @ONLY)
+  artis_add_app(NAME artis_${cmd} SRCS ${CMAKE_CURRENT_BINARY_DIR}/artis_${cmd}_main.cc
+                LINK artis_apps)
+endforeach()
+artis_add_app(NAME artis_cli SRCS artis.cc LINK artis_apps)
+set_target_properties(artis_cli PROPERTIES OUTPUT_NAME artis)

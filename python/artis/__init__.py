@@ -1,0 +1,8 @@
+"""ARTiS: one-shot action recognition in task space.
+
+The C++ core lives in :mod:`artis._artis`; this package re-exports it and adds
+pure-Python helpers (plotting, dataset utilities).
+"""
+
+from ._artis import *  # noqa: F401,F403
+from ._artis import __version__  # noqa: F401

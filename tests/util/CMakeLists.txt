@@ -1,0 +1,2 @@
+artis_add_test(MODULE util NAME check)
+artis_add_test(MODULE util NAME atomic_file)
