@@ -1,0 +1,55 @@
+#pragma once
+
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+namespace artis::features {
+
+/// Which keypoint detector gives the feature density of FHDOF.
+enum class DetectorType {
+  kSurf,  ///< ARTiS's own Fast-Hessian (reproduces OpenCV 4.6 SURF::detect); the paper's choice.
+  kOpenCvSurf,  ///< OpenCV's xfeatures2d SURF (only where built with non-free xfeatures2d).
+  kFast,
+  kOrb,
+  kAgast,
+  kGftt,
+};
+
+/// Parses "surf", "opencv-surf", "fast", "orb", "agast", "gftt"; throws
+/// std::invalid_argument listing the valid names otherwise.
+DetectorType DetectorTypeFromString(const std::string& name);
+std::string DetectorTypeToString(DetectorType type);
+
+/// Options of every detector; only the fields of the chosen type are used.
+struct KeypointDetectorOptions {
+  DetectorType type = DetectorType::kSurf;
+  /// SURF: Hessian determinant threshold (OpenCV's default 100).
+  double hessian_threshold = 100.0;
+  /// SURF: number of octaves (OpenCV's default 4).
+  int n_octaves = 4;
+  /// SURF: layers per octave (OpenCV's default 3).
+  int n_octave_layers = 3;
+  /// FAST / AGAST: intensity threshold.
+  int fast_threshold = 10;
+  /// ORB / GFTT: maximum number of keypoints.
+  int max_keypoints = 5000;
+
+  bool Check(std::string* why = nullptr) const;
+};
+
+/// A keypoint detector. Implementations are stateless apart from scratch
+/// buffers, so one instance must not be used from two threads at once.
+class KeypointDetector {
+ public:
+  virtual ~KeypointDetector() = default;
+  /// Throws std::invalid_argument on bad options, or when kOpenCvSurf is asked
+  /// for but this build has no xfeatures2d.
+  static std::unique_ptr<KeypointDetector> Create(const KeypointDetectorOptions& options);
+  /// Detects keypoints in an 8-bit image (1, 3 or 4 channels; colour is
+  /// converted with cvtColor BGR2GRAY as OpenCV's SURF does).
+  virtual void Detect(const cv::Mat& image, std::vector<cv::KeyPoint>* keypoints) = 0;
+};
+
+}  // namespace artis::features
