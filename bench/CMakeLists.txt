@@ -1,0 +1,1 @@
+# Benchmarks (bench apps printing figures).

@@ -1,0 +1,149 @@
+#pragma once
+
+// Streaming per-frame feature extraction, the one entry point that apps, the
+// Python module, evaluation and the on-line recognizer use:
+//
+//   auto extractor = FrameFeatureExtractor::Create(options);   // "fhdof", ...
+//   extractor->Push(frame, row);   // one descriptor of extractor->dim() floats
+//
+// and for a whole video, ExtractFeatures(), which decodes on a second thread
+// (bounded queue of a few frames, never the whole video) while the calling
+// thread computes features.
+//
+// Methods are found in a registry of factories by name. Built in: "fhdof"
+// (fhdof.h). "seqslam" (the SeqSLAM baseline) and "tpdf" frame features are
+// registered by the modules that implement them, with RegisterExtractor(),
+// so that features never depends on a later module (deep, ...). Registration
+// is an explicit call (e.g. from the deep module's initialisation function),
+// not a static initialiser: static libraries drop unreferenced initialisers.
+
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "artis/features/fhdof.h"
+#include "artis/io/video_source.h"
+#include "artis/util/types.h"
+
+namespace artis::features {
+
+struct ExtractorOptions {
+  /// Registered method name: "fhdof" (built in), "seqslam", "tpdf", ...
+  std::string method = "fhdof";
+  /// Options of "fhdof".
+  FhdofOptions fhdof;
+  /// Options of any other method, as a flat JSON object (keys = option names);
+  /// its factory parses them. "{}" = that method's defaults.
+  std::string method_options_json = "{}";
+
+  bool Check(std::string* why = nullptr) const;
+};
+
+/// Overrides options of `options->method` from a flat JSON object, e.g.
+/// {"grid_cols": 32, "flow": "dis", "detector": "fast"} for "fhdof" (keys as in
+/// FrameFeatureExtractor::OptionsJson()). For other methods the keys are
+/// merged into method_options_json. Throws std::invalid_argument on unknown
+/// keys (listing the valid ones) and on wrongly typed values.
+void ApplyOptionsJson(const std::string& json, ExtractorOptions* options);
+
+/// The flat JSON object of all "fhdof" options (what ApplyOptionsJson reads).
+std::string FhdofOptionsToJson(const FhdofOptions& options);
+
+/// A decoded frame after the per-frame work of FrameFeatureExtractor::Prepare.
+struct PreparedFrame {
+  /// Method-specific images (FHDOF: detection gray, flow gray).
+  std::vector<cv::Mat> images;
+  /// Size of the decoded frame.
+  cv::Size input_size;
+};
+
+/// Computes one descriptor per frame of a stream of frames.
+class FrameFeatureExtractor {
+ public:
+  virtual ~FrameFeatureExtractor() = default;
+
+  /// Creates the registered method `options.method`; throws
+  /// std::invalid_argument for unknown methods (listing the registered ones)
+  /// and bad options.
+  static std::unique_ptr<FrameFeatureExtractor> Create(
+      const ExtractorOptions& options);
+
+  /// Descriptor length.
+  virtual int dim() const = 0;
+  /// Registered method name.
+  virtual std::string method() const = 0;
+  /// All options in effect, as a JSON object (stored in feature files).
+  virtual std::string OptionsJson() const = 0;
+  /// Grid of grid-shaped descriptors (FHDOF: grid_cols x grid_rows, as
+  /// width x height); 0 x 0 when the descriptor is not a grid.
+  virtual cv::Size grid() const { return {0, 0}; }
+
+  /// Work that depends on one frame only (colour conversion, resizing), in a
+  /// form PushPrepared() takes. Must be thread-safe: ExtractFeatures runs it on
+  /// the decode thread. `prepared` is reused between frames. The default
+  /// copies the frame.
+  virtual void Prepare(const cv::Mat& frame, PreparedFrame* prepared) const;
+  /// Feeds the next prepared frame; writes dim() floats to `out`.
+  virtual void PushPrepared(const PreparedFrame& prepared, float* out) = 0;
+  /// Prepare() + PushPrepared(): feeds the next frame (8-bit BGR or gray).
+  void Push(const cv::Mat& frame, float* out);
+  /// Same, returning the descriptor.
+  Eigen::RowVectorXf Push(const cv::Mat& frame);
+  /// Starts a new sequence (forgets the previous frame).
+  virtual void Reset() = 0;
+  /// Post-processing once a whole sequence is extracted (batch only), e.g.
+  /// FHDOF's first-frame rule kCopySecond. Default: nothing.
+  virtual void Finalize(Descriptors* /*descriptors*/) const {}
+
+ private:
+  PreparedFrame push_prepared_;
+};
+
+using ExtractorFactory = std::function<std::unique_ptr<FrameFeatureExtractor>(
+    const ExtractorOptions& options)>;
+
+/// Registers (or replaces) the factory of `method`. Thread-safe.
+void RegisterExtractor(const std::string& method, ExtractorFactory factory);
+/// Names of the registered methods, sorted.
+std::vector<std::string> RegisteredExtractors();
+
+/// Options of the streaming pipeline of ExtractFeatures.
+struct PipelineOptions {
+  /// Decode (and Prepare()) on a second thread; false = all on the caller.
+  bool threaded = true;
+  /// Frames decoded ahead of the feature computation (bounded queue).
+  int queue_size = 3;
+
+  bool Check(std::string* why = nullptr) const;
+};
+
+/// Called after every frame with (frames done, frames expected or -1).
+using ExtractProgress = std::function<void(int done, int total)>;
+
+/// Per-stage times of one ExtractFeatures() call (wall clock, seconds).
+struct ExtractTimings {
+  int frames = 0;
+  double total_s = 0.0;
+  /// Time the decode thread spent in VideoSource::Read / Prepare().
+  double decode_s = 0.0;
+  double prepare_s = 0.0;
+  /// Time the feature thread spent in PushPrepared() / waiting for frames.
+  double features_s = 0.0;
+  double wait_s = 0.0;
+};
+
+/// Reads every frame of `source` and stores one row per frame in `out`
+/// (replaced; frames x dim). Resets the extractor first and calls its
+/// Finalize() at the end. Frames are never held beyond the queue. Errors of
+/// the source (IoError) propagate; the decode thread is always joined.
+void ExtractFeatures(io::VideoSource* source,
+                     FrameFeatureExtractor* extractor,
+                     Descriptors* out,
+                     const ExtractProgress& progress = {},
+                     const PipelineOptions& pipeline = {},
+                     ExtractTimings* timings = nullptr);
+
+}  // namespace artis::features

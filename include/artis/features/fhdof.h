@@ -1,0 +1,138 @@
+#pragma once
+
+// FHDOF: Feature Histogram ∘ Dense Optical Flow (paper, section "Feature
+// Histogram Dense Optical Flow"). For every frame t:
+//   FH(t)    = number of keypoints per cell of a grid_cols x grid_rows grid
+//              (default 64 x 36), detected in frame t;
+//   DOF(t)   = magnitude of the dense flow from frame t-1 to frame t,
+//              resampled to the same grid (see dense_flow.h);
+//   FHDOF(t) = FH(t) ∘ DOF(t)   (Schur / element-wise product),
+// flattened row-major (index = row * grid_cols + col) into grid_rows *
+// grid_cols floats. Features that do not move (zero flow) vanish.
+//
+// Reading of the paper's sizes: frames are 1920x1080, 15x15 px patches and a
+// 64x36 matrix; 64x36 patches of 15x15 px tile 960x540, so detection runs at a
+// 960-px-wide working size (`detection_width`; 0 = native, then cells are
+// 30x30 px of a 1920x1080 frame). Cells are always the frame divided into
+// grid_cols x grid_rows equal parts, whatever the working size.
+//
+// First-frame rule: frame 0 has no predecessor, so its flow and descriptor are
+// zero (`first_frame = kZero`, default). `kCopySecond` instead repeats frame
+// 1's descriptor for frame 0 in batch extraction (FrameFeatureExtractor::
+// Finalize); the streaming Push() always emits zeros for frame 0.
+//
+// Departures from the paper (all options): detection working size (see above),
+// the detector type (the paper: SURF; any density works, as the paper says),
+// and the flow's working size, algorithm and grid resampling (dense_flow.h).
+
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "artis/features/dense_flow.h"
+#include "artis/features/keypoint_detector.h"
+
+namespace artis::features {
+
+enum class FirstFrameRule {
+  kZero,        ///< Frame 0's descriptor is all zeros (no flow without a
+                ///< predecessor).
+  kCopySecond,  ///< Batch extraction copies frame 1's descriptor into frame 0.
+};
+/// "zero" | "copy_second"; throws std::invalid_argument otherwise.
+FirstFrameRule FirstFrameRuleFromString(const std::string& name);
+std::string FirstFrameRuleToString(FirstFrameRule rule);
+
+struct FhdofOptions {
+  /// Keypoint detector giving the feature density (paper: SURF, OpenCV's
+  /// default hessian threshold 100, 4 octaves, 3 layers).
+  KeypointDetectorOptions detector;
+  /// Grid columns of the feature histogram and of the descriptor (paper: 64).
+  int grid_cols = 64;
+  /// Grid rows (paper: 36).
+  int grid_rows = 36;
+  /// Working width for detection in pixels (paper reading: 960 = 64 patches
+  /// of 15 px); 0 = native width.
+  int detection_width = 960;
+  /// Working height for detection; 0 = follow the aspect ratio (540 for 16:9)
+  /// or the native height when detection_width is 0 too.
+  int detection_height = 0;
+  /// Dense flow (algorithm, working size, Farnebäck parameters, resampling).
+  DenseFlowOptions flow;
+  /// What frame 0 gets (see the header comment).
+  FirstFrameRule first_frame = FirstFrameRule::kZero;
+  /// Run keypoint detection and flow of one frame on two threads (an
+  /// implementation choice; results are identical either way).
+  bool parallel_stages = true;
+
+  bool Check(std::string* why = nullptr) const;
+};
+
+/// The working size of detection for an input of `input_size`.
+cv::Size DetectionWorkingSize(const FhdofOptions& options,
+                              const cv::Size& input_size);
+
+/// Counts keypoints per cell: cell (r, c) covers x in [c, c+1) * width /
+/// grid_cols and y likewise; keypoints outside the image are ignored. `out`
+/// gets grid_rows * grid_cols floats, row-major.
+/// TODO(fhdof): switch to features/feature_histogram.h once on main.
+void CountKeypointsPerCell(const std::vector<cv::KeyPoint>& keypoints,
+                           const cv::Size& image_size,
+                           int grid_cols,
+                           int grid_rows,
+                           float* out);
+
+/// The intermediate images of one frame (what Prepare() makes from a decoded
+/// frame; reused between frames).
+struct FhdofPreparedFrame {
+  cv::Mat detection_gray;  ///< CV_8UC1 at the detection working size.
+  cv::Mat flow_gray;       ///< CV_8UC1 at the flow working size.
+  int input_width = 0;     ///< Width of the decoded frame.
+};
+
+/// Streams frames and emits one FHDOF descriptor per frame. Keeps the previous
+/// frame and scratch buffers; not thread-safe (Prepare() is).
+class FhdofExtractor {
+ public:
+  explicit FhdofExtractor(const FhdofOptions& options);
+  ~FhdofExtractor();
+  FhdofExtractor(const FhdofExtractor&) = delete;
+  FhdofExtractor& operator=(const FhdofExtractor&) = delete;
+
+  /// grid_rows * grid_cols.
+  int dim() const { return options_.grid_rows * options_.grid_cols; }
+
+  /// Converts a decoded frame (8-bit, 1/3/4 channels) to the working images.
+  /// Const and thread-safe: a decode thread may run it.
+  void Prepare(const cv::Mat& frame, FhdofPreparedFrame* prepared) const;
+  /// Feeds the next prepared frame; writes dim() floats to `out`. Returns
+  /// false (and zeros) for the first frame of a sequence.
+  bool PushPrepared(const FhdofPreparedFrame& prepared, float* out);
+  /// Prepare() + PushPrepared().
+  bool Push(const cv::Mat& frame, float* out);
+  /// Starts a new sequence (the next frame is a first frame).
+  void Reset();
+
+  /// Per-stage time of the last PushPrepared(), in milliseconds (detection
+  /// and flow run concurrently when parallel_stages).
+  double last_detection_ms() const { return last_detection_ms_; }
+  double last_flow_ms() const { return last_flow_ms_; }
+
+  const FhdofOptions& options() const { return options_; }
+
+ private:
+  FhdofOptions options_;
+  std::unique_ptr<KeypointDetector> detector_;
+  DenseFlow flow_;
+  std::vector<cv::KeyPoint> keypoints_;
+  std::vector<float> histogram_;
+  cv::Mat magnitude_;
+  FhdofPreparedFrame push_prepared_;
+  double last_detection_ms_ = 0.0;
+  double last_flow_ms_ = 0.0;
+  struct Worker;
+  std::unique_ptr<Worker> worker_;
+};
+
+}  // namespace artis::features

@@ -1,0 +1,502 @@
+#include "artis/features/extractor.h"
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <cstring>
+#include <deque>
+#include <exception>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "artis/util/check.h"
+
+namespace artis::features {
+namespace {
+
+using Json = nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+Json ParseObject(const std::string& text, const char* what) {
+  Json j;
+  try {
+    j = Json::parse(text.empty() ? std::string("{}") : text);
+  } catch (const Json::parse_error& e) {
+    throw std::invalid_argument(std::string(what) +
+                                " is not valid JSON: " + e.what());
+  }
+  ARTIS_THROW_CHECK(j.is_object(),
+                    what << " must be a JSON object, got " << j.dump());
+  return j;
+}
+
+int GetInt(const Json& v, const std::string& key) {
+  if (v.is_number_integer() || v.is_number_unsigned()) return v.get<int>();
+  if (v.is_number_float()) {
+    const double d = v.get<double>();
+    if (d == static_cast<double>(static_cast<int>(d)))
+      return static_cast<int>(d);
+  }
+  throw std::invalid_argument("option \"" + key +
+                              "\" must be an integer, got " + v.dump());
+}
+
+double GetDouble(const Json& v, const std::string& key) {
+  ARTIS_THROW_CHECK(
+      v.is_number(),
+      "option \"" << key << "\" must be a number, got " << v.dump());
+  return v.get<double>();
+}
+
+bool GetBool(const Json& v, const std::string& key) {
+  ARTIS_THROW_CHECK(
+      v.is_boolean(),
+      "option \"" << key << "\" must be true or false, got " << v.dump());
+  return v.get<bool>();
+}
+
+std::string GetString(const Json& v, const std::string& key) {
+  ARTIS_THROW_CHECK(
+      v.is_string(),
+      "option \"" << key << "\" must be a string, got " << v.dump());
+  return v.get<std::string>();
+}
+
+Json FhdofToJson(const FhdofOptions& o) {
+  Json j;
+  j["detector"] = DetectorTypeToString(o.detector.type);
+  j["hessian_threshold"] = o.detector.hessian_threshold;
+  j["n_octaves"] = o.detector.n_octaves;
+  j["n_octave_layers"] = o.detector.n_octave_layers;
+  j["fast_threshold"] = o.detector.fast_threshold;
+  j["max_keypoints"] = o.detector.max_keypoints;
+  j["grid_cols"] = o.grid_cols;
+  j["grid_rows"] = o.grid_rows;
+  j["detection_width"] = o.detection_width;
+  j["detection_height"] = o.detection_height;
+  j["flow"] = FlowAlgorithmToString(o.flow.algorithm);
+  j["flow_width"] = o.flow.width;
+  j["flow_height"] = o.flow.height;
+  j["pyr_scale"] = o.flow.pyr_scale;
+  j["levels"] = o.flow.levels;
+  j["winsize"] = o.flow.winsize;
+  j["iterations"] = o.flow.iterations;
+  j["poly_n"] = o.flow.poly_n;
+  j["poly_sigma"] = o.flow.poly_sigma;
+  j["gaussian_window"] = o.flow.gaussian_window;
+  j["dis_preset"] = DisPresetToString(o.flow.dis_preset);
+  j["grid_resize"] = GridResizeToString(o.flow.resize);
+  j["magnitude_in_source_pixels"] = o.flow.magnitude_in_source_pixels;
+  j["first_frame"] = FirstFrameRuleToString(o.first_frame);
+  j["parallel_stages"] = o.parallel_stages;
+  return j;
+}
+
+void ApplyFhdofJson(const Json& j, FhdofOptions* o) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string& k = it.key();
+    const Json& v = it.value();
+    if (k == "detector") {
+      o->detector.type = DetectorTypeFromString(GetString(v, k));
+    } else if (k == "hessian_threshold") {
+      o->detector.hessian_threshold = GetDouble(v, k);
+    } else if (k == "n_octaves") {
+      o->detector.n_octaves = GetInt(v, k);
+    } else if (k == "n_octave_layers") {
+      o->detector.n_octave_layers = GetInt(v, k);
+    } else if (k == "fast_threshold") {
+      o->detector.fast_threshold = GetInt(v, k);
+    } else if (k == "max_keypoints") {
+      o->detector.max_keypoints = GetInt(v, k);
+    } else if (k == "grid_cols") {
+      o->grid_cols = GetInt(v, k);
+    } else if (k == "grid_rows") {
+      o->grid_rows = GetInt(v, k);
+    } else if (k == "detection_width") {
+      o->detection_width = GetInt(v, k);
+    } else if (k == "detection_height") {
+      o->detection_height = GetInt(v, k);
+    } else if (k == "flow") {
+      o->flow.algorithm = FlowAlgorithmFromString(GetString(v, k));
+    } else if (k == "flow_width") {
+      o->flow.width = GetInt(v, k);
+    } else if (k == "flow_height") {
+      o->flow.height = GetInt(v, k);
+    } else if (k == "pyr_scale") {
+      o->flow.pyr_scale = GetDouble(v, k);
+    } else if (k == "levels") {
+      o->flow.levels = GetInt(v, k);
+    } else if (k == "winsize") {
+      o->flow.winsize = GetInt(v, k);
+    } else if (k == "iterations") {
+      o->flow.iterations = GetInt(v, k);
+    } else if (k == "poly_n") {
+      o->flow.poly_n = GetInt(v, k);
+    } else if (k == "poly_sigma") {
+      o->flow.poly_sigma = GetDouble(v, k);
+    } else if (k == "gaussian_window") {
+      o->flow.gaussian_window = GetBool(v, k);
+    } else if (k == "dis_preset") {
+      o->flow.dis_preset = DisPresetFromString(GetString(v, k));
+    } else if (k == "grid_resize") {
+      o->flow.resize = GridResizeFromString(GetString(v, k));
+    } else if (k == "magnitude_in_source_pixels") {
+      o->flow.magnitude_in_source_pixels = GetBool(v, k);
+    } else if (k == "first_frame") {
+      o->first_frame = FirstFrameRuleFromString(GetString(v, k));
+    } else if (k == "parallel_stages") {
+      o->parallel_stages = GetBool(v, k);
+    } else {
+      std::string valid;
+      const Json defaults = FhdofToJson(FhdofOptions());
+      for (auto jt = defaults.begin(); jt != defaults.end(); ++jt) {
+        valid += (valid.empty() ? "" : ", ") + jt.key();
+      }
+      throw std::invalid_argument("Unknown fhdof option \"" + k +
+                                  "\"; valid: " + valid);
+    }
+  }
+}
+
+// ---- The FHDOF method -------------------------------------------------------
+
+class FhdofFrameExtractor : public FrameFeatureExtractor {
+ public:
+  explicit FhdofFrameExtractor(const FhdofOptions& options) : impl_(options) {}
+
+  int dim() const override { return impl_.dim(); }
+  std::string method() const override { return "fhdof"; }
+  std::string OptionsJson() const override {
+    return FhdofOptionsToJson(impl_.options());
+  }
+  cv::Size grid() const override {
+    return {impl_.options().grid_cols, impl_.options().grid_rows};
+  }
+
+  void Prepare(const cv::Mat& frame, PreparedFrame* prepared) const override {
+    prepared->images.resize(2);
+    FhdofPreparedFrame p;
+    p.detection_gray =
+        prepared->images[0];  // shares the buffers: no reallocation
+    p.flow_gray = prepared->images[1];
+    impl_.Prepare(frame, &p);
+    prepared->images[0] = p.detection_gray;
+    prepared->images[1] = p.flow_gray;
+    prepared->input_size = frame.size();
+  }
+
+  void PushPrepared(const PreparedFrame& prepared, float* out) override {
+    ARTIS_THROW_CHECK(prepared.images.size() == 2,
+                      "fhdof: prepared frame must hold 2 images, got "
+                          << prepared.images.size());
+    pushed_.detection_gray = prepared.images[0];
+    pushed_.flow_gray = prepared.images[1];
+    pushed_.input_width = prepared.input_size.width;
+    impl_.PushPrepared(pushed_, out);
+  }
+
+  void Reset() override { impl_.Reset(); }
+
+  void Finalize(Descriptors* d) const override {
+    if (impl_.options().first_frame == FirstFrameRule::kCopySecond &&
+        d->rows() >= 2) {
+      d->row(0) = d->row(1);
+    }
+  }
+
+ private:
+  FhdofExtractor impl_;
+  FhdofPreparedFrame pushed_;
+};
+
+// ---- Registry
+// -----------------------------------------------------------------
+
+struct Registry {
+  std::mutex mutex;
+  std::map<std::string, ExtractorFactory> factories;
+};
+
+Registry& GetRegistry() {
+  static Registry* registry = [] {
+    auto* r = new Registry();
+    r->factories["fhdof"] = [](const ExtractorOptions& o)
+        -> std::unique_ptr<FrameFeatureExtractor> {
+      return std::make_unique<FhdofFrameExtractor>(o.fhdof);
+    };
+    // TODO(fhdof): register "seqslam" here (a FrameFeatureExtractor around
+    // features/seqslam_descriptor.h's SeqslamDescriptor, options from
+    // method_options_json) once the matching branch is on main.
+    return r;
+  }();
+  return *registry;
+}
+
+}  // namespace
+
+bool ExtractorOptions::Check(std::string* why) const {
+  ARTIS_CHECK_OPTION(!method.empty(), method, "must name a registered method");
+  if (method == "fhdof" && !fhdof.Check(why)) return false;
+  return true;
+}
+
+std::string FhdofOptionsToJson(const FhdofOptions& options) {
+  return FhdofToJson(options).dump();
+}
+
+void ApplyOptionsJson(const std::string& json, ExtractorOptions* options) {
+  ARTIS_THROW_CHECK(options != nullptr, "ApplyOptionsJson: options is null");
+  const Json j = ParseObject(json, "options");
+  if (options->method == "fhdof") {
+    ApplyFhdofJson(j, &options->fhdof);
+    return;
+  }
+  Json merged =
+      ParseObject(options->method_options_json, "method_options_json");
+  merged.update(j);
+  options->method_options_json = merged.dump();
+}
+
+void FrameFeatureExtractor::Prepare(const cv::Mat& frame,
+                                    PreparedFrame* prepared) const {
+  prepared->images.resize(1);
+  frame.copyTo(prepared->images[0]);
+  prepared->input_size = frame.size();
+}
+
+void FrameFeatureExtractor::Push(const cv::Mat& frame, float* out) {
+  Prepare(frame, &push_prepared_);
+  PushPrepared(push_prepared_, out);
+}
+
+Eigen::RowVectorXf FrameFeatureExtractor::Push(const cv::Mat& frame) {
+  Eigen::RowVectorXf row(dim());
+  Push(frame, row.data());
+  return row;
+}
+
+std::unique_ptr<FrameFeatureExtractor> FrameFeatureExtractor::Create(
+    const ExtractorOptions& options) {
+  ThrowIfInvalid(options, "ExtractorOptions");
+  ExtractorFactory factory;
+  {
+    Registry& r = GetRegistry();
+    std::lock_guard<std::mutex> lock(r.mutex);
+    auto it = r.factories.find(options.method);
+    if (it == r.factories.end()) {
+      std::string names;
+      for (const auto& [name, f] : r.factories)
+        names += (names.empty() ? "" : ", ") + name;
+      throw std::invalid_argument("Unknown feature method \"" + options.method +
+                                  "\"; registered: " + names);
+    }
+    factory = it->second;
+  }
+  auto extractor = factory(options);
+  ARTIS_THROW_CHECK(extractor != nullptr,
+                    "factory of \"" << options.method << "\" returned null");
+  return extractor;
+}
+
+void RegisterExtractor(const std::string& method, ExtractorFactory factory) {
+  ARTIS_THROW_CHECK(!method.empty(), "RegisterExtractor: empty method name");
+  ARTIS_THROW_CHECK(factory != nullptr,
+                    "RegisterExtractor: null factory for " << method);
+  Registry& r = GetRegistry();
+  std::lock_guard<std::mutex> lock(r.mutex);
+  r.factories[method] = std::move(factory);
+}
+
+std::vector<std::string> RegisteredExtractors() {
+  Registry& r = GetRegistry();
+  std::lock_guard<std::mutex> lock(r.mutex);
+  std::vector<std::string> names;
+  for (const auto& [name, f] : r.factories) names.push_back(name);
+  return names;
+}
+
+bool PipelineOptions::Check(std::string* why) const {
+  ARTIS_CHECK_OPTION_GE(queue_size, 1);
+  return true;
+}
+
+// ---- Streaming extraction
+// ----------------------------------------------------
+
+namespace {
+
+struct Slot {
+  cv::Mat frame;
+  PreparedFrame prepared;
+};
+
+// Bounded queue of frame slots between the decode thread and the caller:
+// `free` slots go to the decoder, `full` ones to the feature computation.
+class SlotQueue {
+ public:
+  explicit SlotQueue(int size) : slots_(static_cast<size_t>(size)) {
+    for (int i = 0; i < size; ++i) free_.push_back(i);
+  }
+  Slot& slot(int i) { return slots_[static_cast<size_t>(i)]; }
+
+  // Decoder side. Returns -1 when cancelled.
+  int AcquireFree() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    cv_.wait(lock, [this] { return !free_.empty() || cancelled_; });
+    if (cancelled_) return -1;
+    const int i = free_.front();
+    free_.pop_front();
+    return i;
+  }
+  void PushFull(int i) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    full_.push_back(i);
+    cv_.notify_all();
+  }
+  void FinishProducer(std::exception_ptr error) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    finished_ = true;
+    error_ = error;
+    cv_.notify_all();
+  }
+
+  // Consumer side. Returns -1 at the end of the stream (rethrows decode
+  // errors).
+  int AcquireFull() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    cv_.wait(lock, [this] { return !full_.empty() || finished_; });
+    if (full_.empty()) {
+      if (error_) std::rethrow_exception(error_);
+      return -1;
+    }
+    const int i = full_.front();
+    full_.pop_front();
+    return i;
+  }
+  void Release(int i) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    free_.push_back(i);
+    cv_.notify_all();
+  }
+  void Cancel() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    cancelled_ = true;
+    cv_.notify_all();
+  }
+
+ private:
+  std::vector<Slot> slots_;
+  std::deque<int> free_;
+  std::deque<int> full_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool finished_ = false;
+  bool cancelled_ = false;
+  std::exception_ptr error_;
+};
+
+}  // namespace
+
+void ExtractFeatures(io::VideoSource* source,
+                     FrameFeatureExtractor* extractor,
+                     Descriptors* out,
+                     const ExtractProgress& progress,
+                     const PipelineOptions& pipeline,
+                     ExtractTimings* timings) {
+  ARTIS_THROW_CHECK(source != nullptr, "ExtractFeatures: source is null");
+  ARTIS_THROW_CHECK(extractor != nullptr, "ExtractFeatures: extractor is null");
+  ARTIS_THROW_CHECK(out != nullptr, "ExtractFeatures: out is null");
+  ThrowIfInvalid(pipeline, "PipelineOptions");
+  const auto t_start = Clock::now();
+  ExtractTimings t;
+  const int dim = extractor->dim();
+  const int total = source->frame_count();
+  std::vector<float> rows;
+  if (total > 0)
+    rows.reserve(static_cast<size_t>(total) * static_cast<size_t>(dim));
+  extractor->Reset();
+  int done = 0;
+  auto append_row = [&](const PreparedFrame& prepared) {
+    rows.resize(rows.size() + static_cast<size_t>(dim));
+    const auto t0 = Clock::now();
+    extractor->PushPrepared(
+        prepared, rows.data() + rows.size() - static_cast<size_t>(dim));
+    t.features_s += SecondsSince(t0);
+    ++done;
+    if (progress) progress(done, total);
+  };
+
+  if (!pipeline.threaded) {
+    Slot slot;
+    while (true) {
+      auto t0 = Clock::now();
+      if (!source->Read(&slot.frame)) break;
+      t.decode_s += SecondsSince(t0);
+      t0 = Clock::now();
+      extractor->Prepare(slot.frame, &slot.prepared);
+      t.prepare_s += SecondsSince(t0);
+      append_row(slot.prepared);
+    }
+  } else {
+    SlotQueue queue(pipeline.queue_size);
+    double decode_s = 0.0;
+    double prepare_s = 0.0;
+    std::thread decoder([&] {
+      std::exception_ptr error;
+      try {
+        while (true) {
+          const int i = queue.AcquireFree();
+          if (i < 0) break;  // cancelled
+          Slot& slot = queue.slot(i);
+          auto t0 = Clock::now();
+          const bool ok = source->Read(&slot.frame);
+          decode_s += SecondsSince(t0);
+          if (!ok) {
+            queue.Release(i);
+            break;
+          }
+          t0 = Clock::now();
+          extractor->Prepare(slot.frame, &slot.prepared);
+          prepare_s += SecondsSince(t0);
+          queue.PushFull(i);
+        }
+      } catch (...) {
+        error = std::current_exception();
+      }
+      queue.FinishProducer(error);
+    });
+    try {
+      while (true) {
+        const auto t0 = Clock::now();
+        const int i = queue.AcquireFull();
+        t.wait_s += SecondsSince(t0);
+        if (i < 0) break;
+        append_row(queue.slot(i).prepared);
+        queue.Release(i);
+      }
+    } catch (...) {
+      queue.Cancel();
+      decoder.join();
+      throw;
+    }
+    decoder.join();
+    t.decode_s = decode_s;
+    t.prepare_s = prepare_s;
+  }
+
+  out->resize(done, dim);
+  if (!rows.empty())
+    std::memcpy(out->data(), rows.data(), rows.size() * sizeof(float));
+  extractor->Finalize(out);
+  t.frames = done;
+  t.total_s = SecondsSince(t_start);
+  if (timings != nullptr) *timings = t;
+}
+
+}  // namespace artis::features

@@ -1,0 +1,420 @@
+#include "artis/io/feature_file.h"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "artis/util/atomic_file.h"
+#include "artis/util/check.h"
+#include "artis/util/version.h"
+
+namespace artis::io {
+namespace {
+
+constexpr const char* kDataset = "features";
+
+// Switches HDF5's automatic error printing off for this thread while alive
+// (errors are turned into IoError instead) and restores it afterwards.
+class SilenceHdf5 {
+ public:
+  SilenceHdf5() {
+    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
+  ~SilenceHdf5() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
+  SilenceHdf5(const SilenceHdf5&) = delete;
+  SilenceHdf5& operator=(const SilenceHdf5&) = delete;
+
+ private:
+  H5E_auto2_t func_ = nullptr;
+  void* data_ = nullptr;
+};
+
+// The innermost messages of HDF5's current error stack, "" when empty.
+std::string Hdf5ErrorText() {
+  std::string text;
+  H5Ewalk2(
+      H5E_DEFAULT,
+      H5E_WALK_DOWNWARD,
+      [](unsigned n, const H5E_error2_t* err, void* data) -> herr_t {
+        auto* out = static_cast<std::string*>(data);
+        if (n < 2 && err->desc != nullptr) {
+          if (!out->empty()) *out += "; ";
+          *out += err->desc;
+        }
+        return 0;
+      },
+      &text);
+  H5Eclear2(H5E_DEFAULT);
+  return text;
+}
+
+[[noreturn]] void Fail(const std::string& path, const std::string& what) {
+  const std::string detail = Hdf5ErrorText();
+  throw IoError(path + ": " + what +
+                (detail.empty() ? "" : " (HDF5: " + detail + ")"));
+}
+
+// Owns an HDF5 identifier.
+class Hid {
+ public:
+  Hid() = default;
+  Hid(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  ~Hid() { Reset(); }
+  Hid(const Hid&) = delete;
+  Hid& operator=(const Hid&) = delete;
+  Hid(Hid&& o) noexcept : id_(o.id_), close_(o.close_) {
+    o.id_ = H5I_INVALID_HID;
+  }
+  Hid& operator=(Hid&& o) noexcept {
+    if (this != &o) {
+      Reset();
+      id_ = o.id_;
+      close_ = o.close_;
+      o.id_ = H5I_INVALID_HID;
+    }
+    return *this;
+  }
+  hid_t get() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+  // Closes now and reports whether closing succeeded.
+  bool Close() {
+    if (id_ < 0) return true;
+    const herr_t status = close_(id_);
+    id_ = H5I_INVALID_HID;
+    return status >= 0;
+  }
+
+ private:
+  void Reset() {
+    if (id_ >= 0 && close_ != nullptr) close_(id_);
+    id_ = H5I_INVALID_HID;
+  }
+  hid_t id_ = H5I_INVALID_HID;
+  herr_t (*close_)(hid_t) = nullptr;
+};
+
+void CheckJsonObject(const std::string& text, const char* field) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::invalid_argument(std::string("FeatureFileMeta::") + field +
+                                " is not valid JSON: " + e.what());
+  }
+  ARTIS_THROW_CHECK(
+      j.is_object(),
+      "FeatureFileMeta::" << field << " must be a JSON object, got " << text);
+}
+
+// ---- Writing
+// -------------------------------------------------------------------
+
+void WriteStringAttr(hid_t obj,
+                     const char* name,
+                     const std::string& value,
+                     const std::string& path) {
+  Hid type(H5Tcopy(H5T_C_S1), H5Tclose);
+  if (!type.valid() || H5Tset_size(type.get(), H5T_VARIABLE) < 0 ||
+      H5Tset_cset(type.get(), H5T_CSET_UTF8) < 0) {
+    Fail(path, std::string("cannot make the string type of attribute ") + name);
+  }
+  Hid space(H5Screate(H5S_SCALAR), H5Sclose);
+  Hid attr(
+      H5Acreate2(obj, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+      H5Aclose);
+  const char* data = value.c_str();
+  if (!attr.valid() || H5Awrite(attr.get(), type.get(), &data) < 0) {
+    Fail(path, std::string("cannot write attribute ") + name);
+  }
+}
+
+template <typename T>
+void WriteScalarAttr(hid_t obj,
+                     const char* name,
+                     hid_t file_type,
+                     hid_t mem_type,
+                     T value,
+                     const std::string& path) {
+  Hid space(H5Screate(H5S_SCALAR), H5Sclose);
+  Hid attr(
+      H5Acreate2(obj, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+      H5Aclose);
+  if (!attr.valid() || H5Awrite(attr.get(), mem_type, &value) < 0) {
+    Fail(path, std::string("cannot write attribute ") + name);
+  }
+}
+
+void WriteHdf5(const std::string& tmp,
+               const std::string& path,
+               const Descriptors& features,
+               const FeatureFileMeta& meta) {
+  Hid file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+           H5Fclose);
+  if (!file.valid()) Fail(path, "cannot create the file");
+  const hsize_t dims[2] = {static_cast<hsize_t>(features.rows()),
+                           static_cast<hsize_t>(features.cols())};
+  Hid space(H5Screate_simple(2, dims, nullptr), H5Sclose);
+  Hid dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  if (!space.valid() || !dcpl.valid())
+    Fail(path, "cannot create the dataspace");
+  if (features.rows() > 0 && features.cols() > 0) {
+    const hsize_t chunk[2] = {std::min<hsize_t>(dims[0], 256), dims[1]};
+    if (H5Pset_chunk(dcpl.get(), 2, chunk) < 0)
+      Fail(path, "cannot set chunking");
+    if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0 &&
+        H5Pset_deflate(dcpl.get(), 4) < 0) {
+      Fail(path, "cannot set compression");
+    }
+  }
+  Hid dset(H5Dcreate2(file.get(),
+                      kDataset,
+                      H5T_IEEE_F32LE,
+                      space.get(),
+                      H5P_DEFAULT,
+                      dcpl.get(),
+                      H5P_DEFAULT),
+           H5Dclose);
+  if (!dset.valid()) Fail(path, "cannot create dataset features");
+  if (features.size() > 0 && H5Dwrite(dset.get(),
+                                      H5T_NATIVE_FLOAT,
+                                      H5S_ALL,
+                                      H5S_ALL,
+                                      H5P_DEFAULT,
+                                      features.data()) < 0) {
+    Fail(path, "cannot write dataset features");
+  }
+  const hid_t d = dset.get();
+  WriteStringAttr(d, "method", meta.method, path);
+  WriteStringAttr(d, "options", meta.options_json, path);
+  WriteStringAttr(d, "source", meta.source, path);
+  WriteScalarAttr<int64_t>(d,
+                           "frame_count",
+                           H5T_STD_I64LE,
+                           H5T_NATIVE_INT64,
+                           static_cast<int64_t>(features.rows()),
+                           path);
+  WriteScalarAttr<double>(
+      d, "fps", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, meta.fps, path);
+  WriteScalarAttr<int64_t>(d,
+                           "frame_width",
+                           H5T_STD_I64LE,
+                           H5T_NATIVE_INT64,
+                           meta.frame_width,
+                           path);
+  WriteScalarAttr<int64_t>(d,
+                           "frame_height",
+                           H5T_STD_I64LE,
+                           H5T_NATIVE_INT64,
+                           meta.frame_height,
+                           path);
+  WriteScalarAttr<int64_t>(
+      d, "grid_cols", H5T_STD_I64LE, H5T_NATIVE_INT64, meta.grid_cols, path);
+  WriteScalarAttr<int64_t>(
+      d, "grid_rows", H5T_STD_I64LE, H5T_NATIVE_INT64, meta.grid_rows, path);
+  WriteStringAttr(d, "artis_version", Version(), path);
+  WriteStringAttr(d, "extra", meta.extra_json, path);
+  if (!dset.Close() || !dcpl.Close() || !space.Close())
+    Fail(path, "cannot close the dataset");
+  if (!file.Close()) Fail(path, "cannot close (flush) the file");
+}
+
+// ---- Reading
+// -------------------------------------------------------------------
+
+Hid OpenAttr(hid_t obj, const char* name, const std::string& path) {
+  const htri_t exists = H5Aexists(obj, name);
+  if (exists <= 0)
+    Fail(path, std::string("attribute ") + name + " of features is missing");
+  Hid attr(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
+  if (!attr.valid()) Fail(path, std::string("cannot open attribute ") + name);
+  Hid space(H5Aget_space(attr.get()), H5Sclose);
+  if (!space.valid() || H5Sget_simple_extent_npoints(space.get()) != 1) {
+    Fail(path, std::string("attribute ") + name + " must be a scalar");
+  }
+  return attr;
+}
+
+std::string ReadStringAttr(hid_t obj,
+                           const char* name,
+                           const std::string& path) {
+  Hid attr = OpenAttr(obj, name, path);
+  Hid type(H5Aget_type(attr.get()), H5Tclose);
+  if (!type.valid() || H5Tget_class(type.get()) != H5T_STRING) {
+    Fail(path, std::string("attribute ") + name + " must be a string");
+  }
+  const htri_t is_variable = H5Tis_variable_str(type.get());
+  if (is_variable < 0)
+    Fail(path, std::string("cannot read the type of attribute ") + name);
+  if (is_variable > 0) {
+    Hid mem(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(mem.get(), H5T_VARIABLE);
+    H5Tset_cset(mem.get(), H5Tget_cset(type.get()));
+    char* data = nullptr;
+    if (H5Aread(attr.get(), mem.get(), &data) < 0) {
+      Fail(path, std::string("cannot read attribute ") + name);
+    }
+    std::string value = data != nullptr ? data : "";
+    Hid space(H5Aget_space(attr.get()), H5Sclose);
+    H5Dvlen_reclaim(mem.get(), space.get(), H5P_DEFAULT, &data);
+    return value;
+  }
+  const size_t size = H5Tget_size(type.get());
+  std::vector<char> buffer(size + 1, '\0');
+  Hid mem(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(mem.get(), size + 1);
+  H5Tset_strpad(mem.get(), H5T_STR_NULLTERM);
+  if (H5Aread(attr.get(), mem.get(), buffer.data()) < 0) {
+    Fail(path, std::string("cannot read attribute ") + name);
+  }
+  return std::string(buffer.data());
+}
+
+int64_t ReadIntAttr(hid_t obj, const char* name, const std::string& path) {
+  Hid attr = OpenAttr(obj, name, path);
+  Hid type(H5Aget_type(attr.get()), H5Tclose);
+  if (!type.valid() || H5Tget_class(type.get()) != H5T_INTEGER) {
+    Fail(path, std::string("attribute ") + name + " must be an integer");
+  }
+  int64_t value = 0;
+  if (H5Aread(attr.get(), H5T_NATIVE_INT64, &value) < 0) {
+    Fail(path, std::string("cannot read attribute ") + name);
+  }
+  return value;
+}
+
+double ReadFloatAttr(hid_t obj, const char* name, const std::string& path) {
+  Hid attr = OpenAttr(obj, name, path);
+  Hid type(H5Aget_type(attr.get()), H5Tclose);
+  if (!type.valid() || H5Tget_class(type.get()) != H5T_FLOAT) {
+    Fail(path, std::string("attribute ") + name + " must be a float");
+  }
+  double value = 0.0;
+  if (H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &value) < 0) {
+    Fail(path, std::string("cannot read attribute ") + name);
+  }
+  return value;
+}
+
+void CheckJsonAttr(const std::string& text,
+                   const char* name,
+                   const std::string& path) {
+  nlohmann::json j =
+      nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded() || !j.is_object()) {
+    throw IoError(path + ": attribute " + name +
+                  " must hold a JSON object, got '" + text + "'");
+  }
+}
+
+}  // namespace
+
+void WriteFeatureFile(const std::string& path,
+                      const Descriptors& features,
+                      const FeatureFileMeta& meta) {
+  CheckJsonObject(meta.options_json, "options_json");
+  CheckJsonObject(meta.extra_json, "extra_json");
+  SilenceHdf5 silence;
+  WriteFileAtomically(path, [&](const std::filesystem::path& tmp) {
+    // Validated while the temporary file exists, so that a failure here also
+    // exercises the no-partial-file guarantee.
+    const Eigen::Index bad = [&] {
+      for (Eigen::Index i = 0; i < features.size(); ++i) {
+        if (!std::isfinite(features.data()[i])) return i;
+      }
+      return Eigen::Index{-1};
+    }();
+    WriteHdf5(tmp.string(),
+              path,
+              features.topRows(bad < 0 ? features.rows() : 0),
+              meta);
+    if (bad >= 0) {
+      throw std::invalid_argument(
+          path + ": features hold a non-finite value at row " +
+          std::to_string(bad / features.cols()) + ", column " +
+          std::to_string(bad % features.cols()));
+    }
+  });
+}
+
+Descriptors ReadFeatureFile(const std::string& path, FeatureFileMeta* meta) {
+  SilenceHdf5 silence;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw IoError(path + ": no such feature file");
+  }
+  if (H5Fis_hdf5(path.c_str()) <= 0) {
+    H5Eclear2(H5E_DEFAULT);
+    throw IoError(path + ": not an HDF5 file (or truncated)");
+  }
+  Hid file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!file.valid())
+    Fail(path, "cannot open the HDF5 file (damaged or truncated?)");
+  if (H5Lexists(file.get(), kDataset, H5P_DEFAULT) <= 0) {
+    Fail(path, "dataset features is missing");
+  }
+  Hid dset(H5Dopen2(file.get(), kDataset, H5P_DEFAULT), H5Dclose);
+  if (!dset.valid()) Fail(path, "cannot open dataset features");
+  Hid type(H5Dget_type(dset.get()), H5Tclose);
+  if (!type.valid() || H5Tget_class(type.get()) != H5T_FLOAT ||
+      H5Tget_size(type.get()) != 4) {
+    Fail(path, "dataset features must be float32");
+  }
+  Hid space(H5Dget_space(dset.get()), H5Sclose);
+  const int rank = space.valid() ? H5Sget_simple_extent_ndims(space.get()) : -1;
+  if (rank != 2) {
+    Fail(path,
+         "dataset features must be 2-D (frames x dims), got rank " +
+             std::to_string(rank));
+  }
+  hsize_t dims[2] = {0, 0};
+  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  Descriptors features(static_cast<Eigen::Index>(dims[0]),
+                       static_cast<Eigen::Index>(dims[1]));
+  if (features.size() > 0 && H5Dread(dset.get(),
+                                     H5T_NATIVE_FLOAT,
+                                     H5S_ALL,
+                                     H5S_ALL,
+                                     H5P_DEFAULT,
+                                     features.data()) < 0) {
+    Fail(path, "cannot read dataset features (damaged or truncated?)");
+  }
+  for (Eigen::Index i = 0; i < features.size(); ++i) {
+    if (!std::isfinite(features.data()[i])) {
+      throw IoError(
+          path +
+          ": dataset features holds a non-finite value (NaN/Inf) at row " +
+          std::to_string(i / features.cols()) + ", column " +
+          std::to_string(i % features.cols()));
+    }
+  }
+  FeatureFileMeta m;
+  const hid_t d = dset.get();
+  m.method = ReadStringAttr(d, "method", path);
+  m.options_json = ReadStringAttr(d, "options", path);
+  CheckJsonAttr(m.options_json, "options", path);
+  m.source = ReadStringAttr(d, "source", path);
+  m.frame_count = ReadIntAttr(d, "frame_count", path);
+  m.fps = ReadFloatAttr(d, "fps", path);
+  m.frame_width = ReadIntAttr(d, "frame_width", path);
+  m.frame_height = ReadIntAttr(d, "frame_height", path);
+  m.grid_cols = ReadIntAttr(d, "grid_cols", path);
+  m.grid_rows = ReadIntAttr(d, "grid_rows", path);
+  m.artis_version = ReadStringAttr(d, "artis_version", path);
+  m.extra_json = ReadStringAttr(d, "extra", path);
+  CheckJsonAttr(m.extra_json, "extra", path);
+  if (m.frame_count != features.rows()) {
+    throw IoError(path + ": attribute frame_count = " +
+                  std::to_string(m.frame_count) + " but dataset features has " +
+                  std::to_string(features.rows()) + " rows");
+  }
+  if (meta != nullptr) *meta = std::move(m);
+  return features;
+}
+
+}  // namespace artis::io
