@@ -7,7 +7,8 @@
 
 namespace artis::io {
 
-/// Options of a VideoSource. Defaults read every frame at native size, in colour.
+/// Options of a VideoSource. Defaults read every frame at native size, in
+/// colour.
 struct VideoSourceOptions {
   /// Working width in pixels; 0 keeps the native width (or follows the
   /// aspect ratio when only `height` is set).
@@ -24,7 +25,8 @@ struct VideoSourceOptions {
   /// Convert frames to 8-bit single-channel gray (cvtColor BGR2GRAY).
   bool grayscale = false;
   /// When a video file ends before the frame count its container declares
-  /// (truncated or damaged stream), throw IoError (false) or stop quietly (true).
+  /// (truncated or damaged stream), throw IoError (false) or stop quietly
+  /// (true).
   bool allow_truncated = false;
 
   bool Check(std::string* why = nullptr) const;
@@ -46,12 +48,13 @@ class VideoSource {
   virtual ~VideoSource() = default;
 
   /// Opens one source spec (file, folder, list file or camera).
-  static std::unique_ptr<VideoSource> Open(const std::string& spec,
-                                           const VideoSourceOptions& options = {});
+  static std::unique_ptr<VideoSource> Open(
+      const std::string& spec, const VideoSourceOptions& options = {});
   /// Opens several sources played back to back. Frame size of later clips is
   /// resized to the first clip's working size.
-  static std::unique_ptr<VideoSource> Open(const std::vector<std::string>& specs,
-                                           const VideoSourceOptions& options = {});
+  static std::unique_ptr<VideoSource> Open(
+      const std::vector<std::string>& specs,
+      const VideoSourceOptions& options = {});
 
   /// Reads the next frame into `frame` (BGR 8-bit, or gray when requested, at
   /// the working size). Returns false at the end of the source.
@@ -98,6 +101,7 @@ class VideoSource {
   int index_ = -1;
   int frames_read_ = 0;
   cv::Mat raw_;
+  cv::Mat converted_;
 };
 
 /// Natural ("human") ordering of file names: digit runs compare as numbers.
