@@ -1,0 +1,4 @@
+artis_add_test(MODULE features NAME dense_flow LINK opencv_imgproc)
+artis_add_test(MODULE features NAME fhdof LINK opencv_imgproc)
+artis_add_test(MODULE features NAME extractor
+               LINK opencv_imgproc opencv_videoio nlohmann_json::nlohmann_json)
