@@ -60,6 +60,9 @@ if(NOT TARGET artis_hdf5)
   target_include_directories(artis_hdf5 SYSTEM INTERFACE ${HDF5_INCLUDE_DIRS})
   target_link_libraries(artis_hdf5 INTERFACE ${HDF5_C_LIBRARIES})
   target_compile_definitions(artis_hdf5 INTERFACE ${HDF5_DEFINITIONS})
+  if(ARTIS_INSTALL)
+    install(TARGETS artis_hdf5 EXPORT artisTargets)
+  endif()
 endif()
 
 configure_file(include/artis/util/version.h.in

@@ -27,7 +27,10 @@ std::string JsonScalarToString(const nlohmann::json& v) {
 // CLI11 config reader for JSON objects and flat YAML ("key: value") files.
 class JsonYamlConfig : public CLI::Config {
  public:
-  std::string to_config(const CLI::App* app, bool default_also, bool, std::string) const override {
+  std::string to_config(const CLI::App* app,
+                        bool default_also,
+                        bool,
+                        std::string) const override {
     nlohmann::json j = nlohmann::json::object();
     for (const CLI::Option* opt : app->get_options()) {
       if (opt->get_lnames().empty() || !opt->get_configurable()) continue;
@@ -52,16 +55,19 @@ class JsonYamlConfig : public CLI::Config {
       try {
         j = nlohmann::json::parse(text);
       } catch (const nlohmann::json::parse_error& e) {
-        throw CLI::ConversionError("config file is not valid JSON: " + std::string(e.what()));
+        throw CLI::ConversionError("config file is not valid JSON: " +
+                                   std::string(e.what()));
       }
       for (auto it = j.begin(); it != j.end(); ++it) {
         CLI::ConfigItem item;
         item.name = it.key();
         if (it->is_array()) {
-          for (const auto& v : *it) item.inputs.push_back(JsonScalarToString(v));
+          for (const auto& v : *it)
+            item.inputs.push_back(JsonScalarToString(v));
         } else if (it->is_object()) {
-          throw CLI::ConversionError("config key '" + it.key() +
-                                     "' must be a scalar or a list, not an object");
+          throw CLI::ConversionError(
+              "config key '" + it.key() +
+              "' must be a scalar or a list, not an object");
         } else {
           item.inputs.push_back(JsonScalarToString(*it));
         }
@@ -84,7 +90,8 @@ class JsonYamlConfig : public CLI::Config {
       CLI::ConfigItem item;
       item.name = Trim(t.substr(0, colon));
       std::string value = Trim(t.substr(colon + 1));
-      if (value.size() >= 2 && (value.front() == '"' || value.front() == '\'') &&
+      if (value.size() >= 2 &&
+          (value.front() == '"' || value.front() == '\'') &&
           value.back() == value.front()) {
         value = value.substr(1, value.size() - 2);
       }
@@ -101,7 +108,8 @@ int RunGuarded(const std::string& app_name, const std::function<int()>& body) {
   try {
     return body();
   } catch (const CLI::ParseError& e) {
-    // Only reached when a command rethrows parse errors; normally CLI11_PARSE handles them.
+    // Only reached when a command rethrows parse errors; normally CLI11_PARSE
+    // handles them.
     std::fprintf(stderr, "%s: error: %s\n", app_name.c_str(), e.what());
     return e.get_exit_code() == 0 ? 0 : 2;
   } catch (const IoError& e) {
@@ -118,7 +126,10 @@ int RunGuarded(const std::string& app_name, const std::function<int()>& body) {
 
 void AddConfigFileOption(CLI::App* app) {
   app->config_formatter(std::make_shared<JsonYamlConfig>());
-  app->set_config("--config", "", "Read options from a JSON or YAML file (keys = long flag names)");
+  app->set_config(
+      "--config",
+      "",
+      "Read options from a JSON or YAML file (keys = long flag names)");
 }
 
 }  // namespace artis::apps

@@ -1,4 +1,5 @@
-// `artis <command> [args]`: dispatches to the same functions as artis_<command>.
+// `artis <command> [args]`: dispatches to the same functions as
+// artis_<command>.
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -16,10 +17,14 @@ struct Command {
 
 const Command kCommands[] = {
 #ifdef ARTIS_COMMAND_SYNTH
-    {"synth", artis::apps::RunSynth, "render synthetic task videos with ground truth"},
+    {"synth",
+     artis::apps::RunSynth,
+     "render synthetic task videos with ground truth"},
 #endif
 #ifdef ARTIS_COMMAND_FEATURES
-    {"features", artis::apps::RunFeatures, "extract per-frame features into HDF5"},
+    {"features",
+     artis::apps::RunFeatures,
+     "extract per-frame features into HDF5"},
 #endif
 #ifdef ARTIS_COMMAND_MATCH
     {"match", artis::apps::RunMatch, "align an observation with a reference"},
@@ -28,20 +33,25 @@ const Command kCommands[] = {
     {"eval", artis::apps::RunEval, "evaluate matchers over task datasets"},
 #endif
 #ifdef ARTIS_COMMAND_ONLINE
-    {"online", artis::apps::RunOnline, "on-line recognition of the current/next action"},
+    {"online",
+     artis::apps::RunOnline,
+     "on-line recognition of the current/next action"},
 #endif
 };
 
 void PrintUsage() {
-  std::printf("ARTiS %s\nusage: artis <command> [options]   (artis <command> --help)\n\ncommands:\n",
-              artis::Version());
+  std::printf(
+      "ARTiS %s\nusage: artis <command> [options]   (artis <command> "
+      "--help)\n\ncommands:\n",
+      artis::Version());
   for (const auto& c : kCommands) std::printf("  %-10s %s\n", c.name, c.help);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || std::strcmp(argv[1], "-h") == 0 || std::strcmp(argv[1], "--help") == 0) {
+  if (argc < 2 || std::strcmp(argv[1], "-h") == 0 ||
+      std::strcmp(argv[1], "--help") == 0) {
     PrintUsage();
     return argc < 2 ? 1 : 0;
   }

@@ -18,7 +18,8 @@ fs::path Root() {
 struct TempRoot {
   fs::path path;
   TempRoot() {
-    path = fs::temp_directory_path() / ("artis_test_" + std::to_string(::getpid()));
+    path = fs::temp_directory_path() /
+           ("artis_test_" + std::to_string(::getpid()));
     fs::create_directories(path);
   }
   ~TempRoot() {
@@ -28,7 +29,9 @@ struct TempRoot {
 };
 }  // namespace
 
-std::string SourcePath(const std::string& relative) { return (Root() / relative).string(); }
+std::string SourcePath(const std::string& relative) {
+  return (Root() / relative).string();
+}
 
 std::optional<std::string> SharedPath(const std::string& relative) {
   const fs::path p = Root().parent_path() / "shared" / relative;

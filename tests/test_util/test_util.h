@@ -21,7 +21,8 @@ std::string TempDir();
 
 /// Skips the current test with a message when ../shared/<relative> is absent;
 /// otherwise binds `var` to its absolute path.
-#define ARTIS_REQUIRE_SHARED(var, relative)                                        \
-  const auto var##_opt = ::artis::test::SharedPath(relative);                      \
-  if (!var##_opt) GTEST_SKIP() << "../shared/" << (relative) << " is absent; skip"; \
+#define ARTIS_REQUIRE_SHARED(var, relative)                           \
+  const auto var##_opt = ::artis::test::SharedPath(relative);         \
+  if (!var##_opt)                                                     \
+    GTEST_SKIP() << "../shared/" << (relative) << " is absent; skip"; \
   const std::string var = *var##_opt

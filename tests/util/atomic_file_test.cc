@@ -22,12 +22,13 @@ TEST(AtomicFile, WritesAndReadsBack) {
 TEST(AtomicFile, FailedWriteLeavesNoFileAndNoTemporary) {
   const fs::path dir = test::TempDir();
   const fs::path p = dir / "b.bin";
-  EXPECT_THROW(WriteFileAtomically(p,
-                                   [](const fs::path& tmp) {
-                                     WriteStringAtomically(tmp, "partial");
-                                     throw std::runtime_error("writer failed half-way");
-                                   }),
-               std::runtime_error);
+  EXPECT_THROW(
+      WriteFileAtomically(p,
+                          [](const fs::path& tmp) {
+                            WriteStringAtomically(tmp, "partial");
+                            throw std::runtime_error("writer failed half-way");
+                          }),
+      std::runtime_error);
   EXPECT_FALSE(fs::exists(p));
   EXPECT_TRUE(fs::is_empty(dir));
 }
@@ -35,17 +36,21 @@ TEST(AtomicFile, FailedWriteLeavesNoFileAndNoTemporary) {
 TEST(AtomicFile, FailedWriteKeepsPreviousContent) {
   const fs::path p = fs::path(test::TempDir()) / "c.txt";
   WriteStringAtomically(p, "complete");
-  EXPECT_THROW(WriteFileAtomically(p, [](const fs::path&) { throw IoError("boom"); }), IoError);
+  EXPECT_THROW(
+      WriteFileAtomically(p, [](const fs::path&) { throw IoError("boom"); }),
+      IoError);
   EXPECT_EQ(ReadFileToString(p), "complete");
 }
 
 TEST(AtomicFile, MissingFolderAndMissingFileAreIoErrors) {
-  EXPECT_THROW(WriteStringAtomically("/nonexistent-folder-artis/x.txt", "x"), IoError);
+  EXPECT_THROW(WriteStringAtomically("/nonexistent-folder-artis/x.txt", "x"),
+               IoError);
   try {
     ReadFileToString("/nonexistent-artis-file.txt");
     FAIL();
   } catch (const IoError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent-artis-file.txt"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("/nonexistent-artis-file.txt"),
+              std::string::npos);
   }
 }
 

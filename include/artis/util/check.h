@@ -29,11 +29,15 @@ std::string ToDisplayString(const T& value) {
   out << value;
   return out.str();
 }
-inline std::string ToDisplayString(const std::string& value) { return "\"" + value + "\""; }
+inline std::string ToDisplayString(const std::string& value) {
+  return "\"" + value + "\"";
+}
 inline std::string ToDisplayString(const char* value) {
   return "\"" + std::string(value) + "\"";
 }
-inline std::string ToDisplayString(bool value) { return value ? "true" : "false"; }
+inline std::string ToDisplayString(bool value) {
+  return value ? "true" : "false";
+}
 
 /// Appends a message to *why (if given); always returns false.
 inline bool OptionFailed(std::string* why, const std::string& message) {
@@ -57,44 +61,54 @@ void ThrowIfInvalid(const Options& options, const std::string& name) {
 
 }  // namespace artis
 
-#define ARTIS_INTERNAL_CHECK_OP(why, val, op, bound)                                  \
-  do {                                                                                \
-    if (!((val)op(bound))) {                                                          \
-      return ::artis::internal::OptionFailed(                                         \
-          why, std::string(#val) + " = " + ::artis::internal::ToDisplayString(val) + \
-                   " must be " #op " " + ::artis::internal::ToDisplayString(bound));  \
-    }                                                                                 \
+#define ARTIS_INTERNAL_CHECK_OP(why, val, op, bound)                          \
+  do {                                                                        \
+    if (!((val)op(bound))) {                                                  \
+      return ::artis::internal::OptionFailed(                                 \
+          why,                                                                \
+          std::string(#val) + " = " +                                         \
+              ::artis::internal::ToDisplayString(val) + " must be " #op " " + \
+              ::artis::internal::ToDisplayString(bound));                     \
+    }                                                                         \
   } while (false)
 
 // Use inside `bool Check(std::string* why) const`.
-#define ARTIS_CHECK_OPTION_GT(val, bound) ARTIS_INTERNAL_CHECK_OP(why, val, >, bound)
-#define ARTIS_CHECK_OPTION_GE(val, bound) ARTIS_INTERNAL_CHECK_OP(why, val, >=, bound)
-#define ARTIS_CHECK_OPTION_LT(val, bound) ARTIS_INTERNAL_CHECK_OP(why, val, <, bound)
-#define ARTIS_CHECK_OPTION_LE(val, bound) ARTIS_INTERNAL_CHECK_OP(why, val, <=, bound)
-#define ARTIS_CHECK_OPTION_EQ(val, bound) ARTIS_INTERNAL_CHECK_OP(why, val, ==, bound)
-#define ARTIS_CHECK_OPTION_NE(val, bound) ARTIS_INTERNAL_CHECK_OP(why, val, !=, bound)
+#define ARTIS_CHECK_OPTION_GT(val, bound) \
+  ARTIS_INTERNAL_CHECK_OP(why, val, >, bound)
+#define ARTIS_CHECK_OPTION_GE(val, bound) \
+  ARTIS_INTERNAL_CHECK_OP(why, val, >=, bound)
+#define ARTIS_CHECK_OPTION_LT(val, bound) \
+  ARTIS_INTERNAL_CHECK_OP(why, val, <, bound)
+#define ARTIS_CHECK_OPTION_LE(val, bound) \
+  ARTIS_INTERNAL_CHECK_OP(why, val, <=, bound)
+#define ARTIS_CHECK_OPTION_EQ(val, bound) \
+  ARTIS_INTERNAL_CHECK_OP(why, val, ==, bound)
+#define ARTIS_CHECK_OPTION_NE(val, bound) \
+  ARTIS_INTERNAL_CHECK_OP(why, val, !=, bound)
 // Generic form: ARTIS_CHECK_OPTION(cond, field, "rule in words").
-#define ARTIS_CHECK_OPTION(cond, val, rule)                                           \
-  do {                                                                                \
-    if (!(cond)) {                                                                    \
-      return ::artis::internal::OptionFailed(                                         \
-          why, std::string(#val) + " = " + ::artis::internal::ToDisplayString(val) + \
-                   " " + (rule));                                                     \
-    }                                                                                 \
+#define ARTIS_CHECK_OPTION(cond, val, rule)                            \
+  do {                                                                 \
+    if (!(cond)) {                                                     \
+      return ::artis::internal::OptionFailed(                          \
+          why,                                                         \
+          std::string(#val) + " = " +                                  \
+              ::artis::internal::ToDisplayString(val) + " " + (rule)); \
+    }                                                                  \
   } while (false)
 
-#define ARTIS_THROW_CHECK(cond, message)                                        \
-  do {                                                                          \
-    if (!(cond)) {                                                              \
-      std::ostringstream artis_check_stream_;                                   \
+#define ARTIS_THROW_CHECK(cond, message)                                       \
+  do {                                                                         \
+    if (!(cond)) {                                                             \
+      std::ostringstream artis_check_stream_;                                  \
       artis_check_stream_ << message; /* NOLINT(bugprone-macro-parentheses) */ \
-      throw std::invalid_argument(artis_check_stream_.str());                   \
-    }                                                                           \
+      throw std::invalid_argument(artis_check_stream_.str());                  \
+    }                                                                          \
   } while (false)
 
-#define ARTIS_INTERNAL_THROW_OP(a, op, b)                                                    \
-  ARTIS_THROW_CHECK((a)op(b), "Check failed: " #a " " #op " " #b " (" << (a) << " vs. " << (b) \
-                                                                          << ")")
+#define ARTIS_INTERNAL_THROW_OP(a, op, b) \
+  ARTIS_THROW_CHECK(                      \
+      (a)op(b),                           \
+      "Check failed: " #a " " #op " " #b " (" << (a) << " vs. " << (b) << ")")
 #define ARTIS_THROW_CHECK_EQ(a, b) ARTIS_INTERNAL_THROW_OP(a, ==, b)
 #define ARTIS_THROW_CHECK_NE(a, b) ARTIS_INTERNAL_THROW_OP(a, !=, b)
 #define ARTIS_THROW_CHECK_GT(a, b) ARTIS_INTERNAL_THROW_OP(a, >, b)

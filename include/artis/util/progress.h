@@ -13,7 +13,10 @@ namespace artis {
 class Progress {
  public:
   /// `total` may be 0 when unknown (no ETA then).
-  Progress(std::string label, int64_t total, bool enabled = true, double min_interval_s = 2.0);
+  Progress(std::string label,
+           int64_t total,
+           bool enabled = true,
+           double min_interval_s = 2.0);
   ~Progress();
   Progress(const Progress&) = delete;
   Progress& operator=(const Progress&) = delete;

@@ -9,7 +9,8 @@ namespace artis {
 /// One descriptor per row: n frames x d dimensions, row-major float32.
 /// This is how every feature extractor returns features and how they are
 /// stored in HDF5 feature files.
-using Descriptors = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using Descriptors =
+    Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 /// A (difference or similarity) matrix between two sequences:
 /// rows are reference frames (m), columns are observation frames (n), as in

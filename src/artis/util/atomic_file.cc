@@ -12,17 +12,20 @@
 namespace artis {
 namespace fs = std::filesystem;
 
-void WriteFileAtomically(const fs::path& path,
-                         const std::function<void(const fs::path& tmp)>& write) {
+void WriteFileAtomically(
+    const fs::path& path,
+    const std::function<void(const fs::path& tmp)>& write) {
   static std::atomic<int> counter{0};
-  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  const fs::path dir =
+      path.has_parent_path() ? path.parent_path() : fs::path(".");
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) {
     throw IoError("Cannot write " + path.string() + ": folder " + dir.string() +
                   " does not exist");
   }
-  const fs::path tmp = dir / ("." + path.filename().string() + ".tmp." +
-                              std::to_string(::getpid()) + "." + std::to_string(counter++));
+  const fs::path tmp =
+      dir / ("." + path.filename().string() + ".tmp." +
+             std::to_string(::getpid()) + "." + std::to_string(counter++));
   try {
     write(tmp);
   } catch (...) {
@@ -49,7 +52,8 @@ void WriteStringAtomically(const fs::path& path, const std::string& content) {
 std::string ReadFileToString(const fs::path& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw IoError("No such file: " + path.string());
-  if (fs::is_directory(path, ec)) throw IoError("Expected a file, got a folder: " + path.string());
+  if (fs::is_directory(path, ec))
+    throw IoError("Expected a file, got a folder: " + path.string());
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError("Cannot read " + path.string());
   std::ostringstream ss;

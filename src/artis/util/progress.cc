@@ -13,7 +13,8 @@ std::string FormatSeconds(double s) {
   char buf[32];
   const int total = static_cast<int>(std::lround(s));
   if (total >= 3600) {
-    std::snprintf(buf, sizeof(buf), "%dh%02dm", total / 3600, (total / 60) % 60);
+    std::snprintf(
+        buf, sizeof(buf), "%dh%02dm", total / 3600, (total / 60) % 60);
   } else if (total >= 60) {
     std::snprintf(buf, sizeof(buf), "%dm%02ds", total / 60, total % 60);
   } else {
@@ -24,7 +25,10 @@ std::string FormatSeconds(double s) {
 
 }  // namespace
 
-Progress::Progress(std::string label, int64_t total, bool enabled, double min_interval_s)
+Progress::Progress(std::string label,
+                   int64_t total,
+                   bool enabled,
+                   double min_interval_s)
     : label_(std::move(label)),
       total_(total),
       enabled_(enabled),
@@ -37,7 +41,8 @@ Progress::~Progress() { Finish(); }
 
 double Progress::Rate() const {
   const double elapsed =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_)
+          .count();
   return elapsed > 0 ? static_cast<double>(done_) / elapsed : 0.0;
 }
 
@@ -60,14 +65,18 @@ void Progress::Finish() {
 
 void Progress::Print(bool final_line) {
   const double elapsed =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_)
+          .count();
   const double rate = elapsed > 0 ? static_cast<double>(done_) / elapsed : 0.0;
   std::string line = label_ + ": " + std::to_string(done_);
   if (total_ > 0) {
     line += "/" + std::to_string(total_);
     char pct[16];
-    std::snprintf(pct, sizeof(pct), " (%.0f%%)", 100.0 * static_cast<double>(done_) /
-                                                     static_cast<double>(total_));
+    std::snprintf(
+        pct,
+        sizeof(pct),
+        " (%.0f%%)",
+        100.0 * static_cast<double>(done_) / static_cast<double>(total_));
     line += pct;
   }
   char r[48];
@@ -76,7 +85,8 @@ void Progress::Print(bool final_line) {
   if (final_line) {
     line += ", took " + FormatSeconds(elapsed);
   } else if (total_ > 0 && rate > 0) {
-    line += ", " + FormatSeconds(static_cast<double>(total_ - done_) / rate) + " left";
+    line += ", " + FormatSeconds(static_cast<double>(total_ - done_) / rate) +
+            " left";
   }
   if (tty_) {
     std::fprintf(stderr, "\r\033[K%s%s", line.c_str(), final_line ? "\n" : "");

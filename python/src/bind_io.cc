@@ -1,0 +1,226 @@
+#include "artis/io/labels.h"
+#include "artis/io/task_dataset.h"
+#include "artis/io/video_source.h"
+#include "bindings.h"
+
+namespace artis::python {
+
+namespace {
+
+py::list SegmentsToList(const io::RunLabels& labels) {
+  py::list out;
+  for (const auto& s : labels.segments)
+    out.append(py::make_tuple(s.action, s.start, s.end));
+  return out;
+}
+
+}  // namespace
+
+void BindIo(py::module_& m) {
+  py::class_<io::VideoSourceOptions>(
+      m,
+      "VideoSourceOptions",
+      "Options of VideoSource (working size, range, stride, gray).")
+      .def(py::init<>())
+      .def_readwrite(
+          "width",
+          &io::VideoSourceOptions::width,
+          "Working width; 0 keeps native (or follows the aspect ratio).")
+      .def_readwrite(
+          "height",
+          &io::VideoSourceOptions::height,
+          "Working height; 0 keeps native (or follows the aspect ratio).")
+      .def_readwrite(
+          "start_frame", &io::VideoSourceOptions::start_frame, "First frame.")
+      .def_readwrite("end_frame",
+                     &io::VideoSourceOptions::end_frame,
+                     "One past the last frame; -1 = to the end.")
+      .def_readwrite("stride",
+                     &io::VideoSourceOptions::stride,
+                     "Return every stride-th frame.")
+      .def_readwrite("grayscale",
+                     &io::VideoSourceOptions::grayscale,
+                     "Return 8-bit gray frames.")
+      .def_readwrite("allow_truncated",
+                     &io::VideoSourceOptions::allow_truncated,
+                     "Read what a truncated video holds instead of raising.")
+      .def("check",
+           [](const io::VideoSourceOptions& o) {
+             std::string why;
+             const bool ok = o.Check(&why);
+             return py::make_tuple(ok, why);
+           })
+      .def("__repr__", [](const io::VideoSourceOptions& o) {
+        return "VideoSourceOptions(width=" + std::to_string(o.width) +
+               ", height=" + std::to_string(o.height) +
+               ", start_frame=" + std::to_string(o.start_frame) +
+               ", end_frame=" + std::to_string(o.end_frame) +
+               ", stride=" + std::to_string(o.stride) +
+               ", grayscale=" + (o.grayscale ? "True" : "False") + ")";
+      });
+
+  py::class_<io::VideoSource>(
+      m,
+      "VideoSource",
+      "Streams frames (numpy uint8, BGR or gray) from a video file, an "
+      "image folder, a clip list (.txt or a list of paths) or a camera "
+      "('cam:N'). Iterate it to get frames one at a time.")
+      .def(py::init([](const py::object& spec,
+                       int width,
+                       int height,
+                       int start_frame,
+                       int end_frame,
+                       int stride,
+                       bool grayscale,
+                       bool allow_truncated) {
+             io::VideoSourceOptions o;
+             o.width = width;
+             o.height = height;
+             o.start_frame = start_frame;
+             o.end_frame = end_frame;
+             o.stride = stride;
+             o.grayscale = grayscale;
+             o.allow_truncated = allow_truncated;
+             if (py::isinstance<py::str>(spec) ||
+                 py::hasattr(spec, "__fspath__")) {
+               return io::VideoSource::Open(py::str(spec).cast<std::string>(),
+                                            o);
+             }
+             return io::VideoSource::Open(spec.cast<std::vector<std::string>>(),
+                                          o);
+           }),
+           py::arg("source"),
+           py::arg("width") = 0,
+           py::arg("height") = 0,
+           py::arg("start_frame") = 0,
+           py::arg("end_frame") = -1,
+           py::arg("stride") = 1,
+           py::arg("grayscale") = false,
+           py::arg("allow_truncated") = false)
+      .def(
+          "read",
+          [](io::VideoSource& s) -> py::object {
+            cv::Mat f;
+            bool ok;
+            {
+              py::gil_scoped_release release;
+              ok = s.Read(&f);
+            }
+            if (!ok) return py::none();
+            return MatToNumpy(f);
+          },
+          "Next frame as a numpy array, or None at the end.")
+      .def("__iter__", [](io::VideoSource& s) -> io::VideoSource& { return s; })
+      .def("__next__",
+           [](io::VideoSource& s) -> py::object {
+             cv::Mat f;
+             bool ok;
+             {
+               py::gil_scoped_release release;
+               ok = s.Read(&f);
+             }
+             if (!ok) throw py::stop_iteration();
+             return MatToNumpy(f);
+           })
+      .def("__len__",
+           [](const io::VideoSource& s) {
+             if (s.frame_count() < 0)
+               throw py::type_error("camera sources have no length");
+             return s.frame_count();
+           })
+      .def_property_readonly("fps", &io::VideoSource::fps)
+      .def_property_readonly("frame_count",
+                             &io::VideoSource::frame_count,
+                             "Frames this source will return (-1 for cameras).")
+      .def_property_readonly("index",
+                             &io::VideoSource::index,
+                             "Source index of the frame last returned.")
+      .def_property_readonly("frame_size",
+                             [](const io::VideoSource& s) {
+                               return py::make_tuple(s.frame_size().width,
+                                                     s.frame_size().height);
+                             })
+      .def_property_readonly("native_size",
+                             [](const io::VideoSource& s) {
+                               return py::make_tuple(s.native_size().width,
+                                                     s.native_size().height);
+                             })
+      .def_property_readonly("description", &io::VideoSource::description);
+
+  m.def("list_images",
+        &io::ListImages,
+        py::arg("folder"),
+        "Images of a folder in natural order.");
+  m.def("read_actions",
+        &io::ReadActionList,
+        py::arg("path"),
+        "Read a task's actions.txt.");
+  m.def(
+      "read_labels",
+      [](const std::string& path,
+         const std::vector<std::string>& actions,
+         int num_frames) {
+        return SegmentsToList(io::ReadRunLabels(path, actions, num_frames));
+      },
+      py::arg("path"),
+      py::arg("actions") = std::vector<std::string>{},
+      py::arg("num_frames") = -1,
+      "Read and validate a label CSV (action,start,end; inclusive). Returns a "
+      "list of "
+      "(action, start, end) sorted by start. Raises artis.IoError naming file "
+      "and line.");
+  m.def(
+      "frame_actions",
+      [](const std::string& path,
+         const std::vector<std::string>& actions,
+         int num_frames) {
+        const auto labels = io::ReadRunLabels(path, actions, num_frames);
+        const auto fa = labels.FrameActions(
+            num_frames >= 0 ? num_frames : labels.EndFrame());
+        py::array_t<int32_t> out(
+            std::vector<py::ssize_t>{static_cast<py::ssize_t>(fa.size())});
+        std::copy(fa.begin(), fa.end(), out.mutable_data());
+        return out;
+      },
+      py::arg("path"),
+      py::arg("actions"),
+      py::arg("num_frames") = -1,
+      "Per-frame action ids (index into actions; -1 = unlabelled) of a label "
+      "CSV.");
+  m.def(
+      "write_labels",
+      [](const std::string& path,
+         const std::vector<std::tuple<std::string, int, int>>& segs) {
+        io::RunLabels l;
+        for (const auto& [a, s, e] : segs) l.segments.push_back({a, s, e, -1});
+        io::WriteRunLabels(path, l);
+      },
+      py::arg("path"),
+      py::arg("segments"),
+      "Write (action, start, end) segments as a label CSV, atomically.");
+  m.def(
+      "load_task",
+      [](const std::string& dir) {
+        const auto t = io::LoadTaskDataset(dir);
+        py::list runs;
+        for (size_t i = 0; i < t.runs.size(); ++i) {
+          py::dict r;
+          r["name"] = t.runs[i].name;
+          r["video"] = t.runs[i].video;
+          r["labels_path"] = t.runs[i].labels_path;
+          r["labels"] = SegmentsToList(t.LoadLabels(i));
+          runs.append(r);
+        }
+        py::dict d;
+        d["name"] = t.name;
+        d["dir"] = t.dir;
+        d["actions"] = t.actions;
+        d["runs"] = runs;
+        return d;
+      },
+      py::arg("folder"),
+      "Load a task folder (actions.txt + <run>.<video> + <run>.csv) and "
+      "validate its labels.");
+}
+
+}  // namespace artis::python

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Every test: formatting, the C++ suite (ctest), the Python suite (pytest) and a
+# consumer project built against the installed tree. Run after scripts/setup.sh.
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+BUILD_DIR="${ARTIS_BUILD_DIR:-$ROOT/build}"
+JOBS="${ARTIS_JOBS:-$(nproc)}"
+status=0
+step() { printf '\n\033[1m==== %s\033[0m\n' "$*"; }
+
+step "clang-format check"
+if bash scripts/format.sh --check; then echo "format OK"; else status=1; fi
+
+step "C++ tests (ctest)"
+ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" || status=1
+
+step "Python tests (pytest)"
+"$ROOT/.venv/bin/python" -m pytest -q python/tests || status=1
+
+step "consumer project against the installed tree"
+bash scripts/test_consumer.sh || status=1
+
+if [[ $status -ne 0 ]]; then
+  printf '\n\033[31mSOME TESTS FAILED\033[0m\n'
+else
+  printf '\n\033[32mALL TESTS PASSED\033[0m\n'
+fi
+exit $status
