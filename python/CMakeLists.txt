@@ -17,7 +17,7 @@ foreach(module ${ARTIS_PRESENT_MODULES})
 endforeach()
 list(TRANSFORM bind_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/src/ REGEX "^main.cc$")
 
-pybind11_add_module(_artis ${bind_sources})
+pybind11_add_module(_artis NO_EXTRAS ${bind_sources})
 target_include_directories(_artis PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(_artis PRIVATE artis::artis)
 target_compile_definitions(_artis PRIVATE VERSION_INFO="${PROJECT_VERSION}" ${bind_defs})
