@@ -1,9 +1,15 @@
+#include <algorithm>
+#include <iterator>
+
+#include "artis/io/feature_file.h"
 #include "artis/io/labels.h"
 #include "artis/io/task_dataset.h"
 #include "artis/io/video_source.h"
 #include "bindings.h"
 
 namespace artis::python {
+
+void BindFeatureFiles(py::module_& m);
 
 namespace {
 
@@ -221,6 +227,106 @@ void BindIo(py::module_& m) {
       py::arg("folder"),
       "Load a task folder (actions.txt + <run>.<video> + <run>.csv) and "
       "validate its labels.");
+  BindFeatureFiles(m);
+}
+
+// ---- Feature files (block of the fhdof branch) ------------------------------
+
+py::dict FeatureMetaToDict(const io::FeatureFileMeta& meta) {
+  const py::module_ json = py::module_::import("json");
+  py::dict d;
+  d["method"] = meta.method;
+  d["options"] = json.attr("loads")(meta.options_json);
+  d["source"] = meta.source;
+  d["frame_count"] = meta.frame_count;
+  d["fps"] = meta.fps;
+  d["frame_width"] = meta.frame_width;
+  d["frame_height"] = meta.frame_height;
+  d["grid_cols"] = meta.grid_cols;
+  d["grid_rows"] = meta.grid_rows;
+  d["artis_version"] = meta.artis_version;
+  d["extra"] = json.attr("loads")(meta.extra_json);
+  return d;
+}
+
+namespace {
+
+// A JSON text from a dict/list (json.dumps) or a str taken as JSON text.
+std::string ToJsonText(const py::handle& value) {
+  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  return py::module_::import("json").attr("dumps")(value).cast<std::string>();
+}
+
+io::FeatureFileMeta FeatureMetaFromDict(const py::dict& d) {
+  static const char* const kKeys[] = {"method",
+                                      "options",
+                                      "source",
+                                      "frame_count",
+                                      "fps",
+                                      "frame_width",
+                                      "frame_height",
+                                      "grid_cols",
+                                      "grid_rows",
+                                      "artis_version",
+                                      "extra"};
+  for (const auto& item : d) {
+    const std::string key = py::str(item.first).cast<std::string>();
+    if (std::find(std::begin(kKeys), std::end(kKeys), key) == std::end(kKeys)) {
+      throw std::invalid_argument("save_features: unknown meta key '" + key +
+                                  "'");
+    }
+  }
+  io::FeatureFileMeta m;
+  if (d.contains("method")) m.method = d["method"].cast<std::string>();
+  if (d.contains("options")) m.options_json = ToJsonText(d["options"]);
+  if (d.contains("source")) m.source = d["source"].cast<std::string>();
+  if (d.contains("fps")) m.fps = d["fps"].cast<double>();
+  if (d.contains("frame_width"))
+    m.frame_width = d["frame_width"].cast<int64_t>();
+  if (d.contains("frame_height"))
+    m.frame_height = d["frame_height"].cast<int64_t>();
+  if (d.contains("grid_cols")) m.grid_cols = d["grid_cols"].cast<int64_t>();
+  if (d.contains("grid_rows")) m.grid_rows = d["grid_rows"].cast<int64_t>();
+  if (d.contains("extra")) m.extra_json = ToJsonText(d["extra"]);
+  // frame_count and artis_version are written from the data and the library.
+  return m;
+}
+
+}  // namespace
+
+void BindFeatureFiles(py::module_& m) {
+  m.def(
+      "load_features",
+      [](const std::string& path) {
+        io::FeatureFileMeta meta;
+        Descriptors d;
+        {
+          py::gil_scoped_release release;
+          d = io::ReadFeatureFile(path, &meta);
+        }
+        return py::make_tuple(ToNumpy(d), FeatureMetaToDict(meta));
+      },
+      py::arg("path"),
+      "Reads an HDF5 feature file: (features n x d float32, meta dict with "
+      "method, options (dict), source, frame_count, fps, frame_width, "
+      "frame_height, grid_cols, grid_rows, artis_version, extra (dict)). "
+      "Raises artis.IoError naming the file when it is malformed.");
+  m.def(
+      "save_features",
+      [](const std::string& path,
+         const py::array& features,
+         const py::dict& meta) {
+        const Descriptors d = ToDescriptors(features, "features");
+        const io::FeatureFileMeta m = FeatureMetaFromDict(meta);
+        py::gil_scoped_release release;
+        io::WriteFeatureFile(path, d, m);
+      },
+      py::arg("path"),
+      py::arg("features"),
+      py::arg("meta") = py::dict(),
+      "Writes features (n x d float32/float64) and meta (keys as load_features "
+      "gives; options/extra as dict or JSON text; frame_count and "
+      "artis_version are set by the library) to an HDF5 file, atomically.");
 }
 
 }  // namespace artis::python

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "artis/features/fhdof.h"
+#include "artis/io/feature_file.h"
 #include "artis/io/video_source.h"
 #include "artis/util/types.h"
 
@@ -145,5 +146,11 @@ void ExtractFeatures(io::VideoSource* source,
                      const ExtractProgress& progress = {},
                      const PipelineOptions& pipeline = {},
                      ExtractTimings* timings = nullptr);
+
+/// The feature-file metadata of an extraction: method, options JSON, grid of
+/// `extractor`; source spec, fps and frame size of `source`; `frames` rows.
+io::FeatureFileMeta MakeFeatureFileMeta(const io::VideoSource& source,
+                                        const FrameFeatureExtractor& extractor,
+                                        int frames);
 
 }  // namespace artis::features

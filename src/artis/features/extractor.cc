@@ -499,4 +499,30 @@ void ExtractFeatures(io::VideoSource* source,
   if (timings != nullptr) *timings = t;
 }
 
+io::FeatureFileMeta MakeFeatureFileMeta(const io::VideoSource& source,
+                                        const FrameFeatureExtractor& extractor,
+                                        int frames) {
+  io::FeatureFileMeta meta;
+  meta.method = extractor.method();
+  meta.options_json = extractor.OptionsJson();
+  meta.source = source.description();
+  meta.frame_count = frames;
+  meta.fps = source.fps();
+  meta.frame_width = source.frame_size().width;
+  meta.frame_height = source.frame_size().height;
+  meta.grid_cols = extractor.grid().width;
+  meta.grid_rows = extractor.grid().height;
+  Json extra;
+  extra["native_width"] = source.native_size().width;
+  extra["native_height"] = source.native_size().height;
+  extra["source_options"] = {{"width", source.options().width},
+                             {"height", source.options().height},
+                             {"start_frame", source.options().start_frame},
+                             {"end_frame", source.options().end_frame},
+                             {"stride", source.options().stride},
+                             {"grayscale", source.options().grayscale}};
+  meta.extra_json = extra.dump();
+  return meta;
+}
+
 }  // namespace artis::features
