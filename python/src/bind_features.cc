@@ -11,7 +11,7 @@
 
 namespace artis::python {
 
-// ---- Frame feature extraction (FHDOF and registered methods) ---------------
+// Frame feature extraction (FHDOF and registered methods).
 // Block of the fhdof branch: extract_features, FeatureExtractor.
 namespace {
 

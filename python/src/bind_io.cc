@@ -230,7 +230,7 @@ void BindIo(py::module_& m) {
   BindFeatureFiles(m);
 }
 
-// ---- Feature files (block of the fhdof branch) ------------------------------
+// Feature files (block of the fhdof branch).
 
 py::dict FeatureMetaToDict(const io::FeatureFileMeta& meta) {
   const py::module_ json = py::module_::import("json");

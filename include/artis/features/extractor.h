@@ -11,9 +11,11 @@
 // thread computes features.
 //
 // Methods are found in a registry of factories by name. Built in: "fhdof"
-// (fhdof.h). "seqslam" (the SeqSLAM baseline) and "tpdf" frame features are
-// registered by the modules that implement them, with RegisterExtractor(),
-// so that features never depends on a later module (deep, ...). Registration
+// (fhdof.h) and "seqslam" (the SeqSLAM baseline, seqslam_descriptor.h; its
+// options as a flat JSON object in method_options_json: width, height,
+// patch_size, resize, round_gray, round_output). Later modules ("tpdf" CNN
+// frame features in deep, ...) register their factories with
+// RegisterExtractor(), so that features never depends on them. Registration
 // is an explicit call (e.g. from the deep module's initialisation function),
 // not a static initialiser: static libraries drop unreferenced initialisers.
 
@@ -85,7 +87,9 @@ class FrameFeatureExtractor {
   /// Work that depends on one frame only (colour conversion, resizing), in a
   /// form PushPrepared() takes. Must be thread-safe: ExtractFeatures runs it on
   /// the decode thread. `prepared` is reused between frames. The default
-  /// copies the frame.
+  /// shares the frame's pixels (no copy), so the caller must leave the frame
+  /// unchanged until PushPrepared() has returned (ExtractFeatures and Push()
+  /// do).
   virtual void Prepare(const cv::Mat& frame, PreparedFrame* prepared) const;
   /// Feeds the next prepared frame; writes dim() floats to `out`.
   virtual void PushPrepared(const PreparedFrame& prepared, float* out) = 0;

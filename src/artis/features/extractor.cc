@@ -13,6 +13,15 @@
 
 #include "artis/util/check.h"
 
+// The SeqSLAM baseline descriptor comes from the matching branch; "seqslam" is
+// registered as soon as its header is in the tree.
+// TODO(lead): drop the __has_include guard once seqslam_descriptor.h is on
+// main.
+#if __has_include("artis/features/seqslam_descriptor.h")
+#include "artis/features/seqslam_descriptor.h"
+#define ARTIS_HAVE_SEQSLAM_DESCRIPTOR 1
+#endif
+
 namespace artis::features {
 namespace {
 
@@ -164,7 +173,7 @@ void ApplyFhdofJson(const Json& j, FhdofOptions* o) {
   }
 }
 
-// ---- The FHDOF method -------------------------------------------------------
+// The FHDOF method.
 
 class FhdofFrameExtractor : public FrameFeatureExtractor {
  public:
@@ -215,8 +224,77 @@ class FhdofFrameExtractor : public FrameFeatureExtractor {
   FhdofPreparedFrame pushed_;
 };
 
-// ---- Registry
-// -----------------------------------------------------------------
+#ifdef ARTIS_HAVE_SEQSLAM_DESCRIPTOR
+// The SeqSLAM baseline ("seqslam").
+
+Json SeqslamToJson(const SeqslamDescriptorOptions& o) {
+  Json j;
+  j["width"] = o.width;
+  j["height"] = o.height;
+  j["patch_size"] = o.patch_size;
+  j["resize"] = o.resize == SeqslamResize::kLanczos ? "lanczos" : "area";
+  j["round_gray"] = o.round_gray;
+  j["round_output"] = o.round_output;
+  return j;
+}
+
+SeqslamDescriptorOptions SeqslamFromJson(const std::string& text) {
+  SeqslamDescriptorOptions o;
+  const Json j = ParseObject(text, "seqslam options");
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string& k = it.key();
+    const Json& v = it.value();
+    if (k == "width") {
+      o.width = GetInt(v, k);
+    } else if (k == "height") {
+      o.height = GetInt(v, k);
+    } else if (k == "patch_size") {
+      o.patch_size = GetInt(v, k);
+    } else if (k == "resize") {
+      const std::string r = GetString(v, k);
+      ARTIS_THROW_CHECK(
+          r == "area" || r == "lanczos",
+          "option \"resize\" must be \"area\" or \"lanczos\", got " << r);
+      o.resize =
+          r == "lanczos" ? SeqslamResize::kLanczos : SeqslamResize::kArea;
+    } else if (k == "round_gray") {
+      o.round_gray = GetBool(v, k);
+    } else if (k == "round_output") {
+      o.round_output = GetBool(v, k);
+    } else {
+      throw std::invalid_argument(
+          "Unknown seqslam option \"" + k +
+          "\"; valid: width, height, patch_size, resize, round_gray, "
+          "round_output");
+    }
+  }
+  ThrowIfInvalid(o, "SeqslamDescriptorOptions");
+  return o;
+}
+
+class SeqslamFrameExtractor : public FrameFeatureExtractor {
+ public:
+  explicit SeqslamFrameExtractor(const SeqslamDescriptorOptions& options)
+      : options_(options) {}
+  int dim() const override { return SeqslamDescriptorDimension(options_); }
+  std::string method() const override { return "seqslam"; }
+  std::string OptionsJson() const override {
+    return SeqslamToJson(options_).dump();
+  }
+  cv::Size grid() const override { return {options_.width, options_.height}; }
+  void PushPrepared(const PreparedFrame& prepared, float* out) override {
+    ARTIS_THROW_CHECK(!prepared.images.empty(),
+                      "seqslam: empty prepared frame");
+    ComputeSeqslamDescriptor(prepared.images[0], options_, out);
+  }
+  void Reset() override {}
+
+ private:
+  SeqslamDescriptorOptions options_;
+};
+#endif  // ARTIS_HAVE_SEQSLAM_DESCRIPTOR
+
+// Registry.
 
 struct Registry {
   std::mutex mutex;
@@ -230,9 +308,13 @@ Registry& GetRegistry() {
         -> std::unique_ptr<FrameFeatureExtractor> {
       return std::make_unique<FhdofFrameExtractor>(o.fhdof);
     };
-    // TODO(fhdof): register "seqslam" here (a FrameFeatureExtractor around
-    // features/seqslam_descriptor.h's SeqslamDescriptor, options from
-    // method_options_json) once the matching branch is on main.
+#ifdef ARTIS_HAVE_SEQSLAM_DESCRIPTOR
+    r->factories["seqslam"] = [](const ExtractorOptions& o)
+        -> std::unique_ptr<FrameFeatureExtractor> {
+      return std::make_unique<SeqslamFrameExtractor>(
+          SeqslamFromJson(o.method_options_json));
+    };
+#endif
     return r;
   }();
   return *registry;
@@ -326,8 +408,7 @@ bool PipelineOptions::Check(std::string* why) const {
   return true;
 }
 
-// ---- Streaming extraction
-// ----------------------------------------------------
+// Streaming extraction
 
 namespace {
 

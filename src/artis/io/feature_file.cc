@@ -112,8 +112,7 @@ void CheckJsonObject(const std::string& text, const char* field) {
       "FeatureFileMeta::" << field << " must be a JSON object, got " << text);
 }
 
-// ---- Writing
-// -------------------------------------------------------------------
+// Writing.
 
 void WriteStringAttr(hid_t obj,
                      const char* name,
@@ -224,8 +223,7 @@ void WriteHdf5(const std::string& tmp,
   if (!file.Close()) Fail(path, "cannot close (flush) the file");
 }
 
-// ---- Reading
-// -------------------------------------------------------------------
+// Reading.
 
 Hid OpenAttr(hid_t obj, const char* name, const std::string& path) {
   const htri_t exists = H5Aexists(obj, name);
