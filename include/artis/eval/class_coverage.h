@@ -183,6 +183,16 @@ std::vector<CoverageArea> CoverageAreas(const io::RunLabels& ref_labels,
                                         const io::RunLabels& obs_labels,
                                         AreaMode mode = AreaMode::kClassUnion);
 
+/// The class id the evaluation gives every segment of two runs (see "Classes
+/// are identified by ..." above) and the class names by id.
+struct RunPairClasses {
+  std::vector<std::string> names;
+  std::vector<int> ref_segments;  ///< Per segment of the reference labels.
+  std::vector<int> obs_segments;  ///< Per segment of the observation labels.
+};
+RunPairClasses ClassifySegments(const io::RunLabels& ref_labels,
+                                const io::RunLabels& obs_labels);
+
 /// Micro-average over several pairs of runs: sums TP, FP, FN of every
 /// result at each threshold of the sweep (all results must share the same
 /// sweep thresholds) and at the fixed threshold; `best` is the sweep entry

@@ -211,6 +211,17 @@ std::vector<CoverageArea> CoverageAreas(const io::RunLabels& ref_labels,
       .areas;
 }
 
+RunPairClasses ClassifySegments(const io::RunLabels& ref_labels,
+                                const io::RunLabels& obs_labels) {
+  const internal::PairLabels labels =
+      internal::IndexPairLabels(ref_labels, obs_labels);
+  RunPairClasses out;
+  out.names = labels.class_names;
+  for (const auto& s : labels.ref) out.ref_segments.push_back(s.cls);
+  for (const auto& s : labels.obs) out.obs_segments.push_back(s.cls);
+  return out;
+}
+
 ClassCoverageResult EvaluateClassCoverage(const Matches& matches,
                                           const io::RunLabels& ref_labels,
                                           const io::RunLabels& obs_labels,
