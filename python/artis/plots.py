@@ -185,6 +185,14 @@ def _curve(result: Any):
     if isinstance(result, Mapping):
         recall, precision = result["recall"], result["precision"]
         marker, best = None, result.get("best_f1")
+    elif hasattr(result, "sweep"):
+        # Leave out thresholds without any hit (precision undefined, reported as 0).
+        defined = [c for c in result.sweep if c.tp + c.fp > 0]
+        recall = [c.recall for c in defined]
+        precision = [c.precision for c in defined]
+        fixed = getattr(result, "at_fixed", None)
+        marker = (fixed.recall, fixed.precision) if fixed is not None and fixed.tp + fixed.fp > 0 else None
+        best = getattr(getattr(result, "best", None), "f1", None)
     elif hasattr(result, "recall") and hasattr(result, "precision"):
         recall, precision = result.recall, result.precision
         fixed = getattr(result, "at_fixed", None)
@@ -212,7 +220,8 @@ def plot_pr_curve(
 
     results: a mapping name -> result, or a sequence of results (named
     "method 0", ...). A result is a ClassCoverageResult or CoverageSummary
-    (its sweep; a large marker at its fixed threshold), a mapping with
+    (its sweep without the thresholds that give no hit at all, where precision
+    is undefined; a large marker at its fixed threshold), a mapping with
     "recall" and "precision" arrays, or a (recall, precision) pair.
     """
     if not isinstance(results, Mapping):

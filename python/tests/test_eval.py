@@ -37,8 +37,10 @@ class TestClassCoverage:
         assert [a.coverage for a in r.areas[:3]] == [1.0, 1.0, 1.0]
         assert (r.at_fixed.tp, r.at_fixed.fp, r.at_fixed.fn) == (3, 0, 0)
         assert r.at_fixed.f1 == 1.0
-        assert r.thresholds.shape == (21,) and r.thresholds[-1] == 1.0
-        assert r.f1[-1] == 0.0 and r.recall[-1] == 0.0
+        np.testing.assert_allclose(r.thresholds, np.linspace(0, 1, 21), atol=1e-12)
+        np.testing.assert_array_equal(r.recall, [1.0] * 20 + [0.0])
+        np.testing.assert_array_equal(r.f1, [c.f1 for c in r.sweep])
+        np.testing.assert_array_equal(r.precision, [c.precision for c in r.sweep])
         assert r.best.threshold == 0.0
         assert "within  B x B" in r.report()
 
@@ -120,7 +122,8 @@ class TestClassCoverage:
         b = artis.evaluate_class_coverage(arr(line(0, 10, 10)), ABC, ABC)
         s = artis.summarize_class_coverage([a, b])
         assert counts(s.at_fixed) == (3, 1, 3, 0.75, 0.5, 0.6)
-        assert s.pairs == 2 and s.precision.shape == (21,)
+        assert s.pairs == 2
+        np.testing.assert_array_equal(s.precision, [c.precision for c in s.sweep])
 
     def test_errors(self):
         with pytest.raises(ValueError):

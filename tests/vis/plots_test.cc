@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
@@ -184,10 +185,12 @@ TEST(Plots, PrCurveColours) {
   eval::CoverageCounts fixed;
   fixed.recall = 0.25;
   fixed.precision = 0.75;
-  eval::CoverageCounts s0 = fixed;
-  const PrCurve c = PrCurveFromSweep("c", {s0, s0}, fixed);
+  fixed.tp = 1;
+  eval::CoverageCounts none;  // TP = FP = 0: left out
+  const PrCurve c = PrCurveFromSweep("c", {fixed, fixed, none}, fixed);
   EXPECT_EQ(c.recall.size(), 2u);
   EXPECT_DOUBLE_EQ(c.marker_precision, 0.75);
+  EXPECT_TRUE(std::isnan(PrCurveFromSweep("d", {none}, none).marker_recall));
 }
 
 TEST(Plots, WritePngIsAtomicAndReadable) {

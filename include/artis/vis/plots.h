@@ -89,6 +89,8 @@ struct PrCurve {
 };
 
 /// A curve from a class-coverage sweep, with the marker at `at_fixed`.
+/// Thresholds without any hit (TP + FP = 0: precision undefined, reported as
+/// 0) are left out, so curves do not fall to the origin.
 PrCurve PrCurveFromSweep(const std::string& name,
                          const std::vector<eval::CoverageCounts>& sweep,
                          const eval::CoverageCounts& at_fixed);

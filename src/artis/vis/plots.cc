@@ -468,11 +468,14 @@ PrCurve PrCurveFromSweep(const std::string& name,
   PrCurve c;
   c.name = name;
   for (const auto& s : sweep) {
+    if (s.tp + s.fp == 0) continue;  // no hit: precision undefined
     c.recall.push_back(s.recall);
     c.precision.push_back(s.precision);
   }
-  c.marker_recall = at_fixed.recall;
-  c.marker_precision = at_fixed.precision;
+  if (at_fixed.tp + at_fixed.fp > 0) {
+    c.marker_recall = at_fixed.recall;
+    c.marker_precision = at_fixed.precision;
+  }
   return c;
 }
 
