@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "eval_test_labels.h"
+#include "test_util/test_util.h"
 
 namespace artis::eval {
 namespace {
@@ -335,6 +336,33 @@ TEST(ClassCoverage, AreasWithoutMatches) {
   EXPECT_EQ(areas[0].rects.size(), 2u);
   EXPECT_EQ(areas[0].rects[1].obs_start, 10);
   EXPECT_EQ(areas[0].rects[1].ref_end, 9);
+}
+
+TEST(ClassCoverage, LabelFilesFromIo) {
+  // Labels written and read back through io (action ids from the action
+  // list) evaluate like the hand-written ones: a diagonal over the reference
+  // order S D and the observation order S D S D gives TP 2 of 2.
+  const std::string dir = artis::test::TempDir();
+  const std::vector<std::string> actions = {"S", "D"};
+  io::RunLabels ref;
+  ref.segments = {{"S", 0, 9, -1}, {"D", 10, 19, -1}};
+  io::RunLabels obs;
+  obs.segments = {
+      {"S", 0, 4, -1}, {"D", 5, 9, -1}, {"S", 10, 14, -1}, {"D", 15, 19, -1}};
+  io::WriteRunLabels(dir + "/ref.csv", ref);
+  io::WriteRunLabels(dir + "/obs.csv", obs);
+  const io::RunLabels ref_read = io::ReadRunLabels(dir + "/ref.csv", actions);
+  const io::RunLabels obs_read = io::ReadRunLabels(dir + "/obs.csv", actions);
+  ASSERT_EQ(obs_read.segments.size(), 4u);
+  EXPECT_EQ(obs_read.segments[3].action_id, 1);
+  Matches m;
+  AddLine(0, 5, 0, &m);
+  AddLine(5, 10, 5, &m);
+  AddLine(10, 15, -5, &m);
+  AddLine(15, 20, 0, &m);
+  const ClassCoverageResult r = EvaluateClassCoverage(m, ref_read, obs_read);
+  EXPECT_EQ(r.class_names, actions);
+  ExpectCounts(r.at_fixed, 2, 0, 0, 1, 1, 1);
 }
 
 TEST(ClassCoverage, RejectsBadInput) {

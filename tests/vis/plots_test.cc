@@ -234,6 +234,38 @@ TEST(Plots, WritePngIsAtomicAndReadable) {
     a.marker_recall = 0.7;
     a.marker_precision = 0.8;
     WritePng(std::string(keep) + "/pr.png", RenderPrCurves({a}));
+    // Six KALLAX-like actions over 1500 frames, the observation in another
+    // order (1 4 2 3 ... as in the paper's Fig. 4).
+    const std::vector<std::string> names = {"attach side panels",
+                                            "attach bottom panel",
+                                            "attach rear panel",
+                                            "use screwdriver",
+                                            "use hammer",
+                                            "put down"};
+    io::RunLabels ref6;
+    io::RunLabels obs6;
+    const int ref_order[] = {0, 1, 2, 3, 4, 5};
+    const int obs_order[] = {0, 3, 1, 2, 3, 4, 5};
+    for (int i = 0; i < 6; ++i) {
+      ref6.segments.push_back(
+          {names[ref_order[i]], i * 250, i * 250 + 239, ref_order[i]});
+    }
+    for (int i = 0; i < 7; ++i) {
+      obs6.segments.push_back(
+          {names[obs_order[i]], i * 200, i * 200 + 189, obs_order[i]});
+    }
+    Matches m6;
+    for (int o = 0; o < 1400; o += 2) {
+      const int seg = o / 200;
+      const int cls = obs_order[seg];
+      int ref = cls * 250 + (o % 200) * 240 / 200;
+      if (o % 97 < 10) ref = (ref + 700) % 1500;  // some wrong matches
+      m6.push_back({o, ref});
+    }
+    MatchPlotOptions o6;
+    o6.title = "6 actions, observation in another order";
+    WritePng(std::string(keep) + "/match_plot_6.png",
+             RenderMatchPlot(MatrixXf(), m6, ref6, obs6, o6));
   }
 }
 
