@@ -155,7 +155,8 @@ py::dict AreaDict(const CoverageArea& a) {
 
 template <typename F>
 py::array_t<double> SweepColumn(const std::vector<CoverageCounts>& sweep, F f) {
-  py::array_t<double> out(std::vector<py::ssize_t>{static_cast<py::ssize_t>(sweep.size())});
+  py::array_t<double> out(
+      std::vector<py::ssize_t>{static_cast<py::ssize_t>(sweep.size())});
   double* data = out.mutable_data();
   for (size_t i = 0; i < sweep.size(); ++i) data[i] = f(sweep[i]);
   return out;
