@@ -206,7 +206,7 @@ int RunFeatures(int argc, char** argv) {
                       ? io::VideoSource::Open(sources[0], source_options)
                       : io::VideoSource::Open(sources, source_options);
     Progress progress("artis_features " + options.method,
-                      source->frame_count(),
+                      std::max(source->frame_count(), 0),
                       !no_progress);
     Descriptors descriptors;
     features::ExtractTimings timings;

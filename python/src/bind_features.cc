@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -138,8 +139,9 @@ void BindFrameFeatures(py::module_& m) {
           auto extractor = features::FrameFeatureExtractor::Create(eo);
           auto src = specs.size() == 1 ? io::VideoSource::Open(specs[0], so)
                                        : io::VideoSource::Open(specs, so);
-          Progress progress(
-              "extract_features " + method, src->frame_count(), show_progress);
+          Progress progress("extract_features " + method,
+                            std::max(src->frame_count(), 0),
+                            show_progress);
           features::ExtractFeatures(
               src.get(),
               extractor.get(),
