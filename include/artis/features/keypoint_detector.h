@@ -22,6 +22,10 @@ enum class DetectorType {
 DetectorType DetectorTypeFromString(const std::string& name);
 std::string DetectorTypeToString(DetectorType type);
 
+/// True when this build can create DetectorType::kOpenCvSurf: CMake found
+/// xfeatures2d (ARTIS_HAVE_XFEATURES2D) and it was built with non-free SURF.
+bool HaveOpenCvSurf();
+
 /// Options of every detector; only the fields of the chosen type are used.
 struct KeypointDetectorOptions {
   DetectorType type = DetectorType::kSurf;
@@ -31,9 +35,11 @@ struct KeypointDetectorOptions {
   int n_octaves = 4;
   /// SURF: layers per octave (OpenCV's default 3).
   int n_octave_layers = 3;
-  /// FAST / AGAST: intensity threshold.
+  /// FAST / AGAST: intensity threshold in [1, 255] (OpenCV's default 10),
+  /// with non-maximum suppression.
   int fast_threshold = 10;
-  /// ORB / GFTT: maximum number of keypoints.
+  /// ORB / GFTT: maximum number of keypoints (>= 1). OpenCV's other ORB / GFTT
+  /// parameters keep their defaults.
   int max_keypoints = 5000;
 
   bool Check(std::string* why = nullptr) const;

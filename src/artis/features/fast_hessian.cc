@@ -1,0 +1,499 @@
+// Fast-Hessian detector reproducing OpenCV 4.6's SURF detection path bit for
+// bit. This file is compiled with -ffp-contract=off: every float operation
+// below must round exactly as OpenCV's scalar code does (no FMA contraction).
+//
+// Speed comes from:
+//  * box sums of all lobes of a filter from shared integral-image corners
+//    (8 corners for Dxx, 8 for Dyy, 16 for Dxy instead of 40),
+//  * row kernels over contiguous corner streams that the compiler vectorises
+//    (AVX2 clone where the CPU has it); octaves with a sampling step > 1 first
+//    gather the strided corners of a row into contiguous scratch,
+//  * all layers evaluated in parallel (cv::parallel_for_ over layer x row
+//    blocks), traces not stored (the sign is recomputed at the few maxima),
+//  * non-maximum suppression only where det > threshold, in parallel.
+#include "artis/features/fast_hessian.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "artis/util/check.h"
+
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+#define ARTIS_FH_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define ARTIS_FH_CLONES
+#endif
+
+namespace artis::features {
+
+bool FastHessianOptions::Check(std::string* why) const {
+  ARTIS_CHECK_OPTION(std::isfinite(hessian_threshold), hessian_threshold, "must be finite");
+  ARTIS_CHECK_OPTION_GE(hessian_threshold, 0.0);
+  ARTIS_CHECK_OPTION_GE(n_octaves, 1);
+  ARTIS_CHECK_OPTION_LE(n_octaves, 12);
+  ARTIS_CHECK_OPTION_GE(n_octave_layers, 1);
+  ARTIS_CHECK_OPTION_LE(n_octave_layers, 32);
+  return true;
+}
+
+namespace {
+
+constexpr int kBaseSize = 9;       // SURF_HAAR_SIZE0
+constexpr int kSizeIncrement = 6;  // SURF_HAAR_SIZE_INC
+constexpr int kBlock = 512;        // columns per kernel call (scratch in L1/L2)
+
+// cvRound(float): round half to even in the default rounding mode.
+inline int RoundToInt(float v) { return static_cast<int>(std::lrintf(v)); }
+
+// One filter size S of one octave.
+struct Layer {
+  int size = 0;    // S = (9 + 6 l) << o
+  int step = 1;    // sampling step 2^o
+  int octave = 0;  // o
+  bool evaluated = false;  // false when S > H or S > W (OpenCV skips the layer)
+  int rows = 0;    // det array: (H / step) x (W / step)
+  int cols = 0;
+  int ni = 0;      // samples: 1 + (H - S) / step rows, 1 + (W - S) / step cols
+  int nj = 0;
+  int margin = 0;  // (S / 2) / step: sample (i, j) is stored at (i + margin, j + margin)
+  int t[10] = {};  // cvRound(ratio * k), k = 0..9, ratio = (float)S / 9
+  float w_xx[3] = {};  // per-lobe weights (Dyy uses the same values)
+  float w_yy[3] = {};
+  float w_xy[4] = {};
+  std::vector<float> det;
+};
+
+// weight / ((float)(x2 - x1) * (y2 - y1)), as OpenCV's resizeHaarPattern.
+inline float LobeWeight(int weight, int x1, int y1, int x2, int y2) {
+  return static_cast<float>(weight) / (static_cast<float>(x2 - x1) * static_cast<float>(y2 - y1));
+}
+
+void SetUpLayer(int size, int step, int octave, int height, int width, Layer* layer) {
+  layer->size = size;
+  layer->step = step;
+  layer->octave = octave;
+  layer->rows = height / step;
+  layer->cols = width / step;
+  layer->evaluated = size <= height && size <= width;
+  layer->ni = layer->evaluated ? 1 + (height - size) / step : 0;
+  layer->nj = layer->evaluated ? 1 + (width - size) / step : 0;
+  layer->margin = (size / 2) / step;
+  const float ratio = static_cast<float>(size) / static_cast<float>(kBaseSize);
+  for (int k = 0; k < 10; ++k) layer->t[k] = RoundToInt(ratio * static_cast<float>(k));
+  const int* t = layer->t;
+  // Dxx: (0,2,3,7,+1) (3,2,6,7,-2) (6,2,9,7,+1); Dyy is its transpose.
+  layer->w_xx[0] = LobeWeight(1, t[0], t[2], t[3], t[7]);
+  layer->w_xx[1] = LobeWeight(-2, t[3], t[2], t[6], t[7]);
+  layer->w_xx[2] = LobeWeight(1, t[6], t[2], t[9], t[7]);
+  layer->w_yy[0] = LobeWeight(1, t[2], t[0], t[7], t[3]);
+  layer->w_yy[1] = LobeWeight(-2, t[2], t[3], t[7], t[6]);
+  layer->w_yy[2] = LobeWeight(1, t[2], t[6], t[7], t[9]);
+  // Dxy: (1,1,4,4,+1) (5,1,8,4,-1) (1,5,4,8,-1) (5,5,8,8,+1).
+  layer->w_xy[0] = LobeWeight(1, t[1], t[1], t[4], t[4]);
+  layer->w_xy[1] = LobeWeight(-1, t[5], t[1], t[8], t[4]);
+  layer->w_xy[2] = LobeWeight(-1, t[1], t[5], t[4], t[8]);
+  layer->w_xy[3] = LobeWeight(1, t[5], t[5], t[8], t[8]);
+  if (layer->det.size() != static_cast<size_t>(layer->rows) * layer->cols) {
+    layer->det.assign(static_cast<size_t>(layer->rows) * layer->cols, 0.0f);
+  }
+}
+
+// The 32 integral-image corners a sample needs, as (row, column) offsets from
+// the template's top-left corner, in the order the kernels read them:
+//  [0, 8):   Dxx, rows t2 / t7 x columns t0 t3 t6 t9
+//  [8, 16):  Dyy, columns t2 / t7 x rows t0 t3 t6 t9
+//  [16, 32): Dxy, rows t1 t4 t5 t8 x columns t1 t4 t5 t8
+constexpr int kCorners = 32;
+void CornerOffsets(const Layer& layer, int dy[kCorners], int dx[kCorners]) {
+  const int* t = layer.t;
+  const int q[4] = {t[0], t[3], t[6], t[9]};
+  const int g[4] = {t[1], t[4], t[5], t[8]};
+  for (int k = 0; k < 4; ++k) {
+    dy[k] = t[2], dx[k] = q[k];
+    dy[4 + k] = t[7], dx[4 + k] = q[k];
+    dx[8 + k] = t[2], dy[8 + k] = q[k];
+    dx[12 + k] = t[7], dy[12 + k] = q[k];
+  }
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) dy[16 + 4 * r + c] = g[r], dx[16 + 4 * r + c] = g[c];
+  }
+}
+
+// Box sums of three adjacent lobes between corner rows a (first) and b
+// (second): lobe k = a[k] + b[k+1] - b[k] - a[k+1], in wrapping 32-bit
+// arithmetic (exact for every real box sum), then OpenCV's calcHaarPattern:
+// float products summed in double, cast to float.
+ARTIS_FH_CLONES void ThreeLobeRow(const uint32_t* const* p, const float* w, int n, float* out) {
+  const uint32_t *a0 = p[0], *a1 = p[1], *a2 = p[2], *a3 = p[3];
+  const uint32_t *b0 = p[4], *b1 = p[5], *b2 = p[6], *b3 = p[7];
+  const float w0 = w[0], w1 = w[1], w2 = w[2];
+  for (int j = 0; j < n; ++j) {
+    const auto s0 = static_cast<int32_t>(a0[j] + b1[j] - b0[j] - a1[j]);
+    const auto s1 = static_cast<int32_t>(a1[j] + b2[j] - b1[j] - a2[j]);
+    const auto s2 = static_cast<int32_t>(a2[j] + b3[j] - b2[j] - a3[j]);
+    double d = 0.0;
+    d += static_cast<double>(static_cast<float>(s0) * w0);
+    d += static_cast<double>(static_cast<float>(s1) * w1);
+    d += static_cast<double>(static_cast<float>(s2) * w2);
+    out[j] = static_cast<float>(d);
+  }
+}
+
+// Dxy from its 16 corners g[4 r + c], then det = Dxx Dyy - 0.81 Dxy^2 in float.
+ARTIS_FH_CLONES void DxyDetRow(const uint32_t* const* p,
+                               const float* w,
+                               int n,
+                               const float* dxx,
+                               const float* dyy,
+                               float* det) {
+  const uint32_t *g00 = p[0], *g01 = p[1], *g02 = p[2], *g03 = p[3];
+  const uint32_t *g10 = p[4], *g11 = p[5], *g12 = p[6], *g13 = p[7];
+  const uint32_t *g20 = p[8], *g21 = p[9], *g22 = p[10], *g23 = p[11];
+  const uint32_t *g30 = p[12], *g31 = p[13], *g32 = p[14], *g33 = p[15];
+  const float w0 = w[0], w1 = w[1], w2 = w[2], w3 = w[3];
+  for (int j = 0; j < n; ++j) {
+    const auto s0 = static_cast<int32_t>(g00[j] + g11[j] - g10[j] - g01[j]);
+    const auto s1 = static_cast<int32_t>(g02[j] + g13[j] - g12[j] - g03[j]);
+    const auto s2 = static_cast<int32_t>(g20[j] + g31[j] - g30[j] - g21[j]);
+    const auto s3 = static_cast<int32_t>(g22[j] + g33[j] - g32[j] - g23[j]);
+    double d = 0.0;
+    d += static_cast<double>(static_cast<float>(s0) * w0);
+    d += static_cast<double>(static_cast<float>(s1) * w1);
+    d += static_cast<double>(static_cast<float>(s2) * w2);
+    d += static_cast<double>(static_cast<float>(s3) * w3);
+    const auto dxy = static_cast<float>(d);
+    det[j] = dxx[j] * dyy[j] - 0.81f * dxy * dxy;
+  }
+}
+
+// Per-thread scratch of the row kernels (grows only; no per-frame allocation).
+struct RowScratch {
+  std::vector<uint32_t> gathered;  // kCorners x kBlock strided corners
+  std::vector<float> dxx, dyy;     // kBlock each
+};
+RowScratch& ThreadScratch() {
+  thread_local RowScratch scratch;
+  if (scratch.dxx.size() < static_cast<size_t>(kBlock)) {
+    scratch.gathered.resize(static_cast<size_t>(kCorners) * kBlock);
+    scratch.dxx.resize(kBlock);
+    scratch.dyy.resize(kBlock);
+  }
+  return scratch;
+}
+
+// Evaluates sample row i of a layer into its det array.
+void EvaluateRow(const uint32_t* sum, size_t stride, int i, Layer* layer_ptr) {
+  const Layer& layer = *layer_ptr;
+  int dy[kCorners], dx[kCorners];
+  CornerOffsets(layer, dy, dx);
+  const int step = layer.step;
+  const size_t top = static_cast<size_t>(i) * step;
+  RowScratch& scratch = ThreadScratch();
+  float* det_row = layer_ptr->det.data() +
+                   static_cast<size_t>(i + layer.margin) * layer.cols + layer.margin;
+  const uint32_t* p[kCorners];
+  for (int j0 = 0; j0 < layer.nj; j0 += kBlock) {
+    const int n = std::min(kBlock, layer.nj - j0);
+    for (int k = 0; k < kCorners; ++k) {
+      const uint32_t* src = sum + (top + dy[k]) * stride + static_cast<size_t>(j0) * step + dx[k];
+      if (step == 1) {
+        p[k] = src;
+      } else {
+        uint32_t* dst = scratch.gathered.data() + static_cast<size_t>(k) * kBlock;
+        for (int j = 0; j < n; ++j) dst[j] = src[static_cast<size_t>(j) * step];
+        p[k] = dst;
+      }
+    }
+    ThreeLobeRow(p, layer.w_xx, n, scratch.dxx.data());
+    ThreeLobeRow(p + 8, layer.w_yy, n, scratch.dyy.data());
+    DxyDetRow(p + 16, layer.w_xy, n, scratch.dxx.data(), scratch.dyy.data(), det_row + j0);
+  }
+}
+
+// Sign of the trace Dxx + Dyy at sample (i, j) of a layer, computed exactly as
+// the row kernels compute Dxx and Dyy.
+int TraceSign(const Layer& layer, const uint32_t* sum, size_t stride, int i, int j) {
+  int dy[kCorners], dx[kCorners];
+  CornerOffsets(layer, dy, dx);
+  uint32_t v[kCorners];
+  const size_t top = static_cast<size_t>(i) * layer.step;
+  const size_t left = static_cast<size_t>(j) * layer.step;
+  const uint32_t* p[kCorners];
+  for (int k = 0; k < 16; ++k) {
+    v[k] = sum[(top + dy[k]) * stride + left + dx[k]];
+    p[k] = &v[k];
+  }
+  float dxx = 0.0f, dyy = 0.0f;
+  ThreeLobeRow(p, layer.w_xx, 1, &dxx);
+  ThreeLobeRow(p + 8, layer.w_yy, 1, &dyy);
+  const float trace = dxx + dyy;
+  return (trace > 0.0f) - (trace < 0.0f);
+}
+
+// One Newton step on the 3x3x3 neighbourhood (OpenCV's interpolateKeypoint,
+// with Matx33f::solve's Cramer's rule for 3x3). Returns false when rejected.
+bool Interpolate(const float* n0, const float* n1, const float* n2, float x[3]) {
+  const float b0 = -(n1[5] - n1[3]) / 2;
+  const float b1 = -(n1[7] - n1[1]) / 2;
+  const float b2 = -(n2[4] - n0[4]) / 2;
+  const float a00 = n1[3] - 2 * n1[4] + n1[5];
+  const float a01 = (n1[8] - n1[6] - n1[2] + n1[0]) / 4;
+  const float a02 = (n2[5] - n2[3] - n0[5] + n0[3]) / 4;
+  const float a10 = a01;
+  const float a11 = n1[1] - 2 * n1[4] + n1[7];
+  const float a12 = (n2[7] - n2[1] - n0[7] + n0[1]) / 4;
+  const float a20 = a02;
+  const float a21 = a12;
+  const float a22 = n0[4] - 2 * n1[4] + n2[4];
+  // Matx_DetOp<float, 3> (float arithmetic, returned through double).
+  float d = static_cast<float>(static_cast<double>(a00 * (a11 * a22 - a21 * a12) -
+                                                   a01 * (a10 * a22 - a20 * a12) +
+                                                   a02 * (a10 * a21 - a20 * a11)));
+  if (d == 0) {
+    x[0] = x[1] = x[2] = 0.0f;
+  } else {
+    d = 1 / d;
+    x[0] = d * (b0 * (a11 * a22 - a12 * a21) - a01 * (b1 * a22 - a12 * b2) +
+                a02 * (b1 * a21 - a11 * b2));
+    x[1] = d * (a00 * (b1 * a22 - a12 * b2) - b0 * (a10 * a22 - a12 * a20) +
+                a02 * (a10 * b2 - b1 * a20));
+    x[2] = d * (a00 * (a11 * b2 - b1 * a21) - a01 * (a10 * b2 - b1 * a20) +
+                b0 * (a10 * a21 - a11 * a20));
+  }
+  return (x[0] != 0 || x[1] != 0 || x[2] != 0) && std::abs(x[0]) <= 1 && std::abs(x[1]) <= 1 &&
+         std::abs(x[2]) <= 1;
+}
+
+// OpenCV's KeypointGreater: a total order, so the result does not depend on
+// the order in which threads found the keypoints.
+bool KeypointGreater(const cv::KeyPoint& a, const cv::KeyPoint& b) {
+  if (a.response > b.response) return true;
+  if (a.response < b.response) return false;
+  if (a.size > b.size) return true;
+  if (a.size < b.size) return false;
+  if (a.octave > b.octave) return true;
+  if (a.octave < b.octave) return false;
+  if (a.pt.y < b.pt.y) return false;
+  if (a.pt.y > b.pt.y) return true;
+  return a.pt.x > b.pt.x;
+}
+
+// A unit of parallel work: rows [row_begin, row_end) of one layer.
+struct Task {
+  int layer = 0;
+  int row_begin = 0;
+  int row_end = 0;
+};
+
+}  // namespace
+
+struct FastHessianDetector::Impl {
+  FastHessianOptions options;
+  int height = -1;
+  int width = -1;
+  cv::Mat gray;
+  std::vector<uint32_t> sum;  // (height + 1) x stride integral image
+  size_t stride = 0;
+  std::vector<Layer> layers;  // octave-major, n_octave_layers + 2 per octave
+  std::vector<Task> det_tasks;
+  std::vector<Task> nms_tasks;  // layer = index of the middle layer
+  std::vector<std::vector<cv::KeyPoint>> found;  // one per NMS task
+
+  void Prepare(int h, int w);
+  void Integral(const cv::Mat& image);
+  void FindMaxima(const Task& task, std::vector<cv::KeyPoint>* out) const;
+};
+
+void FastHessianDetector::Impl::Prepare(int h, int w) {
+  if (h == height && w == width) return;
+  height = h;
+  width = w;
+  stride = (static_cast<size_t>(w) + 1 + 15) & ~static_cast<size_t>(15);
+  sum.assign((static_cast<size_t>(h) + 1) * stride, 0u);
+  const int per_octave = options.n_octave_layers + 2;
+  layers.assign(static_cast<size_t>(options.n_octaves) * per_octave, Layer());
+  det_tasks.clear();
+  nms_tasks.clear();
+  // Rows per task: about 64k samples, so that two threads balance well.
+  for (int o = 0; o < options.n_octaves; ++o) {
+    for (int l = 0; l < per_octave; ++l) {
+      const int index = o * per_octave + l;
+      Layer& layer = layers[index];
+      SetUpLayer((kBaseSize + kSizeIncrement * l) << o, 1 << o, o, h, w, &layer);
+      if (!layer.evaluated) continue;
+      const int rows_per_task = std::max(1, 65536 / std::max(1, layer.nj));
+      for (int r = 0; r < layer.ni; r += rows_per_task) {
+        det_tasks.push_back({index, r, std::min(layer.ni, r + rows_per_task)});
+      }
+    }
+    for (int l = 1; l <= options.n_octave_layers; ++l) {
+      const int index = o * per_octave + l;
+      const Layer& below = layers[index - 1];
+      const Layer& mid = layers[index];
+      const Layer& above = layers[index + 1];
+      if (!below.evaluated || !mid.evaluated || !above.evaluated) continue;
+      const int margin = (above.size / 2) / mid.step + 1;
+      const int r_end = mid.rows - margin;
+      if (margin >= r_end || margin >= mid.cols - margin) continue;
+      const int rows_per_task = std::max(1, 131072 / std::max(1, mid.cols));
+      for (int r = margin; r < r_end; r += rows_per_task) {
+        nms_tasks.push_back({index, r, std::min(r_end, r + rows_per_task)});
+      }
+    }
+  }
+  found.resize(nms_tasks.size());
+}
+
+void FastHessianDetector::Impl::Integral(const cv::Mat& image) {
+  const int h = image.rows;
+  const int w = image.cols;
+  uint32_t* s = sum.data();
+  std::fill(s, s + stride, 0u);
+  // Rows in parallel (row prefix sums), then the vertical accumulation in
+  // parallel over column bands. Wrapping uint32 arithmetic as OpenCV's int32.
+  cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& range) {
+    for (int y = range.start; y < range.end; ++y) {
+      const uint8_t* src = image.ptr<uint8_t>(y);
+      uint32_t* dst = s + (static_cast<size_t>(y) + 1) * stride;
+      uint32_t acc = 0;
+      dst[0] = 0;
+      for (int x = 0; x < w; ++x) {
+        acc += src[x];
+        dst[x + 1] = acc;
+      }
+    }
+  });
+  const int bands = 8;
+  const int band_width = (w + 1 + bands - 1) / bands;
+  cv::parallel_for_(cv::Range(0, bands), [&](const cv::Range& range) {
+    for (int b = range.start; b < range.end; ++b) {
+      const int x0 = b * band_width;
+      const int x1 = std::min(w + 1, x0 + band_width);
+      for (int y = 2; y <= h; ++y) {
+        uint32_t* row = s + static_cast<size_t>(y) * stride;
+        const uint32_t* prev = row - stride;
+        for (int x = x0; x < x1; ++x) row[x] += prev[x];
+      }
+    }
+  });
+}
+
+void FastHessianDetector::Impl::FindMaxima(const Task& task, std::vector<cv::KeyPoint>* out) const {
+  const Layer& below = layers[task.layer - 1];
+  const Layer& mid = layers[task.layer];
+  const Layer& above = layers[task.layer + 1];
+  const int cols = mid.cols;
+  const int margin = (above.size / 2) / mid.step + 1;
+  const auto threshold = static_cast<float>(options.hessian_threshold);
+  const int ds = mid.size - below.size;
+  for (int r = task.row_begin; r < task.row_end; ++r) {
+    const float* d1 = mid.det.data() + static_cast<size_t>(r) * cols;
+    for (int c = margin; c < cols - margin; ++c) {
+      const float v = d1[c];
+      if (!(v > threshold)) continue;
+      float n[3][9];
+      const Layer* neighbourhood[3] = {&below, &mid, &above};
+      bool is_max = true;
+      for (int k = 0; k < 3 && is_max; ++k) {
+        const float* base = neighbourhood[k]->det.data() + static_cast<size_t>(r - 1) * cols + c - 1;
+        for (int a = 0; a < 3; ++a) {
+          for (int b = 0; b < 3; ++b) n[k][3 * a + b] = base[static_cast<size_t>(a) * cols + b];
+        }
+        for (int q = 0; q < 9; ++q) {
+          if (k == 1 && q == 4) continue;
+          if (!(v > n[k][q])) {
+            is_max = false;
+            break;
+          }
+        }
+      }
+      if (!is_max) continue;
+      float x[3];
+      if (!Interpolate(n[0], n[1], n[2], x)) continue;
+      const int step = mid.step;
+      const int sum_i = step * (r - (mid.size / 2) / step);
+      const int sum_j = step * (c - (mid.size / 2) / step);
+      const float center_i = static_cast<float>(sum_i) + static_cast<float>(mid.size - 1) * 0.5f;
+      const float center_j = static_cast<float>(sum_j) + static_cast<float>(mid.size - 1) * 0.5f;
+      const auto fstep = static_cast<float>(step);
+      cv::KeyPoint kp;
+      kp.pt.x = center_j + x[0] * fstep;
+      kp.pt.y = center_i + x[1] * fstep;
+      kp.size = static_cast<float>(
+          RoundToInt(static_cast<float>(mid.size) + x[2] * static_cast<float>(ds)));
+      kp.angle = -1.0f;
+      kp.response = v;
+      kp.octave = mid.octave;
+      kp.class_id = TraceSign(mid, sum.data(), stride, r - mid.margin, c - mid.margin);
+      out->push_back(kp);
+    }
+  }
+}
+
+FastHessianDetector::FastHessianDetector(const FastHessianOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  ThrowIfInvalid(options, "FastHessianOptions");
+  impl_->options = options;
+}
+FastHessianDetector::~FastHessianDetector() = default;
+FastHessianDetector::FastHessianDetector(FastHessianDetector&&) noexcept = default;
+FastHessianDetector& FastHessianDetector::operator=(FastHessianDetector&&) noexcept = default;
+
+const FastHessianOptions& FastHessianDetector::options() const { return impl_->options; }
+
+void FastHessianDetector::Detect(const cv::Mat& image, std::vector<cv::KeyPoint>* keypoints) {
+  ARTIS_THROW_CHECK(keypoints != nullptr, "FastHessianDetector::Detect: keypoints is null");
+  keypoints->clear();
+  if (image.empty()) return;
+  ARTIS_THROW_CHECK(image.depth() == CV_8U && image.dims == 2 &&
+                        (image.channels() == 1 || image.channels() == 3 || image.channels() == 4),
+                    "FastHessianDetector::Detect: image must be 8-bit with 1, 3 or 4 channels, got "
+                        << image.dims << "-D type " << cv::typeToString(image.type()));
+  Impl& impl = *impl_;
+  const cv::Mat* gray = &image;
+  if (image.channels() != 1) {
+    cv::cvtColor(image, impl.gray, image.channels() == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
+    gray = &impl.gray;
+  }
+  impl.Prepare(gray->rows, gray->cols);
+  impl.Integral(*gray);
+
+  const uint32_t* sum = impl.sum.data();
+  const size_t stride = impl.stride;
+  cv::parallel_for_(cv::Range(0, static_cast<int>(impl.det_tasks.size())),
+                    [&](const cv::Range& range) {
+                      for (int t = range.start; t < range.end; ++t) {
+                        const Task& task = impl.det_tasks[t];
+                        Layer* layer = &impl.layers[task.layer];
+                        for (int i = task.row_begin; i < task.row_end; ++i) {
+                          EvaluateRow(sum, stride, i, layer);
+                        }
+                      }
+                    });
+  cv::parallel_for_(cv::Range(0, static_cast<int>(impl.nms_tasks.size())),
+                    [&](const cv::Range& range) {
+                      for (int t = range.start; t < range.end; ++t) {
+                        impl.found[t].clear();
+                        impl.FindMaxima(impl.nms_tasks[t], &impl.found[t]);
+                      }
+                    });
+  size_t total = 0;
+  for (const auto& f : impl.found) total += f.size();
+  keypoints->reserve(total);
+  for (const auto& f : impl.found) keypoints->insert(keypoints->end(), f.begin(), f.end());
+  std::sort(keypoints->begin(), keypoints->end(), KeypointGreater);
+}
+
+std::vector<cv::KeyPoint> DetectFastHessian(const cv::Mat& image,
+                                            const FastHessianOptions& options) {
+  FastHessianDetector detector(options);
+  std::vector<cv::KeyPoint> keypoints;
+  detector.Detect(image, &keypoints);
+  return keypoints;
+}
+
+}  // namespace artis::features
