@@ -1,1 +1,7 @@
 find_package(benchmark REQUIRED)
+
+add_executable(fast_hessian_bench fast_hessian_bench.cc)
+target_link_libraries(fast_hessian_bench PRIVATE benchmark::benchmark artis::artis opencv_imgcodecs)
+target_compile_definitions(fast_hessian_bench PRIVATE ARTIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(fast_hessian_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+artis_set_warnings(fast_hessian_bench)

@@ -6,8 +6,9 @@
 //  * box sums of all lobes of a filter from shared integral-image corners
 //    (8 corners for Dxx, 8 for Dyy, 16 for Dxy instead of 40),
 //  * row kernels over contiguous corner streams that the compiler vectorises
-//    (AVX2 clone where the CPU has it); octaves with a sampling step > 1 first
-//    gather the strided corners of a row into contiguous scratch,
+//    (AVX2 clone where the CPU has it); for octaves with a sampling step > 1
+//    the integral image is first split into its column phases, so the
+//    corners of consecutive samples are contiguous there too,
 //  * all layers evaluated in parallel (cv::parallel_for_ over layer x row
 //    blocks), traces not stored (the sign is recomputed at the few maxima),
 //  * non-maximum suppression only where det > threshold, in parallel.
@@ -23,7 +24,7 @@
 #include "artis/util/check.h"
 
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-#define ARTIS_FH_CLONES __attribute__((target_clones("avx2", "default")))
+#define ARTIS_FH_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define ARTIS_FH_CLONES
 #endif
@@ -135,8 +136,9 @@ ARTIS_FH_CLONES void ThreeLobeRow(const uint32_t* const* p, const float* w, int 
     const auto s0 = static_cast<int32_t>(a0[j] + b1[j] - b0[j] - a1[j]);
     const auto s1 = static_cast<int32_t>(a1[j] + b2[j] - b1[j] - a2[j]);
     const auto s2 = static_cast<int32_t>(a2[j] + b3[j] - b2[j] - a3[j]);
-    double d = 0.0;
-    d += static_cast<double>(static_cast<float>(s0) * w0);
+    // OpenCV starts from d = 0.0; dropping that add only changes the sign of
+    // an exact zero, which no comparison or later result can see.
+    double d = static_cast<double>(static_cast<float>(s0) * w0);
     d += static_cast<double>(static_cast<float>(s1) * w1);
     d += static_cast<double>(static_cast<float>(s2) * w2);
     out[j] = static_cast<float>(d);
@@ -160,8 +162,7 @@ ARTIS_FH_CLONES void DxyDetRow(const uint32_t* const* p,
     const auto s1 = static_cast<int32_t>(g02[j] + g13[j] - g12[j] - g03[j]);
     const auto s2 = static_cast<int32_t>(g20[j] + g31[j] - g30[j] - g21[j]);
     const auto s3 = static_cast<int32_t>(g22[j] + g33[j] - g32[j] - g23[j]);
-    double d = 0.0;
-    d += static_cast<double>(static_cast<float>(s0) * w0);
+    double d = static_cast<double>(static_cast<float>(s0) * w0);
     d += static_cast<double>(static_cast<float>(s1) * w1);
     d += static_cast<double>(static_cast<float>(s2) * w2);
     d += static_cast<double>(static_cast<float>(s3) * w3);
@@ -170,63 +171,77 @@ ARTIS_FH_CLONES void DxyDetRow(const uint32_t* const* p,
   }
 }
 
+// Candidate maxima of det row d1 (with rows d0 above and d2 below in the
+// same layer): v > threshold and v above its four in-layer neighbours.
+ARTIS_FH_CLONES void CandidateRow(const float* d0,
+                                  const float* d1,
+                                  const float* d2,
+                                  float threshold,
+                                  int n,
+                                  uint8_t* mask) {
+  for (int c = 0; c < n; ++c) {
+    const float v = d1[c];
+    mask[c] = static_cast<uint8_t>((v > threshold) & (v > d1[c - 1]) & (v > d1[c + 1]) &
+                                   (v > d0[c]) & (v > d2[c]));
+  }
+}
+
 // Per-thread scratch of the row kernels (grows only; no per-frame allocation).
 struct RowScratch {
-  std::vector<uint32_t> gathered;  // kCorners x kBlock strided corners
-  std::vector<float> dxx, dyy;     // kBlock each
+  std::vector<float> dxx, dyy;  // kBlock each
+  std::vector<uint8_t> mask;    // one det row
 };
 RowScratch& ThreadScratch() {
   thread_local RowScratch scratch;
   if (scratch.dxx.size() < static_cast<size_t>(kBlock)) {
-    scratch.gathered.resize(static_cast<size_t>(kCorners) * kBlock);
     scratch.dxx.resize(kBlock);
     scratch.dyy.resize(kBlock);
   }
   return scratch;
 }
 
+// The integral image of one octave, with each row split into its `step`
+// column phases, so that the corners of consecutive samples (columns
+// j * step + dx) are contiguous: column x of row y is at
+// y * row_stride + (x % step) * phase_len + x / step. For step 1 this is the
+// integral image itself.
+struct Plane {
+  const uint32_t* data = nullptr;
+  size_t row_stride = 0;
+  size_t phase_len = 0;
+  int step = 1;
+  const uint32_t* At(size_t y, int x) const {
+    return data + y * row_stride + static_cast<size_t>(x % step) * phase_len +
+           static_cast<size_t>(x / step);
+  }
+};
+
 // Evaluates sample row i of a layer into its det array.
-void EvaluateRow(const uint32_t* sum, size_t stride, int i, Layer* layer_ptr) {
-  const Layer& layer = *layer_ptr;
+void EvaluateRow(const Plane& plane, int i, Layer* layer) {
   int dy[kCorners], dx[kCorners];
-  CornerOffsets(layer, dy, dx);
-  const int step = layer.step;
-  const size_t top = static_cast<size_t>(i) * step;
+  CornerOffsets(*layer, dy, dx);
+  const size_t top = static_cast<size_t>(i) * layer->step;
   RowScratch& scratch = ThreadScratch();
-  float* det_row = layer_ptr->det.data() +
-                   static_cast<size_t>(i + layer.margin) * layer.cols + layer.margin;
+  float* det_row =
+      layer->det.data() + static_cast<size_t>(i + layer->margin) * layer->cols + layer->margin;
   const uint32_t* p[kCorners];
-  for (int j0 = 0; j0 < layer.nj; j0 += kBlock) {
-    const int n = std::min(kBlock, layer.nj - j0);
-    for (int k = 0; k < kCorners; ++k) {
-      const uint32_t* src = sum + (top + dy[k]) * stride + static_cast<size_t>(j0) * step + dx[k];
-      if (step == 1) {
-        p[k] = src;
-      } else {
-        uint32_t* dst = scratch.gathered.data() + static_cast<size_t>(k) * kBlock;
-        for (int j = 0; j < n; ++j) dst[j] = src[static_cast<size_t>(j) * step];
-        p[k] = dst;
-      }
-    }
-    ThreeLobeRow(p, layer.w_xx, n, scratch.dxx.data());
-    ThreeLobeRow(p + 8, layer.w_yy, n, scratch.dyy.data());
-    DxyDetRow(p + 16, layer.w_xy, n, scratch.dxx.data(), scratch.dyy.data(), det_row + j0);
+  for (int j0 = 0; j0 < layer->nj; j0 += kBlock) {
+    const int n = std::min(kBlock, layer->nj - j0);
+    for (int k = 0; k < kCorners; ++k) p[k] = plane.At(top + dy[k], dx[k]) + j0;
+    ThreeLobeRow(p, layer->w_xx, n, scratch.dxx.data());
+    ThreeLobeRow(p + 8, layer->w_yy, n, scratch.dyy.data());
+    DxyDetRow(p + 16, layer->w_xy, n, scratch.dxx.data(), scratch.dyy.data(), det_row + j0);
   }
 }
 
 // Sign of the trace Dxx + Dyy at sample (i, j) of a layer, computed exactly as
 // the row kernels compute Dxx and Dyy.
-int TraceSign(const Layer& layer, const uint32_t* sum, size_t stride, int i, int j) {
+int TraceSign(const Plane& plane, const Layer& layer, int i, int j) {
   int dy[kCorners], dx[kCorners];
   CornerOffsets(layer, dy, dx);
-  uint32_t v[kCorners];
   const size_t top = static_cast<size_t>(i) * layer.step;
-  const size_t left = static_cast<size_t>(j) * layer.step;
-  const uint32_t* p[kCorners];
-  for (int k = 0; k < 16; ++k) {
-    v[k] = sum[(top + dy[k]) * stride + left + dx[k]];
-    p[k] = &v[k];
-  }
+  const uint32_t* p[16];
+  for (int k = 0; k < 16; ++k) p[k] = plane.At(top + dy[k], dx[k]) + j;
   float dxx = 0.0f, dyy = 0.0f;
   ThreeLobeRow(p, layer.w_xx, 1, &dxx);
   ThreeLobeRow(p + 8, layer.w_yy, 1, &dyy);
@@ -298,6 +313,8 @@ struct FastHessianDetector::Impl {
   cv::Mat gray;
   std::vector<uint32_t> sum;  // (height + 1) x stride integral image
   size_t stride = 0;
+  std::vector<std::vector<uint32_t>> phased;  // per octave >= 1: phase-split integral
+  std::vector<Plane> planes;                  // per octave
   std::vector<Layer> layers;  // octave-major, n_octave_layers + 2 per octave
   std::vector<Task> det_tasks;
   std::vector<Task> nms_tasks;  // layer = index of the middle layer
@@ -305,6 +322,7 @@ struct FastHessianDetector::Impl {
 
   void Prepare(int h, int w);
   void Integral(const cv::Mat& image);
+  void SplitPhases();
   void FindMaxima(const Task& task, std::vector<cv::KeyPoint>* out) const;
 };
 
@@ -316,19 +334,36 @@ void FastHessianDetector::Impl::Prepare(int h, int w) {
   sum.assign((static_cast<size_t>(h) + 1) * stride, 0u);
   const int per_octave = options.n_octave_layers + 2;
   layers.assign(static_cast<size_t>(options.n_octaves) * per_octave, Layer());
+  phased.assign(options.n_octaves, std::vector<uint32_t>());
+  planes.assign(options.n_octaves, Plane());
   det_tasks.clear();
   nms_tasks.clear();
-  // Rows per task: about 64k samples, so that two threads balance well.
   for (int o = 0; o < options.n_octaves; ++o) {
+    const int step = 1 << o;
+    Plane& plane = planes[o];
+    plane.step = step;
+    bool any_layer = false;
     for (int l = 0; l < per_octave; ++l) {
       const int index = o * per_octave + l;
       Layer& layer = layers[index];
-      SetUpLayer((kBaseSize + kSizeIncrement * l) << o, 1 << o, o, h, w, &layer);
+      SetUpLayer((kBaseSize + kSizeIncrement * l) << o, step, o, h, w, &layer);
       if (!layer.evaluated) continue;
+      any_layer = true;
+      // About 64k samples per task, so that the threads balance well.
       const int rows_per_task = std::max(1, 65536 / std::max(1, layer.nj));
       for (int r = 0; r < layer.ni; r += rows_per_task) {
         det_tasks.push_back({index, r, std::min(layer.ni, r + rows_per_task)});
       }
+    }
+    if (o == 0) {
+      plane.data = sum.data();
+      plane.row_stride = stride;
+      plane.phase_len = stride;
+    } else if (any_layer) {
+      plane.phase_len = static_cast<size_t>(w) / step + 1;
+      plane.row_stride = plane.phase_len * step;
+      phased[o].assign((static_cast<size_t>(h) + 1) * plane.row_stride, 0u);
+      plane.data = phased[o].data();
     }
     for (int l = 1; l <= options.n_octave_layers; ++l) {
       const int index = o * per_octave + l;
@@ -345,6 +380,10 @@ void FastHessianDetector::Impl::Prepare(int h, int w) {
       }
     }
   }
+  // Largest layers first: better balance at the end of parallel_for_.
+  std::stable_sort(det_tasks.begin(), det_tasks.end(), [&](const Task& a, const Task& b) {
+    return layers[a.layer].step < layers[b.layer].step;
+  });
   found.resize(nms_tasks.size());
 }
 
@@ -382,24 +421,63 @@ void FastHessianDetector::Impl::Integral(const cv::Mat& image) {
   });
 }
 
+void FastHessianDetector::Impl::SplitPhases() {
+  const int n_planes = static_cast<int>(planes.size());
+  const int rows = height + 1;
+  cv::parallel_for_(cv::Range(0, rows * (n_planes - 1)), [&](const cv::Range& range) {
+    for (int t = range.start; t < range.end; ++t) {
+      const int o = 1 + t / rows;
+      const int y = t % rows;
+      const Plane& plane = planes[o];
+      if (plane.data == nullptr) continue;
+      const uint32_t* src = sum.data() + static_cast<size_t>(y) * stride;
+      uint32_t* dst = phased[o].data() + static_cast<size_t>(y) * plane.row_stride;
+      const int step = plane.step;
+      for (int p = 0; p < step; ++p) {
+        uint32_t* out = dst + static_cast<size_t>(p) * plane.phase_len;
+        for (int x = p, k = 0; x <= width; x += step, ++k) out[k] = src[x];
+      }
+    }
+  });
+}
+
 void FastHessianDetector::Impl::FindMaxima(const Task& task, std::vector<cv::KeyPoint>* out) const {
   const Layer& below = layers[task.layer - 1];
   const Layer& mid = layers[task.layer];
   const Layer& above = layers[task.layer + 1];
+  const Plane& plane = planes[mid.octave];
   const int cols = mid.cols;
   const int margin = (above.size / 2) / mid.step + 1;
   const auto threshold = static_cast<float>(options.hessian_threshold);
   const int ds = mid.size - below.size;
+  const Layer* neighbourhood[3] = {&below, &mid, &above};
+  RowScratch& scratch = ThreadScratch();
+  if (scratch.mask.size() < static_cast<size_t>(cols)) scratch.mask.resize(cols);
+  uint8_t* mask = scratch.mask.data();
   for (int r = task.row_begin; r < task.row_end; ++r) {
     const float* d1 = mid.det.data() + static_cast<size_t>(r) * cols;
-    for (int c = margin; c < cols - margin; ++c) {
+    // Cheap vectorised rejection first (threshold and the 4 in-layer
+    // neighbours), then the full 26-neighbour test at the survivors.
+    const int c_begin = margin;
+    const int n_c = cols - 2 * margin;
+    CandidateRow(d1 - cols + c_begin, d1 + c_begin, d1 + cols + c_begin, threshold, n_c, mask);
+    for (int m = 0; m < n_c; ++m) {
+      if (m + 8 <= n_c) {
+        uint64_t word;
+        std::memcpy(&word, mask + m, sizeof(word));
+        if (word == 0) {
+          m += 7;
+          continue;
+        }
+      }
+      if (mask[m] == 0) continue;
+      const int c = c_begin + m;
       const float v = d1[c];
-      if (!(v > threshold)) continue;
       float n[3][9];
-      const Layer* neighbourhood[3] = {&below, &mid, &above};
       bool is_max = true;
       for (int k = 0; k < 3 && is_max; ++k) {
-        const float* base = neighbourhood[k]->det.data() + static_cast<size_t>(r - 1) * cols + c - 1;
+        const float* base =
+            neighbourhood[k]->det.data() + static_cast<size_t>(r - 1) * cols + c - 1;
         for (int a = 0; a < 3; ++a) {
           for (int b = 0; b < 3; ++b) n[k][3 * a + b] = base[static_cast<size_t>(a) * cols + b];
         }
@@ -428,7 +506,7 @@ void FastHessianDetector::Impl::FindMaxima(const Task& task, std::vector<cv::Key
       kp.angle = -1.0f;
       kp.response = v;
       kp.octave = mid.octave;
-      kp.class_id = TraceSign(mid, sum.data(), stride, r - mid.margin, c - mid.margin);
+      kp.class_id = TraceSign(plane, mid, r - mid.margin, c - mid.margin);
       out->push_back(kp);
     }
   }
@@ -461,16 +539,15 @@ void FastHessianDetector::Detect(const cv::Mat& image, std::vector<cv::KeyPoint>
   }
   impl.Prepare(gray->rows, gray->cols);
   impl.Integral(*gray);
-
-  const uint32_t* sum = impl.sum.data();
-  const size_t stride = impl.stride;
+  impl.SplitPhases();
   cv::parallel_for_(cv::Range(0, static_cast<int>(impl.det_tasks.size())),
                     [&](const cv::Range& range) {
                       for (int t = range.start; t < range.end; ++t) {
                         const Task& task = impl.det_tasks[t];
                         Layer* layer = &impl.layers[task.layer];
+                        const Plane& plane = impl.planes[layer->octave];
                         for (int i = task.row_begin; i < task.row_end; ++i) {
-                          EvaluateRow(sum, stride, i, layer);
+                          EvaluateRow(plane, i, layer);
                         }
                       }
                     });
