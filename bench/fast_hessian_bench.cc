@@ -2,7 +2,8 @@
 // beside OpenCV 4.6 SURF::detect's figure on the same 2-core machine (266 ms,
 // detection only; measured where OpenCV had non-free xfeatures2d).
 //
-//   build/bin/fast_hessian_bench [--benchmark_filter=...] [--benchmark_min_time=2]
+//   build/bin/fast_hessian_bench [--benchmark_filter=...]
+//   [--benchmark_min_time=2]
 //
 // Images come from ../shared/reference/surf beside the source tree; each
 // benchmark is skipped with a message when its image is absent.
@@ -19,19 +20,24 @@
 
 namespace {
 
-constexpr double kOpenCvSurfMs = 266.0;  // OpenCV 4.6 SURF::detect, 1920x1080, 2 cores
+constexpr double kOpenCvSurfMs =
+    266.0;  // OpenCV 4.6 SURF::detect, 1920x1080, 2 cores
 
 std::string SharedImage(const std::string& name) {
   const std::filesystem::path p =
-      std::filesystem::path(ARTIS_SOURCE_DIR).parent_path() / "shared" / "reference" / "surf" / name;
+      std::filesystem::path(ARTIS_SOURCE_DIR).parent_path() / "shared" /
+      "reference" / "surf" / name;
   return std::filesystem::exists(p) ? p.string() : std::string();
 }
 
-void BM_FastHessian(benchmark::State& state, const std::string& name, bool gray_input,
+void BM_FastHessian(benchmark::State& state,
+                    const std::string& name,
+                    bool gray_input,
                     int threads) {
   const std::string path = SharedImage(name);
   if (path.empty()) {
-    state.SkipWithError(("../shared/reference/surf/" + name + " is absent; skip").c_str());
+    state.SkipWithError(
+        ("../shared/reference/surf/" + name + " is absent; skip").c_str());
     return;
   }
   cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
@@ -51,13 +57,16 @@ void BM_FastHessian(benchmark::State& state, const std::string& name, bool gray_
       static_cast<double>(state.iterations()) * 1e-3,
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["opencv_surf_ms"] = kOpenCvSurfMs;
-  state.SetLabel(name + (gray_input ? " gray" : " bgr") + " threads=" + std::to_string(threads));
+  state.SetLabel(name + (gray_input ? " gray" : " bgr") +
+                 " threads=" + std::to_string(threads));
 }
 
-void BM_KeypointDetector(benchmark::State& state, artis::features::DetectorType type) {
+void BM_KeypointDetector(benchmark::State& state,
+                         artis::features::DetectorType type) {
   const std::string path = SharedImage("scene_1920x1080.png");
   if (path.empty()) {
-    state.SkipWithError("../shared/reference/surf/scene_1920x1080.png is absent; skip");
+    state.SkipWithError(
+        "../shared/reference/surf/scene_1920x1080.png is absent; skip");
     return;
   }
   const cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
@@ -79,32 +88,46 @@ int main(int argc, char** argv) {
   const int cores = cv::getNumberOfCPUs();
   for (const char* name : {"scene_1920x1080.png", "box_f200_1920x1080.png"}) {
     for (const int threads : {1, cores}) {
-      benchmark::RegisterBenchmark(
-          (std::string("FastHessian/") + name + "/bgr/threads:" + std::to_string(threads))
-              .c_str(),
-          BM_FastHessian, std::string(name), false, threads)
+      benchmark::RegisterBenchmark((std::string("FastHessian/") + name +
+                                    "/bgr/threads:" + std::to_string(threads))
+                                       .c_str(),
+                                   BM_FastHessian,
+                                   std::string(name),
+                                   false,
+                                   threads)
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
     }
-    benchmark::RegisterBenchmark((std::string("FastHessian/") + name + "/gray").c_str(),
-                                 BM_FastHessian, std::string(name), true, cores)
+    benchmark::RegisterBenchmark(
+        (std::string("FastHessian/") + name + "/gray").c_str(),
+        BM_FastHessian,
+        std::string(name),
+        true,
+        cores)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   }
   using artis::features::DetectorType;
-  for (const DetectorType t :
-       {DetectorType::kFast, DetectorType::kOrb, DetectorType::kAgast, DetectorType::kGftt}) {
+  for (const DetectorType t : {DetectorType::kFast,
+                               DetectorType::kOrb,
+                               DetectorType::kAgast,
+                               DetectorType::kGftt}) {
     benchmark::RegisterBenchmark(
-        ("KeypointDetector/" + artis::features::DetectorTypeToString(t)).c_str(),
-        BM_KeypointDetector, t)
+        ("KeypointDetector/" + artis::features::DetectorTypeToString(t))
+            .c_str(),
+        BM_KeypointDetector,
+        t)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  std::printf("OpenCV 4.6 SURF::detect on 1920x1080 (this 2-core machine): %.0f ms/frame; "
-              "goal: >= 10x faster (<= %.1f ms)\n",
-              kOpenCvSurfMs, kOpenCvSurfMs / 10);
+  std::printf(
+      "OpenCV 4.6 SURF::detect on 1920x1080 (this 2-core machine): %.0f "
+      "ms/frame; "
+      "goal: >= 10x faster (<= %.1f ms)\n",
+      kOpenCvSurfMs,
+      kOpenCvSurfMs / 10);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -69,8 +69,11 @@ std::vector<ReferenceCase> AllCases() {
                           "scene_1920x1080",
                           "small_64x48",
                           "tiny_30x22"};
-  const ReferenceCase configs[] = {
-      {"", 100, 4, 3}, {"", 100, 5, 2}, {"", 1000, 4, 3}, {"", 400, 4, 3}, {"", 50, 3, 4}};
+  const ReferenceCase configs[] = {{"", 100, 4, 3},
+                                   {"", 100, 5, 2},
+                                   {"", 1000, 4, 3},
+                                   {"", 400, 4, 3},
+                                   {"", 50, 3, 4}};
   std::vector<ReferenceCase> out;
   for (const char* image : images) {
     for (ReferenceCase c : configs) {
@@ -81,7 +84,8 @@ std::vector<ReferenceCase> AllCases() {
   return out;
 }
 
-class FastHessianReferenceTest : public ::testing::TestWithParam<ReferenceCase> {};
+class FastHessianReferenceTest
+    : public ::testing::TestWithParam<ReferenceCase> {};
 
 // The real OpenCV 4.6 SURF::detect keypoints: same count, each matched in
 // order (both sorted by OpenCV's total order on response, size, octave, y, x).
@@ -105,11 +109,13 @@ TEST_P(FastHessianReferenceTest, ReproducesOpenCvSurf) {
   for (size_t i = 0; i < ref.size(); ++i) {
     if (!Matches(ref[i], kps[i])) {
       if (++mismatches <= 5) {
-        ADD_FAILURE() << Stem(c) << " keypoint " << i << ": expected (" << ref[i].x << ", "
-                      << ref[i].y << ") size " << ref[i].size << " response " << ref[i].response
-                      << " octave " << ref[i].octave << " class " << ref[i].class_id << ", got ("
-                      << kps[i].pt.x << ", " << kps[i].pt.y << ") size " << kps[i].size
-                      << " response " << kps[i].response << " octave " << kps[i].octave
+        ADD_FAILURE() << Stem(c) << " keypoint " << i << ": expected ("
+                      << ref[i].x << ", " << ref[i].y << ") size "
+                      << ref[i].size << " response " << ref[i].response
+                      << " octave " << ref[i].octave << " class "
+                      << ref[i].class_id << ", got (" << kps[i].pt.x << ", "
+                      << kps[i].pt.y << ") size " << kps[i].size << " response "
+                      << kps[i].response << " octave " << kps[i].octave
                       << " class " << kps[i].class_id;
       }
     }
@@ -126,16 +132,17 @@ TEST_P(FastHessianReferenceTest, ReproducesOpenCvSurf) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllReferenceFiles,
-                         FastHessianReferenceTest,
-                         ::testing::ValuesIn(AllCases()),
-                         [](const ::testing::TestParamInfo<ReferenceCase>& info) {
-                           std::string name = Stem(info.param);
-                           for (char& ch : name) {
-                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                           }
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    AllReferenceFiles,
+    FastHessianReferenceTest,
+    ::testing::ValuesIn(AllCases()),
+    [](const ::testing::TestParamInfo<ReferenceCase>& info) {
+      std::string name = Stem(info.param);
+      for (char& ch : name) {
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      }
+      return name;
+    });
 
 TEST(FastHessian, FlatImageHasNoKeypoints) {
   const cv::Mat flat(200, 300, CV_8UC1, cv::Scalar(128));
@@ -157,8 +164,13 @@ TEST(FastHessian, EmptyAndTinyImages) {
 TEST(FastHessian, BlobGivesKeypointAtCentreWithTraceSign) {
   for (const bool bright : {true, false}) {
     cv::Mat image(240, 320, CV_8UC1, cv::Scalar(bright ? 0 : 255));
-    const cv::Point2f centre(160.5f, 120.5f);  // disc over pixels 150..170 / 110..130
-    cv::circle(image, cv::Point(160, 120), 10, cv::Scalar(bright ? 255 : 0), cv::FILLED);
+    const cv::Point2f centre(160.5f,
+                             120.5f);  // disc over pixels 150..170 / 110..130
+    cv::circle(image,
+               cv::Point(160, 120),
+               10,
+               cv::Scalar(bright ? 255 : 0),
+               cv::FILLED);
     cv::GaussianBlur(image, image, cv::Size(0, 0), 1.5);
     const auto kps = DetectFastHessian(image);
     ASSERT_FALSE(kps.empty());
@@ -264,8 +276,9 @@ TEST(FastHessian, RejectsBadImages) {
                std::invalid_argument);
   EXPECT_THROW(detector.Detect(cv::Mat(50, 50, CV_8UC2, cv::Scalar(0)), &kps),
                std::invalid_argument);
-  EXPECT_THROW(detector.Detect(cv::Mat(50, 50, CV_8UC1, cv::Scalar(0)), nullptr),
-               std::invalid_argument);
+  EXPECT_THROW(
+      detector.Detect(cv::Mat(50, 50, CV_8UC1, cv::Scalar(0)), nullptr),
+      std::invalid_argument);
 }
 
 }  // namespace

@@ -25,8 +25,12 @@ TEST(FeatureHistogram, HandWorkedCounts) {
   o.grid_cols = 4;
   o.grid_rows = 2;
   o.patch_size = 0;
-  const std::vector<cv::KeyPoint> kps = {At(0, 0),     At(9.9f, 9.9f), At(15, 5),
-                                         At(39.5f, 19.5f), At(25, 12), At(26, 13),
+  const std::vector<cv::KeyPoint> kps = {At(0, 0),
+                                         At(9.9f, 9.9f),
+                                         At(15, 5),
+                                         At(39.5f, 19.5f),
+                                         At(25, 12),
+                                         At(26, 13),
                                          At(27, 14)};
   FeatureHistogram h;
   FeatureHistogramStats stats;
@@ -46,8 +50,13 @@ TEST(FeatureHistogram, HandWorkedCounts) {
 // (x = W, y = H) is outside the frame.
 TEST(FeatureHistogram, CellBorders) {
   FeatureHistogramOptions o;  // 64 x 36 over 960 x 540: 15 px cells
-  const std::vector<cv::KeyPoint> kps = {At(15, 0), At(14.999f, 0), At(0, 15), At(945, 525),
-                                         At(959.99f, 539.99f), At(960, 10), At(10, 540)};
+  const std::vector<cv::KeyPoint> kps = {At(15, 0),
+                                         At(14.999f, 0),
+                                         At(0, 15),
+                                         At(945, 525),
+                                         At(959.99f, 539.99f),
+                                         At(960, 10),
+                                         At(10, 540)};
   FeatureHistogram h;
   FeatureHistogramStats stats;
   ComputeFeatureHistogram(kps, cv::Size(960, 540), o, &h, &stats);
@@ -84,8 +93,13 @@ TEST(FeatureHistogram, OutOfFrameAndNonFiniteIgnored) {
   o.grid_rows = 2;
   o.patch_size = 0;
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  const std::vector<cv::KeyPoint> kps = {At(-0.01f, 5), At(5, -3), At(100, 5), At(5, 100),
-                                         At(nan, 5),    At(5, nan), At(5, 5)};
+  const std::vector<cv::KeyPoint> kps = {At(-0.01f, 5),
+                                         At(5, -3),
+                                         At(100, 5),
+                                         At(5, 100),
+                                         At(nan, 5),
+                                         At(5, nan),
+                                         At(5, 5)};
   FeatureHistogram h;
   FeatureHistogramStats stats;
   ComputeFeatureHistogram(kps, cv::Size(20, 20), o, &h, &stats);
@@ -101,7 +115,8 @@ TEST(FeatureHistogram, NormalizeAndMatOutput) {
   o.grid_rows = 1;
   o.patch_size = 0;
   o.normalize = true;
-  const std::vector<cv::KeyPoint> kps = {At(1, 1), At(2, 1), At(3, 1), At(15, 1)};
+  const std::vector<cv::KeyPoint> kps = {
+      At(1, 1), At(2, 1), At(3, 1), At(15, 1)};
   cv::Mat m;
   ComputeFeatureHistogram(kps, cv::Size(20, 10), o, &m);
   ASSERT_EQ(m.type(), CV_32F);
@@ -110,12 +125,14 @@ TEST(FeatureHistogram, NormalizeAndMatOutput) {
   EXPECT_FLOAT_EQ(m.at<float>(0, 0), 0.75f);
   EXPECT_FLOAT_EQ(m.at<float>(0, 1), 0.25f);
   FeatureHistogram empty;
-  ComputeFeatureHistogram(std::vector<cv::KeyPoint>(), cv::Size(20, 10), o, &empty);
+  ComputeFeatureHistogram(
+      std::vector<cv::KeyPoint>(), cv::Size(20, 10), o, &empty);
   EXPECT_EQ(empty.sum(), 0.0f);
   // Points overload.
   FeatureHistogram h;
   o.normalize = false;
-  ComputeFeatureHistogram(std::vector<cv::Point2f>{{1, 1}, {19, 9}}, cv::Size(20, 10), o, &h);
+  ComputeFeatureHistogram(
+      std::vector<cv::Point2f>{{1, 1}, {19, 9}}, cv::Size(20, 10), o, &h);
   EXPECT_EQ(h(0, 0), 1.0f);
   EXPECT_EQ(h(0, 1), 1.0f);
 }
@@ -134,10 +151,12 @@ TEST(FeatureHistogram, RejectsBadOptionsAndSizes) {
   o.patch_size = 0;
   EXPECT_TRUE(o.Check());
   FeatureHistogram h;
-  EXPECT_THROW(ComputeFeatureHistogram(std::vector<cv::KeyPoint>(), cv::Size(0, 10), o, &h),
+  EXPECT_THROW(ComputeFeatureHistogram(
+                   std::vector<cv::KeyPoint>(), cv::Size(0, 10), o, &h),
                std::invalid_argument);
   o.grid_rows = -1;
-  EXPECT_THROW(ComputeFeatureHistogram(std::vector<cv::KeyPoint>(), cv::Size(10, 10), o, &h),
+  EXPECT_THROW(ComputeFeatureHistogram(
+                   std::vector<cv::KeyPoint>(), cv::Size(10, 10), o, &h),
                std::invalid_argument);
 }
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/features2d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -82,7 +83,8 @@ TEST(KeypointDetector, OpenCvDetectorsMatchDirectUse) {
     const std::string name = DetectorTypeToString(c.type);
     ASSERT_FALSE(kps.empty()) << name;
     ASSERT_EQ(kps.size(), direct.size()) << name;
-    for (size_t i = 0; i < kps.size(); ++i) EXPECT_EQ(kps[i].pt, direct[i].pt) << name;
+    for (size_t i = 0; i < kps.size(); ++i)
+      EXPECT_EQ(kps[i].pt, direct[i].pt) << name;
     if (c.type == DetectorType::kOrb || c.type == DetectorType::kGftt) {
       EXPECT_LE(kps.size(), 300u) << name;
     }
@@ -127,11 +129,14 @@ TEST(KeypointDetector, OwnSurfEqualsOpenCvSurf) {
   o.type = DetectorType::kOpenCvSurf;
   if (!HaveOpenCvSurf()) {
     EXPECT_THROW(KeypointDetector::Create(o), std::invalid_argument);
-    GTEST_SKIP() << "this build has no OpenCV xfeatures2d SURF (non-free); the reference files "
-                    "in ../shared/reference/surf stand in for it (fast_hessian_test)";
+    GTEST_SKIP()
+        << "this build has no OpenCV xfeatures2d SURF (non-free); the "
+           "reference files "
+           "in ../shared/reference/surf stand in for it (fast_hessian_test)";
   }
   cv::Mat image = Textured(360, 480);
-  if (const auto path = test::SharedPath("reference/surf/scene_1920x1080.png")) {
+  if (const auto path =
+          test::SharedPath("reference/surf/scene_1920x1080.png")) {
     image = cv::imread(*path, cv::IMREAD_COLOR);
   }
   auto theirs = KeypointDetector::Create(o);

@@ -18,9 +18,9 @@
 //
 // Departures from OpenCV's detect(): the orientation stage is not run, so
 // KeyPoint::angle is -1 (OpenCV's orientation stage only computes the angle
-// here: with the NMS margins it never deletes a keypoint), masks and UMat/OpenCL
-// are not supported. See ../shared/reference/surf/ALGORITHM.md for the
-// step-by-step behaviour; tests/features/fast_hessian_test.cc checks every
+// here: with the NMS margins it never deletes a keypoint), masks and
+// UMat/OpenCL are not supported. See ../shared/reference/surf/ALGORITHM.md for
+// the step-by-step behaviour; tests/features/fast_hessian_test.cc checks every
 // reference file.
 
 #include <memory>
@@ -71,7 +71,7 @@ class FastHessianDetector {
 };
 
 /// Convenience: one-shot detection with a temporary detector.
-std::vector<cv::KeyPoint> DetectFastHessian(const cv::Mat& image,
-                                            const FastHessianOptions& options = {});
+std::vector<cv::KeyPoint> DetectFastHessian(
+    const cv::Mat& image, const FastHessianOptions& options = {});
 
 }  // namespace artis::features

@@ -50,12 +50,14 @@ struct FeatureHistogramOptions {
 };
 
 /// Row-major grid_rows x grid_cols histogram (row = image row band).
-using FeatureHistogram = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using FeatureHistogram =
+    Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 /// What the binning saw.
 struct FeatureHistogramStats {
-  int inside = 0;   ///< keypoints counted
-  int outside = 0;  ///< keypoints outside the frame or with non-finite coordinates
+  int inside = 0;  ///< keypoints counted
+  int outside =
+      0;  ///< keypoints outside the frame or with non-finite coordinates
 };
 
 /// Counts `keypoints` (coordinates in a frame of size frame_size) per grid

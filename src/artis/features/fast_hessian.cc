@@ -24,7 +24,8 @@
 #include "artis/util/check.h"
 
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-#define ARTIS_FH_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#define ARTIS_FH_CLONES \
+  __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define ARTIS_FH_CLONES
 #endif
@@ -32,7 +33,8 @@
 namespace artis::features {
 
 bool FastHessianOptions::Check(std::string* why) const {
-  ARTIS_CHECK_OPTION(std::isfinite(hessian_threshold), hessian_threshold, "must be finite");
+  ARTIS_CHECK_OPTION(
+      std::isfinite(hessian_threshold), hessian_threshold, "must be finite");
   ARTIS_CHECK_OPTION_GE(hessian_threshold, 0.0);
   ARTIS_CHECK_OPTION_GE(n_octaves, 1);
   ARTIS_CHECK_OPTION_LE(n_octaves, 12);
@@ -52,16 +54,17 @@ inline int RoundToInt(float v) { return static_cast<int>(std::lrintf(v)); }
 
 // One filter size S of one octave.
 struct Layer {
-  int size = 0;    // S = (9 + 6 l) << o
-  int step = 1;    // sampling step 2^o
-  int octave = 0;  // o
+  int size = 0;            // S = (9 + 6 l) << o
+  int step = 1;            // sampling step 2^o
+  int octave = 0;          // o
   bool evaluated = false;  // false when S > H or S > W (OpenCV skips the layer)
-  int rows = 0;    // det array: (H / step) x (W / step)
+  int rows = 0;            // det array: (H / step) x (W / step)
   int cols = 0;
-  int ni = 0;      // samples: 1 + (H - S) / step rows, 1 + (W - S) / step cols
+  int ni = 0;  // samples: 1 + (H - S) / step rows, 1 + (W - S) / step cols
   int nj = 0;
-  int margin = 0;  // (S / 2) / step: sample (i, j) is stored at (i + margin, j + margin)
-  int t[10] = {};  // cvRound(ratio * k), k = 0..9, ratio = (float)S / 9
+  int margin =
+      0;  // (S / 2) / step: sample (i, j) is stored at (i + margin, j + margin)
+  int t[10] = {};      // cvRound(ratio * k), k = 0..9, ratio = (float)S / 9
   float w_xx[3] = {};  // per-lobe weights (Dyy uses the same values)
   float w_yy[3] = {};
   float w_xy[4] = {};
@@ -70,10 +73,12 @@ struct Layer {
 
 // weight / ((float)(x2 - x1) * (y2 - y1)), as OpenCV's resizeHaarPattern.
 inline float LobeWeight(int weight, int x1, int y1, int x2, int y2) {
-  return static_cast<float>(weight) / (static_cast<float>(x2 - x1) * static_cast<float>(y2 - y1));
+  return static_cast<float>(weight) /
+         (static_cast<float>(x2 - x1) * static_cast<float>(y2 - y1));
 }
 
-void SetUpLayer(int size, int step, int octave, int height, int width, Layer* layer) {
+void SetUpLayer(
+    int size, int step, int octave, int height, int width, Layer* layer) {
   layer->size = size;
   layer->step = step;
   layer->octave = octave;
@@ -84,7 +89,8 @@ void SetUpLayer(int size, int step, int octave, int height, int width, Layer* la
   layer->nj = layer->evaluated ? 1 + (width - size) / step : 0;
   layer->margin = (size / 2) / step;
   const float ratio = static_cast<float>(size) / static_cast<float>(kBaseSize);
-  for (int k = 0; k < 10; ++k) layer->t[k] = RoundToInt(ratio * static_cast<float>(k));
+  for (int k = 0; k < 10; ++k)
+    layer->t[k] = RoundToInt(ratio * static_cast<float>(k));
   const int* t = layer->t;
   // Dxx: (0,2,3,7,+1) (3,2,6,7,-2) (6,2,9,7,+1); Dyy is its transpose.
   layer->w_xx[0] = LobeWeight(1, t[0], t[2], t[3], t[7]);
@@ -120,7 +126,8 @@ void CornerOffsets(const Layer& layer, int dy[kCorners], int dx[kCorners]) {
     dx[12 + k] = t[7], dy[12 + k] = q[k];
   }
   for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) dy[16 + 4 * r + c] = g[r], dx[16 + 4 * r + c] = g[c];
+    for (int c = 0; c < 4; ++c)
+      dy[16 + 4 * r + c] = g[r], dx[16 + 4 * r + c] = g[c];
   }
 }
 
@@ -128,7 +135,10 @@ void CornerOffsets(const Layer& layer, int dy[kCorners], int dx[kCorners]) {
 // (second): lobe k = a[k] + b[k+1] - b[k] - a[k+1], in wrapping 32-bit
 // arithmetic (exact for every real box sum), then OpenCV's calcHaarPattern:
 // float products summed in double, cast to float.
-ARTIS_FH_CLONES void ThreeLobeRow(const uint32_t* const* p, const float* w, int n, float* out) {
+ARTIS_FH_CLONES void ThreeLobeRow(const uint32_t* const* p,
+                                  const float* w,
+                                  int n,
+                                  float* out) {
   const uint32_t *a0 = p[0], *a1 = p[1], *a2 = p[2], *a3 = p[3];
   const uint32_t *b0 = p[4], *b1 = p[5], *b2 = p[6], *b3 = p[7];
   const float w0 = w[0], w1 = w[1], w2 = w[2];
@@ -181,8 +191,8 @@ ARTIS_FH_CLONES void CandidateRow(const float* d0,
                                   uint8_t* mask) {
   for (int c = 0; c < n; ++c) {
     const float v = d1[c];
-    mask[c] = static_cast<uint8_t>((v > threshold) & (v > d1[c - 1]) & (v > d1[c + 1]) &
-                                   (v > d0[c]) & (v > d2[c]));
+    mask[c] = static_cast<uint8_t>((v > threshold) & (v > d1[c - 1]) &
+                                   (v > d1[c + 1]) & (v > d0[c]) & (v > d2[c]));
   }
 }
 
@@ -222,15 +232,21 @@ void EvaluateRow(const Plane& plane, int i, Layer* layer) {
   CornerOffsets(*layer, dy, dx);
   const size_t top = static_cast<size_t>(i) * layer->step;
   RowScratch& scratch = ThreadScratch();
-  float* det_row =
-      layer->det.data() + static_cast<size_t>(i + layer->margin) * layer->cols + layer->margin;
+  float* det_row = layer->det.data() +
+                   static_cast<size_t>(i + layer->margin) * layer->cols +
+                   layer->margin;
   const uint32_t* p[kCorners];
   for (int j0 = 0; j0 < layer->nj; j0 += kBlock) {
     const int n = std::min(kBlock, layer->nj - j0);
     for (int k = 0; k < kCorners; ++k) p[k] = plane.At(top + dy[k], dx[k]) + j0;
     ThreeLobeRow(p, layer->w_xx, n, scratch.dxx.data());
     ThreeLobeRow(p + 8, layer->w_yy, n, scratch.dyy.data());
-    DxyDetRow(p + 16, layer->w_xy, n, scratch.dxx.data(), scratch.dyy.data(), det_row + j0);
+    DxyDetRow(p + 16,
+              layer->w_xy,
+              n,
+              scratch.dxx.data(),
+              scratch.dyy.data(),
+              det_row + j0);
   }
 }
 
@@ -251,7 +267,10 @@ int TraceSign(const Plane& plane, const Layer& layer, int i, int j) {
 
 // One Newton step on the 3x3x3 neighbourhood (OpenCV's interpolateKeypoint,
 // with Matx33f::solve's Cramer's rule for 3x3). Returns false when rejected.
-bool Interpolate(const float* n0, const float* n1, const float* n2, float x[3]) {
+bool Interpolate(const float* n0,
+                 const float* n1,
+                 const float* n2,
+                 float x[3]) {
   const float b0 = -(n1[5] - n1[3]) / 2;
   const float b1 = -(n1[7] - n1[1]) / 2;
   const float b2 = -(n2[4] - n0[4]) / 2;
@@ -265,9 +284,9 @@ bool Interpolate(const float* n0, const float* n1, const float* n2, float x[3]) 
   const float a21 = a12;
   const float a22 = n0[4] - 2 * n1[4] + n2[4];
   // Matx_DetOp<float, 3> (float arithmetic, returned through double).
-  float d = static_cast<float>(static_cast<double>(a00 * (a11 * a22 - a21 * a12) -
-                                                   a01 * (a10 * a22 - a20 * a12) +
-                                                   a02 * (a10 * a21 - a20 * a11)));
+  float d = static_cast<float>(static_cast<double>(
+      a00 * (a11 * a22 - a21 * a12) - a01 * (a10 * a22 - a20 * a12) +
+      a02 * (a10 * a21 - a20 * a11)));
   if (d == 0) {
     x[0] = x[1] = x[2] = 0.0f;
   } else {
@@ -279,8 +298,8 @@ bool Interpolate(const float* n0, const float* n1, const float* n2, float x[3]) 
     x[2] = d * (a00 * (a11 * b2 - b1 * a21) - a01 * (a10 * b2 - b1 * a20) +
                 b0 * (a10 * a21 - a11 * a20));
   }
-  return (x[0] != 0 || x[1] != 0 || x[2] != 0) && std::abs(x[0]) <= 1 && std::abs(x[1]) <= 1 &&
-         std::abs(x[2]) <= 1;
+  return (x[0] != 0 || x[1] != 0 || x[2] != 0) && std::abs(x[0]) <= 1 &&
+         std::abs(x[1]) <= 1 && std::abs(x[2]) <= 1;
 }
 
 // OpenCV's KeypointGreater: a total order, so the result does not depend on
@@ -313,8 +332,9 @@ struct FastHessianDetector::Impl {
   cv::Mat gray;
   std::vector<uint32_t> sum;  // (height + 1) x stride integral image
   size_t stride = 0;
-  std::vector<std::vector<uint32_t>> phased;  // per octave >= 1: phase-split integral
-  std::vector<Plane> planes;                  // per octave
+  std::vector<std::vector<uint32_t>>
+      phased;                 // per octave >= 1: phase-split integral
+  std::vector<Plane> planes;  // per octave
   std::vector<Layer> layers;  // octave-major, n_octave_layers + 2 per octave
   std::vector<Task> det_tasks;
   std::vector<Task> nms_tasks;  // layer = index of the middle layer
@@ -381,9 +401,10 @@ void FastHessianDetector::Impl::Prepare(int h, int w) {
     }
   }
   // Largest layers first: better balance at the end of parallel_for_.
-  std::stable_sort(det_tasks.begin(), det_tasks.end(), [&](const Task& a, const Task& b) {
-    return layers[a.layer].step < layers[b.layer].step;
-  });
+  std::stable_sort(
+      det_tasks.begin(), det_tasks.end(), [&](const Task& a, const Task& b) {
+        return layers[a.layer].step < layers[b.layer].step;
+      });
   found.resize(nms_tasks.size());
 }
 
@@ -424,24 +445,27 @@ void FastHessianDetector::Impl::Integral(const cv::Mat& image) {
 void FastHessianDetector::Impl::SplitPhases() {
   const int n_planes = static_cast<int>(planes.size());
   const int rows = height + 1;
-  cv::parallel_for_(cv::Range(0, rows * (n_planes - 1)), [&](const cv::Range& range) {
-    for (int t = range.start; t < range.end; ++t) {
-      const int o = 1 + t / rows;
-      const int y = t % rows;
-      const Plane& plane = planes[o];
-      if (plane.data == nullptr) continue;
-      const uint32_t* src = sum.data() + static_cast<size_t>(y) * stride;
-      uint32_t* dst = phased[o].data() + static_cast<size_t>(y) * plane.row_stride;
-      const int step = plane.step;
-      for (int p = 0; p < step; ++p) {
-        uint32_t* out = dst + static_cast<size_t>(p) * plane.phase_len;
-        for (int x = p, k = 0; x <= width; x += step, ++k) out[k] = src[x];
-      }
-    }
-  });
+  cv::parallel_for_(
+      cv::Range(0, rows * (n_planes - 1)), [&](const cv::Range& range) {
+        for (int t = range.start; t < range.end; ++t) {
+          const int o = 1 + t / rows;
+          const int y = t % rows;
+          const Plane& plane = planes[o];
+          if (plane.data == nullptr) continue;
+          const uint32_t* src = sum.data() + static_cast<size_t>(y) * stride;
+          uint32_t* dst =
+              phased[o].data() + static_cast<size_t>(y) * plane.row_stride;
+          const int step = plane.step;
+          for (int p = 0; p < step; ++p) {
+            uint32_t* out = dst + static_cast<size_t>(p) * plane.phase_len;
+            for (int x = p, k = 0; x <= width; x += step, ++k) out[k] = src[x];
+          }
+        }
+      });
 }
 
-void FastHessianDetector::Impl::FindMaxima(const Task& task, std::vector<cv::KeyPoint>* out) const {
+void FastHessianDetector::Impl::FindMaxima(
+    const Task& task, std::vector<cv::KeyPoint>* out) const {
   const Layer& below = layers[task.layer - 1];
   const Layer& mid = layers[task.layer];
   const Layer& above = layers[task.layer + 1];
@@ -452,7 +476,8 @@ void FastHessianDetector::Impl::FindMaxima(const Task& task, std::vector<cv::Key
   const int ds = mid.size - below.size;
   const Layer* neighbourhood[3] = {&below, &mid, &above};
   RowScratch& scratch = ThreadScratch();
-  if (scratch.mask.size() < static_cast<size_t>(cols)) scratch.mask.resize(cols);
+  if (scratch.mask.size() < static_cast<size_t>(cols))
+    scratch.mask.resize(cols);
   uint8_t* mask = scratch.mask.data();
   for (int r = task.row_begin; r < task.row_end; ++r) {
     const float* d1 = mid.det.data() + static_cast<size_t>(r) * cols;
@@ -460,7 +485,12 @@ void FastHessianDetector::Impl::FindMaxima(const Task& task, std::vector<cv::Key
     // neighbours), then the full 26-neighbour test at the survivors.
     const int c_begin = margin;
     const int n_c = cols - 2 * margin;
-    CandidateRow(d1 - cols + c_begin, d1 + c_begin, d1 + cols + c_begin, threshold, n_c, mask);
+    CandidateRow(d1 - cols + c_begin,
+                 d1 + c_begin,
+                 d1 + cols + c_begin,
+                 threshold,
+                 n_c,
+                 mask);
     for (int m = 0; m < n_c; ++m) {
       if (m + 8 <= n_c) {
         uint64_t word;
@@ -476,10 +506,11 @@ void FastHessianDetector::Impl::FindMaxima(const Task& task, std::vector<cv::Key
       float n[3][9];
       bool is_max = true;
       for (int k = 0; k < 3 && is_max; ++k) {
-        const float* base =
-            neighbourhood[k]->det.data() + static_cast<size_t>(r - 1) * cols + c - 1;
+        const float* base = neighbourhood[k]->det.data() +
+                            static_cast<size_t>(r - 1) * cols + c - 1;
         for (int a = 0; a < 3; ++a) {
-          for (int b = 0; b < 3; ++b) n[k][3 * a + b] = base[static_cast<size_t>(a) * cols + b];
+          for (int b = 0; b < 3; ++b)
+            n[k][3 * a + b] = base[static_cast<size_t>(a) * cols + b];
         }
         for (int q = 0; q < 9; ++q) {
           if (k == 1 && q == 4) continue;
@@ -495,14 +526,16 @@ void FastHessianDetector::Impl::FindMaxima(const Task& task, std::vector<cv::Key
       const int step = mid.step;
       const int sum_i = step * (r - (mid.size / 2) / step);
       const int sum_j = step * (c - (mid.size / 2) / step);
-      const float center_i = static_cast<float>(sum_i) + static_cast<float>(mid.size - 1) * 0.5f;
-      const float center_j = static_cast<float>(sum_j) + static_cast<float>(mid.size - 1) * 0.5f;
+      const float center_i =
+          static_cast<float>(sum_i) + static_cast<float>(mid.size - 1) * 0.5f;
+      const float center_j =
+          static_cast<float>(sum_j) + static_cast<float>(mid.size - 1) * 0.5f;
       const auto fstep = static_cast<float>(step);
       cv::KeyPoint kp;
       kp.pt.x = center_j + x[0] * fstep;
       kp.pt.y = center_i + x[1] * fstep;
-      kp.size = static_cast<float>(
-          RoundToInt(static_cast<float>(mid.size) + x[2] * static_cast<float>(ds)));
+      kp.size = static_cast<float>(RoundToInt(static_cast<float>(mid.size) +
+                                              x[2] * static_cast<float>(ds)));
       kp.angle = -1.0f;
       kp.response = v;
       kp.octave = mid.octave;
@@ -518,23 +551,35 @@ FastHessianDetector::FastHessianDetector(const FastHessianOptions& options)
   impl_->options = options;
 }
 FastHessianDetector::~FastHessianDetector() = default;
-FastHessianDetector::FastHessianDetector(FastHessianDetector&&) noexcept = default;
-FastHessianDetector& FastHessianDetector::operator=(FastHessianDetector&&) noexcept = default;
+FastHessianDetector::FastHessianDetector(FastHessianDetector&&) noexcept =
+    default;
+FastHessianDetector& FastHessianDetector::operator=(
+    FastHessianDetector&&) noexcept = default;
 
-const FastHessianOptions& FastHessianDetector::options() const { return impl_->options; }
+const FastHessianOptions& FastHessianDetector::options() const {
+  return impl_->options;
+}
 
-void FastHessianDetector::Detect(const cv::Mat& image, std::vector<cv::KeyPoint>* keypoints) {
-  ARTIS_THROW_CHECK(keypoints != nullptr, "FastHessianDetector::Detect: keypoints is null");
+void FastHessianDetector::Detect(const cv::Mat& image,
+                                 std::vector<cv::KeyPoint>* keypoints) {
+  ARTIS_THROW_CHECK(keypoints != nullptr,
+                    "FastHessianDetector::Detect: keypoints is null");
   keypoints->clear();
   if (image.empty()) return;
   ARTIS_THROW_CHECK(image.depth() == CV_8U && image.dims == 2 &&
-                        (image.channels() == 1 || image.channels() == 3 || image.channels() == 4),
-                    "FastHessianDetector::Detect: image must be 8-bit with 1, 3 or 4 channels, got "
-                        << image.dims << "-D type " << cv::typeToString(image.type()));
+                        (image.channels() == 1 || image.channels() == 3 ||
+                         image.channels() == 4),
+                    "FastHessianDetector::Detect: image must be 8-bit with 1, "
+                    "3 or 4 channels, got "
+                        << image.dims << "-D type "
+                        << cv::typeToString(image.type()));
   Impl& impl = *impl_;
   const cv::Mat* gray = &image;
   if (image.channels() != 1) {
-    cv::cvtColor(image, impl.gray, image.channels() == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
+    cv::cvtColor(
+        image,
+        impl.gray,
+        image.channels() == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
     gray = &impl.gray;
   }
   impl.Prepare(gray->rows, gray->cols);
@@ -561,7 +606,8 @@ void FastHessianDetector::Detect(const cv::Mat& image, std::vector<cv::KeyPoint>
   size_t total = 0;
   for (const auto& f : impl.found) total += f.size();
   keypoints->reserve(total);
-  for (const auto& f : impl.found) keypoints->insert(keypoints->end(), f.begin(), f.end());
+  for (const auto& f : impl.found)
+    keypoints->insert(keypoints->end(), f.begin(), f.end());
   std::sort(keypoints->begin(), keypoints->end(), KeypointGreater);
 }
 

@@ -13,16 +13,18 @@ bool FeatureHistogramOptions::Check(std::string* why) const {
   ARTIS_CHECK_OPTION_GE(working_height, 1);
   ARTIS_CHECK_OPTION_GE(patch_size, 0);
   if (patch_size > 0) {
-    ARTIS_CHECK_OPTION(working_width == grid_cols * patch_size,
-                       working_width,
-                       "must equal grid_cols * patch_size = " +
-                           std::to_string(grid_cols * patch_size) +
-                           " (or set patch_size = 0 to give the grid directly)");
-    ARTIS_CHECK_OPTION(working_height == grid_rows * patch_size,
-                       working_height,
-                       "must equal grid_rows * patch_size = " +
-                           std::to_string(grid_rows * patch_size) +
-                           " (or set patch_size = 0 to give the grid directly)");
+    ARTIS_CHECK_OPTION(
+        working_width == grid_cols * patch_size,
+        working_width,
+        "must equal grid_cols * patch_size = " +
+            std::to_string(grid_cols * patch_size) +
+            " (or set patch_size = 0 to give the grid directly)");
+    ARTIS_CHECK_OPTION(
+        working_height == grid_rows * patch_size,
+        working_height,
+        "must equal grid_rows * patch_size = " +
+            std::to_string(grid_rows * patch_size) +
+            " (or set patch_size = 0 to give the grid directly)");
   }
   return true;
 }
@@ -74,11 +76,17 @@ void ComputeFeatureHistogram(const std::vector<cv::KeyPoint>& keypoints,
                              const FeatureHistogramOptions& options,
                              FeatureHistogram* histogram,
                              FeatureHistogramStats* stats) {
-  ARTIS_THROW_CHECK(histogram != nullptr, "ComputeFeatureHistogram: histogram is null");
-  histogram->resize(std::max(options.grid_rows, 0), std::max(options.grid_cols, 0));
+  ARTIS_THROW_CHECK(histogram != nullptr,
+                    "ComputeFeatureHistogram: histogram is null");
+  histogram->resize(std::max(options.grid_rows, 0),
+                    std::max(options.grid_cols, 0));
   Accumulate(
-      keypoints, [](const cv::KeyPoint& k) { return k.pt; }, frame_size, options,
-      histogram->data(), stats);
+      keypoints,
+      [](const cv::KeyPoint& k) { return k.pt; },
+      frame_size,
+      options,
+      histogram->data(),
+      stats);
 }
 
 void ComputeFeatureHistogram(const std::vector<cv::Point2f>& points,
@@ -86,10 +94,16 @@ void ComputeFeatureHistogram(const std::vector<cv::Point2f>& points,
                              const FeatureHistogramOptions& options,
                              FeatureHistogram* histogram,
                              FeatureHistogramStats* stats) {
-  ARTIS_THROW_CHECK(histogram != nullptr, "ComputeFeatureHistogram: histogram is null");
-  histogram->resize(std::max(options.grid_rows, 0), std::max(options.grid_cols, 0));
+  ARTIS_THROW_CHECK(histogram != nullptr,
+                    "ComputeFeatureHistogram: histogram is null");
+  histogram->resize(std::max(options.grid_rows, 0),
+                    std::max(options.grid_cols, 0));
   Accumulate(
-      points, [](const cv::Point2f& p) { return p; }, frame_size, options, histogram->data(),
+      points,
+      [](const cv::Point2f& p) { return p; },
+      frame_size,
+      options,
+      histogram->data(),
       stats);
 }
 
@@ -98,12 +112,17 @@ void ComputeFeatureHistogram(const std::vector<cv::KeyPoint>& keypoints,
                              const FeatureHistogramOptions& options,
                              cv::Mat* histogram,
                              FeatureHistogramStats* stats) {
-  ARTIS_THROW_CHECK(histogram != nullptr, "ComputeFeatureHistogram: histogram is null");
+  ARTIS_THROW_CHECK(histogram != nullptr,
+                    "ComputeFeatureHistogram: histogram is null");
   ThrowIfInvalid(options, "FeatureHistogramOptions");
   histogram->create(options.grid_rows, options.grid_cols, CV_32F);
   Accumulate(
-      keypoints, [](const cv::KeyPoint& k) { return k.pt; }, frame_size, options,
-      histogram->ptr<float>(), stats);
+      keypoints,
+      [](const cv::KeyPoint& k) { return k.pt; },
+      frame_size,
+      options,
+      histogram->ptr<float>(),
+      stats);
 }
 
 }  // namespace artis::features

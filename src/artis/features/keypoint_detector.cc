@@ -36,18 +36,21 @@ FastHessianOptions ToFastHessian(const KeypointDetectorOptions& o) {
 }
 
 void CheckImage(const cv::Mat& image) {
-  ARTIS_THROW_CHECK(image.empty() || (image.depth() == CV_8U && image.dims == 2 &&
-                                      (image.channels() == 1 || image.channels() == 3 ||
-                                       image.channels() == 4)),
-                    "KeypointDetector::Detect: image must be 8-bit with 1, 3 or 4 channels, got "
-                        << cv::typeToString(image.type()));
+  ARTIS_THROW_CHECK(
+      image.empty() || (image.depth() == CV_8U && image.dims == 2 &&
+                        (image.channels() == 1 || image.channels() == 3 ||
+                         image.channels() == 4)),
+      "KeypointDetector::Detect: image must be 8-bit with 1, 3 or 4 channels, "
+      "got "
+          << cv::typeToString(image.type()));
 }
 
 class SurfDetector final : public KeypointDetector {
  public:
   explicit SurfDetector(const KeypointDetectorOptions& options)
       : detector_(ToFastHessian(options)) {}
-  void Detect(const cv::Mat& image, std::vector<cv::KeyPoint>* keypoints) override {
+  void Detect(const cv::Mat& image,
+              std::vector<cv::KeyPoint>* keypoints) override {
     detector_.Detect(image, keypoints);
   }
 
@@ -59,17 +62,21 @@ class SurfDetector final : public KeypointDetector {
 // BGRA2GRAY), so every detector sees the same image.
 class OpenCvDetector final : public KeypointDetector {
  public:
-  explicit OpenCvDetector(cv::Ptr<cv::Feature2D> detector) : detector_(std::move(detector)) {}
-  void Detect(const cv::Mat& image, std::vector<cv::KeyPoint>* keypoints) override {
-    ARTIS_THROW_CHECK(keypoints != nullptr, "KeypointDetector::Detect: keypoints is null");
+  explicit OpenCvDetector(cv::Ptr<cv::Feature2D> detector)
+      : detector_(std::move(detector)) {}
+  void Detect(const cv::Mat& image,
+              std::vector<cv::KeyPoint>* keypoints) override {
+    ARTIS_THROW_CHECK(keypoints != nullptr,
+                      "KeypointDetector::Detect: keypoints is null");
     CheckImage(image);
     keypoints->clear();
     if (image.empty()) return;
     const cv::Mat* gray = &image;
     if (image.channels() != 1) {
-      cv::cvtColor(image,
-                   gray_,
-                   image.channels() == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
+      cv::cvtColor(
+          image,
+          gray_,
+          image.channels() == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
       gray = &gray_;
     }
     detector_->detect(*gray, *keypoints);
@@ -89,7 +96,8 @@ DetectorType DetectorTypeFromString(const std::string& name) {
     valid += valid.empty() ? "" : ", ";
     valid += t.name;
   }
-  throw std::invalid_argument("Unknown keypoint detector \"" + name + "\"; valid: " + valid);
+  throw std::invalid_argument("Unknown keypoint detector \"" + name +
+                              "\"; valid: " + valid);
 }
 
 std::string DetectorTypeToString(DetectorType type) {
@@ -120,7 +128,8 @@ bool HaveOpenCvSurf() {
 #endif
 }
 
-std::unique_ptr<KeypointDetector> KeypointDetector::Create(const KeypointDetectorOptions& options) {
+std::unique_ptr<KeypointDetector> KeypointDetector::Create(
+    const KeypointDetectorOptions& options) {
   ThrowIfInvalid(options, "KeypointDetectorOptions");
   switch (options.type) {
     case DetectorType::kSurf:
@@ -129,34 +138,40 @@ std::unique_ptr<KeypointDetector> KeypointDetector::Create(const KeypointDetecto
 #ifdef ARTIS_HAVE_XFEATURES2D
       cv::Ptr<cv::Feature2D> surf;
       try {
-        surf = cv::xfeatures2d::SURF::create(
-            options.hessian_threshold, options.n_octaves, options.n_octave_layers);
+        surf = cv::xfeatures2d::SURF::create(options.hessian_threshold,
+                                             options.n_octaves,
+                                             options.n_octave_layers);
       } catch (const cv::Exception& e) {
         throw std::invalid_argument(
-            std::string("DetectorType::kOpenCvSurf: this OpenCV's xfeatures2d has no SURF "
+            std::string("DetectorType::kOpenCvSurf: this OpenCV's xfeatures2d "
+                        "has no SURF "
                         "(built without OPENCV_ENABLE_NONFREE): ") +
             e.what());
       }
       return std::make_unique<OpenCvDetector>(std::move(surf));
 #else
       throw std::invalid_argument(
-          "DetectorType::kOpenCvSurf: ARTiS was built without OpenCV xfeatures2d; use kSurf "
+          "DetectorType::kOpenCvSurf: ARTiS was built without OpenCV "
+          "xfeatures2d; use kSurf "
           "(ARTiS's own detector, identical keypoints)");
 #endif
     }
     case DetectorType::kFast:
-      return std::make_unique<OpenCvDetector>(
-          cv::FastFeatureDetector::create(options.fast_threshold, /*nonmaxSuppression=*/true));
+      return std::make_unique<OpenCvDetector>(cv::FastFeatureDetector::create(
+          options.fast_threshold, /*nonmaxSuppression=*/true));
     case DetectorType::kOrb:
-      return std::make_unique<OpenCvDetector>(cv::ORB::create(options.max_keypoints));
-    case DetectorType::kAgast:
       return std::make_unique<OpenCvDetector>(
-          cv::AgastFeatureDetector::create(options.fast_threshold, /*nonmaxSuppression=*/true));
+          cv::ORB::create(options.max_keypoints));
+    case DetectorType::kAgast:
+      return std::make_unique<OpenCvDetector>(cv::AgastFeatureDetector::create(
+          options.fast_threshold, /*nonmaxSuppression=*/true));
     case DetectorType::kGftt:
-      return std::make_unique<OpenCvDetector>(cv::GFTTDetector::create(options.max_keypoints));
+      return std::make_unique<OpenCvDetector>(
+          cv::GFTTDetector::create(options.max_keypoints));
   }
-  throw std::invalid_argument("KeypointDetector::Create: unknown DetectorType " +
-                              std::to_string(static_cast<int>(options.type)));
+  throw std::invalid_argument(
+      "KeypointDetector::Create: unknown DetectorType " +
+      std::to_string(static_cast<int>(options.type)));
 }
 
 }  // namespace artis::features
