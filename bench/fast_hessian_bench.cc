@@ -9,6 +9,7 @@
 // benchmark is skipped with a message when its image is absent.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <filesystem>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -47,15 +48,23 @@ void BM_FastHessian(benchmark::State& state,
   artis::features::FastHessianDetector detector;
   std::vector<cv::KeyPoint> keypoints;
   detector.Detect(image, &keypoints);  // first frame of this size: allocations
+  double total_ms = 0.0;
   for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
     detector.Detect(image, &keypoints);
+    total_ms += std::chrono::duration<double, std::milli>(
+                    std::chrono::steady_clock::now() - start)
+                    .count();
     benchmark::DoNotOptimize(keypoints.data());
   }
   cv::setNumThreads(saved_threads);
   state.counters["keypoints"] = static_cast<double>(keypoints.size());
-  state.counters["ms_per_frame"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * 1e-3,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ms_per_frame"] =
+      benchmark::Counter(total_ms, benchmark::Counter::kAvgIterations);
+  state.counters["x_vs_opencv"] =
+      state.iterations() > 0
+          ? kOpenCvSurfMs / (total_ms / static_cast<double>(state.iterations()))
+          : 0.0;
   state.counters["opencv_surf_ms"] = kOpenCvSurfMs;
   state.SetLabel(name + (gray_input ? " gray" : " bgr") +
                  " threads=" + std::to_string(threads));

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -68,7 +69,6 @@ struct Layer {
   float w_xx[3] = {};  // per-lobe weights (Dyy uses the same values)
   float w_yy[3] = {};
   float w_xy[4] = {};
-  std::vector<float> det;
 };
 
 // weight / ((float)(x2 - x1) * (y2 - y1)), as OpenCV's resizeHaarPattern.
@@ -104,9 +104,6 @@ void SetUpLayer(
   layer->w_xy[1] = LobeWeight(-1, t[5], t[1], t[8], t[4]);
   layer->w_xy[2] = LobeWeight(-1, t[1], t[5], t[4], t[8]);
   layer->w_xy[3] = LobeWeight(1, t[5], t[5], t[8], t[8]);
-  if (layer->det.size() != static_cast<size_t>(layer->rows) * layer->cols) {
-    layer->det.assign(static_cast<size_t>(layer->rows) * layer->cols, 0.0f);
-  }
 }
 
 // The 32 integral-image corners a sample needs, as (row, column) offsets from
@@ -181,18 +178,23 @@ ARTIS_FH_CLONES void DxyDetRow(const uint32_t* const* p,
   }
 }
 
-// Candidate maxima of det row d1 (with rows d0 above and d2 below in the
-// same layer): v > threshold and v above its four in-layer neighbours.
+// Candidate maxima of det row d1 of the middle layer (rows d0 above and d2
+// below; lo and hi the same row of the layers below / above): v > threshold
+// and v above 10 of its 26 neighbours. Vectorised; the full test follows.
 ARTIS_FH_CLONES void CandidateRow(const float* d0,
                                   const float* d1,
                                   const float* d2,
+                                  const float* lo,
+                                  const float* hi,
                                   float threshold,
                                   int n,
                                   uint8_t* mask) {
   for (int c = 0; c < n; ++c) {
     const float v = d1[c];
-    mask[c] = static_cast<uint8_t>((v > threshold) & (v > d1[c - 1]) &
-                                   (v > d1[c + 1]) & (v > d0[c]) & (v > d2[c]));
+    mask[c] = static_cast<uint8_t>(
+        (v > threshold) & (v > d1[c - 1]) & (v > d1[c + 1]) & (v > d0[c]) &
+        (v > d2[c]) & (v > lo[c]) & (v > hi[c]) & (v > d0[c - 1]) &
+        (v > d0[c + 1]) & (v > d2[c - 1]) & (v > d2[c + 1]));
   }
 }
 
@@ -200,6 +202,7 @@ ARTIS_FH_CLONES void CandidateRow(const float* d0,
 struct RowScratch {
   std::vector<float> dxx, dyy;  // kBlock each
   std::vector<uint8_t> mask;    // one det row
+  std::vector<float> band;      // det rows of one band, all layers of an octave
 };
 RowScratch& ThreadScratch() {
   thread_local RowScratch scratch;
@@ -226,23 +229,25 @@ struct Plane {
   }
 };
 
-// Evaluates sample row i of a layer into its det array.
-void EvaluateRow(const Plane& plane, int i, Layer* layer) {
+// Evaluates sample row i of a layer into det_row, a row of the layer's det
+// array (sample j goes to column j + margin).
+void EvaluateRow(const Plane& plane,
+                 const Layer& layer,
+                 int i,
+                 float* det_row) {
   int dy[kCorners], dx[kCorners];
-  CornerOffsets(*layer, dy, dx);
-  const size_t top = static_cast<size_t>(i) * layer->step;
+  CornerOffsets(layer, dy, dx);
+  const size_t top = static_cast<size_t>(i) * layer.step;
   RowScratch& scratch = ThreadScratch();
-  float* det_row = layer->det.data() +
-                   static_cast<size_t>(i + layer->margin) * layer->cols +
-                   layer->margin;
+  det_row += layer.margin;
   const uint32_t* p[kCorners];
-  for (int j0 = 0; j0 < layer->nj; j0 += kBlock) {
-    const int n = std::min(kBlock, layer->nj - j0);
+  for (int j0 = 0; j0 < layer.nj; j0 += kBlock) {
+    const int n = std::min(kBlock, layer.nj - j0);
     for (int k = 0; k < kCorners; ++k) p[k] = plane.At(top + dy[k], dx[k]) + j0;
-    ThreeLobeRow(p, layer->w_xx, n, scratch.dxx.data());
-    ThreeLobeRow(p + 8, layer->w_yy, n, scratch.dyy.data());
+    ThreeLobeRow(p, layer.w_xx, n, scratch.dxx.data());
+    ThreeLobeRow(p + 8, layer.w_yy, n, scratch.dyy.data());
     DxyDetRow(p + 16,
-              layer->w_xy,
+              layer.w_xy,
               n,
               scratch.dxx.data(),
               scratch.dyy.data(),
@@ -316,12 +321,16 @@ bool KeypointGreater(const cv::KeyPoint& a, const cv::KeyPoint& b) {
   return a.pt.x > b.pt.x;
 }
 
-// A unit of parallel work: rows [row_begin, row_end) of one layer.
-struct Task {
-  int layer = 0;
+// A unit of parallel work: NMS rows [row_begin, row_end) of one octave's
+// det arrays, with the det rows they need (one more above and below) for all
+// layers of the octave, computed into a per-thread band buffer that stays in
+// cache (no full-frame det arrays).
+struct Band {
+  int octave = 0;
   int row_begin = 0;
   int row_end = 0;
 };
+constexpr int kBandRows = 32;
 
 }  // namespace
 
@@ -336,15 +345,34 @@ struct FastHessianDetector::Impl {
       phased;                 // per octave >= 1: phase-split integral
   std::vector<Plane> planes;  // per octave
   std::vector<Layer> layers;  // octave-major, n_octave_layers + 2 per octave
-  std::vector<Task> det_tasks;
-  std::vector<Task> nms_tasks;  // layer = index of the middle layer
-  std::vector<std::vector<cv::KeyPoint>> found;  // one per NMS task
+  std::vector<Band> bands;
+  std::vector<std::vector<cv::KeyPoint>> found;  // one per band
 
+  int PerOctave() const { return options.n_octave_layers + 2; }
+  // NMS row range of middle layer `index` (empty when OpenCV finds nothing).
+  bool NmsRows(int index, int* begin, int* end) const;
   void Prepare(int h, int w);
   void Integral(const cv::Mat& image);
   void SplitPhases();
-  void FindMaxima(const Task& task, std::vector<cv::KeyPoint>* out) const;
+  void ProcessBand(const Band& band, std::vector<cv::KeyPoint>* out) const;
+  void FindMaxima(int index,
+                  int r_begin,
+                  int r_end,
+                  const float* const det[3],
+                  int row0,
+                  std::vector<cv::KeyPoint>* out) const;
 };
+
+bool FastHessianDetector::Impl::NmsRows(int index, int* begin, int* end) const {
+  const Layer& below = layers[index - 1];
+  const Layer& mid = layers[index];
+  const Layer& above = layers[index + 1];
+  if (!below.evaluated || !mid.evaluated || !above.evaluated) return false;
+  const int margin = (above.size / 2) / mid.step + 1;
+  *begin = margin;
+  *end = mid.rows - margin;
+  return margin < *end && margin < mid.cols - margin;
+}
 
 void FastHessianDetector::Impl::Prepare(int h, int w) {
   if (h == height && w == width) return;
@@ -352,60 +380,46 @@ void FastHessianDetector::Impl::Prepare(int h, int w) {
   width = w;
   stride = (static_cast<size_t>(w) + 1 + 15) & ~static_cast<size_t>(15);
   sum.assign((static_cast<size_t>(h) + 1) * stride, 0u);
-  const int per_octave = options.n_octave_layers + 2;
+  const int per_octave = PerOctave();
   layers.assign(static_cast<size_t>(options.n_octaves) * per_octave, Layer());
   phased.assign(options.n_octaves, std::vector<uint32_t>());
   planes.assign(options.n_octaves, Plane());
-  det_tasks.clear();
-  nms_tasks.clear();
+  bands.clear();
   for (int o = 0; o < options.n_octaves; ++o) {
     const int step = 1 << o;
     Plane& plane = planes[o];
     plane.step = step;
-    bool any_layer = false;
     for (int l = 0; l < per_octave; ++l) {
-      const int index = o * per_octave + l;
-      Layer& layer = layers[index];
-      SetUpLayer((kBaseSize + kSizeIncrement * l) << o, step, o, h, w, &layer);
-      if (!layer.evaluated) continue;
-      any_layer = true;
-      // About 64k samples per task, so that the threads balance well.
-      const int rows_per_task = std::max(1, 65536 / std::max(1, layer.nj));
-      for (int r = 0; r < layer.ni; r += rows_per_task) {
-        det_tasks.push_back({index, r, std::min(layer.ni, r + rows_per_task)});
-      }
+      SetUpLayer((kBaseSize + kSizeIncrement * l) << o,
+                 step,
+                 o,
+                 h,
+                 w,
+                 &layers[o * per_octave + l]);
     }
+    int r_lo = std::numeric_limits<int>::max();
+    int r_hi = std::numeric_limits<int>::min();
+    for (int l = 1; l <= options.n_octave_layers; ++l) {
+      int b = 0, e = 0;
+      if (NmsRows(o * per_octave + l, &b, &e))
+        r_lo = std::min(r_lo, b), r_hi = std::max(r_hi, e);
+    }
+    if (r_lo >= r_hi) continue;  // nothing to search in this octave
     if (o == 0) {
       plane.data = sum.data();
       plane.row_stride = stride;
       plane.phase_len = stride;
-    } else if (any_layer) {
+    } else {
       plane.phase_len = static_cast<size_t>(w) / step + 1;
       plane.row_stride = plane.phase_len * step;
       phased[o].assign((static_cast<size_t>(h) + 1) * plane.row_stride, 0u);
       plane.data = phased[o].data();
     }
-    for (int l = 1; l <= options.n_octave_layers; ++l) {
-      const int index = o * per_octave + l;
-      const Layer& below = layers[index - 1];
-      const Layer& mid = layers[index];
-      const Layer& above = layers[index + 1];
-      if (!below.evaluated || !mid.evaluated || !above.evaluated) continue;
-      const int margin = (above.size / 2) / mid.step + 1;
-      const int r_end = mid.rows - margin;
-      if (margin >= r_end || margin >= mid.cols - margin) continue;
-      const int rows_per_task = std::max(1, 131072 / std::max(1, mid.cols));
-      for (int r = margin; r < r_end; r += rows_per_task) {
-        nms_tasks.push_back({index, r, std::min(r_end, r + rows_per_task)});
-      }
+    for (int r = r_lo; r < r_hi; r += kBandRows) {
+      bands.push_back({o, r, std::min(r_hi, r + kBandRows)});
     }
   }
-  // Largest layers first: better balance at the end of parallel_for_.
-  std::stable_sort(
-      det_tasks.begin(), det_tasks.end(), [&](const Task& a, const Task& b) {
-        return layers[a.layer].step < layers[b.layer].step;
-      });
-  found.resize(nms_tasks.size());
+  found.resize(bands.size());
 }
 
 void FastHessianDetector::Impl::Integral(const cv::Mat& image) {
@@ -427,9 +441,9 @@ void FastHessianDetector::Impl::Integral(const cv::Mat& image) {
       }
     }
   });
-  const int bands = 8;
-  const int band_width = (w + 1 + bands - 1) / bands;
-  cv::parallel_for_(cv::Range(0, bands), [&](const cv::Range& range) {
+  const int n_bands = 8;
+  const int band_width = (w + 1 + n_bands - 1) / n_bands;
+  cv::parallel_for_(cv::Range(0, n_bands), [&](const cv::Range& range) {
     for (int b = range.start; b < range.end; ++b) {
       const int x0 = b * band_width;
       const int x1 = std::min(w + 1, x0 + band_width);
@@ -464,30 +478,76 @@ void FastHessianDetector::Impl::SplitPhases() {
       });
 }
 
+void FastHessianDetector::Impl::ProcessBand(
+    const Band& band, std::vector<cv::KeyPoint>* out) const {
+  const int per_octave = PerOctave();
+  const int first = band.octave * per_octave;
+  const Plane& plane = planes[band.octave];
+  const int cols = layers[first].cols;
+  const int row0 = band.row_begin - 1;  // first buffered det row
+  const int n_rows = band.row_end - band.row_begin + 2;
+  const size_t layer_floats = static_cast<size_t>(n_rows) * cols;
+  RowScratch& scratch = ThreadScratch();
+  if (scratch.band.size() < layer_floats * per_octave)
+    scratch.band.resize(layer_floats * per_octave);
+  // Det rows [row0, row0 + n_rows) of every evaluated layer that has them.
+  for (int l = 0; l < per_octave; ++l) {
+    const Layer& layer = layers[first + l];
+    if (!layer.evaluated) continue;
+    float* buf = scratch.band.data() + layer_floats * l;
+    const int r_begin = std::max(row0, layer.margin);
+    const int r_end = std::min(row0 + n_rows, layer.margin + layer.ni);
+    for (int r = r_begin; r < r_end; ++r) {
+      EvaluateRow(plane,
+                  layer,
+                  r - layer.margin,
+                  buf + static_cast<size_t>(r - row0) * cols);
+    }
+  }
+  for (int l = 1; l <= options.n_octave_layers; ++l) {
+    int b = 0, e = 0;
+    if (!NmsRows(first + l, &b, &e)) continue;
+    b = std::max(b, band.row_begin);
+    e = std::min(e, band.row_end);
+    if (b >= e) continue;
+    const float* det[3] = {scratch.band.data() + layer_floats * (l - 1),
+                           scratch.band.data() + layer_floats * l,
+                           scratch.band.data() + layer_floats * (l + 1)};
+    FindMaxima(first + l, b, e, det, row0, out);
+  }
+}
+
 void FastHessianDetector::Impl::FindMaxima(
-    const Task& task, std::vector<cv::KeyPoint>* out) const {
-  const Layer& below = layers[task.layer - 1];
-  const Layer& mid = layers[task.layer];
-  const Layer& above = layers[task.layer + 1];
+    int index,
+    int r_begin,
+    int r_end,
+    const float* const det[3],
+    int row0,
+    std::vector<cv::KeyPoint>* out) const {
+  const Layer& below = layers[index - 1];
+  const Layer& mid = layers[index];
+  const Layer& above = layers[index + 1];
   const Plane& plane = planes[mid.octave];
   const int cols = mid.cols;
   const int margin = (above.size / 2) / mid.step + 1;
   const auto threshold = static_cast<float>(options.hessian_threshold);
   const int ds = mid.size - below.size;
-  const Layer* neighbourhood[3] = {&below, &mid, &above};
   RowScratch& scratch = ThreadScratch();
   if (scratch.mask.size() < static_cast<size_t>(cols))
     scratch.mask.resize(cols);
   uint8_t* mask = scratch.mask.data();
-  for (int r = task.row_begin; r < task.row_end; ++r) {
-    const float* d1 = mid.det.data() + static_cast<size_t>(r) * cols;
-    // Cheap vectorised rejection first (threshold and the 4 in-layer
-    // neighbours), then the full 26-neighbour test at the survivors.
-    const int c_begin = margin;
-    const int n_c = cols - 2 * margin;
+  const int c_begin = margin;
+  const int n_c = cols - 2 * margin;
+  for (int r = r_begin; r < r_end; ++r) {
+    const size_t offset = static_cast<size_t>(r - row0) * cols;
+    const float* d1 = det[1] + offset;
+    // Cheap vectorised rejection first, then the full 26-neighbour test at
+    // the survivors.
     CandidateRow(d1 - cols + c_begin,
                  d1 + c_begin,
                  d1 + cols + c_begin,
+                 det[0] + offset + c_begin,
+                 det[2] + offset + c_begin,
                  threshold,
                  n_c,
                  mask);
@@ -506,8 +566,7 @@ void FastHessianDetector::Impl::FindMaxima(
       float n[3][9];
       bool is_max = true;
       for (int k = 0; k < 3 && is_max; ++k) {
-        const float* base = neighbourhood[k]->det.data() +
-                            static_cast<size_t>(r - 1) * cols + c - 1;
+        const float* base = det[k] + offset - cols + c - 1;
         for (int a = 0; a < 3; ++a) {
           for (int b = 0; b < 3; ++b)
             n[k][3 * a + b] = base[static_cast<size_t>(a) * cols + b];
@@ -585,22 +644,11 @@ void FastHessianDetector::Detect(const cv::Mat& image,
   impl.Prepare(gray->rows, gray->cols);
   impl.Integral(*gray);
   impl.SplitPhases();
-  cv::parallel_for_(cv::Range(0, static_cast<int>(impl.det_tasks.size())),
-                    [&](const cv::Range& range) {
-                      for (int t = range.start; t < range.end; ++t) {
-                        const Task& task = impl.det_tasks[t];
-                        Layer* layer = &impl.layers[task.layer];
-                        const Plane& plane = impl.planes[layer->octave];
-                        for (int i = task.row_begin; i < task.row_end; ++i) {
-                          EvaluateRow(plane, i, layer);
-                        }
-                      }
-                    });
-  cv::parallel_for_(cv::Range(0, static_cast<int>(impl.nms_tasks.size())),
+  cv::parallel_for_(cv::Range(0, static_cast<int>(impl.bands.size())),
                     [&](const cv::Range& range) {
                       for (int t = range.start; t < range.end; ++t) {
                         impl.found[t].clear();
-                        impl.FindMaxima(impl.nms_tasks[t], &impl.found[t]);
+                        impl.ProcessBand(impl.bands[t], &impl.found[t]);
                       }
                     });
   size_t total = 0;
