@@ -229,6 +229,35 @@ struct Plane {
   }
 };
 
+// Splits one integral row of n values into `step` column phases:
+// dst[p * phase_len + k] = src[k * step + p].
+template <int kStep>
+void SplitRowFixed(const uint32_t* src,
+                   int n,
+                   size_t phase_len,
+                   uint32_t* dst) {
+  const int full = n / kStep;
+  for (int k = 0; k < full; ++k) {
+    for (int p = 0; p < kStep; ++p) dst[p * phase_len + k] = src[k * kStep + p];
+  }
+  for (int x = full * kStep; x < n; ++x)
+    dst[(x % kStep) * phase_len + x / kStep] = src[x];
+}
+void SplitRow(
+    const uint32_t* src, int n, int step, size_t phase_len, uint32_t* dst) {
+  switch (step) {
+    case 2:
+      return SplitRowFixed<2>(src, n, phase_len, dst);
+    case 4:
+      return SplitRowFixed<4>(src, n, phase_len, dst);
+    case 8:
+      return SplitRowFixed<8>(src, n, phase_len, dst);
+    default:
+      for (int x = 0; x < n; ++x)
+        dst[(x % step) * phase_len + x / step] = src[x];
+  }
+}
+
 // Evaluates sample row i of a layer into det_row, a row of the layer's det
 // array (sample j goes to column j + margin).
 void EvaluateRow(const Plane& plane,
@@ -469,11 +498,7 @@ void FastHessianDetector::Impl::SplitPhases() {
           const uint32_t* src = sum.data() + static_cast<size_t>(y) * stride;
           uint32_t* dst =
               phased[o].data() + static_cast<size_t>(y) * plane.row_stride;
-          const int step = plane.step;
-          for (int p = 0; p < step; ++p) {
-            uint32_t* out = dst + static_cast<size_t>(p) * plane.phase_len;
-            for (int x = p, k = 0; x <= width; x += step, ++k) out[k] = src[x];
-          }
+          SplitRow(src, width + 1, plane.step, plane.phase_len, dst);
         }
       });
 }
