@@ -105,7 +105,8 @@ int main(int argc, char** argv) {
                                    false,
                                    threads)
           ->Unit(benchmark::kMillisecond)
-          ->UseRealTime();
+          ->UseRealTime()
+          ->MeasureProcessCPUTime();
     }
     benchmark::RegisterBenchmark(
         (std::string("FastHessian/") + name + "/gray").c_str(),
@@ -114,7 +115,8 @@ int main(int argc, char** argv) {
         true,
         cores)
         ->Unit(benchmark::kMillisecond)
-        ->UseRealTime();
+        ->UseRealTime()
+        ->MeasureProcessCPUTime();
   }
   using artis::features::DetectorType;
   for (const DetectorType t : {DetectorType::kFast,
@@ -127,7 +129,8 @@ int main(int argc, char** argv) {
         BM_KeypointDetector,
         t)
         ->Unit(benchmark::kMillisecond)
-        ->UseRealTime();
+        ->UseRealTime()
+        ->MeasureProcessCPUTime();
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -360,6 +360,7 @@ struct Band {
   int row_end = 0;
 };
 constexpr int kBandRows = 32;
+constexpr int kIntegralBlock = 64;  // image rows per integral block
 
 }  // namespace
 
@@ -371,8 +372,9 @@ struct FastHessianDetector::Impl {
   std::vector<uint32_t> sum;  // (height + 1) x stride integral image
   size_t stride = 0;
   std::vector<std::vector<uint32_t>>
-      phased;                 // per octave >= 1: phase-split integral
-  std::vector<Plane> planes;  // per octave
+      phased;                     // per octave >= 1: phase-split integral
+  std::vector<Plane> planes;      // per octave
+  std::vector<uint32_t> carries;  // integral scratch: one row per block
   std::vector<Layer> layers;  // octave-major, n_octave_layers + 2 per octave
   std::vector<Band> bands;
   std::vector<std::vector<cv::KeyPoint>> found;  // one per band
@@ -382,7 +384,6 @@ struct FastHessianDetector::Impl {
   bool NmsRows(int index, int* begin, int* end) const;
   void Prepare(int h, int w);
   void Integral(const cv::Mat& image);
-  void SplitPhases();
   void ProcessBand(const Band& band, std::vector<cv::KeyPoint>* out) const;
   void FindMaxima(int index,
                   int r_begin,
@@ -451,56 +452,71 @@ void FastHessianDetector::Impl::Prepare(int h, int w) {
   found.resize(bands.size());
 }
 
+// Integral image in three parallel passes over blocks of rows: block-local
+// sums, the carried sums of the blocks above (sequential, one row per block),
+// then each row gets its carry and, while it is in cache, is split into the
+// column phases of octaves >= 1. Wrapping uint32 arithmetic, as OpenCV's
+// int32 integral (box sums stay exact).
 void FastHessianDetector::Impl::Integral(const cv::Mat& image) {
   const int h = image.rows;
   const int w = image.cols;
+  const int n = w + 1;
   uint32_t* s = sum.data();
   std::fill(s, s + stride, 0u);
-  // Rows in parallel (row prefix sums), then the vertical accumulation in
-  // parallel over column bands. Wrapping uint32 arithmetic as OpenCV's int32.
-  cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& range) {
-    for (int y = range.start; y < range.end; ++y) {
-      const uint8_t* src = image.ptr<uint8_t>(y);
-      uint32_t* dst = s + (static_cast<size_t>(y) + 1) * stride;
-      uint32_t acc = 0;
-      dst[0] = 0;
-      for (int x = 0; x < w; ++x) {
-        acc += src[x];
-        dst[x + 1] = acc;
-      }
-    }
-  });
-  const int n_bands = 8;
-  const int band_width = (w + 1 + n_bands - 1) / n_bands;
-  cv::parallel_for_(cv::Range(0, n_bands), [&](const cv::Range& range) {
+  const int n_blocks = (h + kIntegralBlock - 1) / kIntegralBlock;
+  cv::parallel_for_(cv::Range(0, n_blocks), [&](const cv::Range& range) {
     for (int b = range.start; b < range.end; ++b) {
-      const int x0 = b * band_width;
-      const int x1 = std::min(w + 1, x0 + band_width);
-      for (int y = 2; y <= h; ++y) {
-        uint32_t* row = s + static_cast<size_t>(y) * stride;
-        const uint32_t* prev = row - stride;
-        for (int x = x0; x < x1; ++x) row[x] += prev[x];
+      const int y_end = std::min(h, (b + 1) * kIntegralBlock);
+      for (int y = b * kIntegralBlock; y < y_end; ++y) {
+        const uint8_t* src = image.ptr<uint8_t>(y);
+        uint32_t* dst = s + (static_cast<size_t>(y) + 1) * stride;
+        uint32_t acc = 0;
+        dst[0] = 0;
+        for (int x = 0; x < w; ++x) {
+          acc += src[x];
+          dst[x + 1] = acc;
+        }
+        if (y > b * kIntegralBlock) {
+          const uint32_t* prev = dst - stride;
+          for (int x = 1; x < n; ++x) dst[x] += prev[x];
+        }
       }
     }
   });
-}
-
-void FastHessianDetector::Impl::SplitPhases() {
+  // carries[b] = global integral row at the top of block b.
+  carries.resize(static_cast<size_t>(n_blocks) * n);
+  std::fill(carries.begin(), carries.begin() + n, 0u);
+  for (int b = 1; b < n_blocks; ++b) {
+    const uint32_t* last =
+        s + static_cast<size_t>(b) * kIntegralBlock * stride;  // local
+    const uint32_t* prev = carries.data() + static_cast<size_t>(b - 1) * n;
+    uint32_t* cur = carries.data() + static_cast<size_t>(b) * n;
+    for (int x = 0; x < n; ++x) cur[x] = prev[x] + last[x];
+  }
   const int n_planes = static_cast<int>(planes.size());
-  const int rows = height + 1;
-  cv::parallel_for_(
-      cv::Range(0, rows * (n_planes - 1)), [&](const cv::Range& range) {
-        for (int t = range.start; t < range.end; ++t) {
-          const int o = 1 + t / rows;
-          const int y = t % rows;
+  cv::parallel_for_(cv::Range(0, n_blocks), [&](const cv::Range& range) {
+    for (int b = range.start; b < range.end; ++b) {
+      const uint32_t* carry = carries.data() + static_cast<size_t>(b) * n;
+      const int y_begin = b == 0 ? 0 : b * kIntegralBlock + 1;
+      const int y_end = std::min(h, (b + 1) * kIntegralBlock) + 1;
+      for (int y = y_begin; y < y_end; ++y) {
+        uint32_t* row = s + static_cast<size_t>(y) * stride;
+        if (b > 0) {
+          for (int x = 0; x < n; ++x) row[x] += carry[x];
+        }
+        for (int o = 1; o < n_planes; ++o) {
           const Plane& plane = planes[o];
           if (plane.data == nullptr) continue;
-          const uint32_t* src = sum.data() + static_cast<size_t>(y) * stride;
-          uint32_t* dst =
-              phased[o].data() + static_cast<size_t>(y) * plane.row_stride;
-          SplitRow(src, width + 1, plane.step, plane.phase_len, dst);
+          SplitRow(
+              row,
+              n,
+              plane.step,
+              plane.phase_len,
+              phased[o].data() + static_cast<size_t>(y) * plane.row_stride);
         }
-      });
+      }
+    }
+  });
 }
 
 void FastHessianDetector::Impl::ProcessBand(
@@ -668,7 +684,6 @@ void FastHessianDetector::Detect(const cv::Mat& image,
   }
   impl.Prepare(gray->rows, gray->cols);
   impl.Integral(*gray);
-  impl.SplitPhases();
   cv::parallel_for_(cv::Range(0, static_cast<int>(impl.bands.size())),
                     [&](const cv::Range& range) {
                       for (int t = range.start; t < range.end; ++t) {
