@@ -152,29 +152,59 @@ ARTIS_FH_CLONES void ThreeLobeRow(const uint32_t* const* p,
   }
 }
 
-// Dxy from its 16 corners g[4 r + c], then det = Dxx Dyy - 0.81 Dxy^2 in float.
-ARTIS_FH_CLONES void DxyDetRow(const uint32_t* const* p,
-                               const float* w,
-                               int n,
-                               const float* dxx,
-                               const float* dyy,
-                               float* det) {
-  const uint32_t *g00 = p[0], *g01 = p[1], *g02 = p[2], *g03 = p[3];
-  const uint32_t *g10 = p[4], *g11 = p[5], *g12 = p[6], *g13 = p[7];
-  const uint32_t *g20 = p[8], *g21 = p[9], *g22 = p[10], *g23 = p[11];
-  const uint32_t *g30 = p[12], *g31 = p[13], *g32 = p[14], *g33 = p[15];
-  const float w0 = w[0], w1 = w[1], w2 = w[2], w3 = w[3];
+// The three filters and det in one pass over the 32 corner streams.
+ARTIS_FH_CLONES void DetRow(const uint32_t* const* p,
+                            const float* wx,
+                            const float* wy,
+                            const float* wxy,
+                            int n,
+                            float* det) {
+  const uint32_t *a0 = p[0], *a1 = p[1], *a2 = p[2], *a3 = p[3];
+  const uint32_t *b0 = p[4], *b1 = p[5], *b2 = p[6], *b3 = p[7];
+  const uint32_t *l0 = p[8], *l1 = p[9], *l2 = p[10], *l3 = p[11];
+  const uint32_t *r0 = p[12], *r1 = p[13], *r2 = p[14], *r3 = p[15];
+  const uint32_t *g00 = p[16], *g01 = p[17], *g02 = p[18], *g03 = p[19];
+  const uint32_t *g10 = p[20], *g11 = p[21], *g12 = p[22], *g13 = p[23];
+  const uint32_t *g20 = p[24], *g21 = p[25], *g22 = p[26], *g23 = p[27];
+  const uint32_t *g30 = p[28], *g31 = p[29], *g32 = p[30], *g33 = p[31];
+  const float x0 = wx[0], x1 = wx[1], x2 = wx[2];
+  const float y0 = wy[0], y1 = wy[1], y2 = wy[2];
+  const float q0 = wxy[0], q1 = wxy[1], q2 = wxy[2], q3 = wxy[3];
   for (int j = 0; j < n; ++j) {
-    const auto s0 = static_cast<int32_t>(g00[j] + g11[j] - g10[j] - g01[j]);
-    const auto s1 = static_cast<int32_t>(g02[j] + g13[j] - g12[j] - g03[j]);
-    const auto s2 = static_cast<int32_t>(g20[j] + g31[j] - g30[j] - g21[j]);
-    const auto s3 = static_cast<int32_t>(g22[j] + g33[j] - g32[j] - g23[j]);
-    double d = static_cast<double>(static_cast<float>(s0) * w0);
-    d += static_cast<double>(static_cast<float>(s1) * w1);
-    d += static_cast<double>(static_cast<float>(s2) * w2);
-    d += static_cast<double>(static_cast<float>(s3) * w3);
+    double d = static_cast<double>(static_cast<float>(static_cast<int32_t>(
+                                       a0[j] + b1[j] - b0[j] - a1[j])) *
+                                   x0);
+    d += static_cast<double>(static_cast<float>(static_cast<int32_t>(
+                                 a1[j] + b2[j] - b1[j] - a2[j])) *
+                             x1);
+    d += static_cast<double>(static_cast<float>(static_cast<int32_t>(
+                                 a2[j] + b3[j] - b2[j] - a3[j])) *
+                             x2);
+    const auto dxx = static_cast<float>(d);
+    d = static_cast<double>(static_cast<float>(static_cast<int32_t>(
+                                l0[j] + r1[j] - l1[j] - r0[j])) *
+                            y0);
+    d += static_cast<double>(static_cast<float>(static_cast<int32_t>(
+                                 l1[j] + r2[j] - l2[j] - r1[j])) *
+                             y1);
+    d += static_cast<double>(static_cast<float>(static_cast<int32_t>(
+                                 l2[j] + r3[j] - l3[j] - r2[j])) *
+                             y2);
+    const auto dyy = static_cast<float>(d);
+    d = static_cast<double>(static_cast<float>(static_cast<int32_t>(
+                                g00[j] + g11[j] - g10[j] - g01[j])) *
+                            q0);
+    d += static_cast<double>(static_cast<float>(static_cast<int32_t>(
+                                 g02[j] + g13[j] - g12[j] - g03[j])) *
+                             q1);
+    d += static_cast<double>(static_cast<float>(static_cast<int32_t>(
+                                 g20[j] + g31[j] - g30[j] - g21[j])) *
+                             q2);
+    d += static_cast<double>(static_cast<float>(static_cast<int32_t>(
+                                 g22[j] + g33[j] - g32[j] - g23[j])) *
+                             q3);
     const auto dxy = static_cast<float>(d);
-    det[j] = dxx[j] * dyy[j] - 0.81f * dxy * dxy;
+    det[j] = dxx * dyy - 0.81f * dxy * dxy;
   }
 }
 
@@ -267,20 +297,12 @@ void EvaluateRow(const Plane& plane,
   int dy[kCorners], dx[kCorners];
   CornerOffsets(layer, dy, dx);
   const size_t top = static_cast<size_t>(i) * layer.step;
-  RowScratch& scratch = ThreadScratch();
   det_row += layer.margin;
   const uint32_t* p[kCorners];
   for (int j0 = 0; j0 < layer.nj; j0 += kBlock) {
     const int n = std::min(kBlock, layer.nj - j0);
     for (int k = 0; k < kCorners; ++k) p[k] = plane.At(top + dy[k], dx[k]) + j0;
-    ThreeLobeRow(p, layer.w_xx, n, scratch.dxx.data());
-    ThreeLobeRow(p + 8, layer.w_yy, n, scratch.dyy.data());
-    DxyDetRow(p + 16,
-              layer.w_xy,
-              n,
-              scratch.dxx.data(),
-              scratch.dyy.data(),
-              det_row + j0);
+    DetRow(p, layer.w_xx, layer.w_yy, layer.w_xy, n, det_row + j0);
   }
 }
 
