@@ -5,13 +5,17 @@
 // Speed comes from:
 //  * box sums of all lobes of a filter from shared integral-image corners
 //    (8 corners for Dxx, 8 for Dyy, 16 for Dxy instead of 40),
-//  * row kernels over contiguous corner streams that the compiler vectorises
-//    (AVX2 clone where the CPU has it); for octaves with a sampling step > 1
-//    the integral image is first split into its column phases, so the
-//    corners of consecutive samples are contiguous there too,
-//  * all layers evaluated in parallel (cv::parallel_for_ over layer x row
-//    blocks), traces not stored (the sign is recomputed at the few maxima),
-//  * non-maximum suppression only where det > threshold, in parallel.
+//  * one row kernel over 32 contiguous corner streams that the compiler
+//    vectorises (AVX-512 / AVX2 clones where the CPU has them); for octaves
+//    with a sampling step > 1 the integral image is split into its column
+//    phases while it is built, so the corners of consecutive samples are
+//    contiguous there too,
+//  * bands of rows as the parallel unit (cv::parallel_for_): a band evaluates
+//    all layers of its octave into a per-thread buffer that stays in cache
+//    and runs the NMS on it at once (no full-frame det arrays); traces are
+//    not stored (the sign is recomputed at the few maxima),
+//  * NMS: a vectorised pre-test (threshold and 10 of the 26 neighbours),
+//    the full test only at the survivors.
 #include "artis/features/fast_hessian.h"
 
 #include <algorithm>
@@ -262,16 +266,19 @@ struct Plane {
 // Splits one integral row of n values into `step` column phases:
 // dst[p * phase_len + k] = src[k * step + p].
 template <int kStep>
-void SplitRowFixed(const uint32_t* src,
-                   int n,
-                   size_t phase_len,
-                   uint32_t* dst) {
+ARTIS_FH_CLONES void SplitRowFixed(const uint32_t* __restrict src,
+                                   int n,
+                                   size_t phase_len,
+                                   uint32_t* __restrict dst) {
   const int full = n / kStep;
+  uint32_t* __restrict out[kStep];
+  for (int p = 0; p < kStep; ++p) out[p] = dst + p * phase_len;
   for (int k = 0; k < full; ++k) {
-    for (int p = 0; p < kStep; ++p) dst[p * phase_len + k] = src[k * kStep + p];
+    for (int p = 0; p < kStep; ++p) out[p][k] = src[k * kStep + p];
   }
-  for (int x = full * kStep; x < n; ++x)
+  for (int x = full * kStep; x < n; ++x) {
     dst[(x % kStep) * phase_len + x / kStep] = src[x];
+  }
 }
 void SplitRow(
     const uint32_t* src, int n, int step, size_t phase_len, uint32_t* dst) {
