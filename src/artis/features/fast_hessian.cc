@@ -156,6 +156,12 @@ ARTIS_FH_CLONES void ThreeLobeRow(const uint32_t* const* p,
   }
 }
 
+// One term of OpenCV's calcHaarPattern: (float)box_sum * w in float, widened
+// to double for the sum (which runs left to right: ((t0 + t1) + t2) ...).
+__attribute__((always_inline)) inline double LobeTerm(uint32_t box, float w) {
+  return static_cast<double>(static_cast<float>(static_cast<int32_t>(box)) * w);
+}
+
 // The three filters and det in one pass over the 32 corner streams.
 ARTIS_FH_CLONES void DetRow(const uint32_t* const* p,
                             const float* wx,
@@ -175,39 +181,21 @@ ARTIS_FH_CLONES void DetRow(const uint32_t* const* p,
   const float y0 = wy[0], y1 = wy[1], y2 = wy[2];
   const float q0 = wxy[0], q1 = wxy[1], q2 = wxy[2], q3 = wxy[3];
   for (int j = 0; j < n; ++j) {
-    double d = static_cast<double>(static_cast<float>(static_cast<int32_t>(
-                                       a0[j] + b1[j] - b0[j] - a1[j])) *
-                                   x0);
-    d += static_cast<double>(static_cast<float>(static_cast<int32_t>(
-                                 a1[j] + b2[j] - b1[j] - a2[j])) *
-                             x1);
-    d += static_cast<double>(static_cast<float>(static_cast<int32_t>(
-                                 a2[j] + b3[j] - b2[j] - a3[j])) *
-                             x2);
-    const auto dxx = static_cast<float>(d);
-    d = static_cast<double>(static_cast<float>(static_cast<int32_t>(
-                                l0[j] + r1[j] - l1[j] - r0[j])) *
-                            y0);
-    d += static_cast<double>(static_cast<float>(static_cast<int32_t>(
-                                 l1[j] + r2[j] - l2[j] - r1[j])) *
-                             y1);
-    d += static_cast<double>(static_cast<float>(static_cast<int32_t>(
-                                 l2[j] + r3[j] - l3[j] - r2[j])) *
-                             y2);
-    const auto dyy = static_cast<float>(d);
-    d = static_cast<double>(static_cast<float>(static_cast<int32_t>(
-                                g00[j] + g11[j] - g10[j] - g01[j])) *
-                            q0);
-    d += static_cast<double>(static_cast<float>(static_cast<int32_t>(
-                                 g02[j] + g13[j] - g12[j] - g03[j])) *
-                             q1);
-    d += static_cast<double>(static_cast<float>(static_cast<int32_t>(
-                                 g20[j] + g31[j] - g30[j] - g21[j])) *
-                             q2);
-    d += static_cast<double>(static_cast<float>(static_cast<int32_t>(
-                                 g22[j] + g33[j] - g32[j] - g23[j])) *
-                             q3);
-    const auto dxy = static_cast<float>(d);
+    // Dxx lobe k = strip(k + 1) - strip(k), strip(k) = b[k] - a[k] (the
+    // corner sum of OpenCV, regrouped; exact in wrapping arithmetic).
+    const uint32_t v0 = b0[j] - a0[j], v1 = b1[j] - a1[j];
+    const uint32_t v2 = b2[j] - a2[j], v3 = b3[j] - a3[j];
+    const auto dxx = static_cast<float>(
+        LobeTerm(v1 - v0, x0) + LobeTerm(v2 - v1, x1) + LobeTerm(v3 - v2, x2));
+    const uint32_t u0 = r0[j] - l0[j], u1 = r1[j] - l1[j];
+    const uint32_t u2 = r2[j] - l2[j], u3 = r3[j] - l3[j];
+    const auto dyy = static_cast<float>(
+        LobeTerm(u1 - u0, y0) + LobeTerm(u2 - u1, y1) + LobeTerm(u3 - u2, y2));
+    const auto dxy =
+        static_cast<float>(LobeTerm((g11[j] - g10[j]) - (g01[j] - g00[j]), q0) +
+                           LobeTerm((g13[j] - g12[j]) - (g03[j] - g02[j]), q1) +
+                           LobeTerm((g31[j] - g30[j]) - (g21[j] - g20[j]), q2) +
+                           LobeTerm((g33[j] - g32[j]) - (g23[j] - g22[j]), q3));
     det[j] = dxx * dyy - 0.81f * dxy * dxy;
   }
 }
