@@ -69,7 +69,10 @@ struct Layer {
   int nj = 0;
   int margin =
       0;  // (S / 2) / step: sample (i, j) is stored at (i + margin, j + margin)
-  int t[10] = {};      // cvRound(ratio * k), k = 0..9, ratio = (float)S / 9
+  int t[10] = {};  // cvRound(ratio * k), k = 0..9, ratio = (float)S / 9
+  // Offsets of the 32 corners (CornerOffsets order) in the octave's Plane,
+  // relative to the top-left corner of sample (0, 0) moved down i * step rows.
+  size_t corner[32] = {};
   float w_xx[3] = {};  // per-lobe weights (Dyy uses the same values)
   float w_yy[3] = {};
   float w_xy[4] = {};
@@ -289,26 +292,24 @@ void EvaluateRow(const Plane& plane,
                  const Layer& layer,
                  int i,
                  float* det_row) {
-  int dy[kCorners], dx[kCorners];
-  CornerOffsets(layer, dy, dx);
-  const size_t top = static_cast<size_t>(i) * layer.step;
+  const uint32_t* base =
+      plane.data + static_cast<size_t>(i) * layer.step * plane.row_stride;
   det_row += layer.margin;
   const uint32_t* p[kCorners];
   for (int j0 = 0; j0 < layer.nj; j0 += kBlock) {
     const int n = std::min(kBlock, layer.nj - j0);
-    for (int k = 0; k < kCorners; ++k) p[k] = plane.At(top + dy[k], dx[k]) + j0;
+    for (int k = 0; k < kCorners; ++k) p[k] = base + layer.corner[k] + j0;
     DetRow(p, layer.w_xx, layer.w_yy, layer.w_xy, n, det_row + j0);
   }
 }
 
 // Sign of the trace Dxx + Dyy at sample (i, j) of a layer, computed exactly as
-// the row kernels compute Dxx and Dyy.
+// the row kernel computes Dxx and Dyy.
 int TraceSign(const Plane& plane, const Layer& layer, int i, int j) {
-  int dy[kCorners], dx[kCorners];
-  CornerOffsets(layer, dy, dx);
-  const size_t top = static_cast<size_t>(i) * layer.step;
+  const uint32_t* base =
+      plane.data + static_cast<size_t>(i) * layer.step * plane.row_stride + j;
   const uint32_t* p[16];
-  for (int k = 0; k < 16; ++k) p[k] = plane.At(top + dy[k], dx[k]) + j;
+  for (int k = 0; k < 16; ++k) p[k] = base + layer.corner[k];
   float dxx = 0.0f, dyy = 0.0f;
   ThreeLobeRow(p, layer.w_xx, 1, &dxx);
   ThreeLobeRow(p + 8, layer.w_yy, 1, &dyy);
@@ -461,6 +462,15 @@ void FastHessianDetector::Impl::Prepare(int h, int w) {
       plane.row_stride = plane.phase_len * step;
       phased[o].assign((static_cast<size_t>(h) + 1) * plane.row_stride, 0u);
       plane.data = phased[o].data();
+    }
+    for (int l = 0; l < per_octave; ++l) {
+      Layer& layer = layers[o * per_octave + l];
+      int dy[kCorners], dx[kCorners];
+      CornerOffsets(layer, dy, dx);
+      for (int k = 0; k < kCorners; ++k) {
+        layer.corner[k] =
+            static_cast<size_t>(plane.At(dy[k], dx[k]) - plane.data);
+      }
     }
     for (int r = r_lo; r < r_hi; r += kBandRows) {
       bands.push_back({o, r, std::min(r_hi, r + kBandRows)});
