@@ -30,8 +30,9 @@
 
 namespace artis::features {
 
-/// Options of the Fast-Hessian detector; the defaults are OpenCV's SURF
-/// defaults (SURF::create(100, 4, 3)), which the paper used.
+/// Options of the Fast-Hessian detector. The defaults are OpenCV's SURF
+/// defaults (SURF::create(100, 4, 3)); the paper uses SURF without stating
+/// its parameters.
 struct FastHessianOptions {
   /// Keypoints need a Hessian determinant strictly above this (compared in
   /// float, as OpenCV does). Must be finite and >= 0.
