@@ -26,8 +26,11 @@ foreach(cmd ${present_commands})
   string(SUBSTRING ${cmd} 1 -1 rest)
   set(ARTIS_COMMAND_FUNCTION Run${first}${rest})
   configure_file(app_main.cc.in ${CMAKE_CURRENT_BINARY_DIR}/artis_${cmd}_main.cc @ONLY)
-  artis_add_app(NAME artis_${cmd} SRCS ${CMAKE_CURRENT_BINARY_DIR}/artis_${cmd}_main.cc
+  # Target artis_<cmd>_app (the library module artis_<cmd> has the plain
+  # name), executable file artis_<cmd>.
+  artis_add_app(NAME artis_${cmd}_app SRCS ${CMAKE_CURRENT_BINARY_DIR}/artis_${cmd}_main.cc
                 LINK artis_apps)
+  set_target_properties(artis_${cmd}_app PROPERTIES OUTPUT_NAME artis_${cmd})
 endforeach()
 artis_add_app(NAME artis_cli SRCS artis.cc LINK artis_apps)
 set_target_properties(artis_cli PROPERTIES OUTPUT_NAME artis)

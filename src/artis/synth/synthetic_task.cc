@@ -220,12 +220,13 @@ cv::Mat SmoothNoise(std::mt19937* rng,
 cv::Mat MakeTexture(Texture texture,
                     const float* colour,
                     cv::Size size,
-                    std::mt19937* rng) {
+                    std::mt19937* rng,
+                    double rings_per_side = 7.0) {
   size.width = std::max(size.width, 2);
   size.height = std::max(size.height, 2);
   cv::Mat out(size, CV_8UC3);
   const cv::Mat low = SmoothNoise(rng, size, 4, 2);
-  const double rings = Uniform(rng, 5, 9);
+  const double rings = rings_per_side * Uniform(rng, 0.75, 1.3);
   const double phase = Uniform(rng, 0, 2 * kPi);
   std::mt19937 fine(static_cast<uint32_t>((*rng)()));
   for (int y = 0; y < size.height; ++y) {
@@ -236,9 +237,9 @@ cv::Mat MakeTexture(Texture texture,
       double f = 1.0;
       switch (texture) {
         case Texture::kWood: {
-          const double g = std::sin(2 * kPi * (v * rings + 0.9 * n) + phase +
-                                    0.6 * std::sin(2 * kPi * u * 1.5));
-          f = 0.86 + 0.12 * g * g * (g > 0 ? 1 : -1) + 0.04 * speck;
+          const double g = std::sin(2 * kPi * (v * rings + 0.08 * rings * n) +
+                                    phase + 0.6 * std::sin(2 * kPi * u * 1.5));
+          f = 0.88 + 0.1 * g * g * (g > 0 ? 1 : -1) + 0.05 * speck;
           break;
         }
         case Texture::kLaminate:
@@ -552,8 +553,10 @@ SyntheticTaskRenderer::SyntheticTaskRenderer(
   const SyntheticPerson& person = plan_.person;
   im.s = std::min(options_.width / kBenchW, options_.height / kBenchH);
   im.origin = {
-      (options_.width - kBenchW * im.s) / 2 + person.camera_dx * im.s,
-      (options_.height - kBenchH * im.s) / 2 + person.camera_dy * im.s};
+      (options_.width - kBenchW * im.s) / 2 - 0.5 + person.camera_dx * im.s,
+      (options_.height - kBenchH * im.s) / 2 - 0.5 + person.camera_dy * im.s};
+  // (-0.5: pixel centres are at integer coordinates, so the bench's centre
+  // line falls on the image's mirror axis.)
 
   // Textures belong to the task and seed (same parts in every run).
   const double tex_scale = std::max(im.s, 6.0);
@@ -564,9 +567,10 @@ SyntheticTaskRenderer::SyntheticTaskRenderer(
     const cv::Size size(static_cast<int>(std::lround(p.length * tex_scale)),
                         static_cast<int>(std::lround(p.width * tex_scale)));
     PartImage pi;
-    pi.front = MakeTexture(p.texture, p.colour, size, &trng);
-    pi.back =
-        p.base ? MakeTexture(p.texture, p.back_colour, size, &trng) : pi.front;
+    const double rings = std::max(3.0, 3.0 * p.width);
+    pi.front = MakeTexture(p.texture, p.colour, size, &trng, rings);
+    pi.back = p.base ? MakeTexture(p.texture, p.back_colour, size, &trng, rings)
+                     : pi.front;
     pi.mask = cv::Mat(pi.front.size(), CV_8U, cv::Scalar(255));
     const int w = pi.front.cols, h = pi.front.rows;
     if (p.name == "hammer") {
@@ -634,7 +638,7 @@ SyntheticTaskRenderer::SyntheticTaskRenderer(
     const cv::Size bench_size(
         static_cast<int>(std::lround((kBenchW + 2) * tex_scale)),
         static_cast<int>(std::lround((kBenchH + 2) * tex_scale)));
-    cv::Mat bench = MakeTexture(Texture::kWood, wood, bench_size, &brng);
+    cv::Mat bench = MakeTexture(Texture::kWood, wood, bench_size, &brng, 30.0);
     // Plank joints.
     for (int k = 1; k < 5; ++k) {
       const int y = static_cast<int>(k * bench_size.height / 5.0);
@@ -779,6 +783,9 @@ void SyntheticTaskRenderer::Render(int position,
       home + Vec{0.15 * std::sin(0.7 * time_s), 0.1 * std::cos(0.5 * time_s)};
   double hand_angle = 0;  // direction the fingers point (deg), when set
   bool hand_angle_set = false;
+  double hand_mirror =
+      1;                 // -1 draws the hand mirrored (thumb on the other side)
+  double tool_spin = 0;  // rotation of a held screwdriver about its axis
 
   const StepSpec* st =
       active ? &task_.steps[plan_.steps[position].step] : nullptr;
@@ -882,27 +889,33 @@ void SyntheticTaskRenderer::Render(int position,
         held = st->part;
         const Vec at = Apply(A, {st->at_x[0], st->at_y[0]});
         const PartSpec& tool = task_.parts[st->part];
+        const double m = st->mirror;
+        hand_mirror = m;
+        // Tip on the screw, handle slanted towards the person (foreshortened).
         Pose work;
-        work.centre = at;
-        work.angle = -90;
-        work.length_scale =
-            tool.width / tool.length;  // stood on the screw: handle end-on
+        work.angle = -90 + m * 15;
+        work.length_scale = 0.9;
+        work.centre =
+            at - Rotate({0.5 * tool.length * work.length_scale, 0}, work.angle);
         Vec c;
         pick_and_return(
             rest_pose(st->part), work, 0.18, 0.35, 0.8, 0.92, &c, &held_pose);
+        const Vec grip =
+            work.centre -
+            Rotate({0.3 * tool.length * work.length_scale, 0}, work.angle);
         if (q >= 0.35 && q < 0.8) {
           const double u = Seg(q, 0.35, 0.8);
-          const double m = st->mirror;
-          // Ratchet: the wrist swings back and forth, the handle turns on.
-          const double swing = 55.0 * std::sin(2 * kPi * 4 * u);
-          held_pose.angle = work.angle + m * (540.0 * u + swing * 0.5);
-          hand = at + Rotate({0, 0.35}, m * swing);
-          hand.x = at.x + m * (hand.x - at.x);
-          hand_angle = -90 + m * swing;
+          // Ratchet: the wrist swings back and forth about the handle's axis
+          // while the handle turns on (its ridges move across it).
+          const double swing = std::sin(2 * kPi * 4 * u);
+          tool_spin = m * (3 * 2 * kPi * u + 0.8 * swing);
+          hand = grip + Rotate({0, 0.22 * m * swing}, work.angle);
+          hand_angle = work.angle + m * 25 * swing;
           hand_angle_set = true;
-          if (u > 0.5)
+          if (u > 0.5) {
             marks.push_back(
                 {{st->at_x[0], st->at_y[0]}, 0, pose.sy >= 0 ? 1 : -1});
+          }
         } else if (q >= 0.8) {
           marks.push_back(
               {{st->at_x[0], st->at_y[0]}, 0, pose.sy >= 0 ? 1 : -1});
@@ -994,6 +1007,7 @@ void SyntheticTaskRenderer::Render(int position,
           return Vec{m * r * std::cos(theta), r * std::sin(theta)};
         };
         spun = st->part;
+        hand_mirror = m;
         spun_pose.centre = at;
         spun_pose.angle = leg.mount_angle + pose.rot;
         spun_pose.length_scale = leg.mount_scale;
@@ -1157,6 +1171,24 @@ void SyntheticTaskRenderer::Render(int position,
     cv::fillConvexPoly(roi_shadow, poly, cv::Scalar(0, 0, 0), cv::LINE_AA);
     cv::addWeighted(*image, 0.75, roi_shadow, 0.25, 0, *image);
     draw_part(held, world_from_pose(held_pose), false);
+    if (p.tool && p.texture == Texture::kStripes) {
+      // Ridges along the handle: they move across it as it turns.
+      const Affine w2 = cam * world_from_pose(held_pose);
+      for (int k = 0; k < 4; ++k) {
+        const double a = tool_spin + k * kPi / 2;
+        if (std::cos(a) < 0) continue;
+        const double off = 0.45 * std::sin(a) * p.width;
+        const Vec a0 = Apply(w2, {-0.48 * p.length, off});
+        const Vec a1 = Apply(w2, {0.08 * p.length, off});
+        cv::line(
+            *image,
+            cv::Point2f(static_cast<float>(a0.x), static_cast<float>(a0.y)),
+            cv::Point2f(static_cast<float>(a1.x), static_cast<float>(a1.y)),
+            cv::Scalar(20, 20, 90),
+            std::max(1, static_cast<int>(std::lround(0.06 * im.s))),
+            cv::LINE_AA);
+      }
+    }
   }
   // The arm: sleeve from the shoulder (below the image) to the wrist, hand.
   {
@@ -1203,9 +1235,10 @@ void SyntheticTaskRenderer::Render(int position,
         cv::FILLED,
         cv::LINE_AA);
     for (int k = -1; k <= 2; ++k) {
-      const Vec base = hand + Rotate({0.25, 0.09 * k}, dir);
+      const Vec base = hand + Rotate({0.25, hand_mirror * 0.09 * k}, dir);
       const Vec tip =
-          hand + Rotate({0.62 - 0.05 * std::abs(k - 0.5), 0.1 * k}, dir);
+          hand +
+          Rotate({0.62 - 0.05 * std::abs(k - 0.5), hand_mirror * 0.1 * k}, dir);
       cv::line(*image,
                im.Px(base),
                im.Px(tip),
@@ -1213,7 +1246,7 @@ void SyntheticTaskRenderer::Render(int position,
                std::max(1, static_cast<int>(std::lround(0.13 * im.s))),
                cv::LINE_AA);
     }
-    const Vec thumb = hand + Rotate({0.2, -0.35}, dir);
+    const Vec thumb = hand + Rotate({0.2, -0.35 * hand_mirror}, dir);
     cv::line(*image,
              im.Px(hand),
              im.Px(thumb),
