@@ -97,14 +97,18 @@ void BindSynth(py::module_& m) {
           py::dict d;
           d["name"] = r.name;
           d["video"] = r.video;
-          d["labels"] = r.labels_path;
-          d["align"] = r.align_path;
+          d["labels_path"] = r.labels_path;
+          d["align_path"] = r.align_path;
           d["num_frames"] = r.num_frames;
           d["macro_order"] = r.macro_order;
           d["person"] = r.person_id;
-          d["segments"] = Segments(r.labels);
-          py::array_t<int> a(static_cast<py::ssize_t>(r.alignment.size()));
-          std::copy(r.alignment.begin(), r.alignment.end(), a.mutable_data());
+          d["labels"] = Segments(r.labels);
+          py::array_t<int32_t> a(std::vector<py::ssize_t>{
+              static_cast<py::ssize_t>(r.alignment.size())});
+          auto view = a.mutable_unchecked<1>();
+          for (size_t f = 0; f < r.alignment.size(); ++f) {
+            view(static_cast<py::ssize_t>(f)) = r.alignment[f];
+          }
           d["alignment"] = a;
           run_list.append(d);
         }
@@ -132,9 +136,9 @@ void BindSynth(py::module_& m) {
       "CSVs, "
       "actions.txt, <run>.align.csv ground-truth alignment to run00, "
       "synth.json).\n"
-      "Returns {'dir', 'actions', 'runs': [{'name', 'video', 'labels', "
-      "'align', "
-      "'num_frames', 'macro_order', 'person', 'segments': [(action, start, "
+      "Returns {'dir', 'actions', 'runs': [{'name', 'video', 'labels_path', "
+      "'align_path', "
+      "'num_frames', 'macro_order', 'person', 'labels': [(action, start, "
       "end)], "
       "'alignment': int array (ref frame per frame, -1 idle)}]}.");
 

@@ -530,6 +530,51 @@ void DrawImage(const cv::Mat& img,
   warped.copyTo(dst, warped_mask);
 }
 
+// Darkens the frame under `mask` (a held part's shadow) by `strength`.
+void DrawShadow(const cv::Mat& mask,
+                const Affine& px_from_tex,
+                double strength,
+                cv::Mat* frame) {
+  const cv::Rect full(0, 0, frame->cols, frame->rows);
+  double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
+  for (const Vec c :
+       {Vec{0, 0},
+        Vec{static_cast<double>(mask.cols), 0},
+        Vec{0, static_cast<double>(mask.rows)},
+        Vec{static_cast<double>(mask.cols), static_cast<double>(mask.rows)}}) {
+    const Vec p = Apply(px_from_tex, c);
+    x0 = std::min(x0, p.x), y0 = std::min(y0, p.y);
+    x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  }
+  const cv::Rect roi =
+      cv::Rect(cv::Point(static_cast<int>(std::floor(x0)) - 1,
+                         static_cast<int>(std::floor(y0)) - 1),
+               cv::Point(static_cast<int>(std::ceil(x1)) + 2,
+                         static_cast<int>(std::ceil(y1)) + 2)) &
+      full;
+  if (roi.width <= 0 || roi.height <= 0) return;
+  const Affine m =
+      Translate({-static_cast<double>(roi.x), -static_cast<double>(roi.y)}) *
+      px_from_tex;
+  const cv::Matx23d m23(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2));
+  cv::Mat warped;
+  cv::warpAffine(mask,
+                 warped,
+                 m23,
+                 roi.size(),
+                 cv::INTER_LINEAR,
+                 cv::BORDER_CONSTANT,
+                 cv::Scalar(0));
+  cv::Mat keep;
+  warped.convertTo(keep, CV_32F, -strength / 255.0, 1.0);
+  cv::Mat keep3;
+  cv::merge(std::vector<cv::Mat>{keep, keep, keep}, keep3);
+  cv::Mat dst = (*frame)(roi), f;
+  dst.convertTo(f, CV_32FC3);
+  f = f.mul(keep3);
+  f.convertTo(dst, CV_8UC3);
+}
+
 }  // namespace
 
 SyntheticTaskRenderer::SyntheticTaskRenderer(
@@ -1159,17 +1204,12 @@ void SyntheticTaskRenderer::Render(int position,
     Pose shadow = held_pose;
     shadow.centre = shadow.centre + Vec{0.12, 0.18};
     const PartSpec& p = task_.parts[held];
-    const Affine w = cam * world_from_pose(shadow);
-    std::vector<cv::Point> poly;
-    for (const Vec c :
-         {Vec{-0.5, -0.5}, Vec{0.5, -0.5}, Vec{0.5, 0.5}, Vec{-0.5, 0.5}}) {
-      const Vec px = Apply(w, {c.x * p.length, c.y * p.width});
-      poly.emplace_back(static_cast<int>(std::lround(px.x)),
-                        static_cast<int>(std::lround(px.y)));
-    }
-    cv::Mat roi_shadow = image->clone();
-    cv::fillConvexPoly(roi_shadow, poly, cv::Scalar(0, 0, 0), cv::LINE_AA);
-    cv::addWeighted(*image, 0.75, roi_shadow, 0.25, 0, *image);
+    const PartImage& pi = im.parts[held];
+    const Affine local_from_tex =
+        Scale(p.length / pi.front.cols, p.width / pi.front.rows) *
+        Translate({-pi.front.cols / 2.0, -pi.front.rows / 2.0});
+    DrawShadow(
+        pi.mask, cam * world_from_pose(shadow) * local_from_tex, 0.3, image);
     draw_part(held, world_from_pose(held_pose), false);
     if (p.tool && p.texture == Texture::kStripes) {
       // Ridges along the handle: they move across it as it turns.

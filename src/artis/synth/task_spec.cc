@@ -200,9 +200,9 @@ TaskSpec Lack(const LackLayout& l) {
                         leg_len,
                         leg_w,
                         l.texture,
-                        l.colour[0] * 0.9f,
-                        l.colour[1] * 0.9f,
-                        l.colour[2] * 0.9f);
+                        l.colour[0] * 0.72f,
+                        l.colour[1] * 0.72f,
+                        l.colour[2] * 0.72f);
     Rest(&leg, rxs[i], rys[i], 0.0f);
     Mount(&leg, cxs[i], cys[i], 0.0f, leg_w / leg_len);
     t.parts.push_back(leg);
