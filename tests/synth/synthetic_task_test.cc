@@ -268,15 +268,17 @@ TEST(SyntheticTaskRenderer, LackSpinLegsIsMirroredAtMirroredCorners) {
   SyntheticTaskRenderer r(o, 0);
   const TaskSpec& t = r.task();
   // Reference order: four attaches, then spin front-left, front-right, ...
-  int left = -1, right = -1;
+  int left = -1, right = -1, back_left = -1;
   for (size_t i = 0; i < r.plan().steps.size(); ++i) {
     const StepSpec& s = t.steps[r.plan().steps[i].step];
     if (t.actions[s.action].motion != Motion::kSpin) continue;
     if (s.label == "spin front-left") left = static_cast<int>(i);
     if (s.label == "spin front-right") right = static_cast<int>(i);
+    if (s.label == "spin back-left") back_left = static_cast<int>(i);
   }
   ASSERT_GE(left, 0);
   ASSERT_GE(right, 0);
+  ASSERT_GE(back_left, 0);
   for (double phase : {0.1, 0.35, 0.6, 0.9}) {
     const cv::Mat ml = MotionMask(r, left, phase),
                   mr = MotionMask(r, right, phase);
@@ -287,6 +289,10 @@ TEST(SyntheticTaskRenderer, LackSpinLegsIsMirroredAtMirroredCorners) {
     EXPECT_GT(IoU(flipped, mr), 0.6) << phase;
     // ... and not the same motion in place.
     EXPECT_LT(IoU(ml, mr), 0.2) << phase;
+    // The back-left corner has the same (unmirrored) motion, shifted: its
+    // mask is no mirror image of the front-left one.
+    cv::Mat mb = MotionMask(r, back_left, phase);
+    EXPECT_LT(IoU(flipped, mb), 0.2) << phase;
   }
 }
 
@@ -399,6 +405,38 @@ TEST(GenerateTaskDataset, ErrorsNameTheProblem) {
   EXPECT_THROW(GenerateTaskDataset(o, root + "/file", false), IoError);
   o.width = 33;
   EXPECT_THROW(GenerateTaskDataset(o, root, false), std::invalid_argument);
+}
+
+TEST(GenerateTaskDataset, CommittedDemoIsCurrent) {
+  // data/demo/kallax is written by scripts/make_demo_data.sh with these
+  // options; its labels must be what the generator plans today.
+  const std::string dir = test::SourcePath("data/demo/kallax");
+  if (!fs::exists(dir)) GTEST_SKIP() << dir << " is absent";
+  SyntheticTaskOptions o;
+  o.runs = 2;
+  o.seed = 1;
+  o.min_step_frames = 30;
+  o.max_step_frames = 50;
+  o.min_gap_frames = 4;
+  o.max_gap_frames = 10;
+  const io::TaskDataset task = io::LoadTaskDataset(dir);
+  ASSERT_EQ(task.runs.size(), 2u);
+  for (int r = 0; r < 2; ++r) {
+    const SyntheticRunPlan plan = PlanRun(o, r);
+    const io::RunLabels committed = task.LoadLabels(r, plan.num_frames);
+    const io::RunLabels planned = plan.Labels(task.actions);
+    ASSERT_EQ(committed.segments.size(), planned.segments.size()) << r;
+    for (size_t i = 0; i < planned.segments.size(); ++i) {
+      EXPECT_EQ(committed.segments[i].action, planned.segments[i].action);
+      EXPECT_EQ(committed.segments[i].start, planned.segments[i].start);
+      EXPECT_EQ(committed.segments[i].end, planned.segments[i].end);
+    }
+    EXPECT_EQ(io::VideoSource::Open(task.runs[r].video)->frame_count(),
+              plan.num_frames);
+  }
+  // A different person and a different macro order, so matchers have work.
+  EXPECT_NE(PlanRun(o, 0).macro_order, PlanRun(o, 1).macro_order);
+  EXPECT_NE(PlanRun(o, 0).person_id, PlanRun(o, 1).person_id);
 }
 
 }  // namespace
