@@ -56,3 +56,20 @@ def test_bad_options_raise_value_error(tmp_path):
         artis.synthetic_task_actions("billy")
     with pytest.raises(ValueError, match="task"):
         artis.generate_task(task="billy", out_dir=str(tmp_path))
+
+
+def test_options_object_exposes_every_field(tmp_path):
+    o = artis.SyntheticTaskOptions()
+    assert o.check() == (True, "")
+    o.task, o.runs, o.width, o.height = "lack_coffee", 1, 64, 36
+    o.min_step_frames, o.max_step_frames, o.min_gap_frames, o.max_gap_frames = 4, 6, 1, 2
+    o.noise, o.tremor, o.codec = 0.0, 0.0, "MJPG"
+    assert "lack_coffee" in repr(o)
+    ds = artis.generate_task(o, str(tmp_path))
+    assert ds["runs"][0]["video"].endswith(".avi")
+    assert [a for a, _, _ in ds["runs"][0]["labels"]][-1] == "put down"
+    o.width = 63
+    ok, why = o.check()
+    assert not ok and "width" in why
+    with pytest.raises(ValueError, match="width"):
+        artis.generate_task(o, str(tmp_path))
