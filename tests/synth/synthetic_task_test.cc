@@ -386,6 +386,16 @@ TEST(GenerateTaskDataset, WritesTheDatasetFormat) {
   }
 }
 
+TEST(GenerateTaskDataset, RegeneratingReplacesOldRuns) {
+  SyntheticTaskOptions o = Tiny("lack_side");
+  o.runs = 3;
+  const std::string root = test::TempDir();
+  GenerateTaskDataset(o, root, false);
+  o.runs = 1;
+  const SyntheticDataset ds = GenerateTaskDataset(o, root, false);
+  EXPECT_EQ(io::LoadTaskDataset(ds.dir).runs.size(), 1u);
+}
+
 TEST(GenerateTaskDataset, MjpgWritesAvi) {
   SyntheticTaskOptions o = Tiny("lack_side");
   o.runs = 1;

@@ -1,6 +1,7 @@
 #include "artis/synth/synthetic_task.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -1347,6 +1348,19 @@ SyntheticDataset GenerateTaskDataset(const SyntheticTaskOptions& options,
       "# actions of the synthetic task " + task.name + " in reference order\n";
   for (const auto& a : ds.actions) actions_txt += a + "\n";
   WriteStringAtomically(dir / "actions.txt", actions_txt);
+  if (fs::exists(dir / "synth.json")) {
+    // A folder this generator wrote before: remove its runs, so that a run
+    // left from an earlier, larger --runs does not join the new dataset.
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const std::string n = e.path().filename().string();
+      const bool run_file = n.size() > 5 && n.compare(0, 3, "run") == 0 &&
+                            std::isdigit(static_cast<unsigned char>(n[3])) &&
+                            (n.find(".mp4") != std::string::npos ||
+                             n.find(".avi") != std::string::npos ||
+                             n.find(".csv") != std::string::npos);
+      if (run_file && e.is_regular_file()) fs::remove(e.path(), ec);
+    }
+  }
 
   std::vector<SyntheticRunPlan> plans;
   int64_t total = 0;
