@@ -27,6 +27,7 @@ constexpr double kBenchW = 16.0;  // bench units seen by the camera
 constexpr double kBenchH = 9.0;
 constexpr double kUpperArm = 5.2;
 constexpr double kForearm = 5.2;
+constexpr int kNoisePad = 64;  // extra rows/columns of the noise fields
 
 // ---- random streams -------------------------------------------------------
 
@@ -476,6 +477,10 @@ struct SyntheticTaskRenderer::Impl {
   std::vector<PartImage> parts;
   cv::Mat background;              // bench with lighting gradient, frame size
   std::vector<SceneState> states;  // before each position; back() = final
+  // Sensor noise: two Gaussian fields a little larger than the frame; each
+  // frame adds a window at a random offset (drawing fresh Gaussian noise for
+  // every 1080p frame would cost more than the rest of the rendering).
+  std::vector<cv::Mat> noise_bank;
 
   cv::Point2f Px(Vec w) const {
     return cv::Point2f(static_cast<float>(origin.x + s * w.x),
@@ -712,6 +717,17 @@ SyntheticTaskRenderer::SyntheticTaskRenderer(
     im.background.convertTo(bf, CV_32FC3);
     bf = bf.mul(gradient);
     bf.convertTo(im.background, CV_8UC3);
+  }
+
+  if (person.noise > 0) {
+    cv::RNG nrng(static_cast<uint64_t>(options_.seed) << 32 |
+                 static_cast<uint32_t>(plan_.run * 7919 + 17));
+    for (int k = 0; k < 2; ++k) {
+      cv::Mat n(
+          options_.height + kNoisePad, options_.width + kNoisePad, CV_16SC3);
+      nrng.fill(n, cv::RNG::NORMAL, 0, person.noise);
+      im.noise_bank.push_back(n);
+    }
   }
 
   // Scene state before each step position.
@@ -1301,14 +1317,12 @@ void SyntheticTaskRenderer::Render(int position,
                           person.gain * person.tint[1],
                           person.gain * person.tint[2]),
                *image);
-  if (noise && person.noise > 0) {
-    cv::RNG cvrng(static_cast<uint64_t>(frng()) << 32 | frng());
-    cv::Mat n(image->size(), CV_16SC3);
-    cvrng.fill(n, cv::RNG::NORMAL, 0, person.noise);
-    cv::Mat f16;
-    image->convertTo(f16, CV_16SC3);
-    f16 += n;
-    f16.convertTo(*image, CV_8UC3);
+  if (noise && !im.noise_bank.empty()) {
+    const cv::Mat& bank = im.noise_bank[frng() % im.noise_bank.size()];
+    const int dx = static_cast<int>(frng() % kNoisePad);
+    const int dy = static_cast<int>(frng() % kNoisePad);
+    const cv::Mat n = bank(cv::Rect(dx, dy, image->cols, image->rows));
+    cv::add(*image, n, *image, cv::noArray(), CV_8U);  // saturating
   }
 }
 
