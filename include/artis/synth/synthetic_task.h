@@ -214,9 +214,10 @@ struct SyntheticDataset {
 
 /// Renders and writes `options.runs` runs into `<out_dir>/<task>/` (created),
 /// one frame at a time, every file atomically. In a folder this generator
-/// wrote before (it has synth.json) the old `runNN.*` files are removed first. Throws std::invalid_argument on
-/// bad options and artis::IoError when a file cannot be written or a written
-/// video does not read back with the expected frame count.
+/// wrote before (it has synth.json) the old `runNN.*` files are removed first.
+/// Throws std::invalid_argument on bad options and artis::IoError when a file
+/// cannot be written or a written video does not read back with the expected
+/// frame count.
 SyntheticDataset GenerateTaskDataset(const SyntheticTaskOptions& options,
                                      const std::string& out_dir,
                                      bool progress = true);
