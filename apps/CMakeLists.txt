@@ -26,7 +26,8 @@ foreach(cmd ${present_commands})
   string(SUBSTRING ${cmd} 1 -1 rest)
   set(ARTIS_COMMAND_FUNCTION Run${first}${rest})
   configure_file(app_main.cc.in ${CMAKE_CURRENT_BINARY_DIR}/artis_${cmd}_main.cc @ONLY)
-  # Target artis_<cmd>_app (artis_<module> names the module libraries), file artis_<cmd>.
+  # Target artis_<cmd>_app (the library module artis_<cmd> has the plain
+  # name), executable file artis_<cmd>.
   artis_add_app(NAME artis_${cmd}_app SRCS ${CMAKE_CURRENT_BINARY_DIR}/artis_${cmd}_main.cc
                 LINK artis_apps)
   set_target_properties(artis_${cmd}_app PROPERTIES OUTPUT_NAME artis_${cmd})

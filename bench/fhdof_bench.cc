@@ -134,8 +134,7 @@ void Run(const std::string& video, const Setting& s, int max_frames) {
   cv::Mat frame, magnitude;
   artis::features::FhdofPreparedFrame prepared;
   std::vector<cv::KeyPoint> keypoints;
-  std::vector<float> histogram(static_cast<size_t>(fo.grid_cols) *
-                               fo.grid_rows);
+  cv::Mat histogram;
   Stage decode, prepare, detect, flow;
   int n = 0;
   while (true) {
@@ -148,16 +147,13 @@ void Run(const std::string& video, const Setting& s, int max_frames) {
     prepare.Stop();
     detect.Start();
     detector->Detect(prepared.detection_gray, &keypoints);
-    artis::features::CountKeypointsPerCell(keypoints,
-                                           prepared.detection_gray.size(),
-                                           fo.grid_cols,
-                                           fo.grid_rows,
-                                           histogram.data());
+    artis::features::ComputeFeatureHistogram(
+        keypoints, prepared.detection_gray.size(), fo.histogram, &histogram);
     detect.Stop();
     if (n > 0) flow.Start();  // frame 0 has no flow
     dense_flow.PushPrepared(prepared.flow_gray,
                             prepared.input_width,
-                            {fo.grid_cols, fo.grid_rows},
+                            {fo.histogram.grid_cols, fo.histogram.grid_rows},
                             &magnitude);
     if (n > 0) flow.Stop();
     ++n;
@@ -247,7 +243,8 @@ int main(int argc, char** argv) {
     settings.push_back(
         {"default, grid area resize", R"({"grid_resize": "area"})"});
     settings.push_back(
-        {"default, detection native 1920", R"({"detection_width": 0})"});
+        {"default, detection at 1920x1080",
+         R"({"working_width": 1920, "working_height": 1080, "patch_size": 30})"});
   }
   for (const auto& s : settings) {
     // The paper setting is slow: a few frames are enough.

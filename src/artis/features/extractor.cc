@@ -85,10 +85,12 @@ Json FhdofToJson(const FhdofOptions& o) {
   j["n_octave_layers"] = o.detector.n_octave_layers;
   j["fast_threshold"] = o.detector.fast_threshold;
   j["max_keypoints"] = o.detector.max_keypoints;
-  j["grid_cols"] = o.grid_cols;
-  j["grid_rows"] = o.grid_rows;
-  j["detection_width"] = o.detection_width;
-  j["detection_height"] = o.detection_height;
+  j["grid_cols"] = o.histogram.grid_cols;
+  j["grid_rows"] = o.histogram.grid_rows;
+  j["working_width"] = o.histogram.working_width;
+  j["working_height"] = o.histogram.working_height;
+  j["patch_size"] = o.histogram.patch_size;
+  j["normalize_histogram"] = o.histogram.normalize;
   j["flow"] = FlowAlgorithmToString(o.flow.algorithm);
   j["flow_width"] = o.flow.width;
   j["flow_height"] = o.flow.height;
@@ -124,13 +126,17 @@ void ApplyFhdofJson(const Json& j, FhdofOptions* o) {
     } else if (k == "max_keypoints") {
       o->detector.max_keypoints = GetInt(v, k);
     } else if (k == "grid_cols") {
-      o->grid_cols = GetInt(v, k);
+      o->histogram.grid_cols = GetInt(v, k);
     } else if (k == "grid_rows") {
-      o->grid_rows = GetInt(v, k);
-    } else if (k == "detection_width") {
-      o->detection_width = GetInt(v, k);
-    } else if (k == "detection_height") {
-      o->detection_height = GetInt(v, k);
+      o->histogram.grid_rows = GetInt(v, k);
+    } else if (k == "working_width") {
+      o->histogram.working_width = GetInt(v, k);
+    } else if (k == "working_height") {
+      o->histogram.working_height = GetInt(v, k);
+    } else if (k == "patch_size") {
+      o->histogram.patch_size = GetInt(v, k);
+    } else if (k == "normalize_histogram") {
+      o->histogram.normalize = GetBool(v, k);
     } else if (k == "flow") {
       o->flow.algorithm = FlowAlgorithmFromString(GetString(v, k));
     } else if (k == "flow_width") {
@@ -185,7 +191,8 @@ class FhdofFrameExtractor : public FrameFeatureExtractor {
     return FhdofOptionsToJson(impl_.options());
   }
   cv::Size grid() const override {
-    return {impl_.options().grid_cols, impl_.options().grid_rows};
+    return {impl_.options().histogram.grid_cols,
+            impl_.options().histogram.grid_rows};
   }
 
   void Prepare(const cv::Mat& frame, PreparedFrame* prepared) const override {
