@@ -166,3 +166,13 @@ def test_extract_shared_sample_video(shared):
     assert np.isfinite(x).all() and x.max() > 0
     assert (meta["frame_width"], meta["frame_height"]) == (640, 480)
     assert meta["fps"] == pytest.approx(29.97, abs=0.01)
+
+
+def test_extract_seqslam(square_video):
+    if "seqslam" not in artis.feature_methods():
+        pytest.skip("seqslam descriptor not in this build yet")
+    x, meta = artis.extract_features(str(square_video), method="seqslam")
+    assert x.shape == (8, 64 * 32) and meta["method"] == "seqslam"
+    assert (meta["grid_cols"], meta["grid_rows"]) == (64, 32)
+    x2, _ = artis.extract_features(str(square_video), method="seqslam", width=32, height=16)
+    assert x2.shape == (8, 512)

@@ -9,6 +9,10 @@
 #include <opencv2/videoio.hpp>
 
 #include "artis/util/check.h"
+#if __has_include("artis/features/seqslam_descriptor.h")
+#include "artis/features/seqslam_descriptor.h"
+#define ARTIS_TEST_SEQSLAM 1
+#endif
 #include "test_util/test_util.h"
 
 namespace artis::features {
@@ -156,6 +160,30 @@ TEST(Extractor, RegistryAcceptsLaterModules) {
   ASSERT_EQ(row.size(), 1);
   EXPECT_FLOAT_EQ(row[0], 7.0f);
 }
+
+#ifdef ARTIS_TEST_SEQSLAM
+// "seqslam" wraps ComputeSeqslamDescriptor with options from JSON.
+TEST(Extractor, SeqslamMethod) {
+  ExtractorOptions o;
+  o.method = "seqslam";
+  auto e = FrameFeatureExtractor::Create(o);
+  EXPECT_EQ(e->dim(), 64 * 32);
+  EXPECT_EQ(e->grid(), cv::Size(64, 32));
+  cv::Mat frame(96, 160, CV_8UC3);
+  cv::RNG(3).fill(frame, cv::RNG::UNIFORM, 0, 256);
+  Eigen::RowVectorXf expected;
+  ComputeSeqslamDescriptor(frame, SeqslamDescriptorOptions(), &expected);
+  EXPECT_EQ(e->Push(frame), expected);
+  ApplyOptionsJson(R"({"width": 32, "height": 16, "resize": "lanczos"})", &o);
+  auto small = FrameFeatureExtractor::Create(o);
+  EXPECT_EQ(small->dim(), 32 * 16);
+  EXPECT_EQ(nlohmann::json::parse(small->OptionsJson())["resize"], "lanczos");
+  ExtractorOptions bad;
+  bad.method = "seqslam";
+  ApplyOptionsJson(R"({"widht": 3})", &bad);
+  EXPECT_THROW(FrameFeatureExtractor::Create(bad), std::invalid_argument);
+}
+#endif
 
 TEST(Extractor, StreamingMatchesFrameByFrameThreadedOrNot) {
   const std::string path = WriteTestVideo(test::TempDir() + "/square.avi", 12);
