@@ -10,10 +10,12 @@
 // Departures from the paper, each an option:
 //  * `width`/`height`: the flow is computed at a working size. The paper's
 //    setting is full resolution (width = height = 0). The default 320 px wide
-//    (320x180 for 16:9 input) is a measured departure: Farnebäck at
-//    1920x1080 costs ~457 ms a frame on the 2-core reference machine, at
-//    320x180 a few ms, and the 64x36 grid the result is resampled to is
-//    coarser than either (see bench/fhdof_bench.cc for figures).
+//    (320x180 for 16:9 input) is a measured departure: on the 2-core
+//    machine Farnebäck at 1920x1080 costs ~457 ms a frame (~550 CPU-ms in
+//    bench/fhdof_bench), at 320x180 ~12 CPU-ms, 480x270 ~31, 640x360 ~44;
+//    only 320 wide leaves room for >= 30 fps FHDOF with SURF detection
+//    (~13 CPU-ms at 960x540) and 1080p decoding (~5 CPU-ms) on 2 cores. The
+//    64x36 grid the magnitude is resampled to is coarser than any of these.
 //  * `magnitude_in_source_pixels`: with a reduced working size the magnitude is
 //    scaled back to pixels of the input frame, so that descriptors stay
 //    comparable to the paper-faithful setting (on by default; a no-op at full
