@@ -1,0 +1,4 @@
+artis_add_library(NAME similarity
+  SRCS difference_matrix.cc contrast_enhancement.cc
+  PUBLIC_LINK artis::util
+  PRIVATE_LINK OpenMP::OpenMP_CXX)
