@@ -1,0 +1,1 @@
+artis_add_test(MODULE features NAME seqslam_descriptor LINK opencv_imgproc)

@@ -1,0 +1,2 @@
+artis_add_test(MODULE matching NAME seqslam_search)
+artis_add_test(MODULE matching NAME seqslam_baseline LINK opencv_imgcodecs)

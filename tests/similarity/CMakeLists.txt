@@ -1,0 +1,2 @@
+artis_add_test(MODULE similarity NAME difference_matrix)
+artis_add_test(MODULE similarity NAME contrast_enhancement)

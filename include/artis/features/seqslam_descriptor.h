@@ -2,23 +2,26 @@
 
 // The SeqSLAM baseline descriptor (Milford & Wyeth 2012, as OpenSeqSLAM's
 // doPreprocessing.m / patchNormalize.m compute it): gray, down-sampled to
-// 64 x 32, every whole 8 x 8 patch P replaced by 127 + round((P - mean P) / std P)
-// (std with N - 1), with uint8 semantics: results saturate to 0..255 and a
+// 64 x 32, every whole 8 x 8 patch P replaced by 127 + round((P - mean P) / std
+// P) (std with N - 1), with uint8 semantics: results saturate to 0..255 and a
 // constant patch (NaN in Matlab) is stored as 0. The flattened image is the
 // descriptor (row-major, height x width values; SAD does not depend on the
 // order).
 //
 // Departures from OpenSeqSLAM, all options:
-//  * Gray: cv::cvtColor BGR2GRAY (weights 0.299/0.587/0.114) instead of Matlab's
+//  * Gray: cv::cvtColor BGR2GRAY (weights 0.299/0.587/0.114) instead of
+//  Matlab's
 //    rgb2gray (0.2989/0.5870/0.1140); with `round_gray` (default, = Matlab's
 //    uint8 result) an integer value can differ by one where the weighted sum
 //    falls next to .5. `round_gray = false` keeps float gray (the Python port
 //    behind ../shared/reference/seqslam/openseqslam_nordland_every12.txt).
-//  * Resize: OpenSeqSLAM's default is DO_RESIZE = 0 (Nordland frames are 64 x 32
+//  * Resize: OpenSeqSLAM's default is DO_RESIZE = 0 (Nordland frames are 64 x
+//  32
 //    already); here frames of another size are resized with cv::INTER_AREA
 //    (default; down-sampling) or Lanczos-4 (Matlab: imresize 'lanczos3'), and
 //    frames already at the target size are left alone.
-//  * `round_output = false` gives float patch normalisation 127 + (P - mean)/std
+//  * `round_output = false` gives float patch normalisation 127 + (P -
+//  mean)/std
 //    without rounding or saturation (pySeqSLAM-like); a constant patch still
 //    gives 0.
 // Pixels outside whole patches (when width or height is not a multiple of
@@ -58,10 +61,10 @@ struct SeqslamDescriptorOptions {
 /// Number of values of one descriptor: width * height (2048 by default).
 int SeqslamDescriptorDimension(const SeqslamDescriptorOptions& options);
 
-/// Computes the descriptor of one 8-bit frame (1 channel gray, 3 channels BGR or
-/// 4 channels BGRA) into `descriptor` (resized to 1 x dimension).
-/// Throws std::invalid_argument for an empty image, another depth or channel
-/// count, or bad options.
+/// Computes the descriptor of one 8-bit frame (1 channel gray, 3 channels BGR
+/// or 4 channels BGRA) into `descriptor` (resized to 1 x dimension). Throws
+/// std::invalid_argument for an empty image, another depth or channel count, or
+/// bad options.
 void ComputeSeqslamDescriptor(const cv::Mat& image,
                               const SeqslamDescriptorOptions& options,
                               Eigen::RowVectorXf* descriptor);

@@ -13,8 +13,8 @@
 // c0 = N − ds (kTrailing: the trajectory ends at N; causal). A trajectory that
 // leaves the reference (s + ⌊ds·v⌋ >= m) scores +inf (OpenSeqSLAM's extra inf
 // row). Velocities are vmin, vmin + vstep, … <= vmax (+1e-9), so the defaults
-// give OpenSeqSLAM's {0.8, 0.9, 1.0, 1.1, 1.2} = (vmin·ds : vmax·ds) / ds; offsets
-// ⌊k·v⌋ are computed with a 1e-9 tolerance so that 5 × 1.2 gives 6.
+// give OpenSeqSLAM's {0.8, 0.9, 1.0, 1.1, 1.2} = (vmin·ds : vmax·ds) / ds;
+// offsets ⌊k·v⌋ are computed with a 1e-9 tolerance so that 5 × 1.2 gives 6.
 //
 // Uniqueness: s* = argmin S (first on ties; NaN cells never win); the second
 // best S₂ is the minimum outside the rows [s* − Rwindow/2, s* + Rwindow/2]
@@ -44,7 +44,8 @@ enum class TrajectoryPlacement {
   kTrailing,  ///< Columns N − ds … N (causal; the paper's T − ds … T).
 };
 
-/// Parses "centred" (or "centered") / "trailing"; throws std::invalid_argument otherwise.
+/// Parses "centred" (or "centered") / "trailing"; throws std::invalid_argument
+/// otherwise.
 TrajectoryPlacement TrajectoryPlacementFromString(const std::string& name);
 std::string TrajectoryPlacementToString(TrajectoryPlacement placement);
 
@@ -62,7 +63,8 @@ struct SeqslamSearchOptions {
   /// best (OpenSeqSLAM Rwindow = 10).
   int rwindow = 10;
   /// true: exclude [s* − rwindow/2, s* + rwindow/2] (Matlab); false: exclude
-  /// [s* − rwindow/2, s* + rwindow/2) (pySeqSLAM and the reference Python port).
+  /// [s* − rwindow/2, s* + rwindow/2) (pySeqSLAM and the reference Python
+  /// port).
   bool exclusion_end_inclusive = true;
   /// Accept a match when ratio <= max_ratio. OpenSeqSLAM's demo.m uses 0.9 for
   /// place recognition; for action matching every observed frame is expected to

@@ -10,9 +10,11 @@
 // Matlab's std. The half width is h = window / 2 (integer division), so that
 // window = 10 spans rows i − 5 … i + 5 (11 rows), exactly OpenSeqSLAM's
 // a = max(1, i − R/2), b = min(m, i + R/2). Modes:
-//  * kSquare (the paper; default): W = rows i − h … i + h × columns j − h … j + h
-//    ((2h + 1)² cells; the paper's "squared patches"). O(m·n) whatever the window
-//    (running box sums in double over mean-centred values), O(m) extra memory.
+//  * kSquare (the paper; default): W = rows i − h … i + h × columns j − h … j +
+//  h
+//    ((2h + 1)² cells; the paper's "squared patches"). O(m·n) whatever the
+//    window (running box sums in double over mean-centred values), O(m) extra
+//    memory.
 //  * kSquareCausal: the same rows, but only past columns j − 2h … j (the same
 //    width 2h + 1), so that column j never depends on later observation frames
 //    (for the on-line matcher).
@@ -35,7 +37,8 @@ namespace artis::similarity {
 
 enum class ContrastMode {
   kSquare,        ///< (2h+1) x (2h+1) window centred on (i, j) (the paper).
-  kSquareCausal,  ///< Centred along the reference, past-only along the observation.
+  kSquareCausal,  ///< Centred along the reference, past-only along the
+                  ///< observation.
   kReference1d,   ///< 1-D window along the reference axis (OpenSeqSLAM).
 };
 

@@ -38,7 +38,8 @@ enum class DifferenceMetric {
 
 enum class DifferenceNormalisation {
   kDimension,       ///< Divide by the descriptor dimension d (default).
-  kReferenceCount,  ///< Divide by the number of reference frames m (OpenSeqSLAM).
+  kReferenceCount,  ///< Divide by the number of reference frames m
+                    ///< (OpenSeqSLAM).
   kNone,            ///< No division.
 };
 
@@ -46,8 +47,10 @@ enum class DifferenceNormalisation {
 /// throws std::invalid_argument listing the valid names otherwise.
 DifferenceMetric DifferenceMetricFromString(const std::string& name);
 std::string DifferenceMetricToString(DifferenceMetric metric);
-DifferenceNormalisation DifferenceNormalisationFromString(const std::string& name);
-std::string DifferenceNormalisationToString(DifferenceNormalisation normalisation);
+DifferenceNormalisation DifferenceNormalisationFromString(
+    const std::string& name);
+std::string DifferenceNormalisationToString(
+    DifferenceNormalisation normalisation);
 
 struct DifferenceMatrixOptions {
   /// Per-pair difference: the paper's SSD by default.
@@ -74,10 +77,11 @@ void ComputeDifferenceMatrix(const Descriptors& reference,
 /// Computes one observation column (m values) of the difference matrix into
 /// `column` (resized to m): the building block of the on-line matcher, which
 /// keeps its own ring buffer. Same checks as ComputeDifferenceMatrix.
-void ComputeDifferenceColumn(const Descriptors& reference,
-                             const Eigen::Ref<const Eigen::RowVectorXf>& observation,
-                             const DifferenceMatrixOptions& options,
-                             Eigen::VectorXf* column);
+void ComputeDifferenceColumn(
+    const Descriptors& reference,
+    const Eigen::Ref<const Eigen::RowVectorXf>& observation,
+    const DifferenceMatrixOptions& options,
+    Eigen::VectorXf* column);
 
 /// Appends one observation column to `difference` (m x n → m x (n + 1)) for the
 /// on-line matcher. `observation` has d values. With kReferenceCount the
@@ -85,9 +89,10 @@ void ComputeDifferenceColumn(const Descriptors& reference,
 /// have m rows or be 0 x 0. Same checks as ComputeDifferenceMatrix. Costs a
 /// copy of `difference` (conservativeResize); a real-time loop should use
 /// ComputeDifferenceColumn into preallocated storage.
-void AppendDifferenceColumn(const Descriptors& reference,
-                            const Eigen::Ref<const Eigen::RowVectorXf>& observation,
-                            const DifferenceMatrixOptions& options,
-                            MatrixXf* difference);
+void AppendDifferenceColumn(
+    const Descriptors& reference,
+    const Eigen::Ref<const Eigen::RowVectorXf>& observation,
+    const DifferenceMatrixOptions& options,
+    MatrixXf* difference);
 
 }  // namespace artis::similarity

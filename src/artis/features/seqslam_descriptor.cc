@@ -26,19 +26,22 @@ int SeqslamDescriptorDimension(const SeqslamDescriptorOptions& options) {
 namespace {
 
 // Gray image as CV_32F (integer-valued when round_gray).
-cv::Mat GrayFloat(const cv::Mat& image, const SeqslamDescriptorOptions& options) {
+cv::Mat GrayFloat(const cv::Mat& image,
+                  const SeqslamDescriptorOptions& options) {
   cv::Mat gray;
   const int channels = image.channels();
   if (channels == 1) {
     image.convertTo(gray, CV_32F);
   } else if (options.round_gray) {
     cv::Mat g8;
-    cv::cvtColor(image, g8, channels == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
+    cv::cvtColor(
+        image, g8, channels == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
     g8.convertTo(gray, CV_32F);
   } else {
     cv::Mat f;
     image.convertTo(f, CV_32F);
-    cv::cvtColor(f, gray, channels == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
+    cv::cvtColor(
+        f, gray, channels == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
   }
   if (gray.cols != options.width || gray.rows != options.height) {
     cv::Mat resized;
@@ -47,7 +50,8 @@ cv::Mat GrayFloat(const cv::Mat& image, const SeqslamDescriptorOptions& options)
                cv::Size(options.width, options.height),
                0,
                0,
-               options.resize == SeqslamResize::kArea ? cv::INTER_AREA : cv::INTER_LANCZOS4);
+               options.resize == SeqslamResize::kArea ? cv::INTER_AREA
+                                                      : cv::INTER_LANCZOS4);
     gray = resized;
     if (options.round_gray) {
       // Matlab's imresize of a uint8 image returns uint8.
@@ -69,12 +73,14 @@ void ComputeSeqslamDescriptor(const cv::Mat& image,
                               float* out) {
   ThrowIfInvalid(options, "SeqslamDescriptorOptions");
   ARTIS_THROW_CHECK(!image.empty(), "ComputeSeqslamDescriptor: empty image");
-  ARTIS_THROW_CHECK(image.depth() == CV_8U,
-                    "ComputeSeqslamDescriptor: expected an 8-bit image, got OpenCV depth "
-                        << image.depth());
-  ARTIS_THROW_CHECK(image.channels() == 1 || image.channels() == 3 || image.channels() == 4,
-                    "ComputeSeqslamDescriptor: expected 1, 3 or 4 channels, got "
-                        << image.channels());
+  ARTIS_THROW_CHECK(
+      image.depth() == CV_8U,
+      "ComputeSeqslamDescriptor: expected an 8-bit image, got OpenCV depth "
+          << image.depth());
+  ARTIS_THROW_CHECK(
+      image.channels() == 1 || image.channels() == 3 || image.channels() == 4,
+      "ComputeSeqslamDescriptor: expected 1, 3 or 4 channels, got "
+          << image.channels());
   ARTIS_THROW_CHECK(out != nullptr, "ComputeSeqslamDescriptor: null output");
   const cv::Mat gray = GrayFloat(image, options);
   const int w = options.width;
@@ -89,7 +95,8 @@ void ComputeSeqslamDescriptor(const cv::Mat& image,
     for (int pc = 0; pc + s <= w; pc += s) {
       double sum = 0.0;
       for (int r = pr; r < pr + s; ++r)
-        for (int c = pc; c < pc + s; ++c) sum += out[static_cast<size_t>(r) * w + c];
+        for (int c = pc; c < pc + s; ++c)
+          sum += out[static_cast<size_t>(r) * w + c];
       const double mean = sum / n;
       double ss = 0.0;
       for (int r = pr; r < pr + s; ++r) {
@@ -108,7 +115,8 @@ void ComputeSeqslamDescriptor(const cv::Mat& image,
           }
           const double z = (v - mean) / std;
           if (options.round_output) {
-            v = static_cast<float>(std::min(255.0, std::max(0.0, 127.0 + std::round(z))));
+            v = static_cast<float>(
+                std::min(255.0, std::max(0.0, 127.0 + std::round(z))));
           } else {
             v = static_cast<float>(127.0 + z);
           }
@@ -121,7 +129,8 @@ void ComputeSeqslamDescriptor(const cv::Mat& image,
 void ComputeSeqslamDescriptor(const cv::Mat& image,
                               const SeqslamDescriptorOptions& options,
                               Eigen::RowVectorXf* descriptor) {
-  ARTIS_THROW_CHECK(descriptor != nullptr, "ComputeSeqslamDescriptor: null output");
+  ARTIS_THROW_CHECK(descriptor != nullptr,
+                    "ComputeSeqslamDescriptor: null output");
   ThrowIfInvalid(options, "SeqslamDescriptorOptions");
   descriptor->resize(SeqslamDescriptorDimension(options));
   ComputeSeqslamDescriptor(image, options, descriptor->data());

@@ -4,14 +4,16 @@
 
 namespace artis::matching {
 
-similarity::DifferenceMatrixOptions SeqslamBaselineOptions::DefaultDifference() {
+similarity::DifferenceMatrixOptions
+SeqslamBaselineOptions::DefaultDifference() {
   similarity::DifferenceMatrixOptions o;
   o.metric = similarity::DifferenceMetric::kSad;
   o.normalisation = similarity::DifferenceNormalisation::kReferenceCount;
   return o;
 }
 
-similarity::ContrastEnhancementOptions SeqslamBaselineOptions::DefaultEnhancement() {
+similarity::ContrastEnhancementOptions
+SeqslamBaselineOptions::DefaultEnhancement() {
   similarity::ContrastEnhancementOptions o;
   o.mode = similarity::ContrastMode::kReference1d;
   o.window = 10;
@@ -20,8 +22,8 @@ similarity::ContrastEnhancementOptions SeqslamBaselineOptions::DefaultEnhancemen
 }
 
 bool SeqslamBaselineOptions::Check(std::string* why) const {
-  return descriptor.Check(why) && difference.Check(why) && enhancement.Check(why) &&
-         search.Check(why);
+  return descriptor.Check(why) && difference.Check(why) &&
+         enhancement.Check(why) && search.Check(why);
 }
 
 void MatchSeqslamBaseline(const Descriptors& reference,
@@ -32,7 +34,8 @@ void MatchSeqslamBaseline(const Descriptors& reference,
   ThrowIfInvalid(options, "SeqslamBaselineOptions");
   ARTIS_THROW_CHECK(matches != nullptr, "MatchSeqslamBaseline: null output");
   MatrixXf difference;
-  similarity::ComputeDifferenceMatrix(reference, observation, options.difference, &difference);
+  similarity::ComputeDifferenceMatrix(
+      reference, observation, options.difference, &difference);
   MatrixXf local;
   MatrixXf* dd = enhanced != nullptr ? enhanced : &local;
   similarity::EnhanceContrast(difference, options.enhancement, dd);

@@ -11,7 +11,8 @@
 namespace artis::matching {
 
 TrajectoryPlacement TrajectoryPlacementFromString(const std::string& name) {
-  if (name == "centred" || name == "centered") return TrajectoryPlacement::kCentred;
+  if (name == "centred" || name == "centered")
+    return TrajectoryPlacement::kCentred;
   if (name == "trailing") return TrajectoryPlacement::kTrailing;
   throw std::invalid_argument("Unknown trajectory placement \"" + name +
                               "\"; valid: \"centred\", \"trailing\"");
@@ -23,13 +24,16 @@ std::string TrajectoryPlacementToString(TrajectoryPlacement placement) {
 
 bool SeqslamSearchOptions::Check(std::string* why) const {
   ARTIS_CHECK_OPTION_GE(ds, 1);
-  ARTIS_CHECK_OPTION(placement != TrajectoryPlacement::kCentred || ds % 2 == 0,
-                     ds,
-                     "must be even for centred placement (OpenSeqSLAM forces it even)");
+  ARTIS_CHECK_OPTION(
+      placement != TrajectoryPlacement::kCentred || ds % 2 == 0,
+      ds,
+      "must be even for centred placement (OpenSeqSLAM forces it even)");
   ARTIS_CHECK_OPTION_GE(vmin, 0.0);
   ARTIS_CHECK_OPTION_GE(vmax, vmin);
   ARTIS_CHECK_OPTION_GT(vstep, 0.0);
-  ARTIS_CHECK_OPTION((vmax - vmin) / vstep <= 1000.0, vstep, "gives more than 1000 velocities");
+  ARTIS_CHECK_OPTION((vmax - vmin) / vstep <= 1000.0,
+                     vstep,
+                     "gives more than 1000 velocities");
   ARTIS_CHECK_OPTION_GE(rwindow, 0);
   ARTIS_CHECK_OPTION_GE(max_ratio, 0.0);
   ARTIS_CHECK_OPTION_GE(num_threads, 0);
@@ -38,7 +42,8 @@ bool SeqslamSearchOptions::Check(std::string* why) const {
 
 std::vector<double> SeqslamSearchOptions::Velocities() const {
   std::vector<double> v;
-  const int count = static_cast<int>(std::floor((vmax - vmin) / vstep + 1e-9)) + 1;
+  const int count =
+      static_cast<int>(std::floor((vmax - vmin) / vstep + 1e-9)) + 1;
   for (int i = 0; i < count; ++i) v.push_back(vmin + i * vstep);
   return v;
 }
@@ -60,7 +65,9 @@ struct Plan {
 Plan MakePlan(const SeqslamSearchOptions& options, Index m) {
   Plan plan;
   plan.ds = options.ds;
-  plan.lead = options.placement == TrajectoryPlacement::kCentred ? options.ds / 2 : options.ds;
+  plan.lead = options.placement == TrajectoryPlacement::kCentred
+                  ? options.ds / 2
+                  : options.ds;
   for (double v : options.Velocities()) {
     std::vector<Index> off(options.ds + 1);
     for (int k = 0; k <= options.ds; ++k) {
@@ -97,7 +104,8 @@ Match SearchFrame(const MatrixXf& D,
       for (Index s = 0; s < limit; ++s) acc[s] += c[s];
     }
 #pragma omp simd
-    for (Index s = 0; s < limit; ++s) best[s] = acc[s] < best[s] ? acc[s] : best[s];
+    for (Index s = 0; s < limit; ++s)
+      best[s] = acc[s] < best[s] ? acc[s] : best[s];
   }
   Index s_best = -1;
   float v_best = kInf;
@@ -113,10 +121,12 @@ Match SearchFrame(const MatrixXf& D,
   }
   const Index h = options.rwindow / 2;
   const Index lo = std::max<Index>(0, s_best - h);
-  const Index hi = std::min(m - 1, options.exclusion_end_inclusive ? s_best + h : s_best + h - 1);
+  const Index hi = std::min(
+      m - 1, options.exclusion_end_inclusive ? s_best + h : s_best + h - 1);
   float second = kInf;
   for (Index s = 0; s < lo; ++s) second = best[s] < second ? best[s] : second;
-  for (Index s = hi + 1; s < m; ++s) second = best[s] < second ? best[s] : second;
+  for (Index s = hi + 1; s < m; ++s)
+    second = best[s] < second ? best[s] : second;
   match.score = v_best;
   match.ratio = std::isinf(second) ? 0.0f : v_best / second;
 
@@ -129,7 +139,8 @@ Match SearchFrame(const MatrixXf& D,
     for (size_t v = 0; v < plan.offsets.size(); ++v) {
       if (s_best >= plan.limit[v]) continue;
       float sum = 0.0f;
-      for (int k = 0; k <= plan.ds; ++k) sum += D(s_best + plan.offsets[v][k], c0 + k);
+      for (int k = 0; k <= plan.ds; ++k)
+        sum += D(s_best + plan.offsets[v][k], c0 + k);
       if (sum < vb) {
         vb = sum;
         ref = s_best + plan.offsets[v][plan.lead];
@@ -142,8 +153,8 @@ Match SearchFrame(const MatrixXf& D,
 
 void CheckMatrix(const MatrixXf& D) {
   ARTIS_THROW_CHECK(D.rows() > 0 && D.cols() > 0,
-                    "SeqslamSearch: empty difference matrix (" << D.rows() << " x " << D.cols()
-                                                               << ")");
+                    "SeqslamSearch: empty difference matrix ("
+                        << D.rows() << " x " << D.cols() << ")");
 }
 
 }  // namespace
@@ -158,13 +169,15 @@ void SeqslamSearch(const MatrixXf& difference,
   const Index n = difference.cols();
   const Plan plan = MakePlan(options, m);
   matches->assign(n, Match{});
-  const int threads = options.num_threads > 0 ? options.num_threads : omp_get_max_threads();
+  const int threads =
+      options.num_threads > 0 ? options.num_threads : omp_get_max_threads();
 #pragma omp parallel num_threads(threads)
   {
     std::vector<float> acc(m), best(m);
 #pragma omp for schedule(dynamic, 16)
     for (Index N = 0; N < n; ++N) {
-      (*matches)[N] = SearchFrame(difference, options, plan, N, acc.data(), best.data());
+      (*matches)[N] =
+          SearchFrame(difference, options, plan, N, acc.data(), best.data());
     }
   }
 }
@@ -175,11 +188,13 @@ Match SeqslamSearchFrame(const MatrixXf& difference,
   ThrowIfInvalid(options, "SeqslamSearchOptions");
   CheckMatrix(difference);
   ARTIS_THROW_CHECK(obs_frame >= 0 && obs_frame < difference.cols(),
-                    "SeqslamSearchFrame: obs_frame " << obs_frame << " outside 0.."
+                    "SeqslamSearchFrame: obs_frame " << obs_frame
+                                                     << " outside 0.."
                                                      << difference.cols() - 1);
   const Plan plan = MakePlan(options, difference.rows());
   std::vector<float> acc(difference.rows()), best(difference.rows());
-  return SearchFrame(difference, options, plan, obs_frame, acc.data(), best.data());
+  return SearchFrame(
+      difference, options, plan, obs_frame, acc.data(), best.data());
 }
 
 }  // namespace artis::matching

@@ -15,8 +15,9 @@ ContrastMode ContrastModeFromString(const std::string& name) {
   if (name == "square") return ContrastMode::kSquare;
   if (name == "square_causal") return ContrastMode::kSquareCausal;
   if (name == "reference_1d") return ContrastMode::kReference1d;
-  throw std::invalid_argument("Unknown contrast enhancement mode \"" + name +
-                              "\"; valid: \"square\", \"square_causal\", \"reference_1d\"");
+  throw std::invalid_argument(
+      "Unknown contrast enhancement mode \"" + name +
+      "\"; valid: \"square\", \"square_causal\", \"reference_1d\"");
 }
 
 std::string ContrastModeToString(ContrastMode mode) {
@@ -43,7 +44,8 @@ namespace {
 using Index = Eigen::Index;
 
 // Sliding vertical window sums of x = S(., col) − c over rows i − h … i + h.
-void VerticalSums(const float* s, Index m, Index h, double c, double* v1, double* v2) {
+void VerticalSums(
+    const float* s, Index m, Index h, double c, double* v1, double* v2) {
   double s1 = 0.0, s2 = 0.0;
   for (Index r = 0; r <= std::min(h, m - 1); ++r) {
     const double x = s[r] - c;
@@ -80,7 +82,9 @@ void EnhanceSquare(const MatrixXf& S,
   constexpr Index kChunk = 128;
   const Index chunks = (n + kChunk - 1) / kChunk;
   // Column window [lo(j), hi(j)].
-  auto lo = [&](Index j) { return std::max<Index>(0, causal ? j - 2 * h : j - h); };
+  auto lo = [&](Index j) {
+    return std::max<Index>(0, causal ? j - 2 * h : j - h);
+  };
   auto hi = [&](Index j) { return causal ? j : std::min(n - 1, j + h); };
 #pragma omp parallel num_threads(threads)
   {
@@ -103,7 +107,8 @@ void EnhanceSquare(const MatrixXf& S,
         const float* sj = S.col(j).data();
         float* oj = out->col(j).data();
         for (Index i = 0; i < m; ++i) {
-          const double nrows = static_cast<double>(std::min(m - 1, i + h) - std::max<Index>(0, i - h) + 1);
+          const double nrows = static_cast<double>(
+              std::min(m - 1, i + h) - std::max<Index>(0, i - h) + 1);
           const double cnt = nrows * ncols;
           double value = 0.0;
           if (cnt >= 2.0) {
@@ -136,7 +141,8 @@ void EnhanceSquare(const MatrixXf& S,
 }
 
 // OpenSeqSLAM's doContrastEnhancement.m, one column at a time, two-pass.
-void EnhanceReference1d(const MatrixXf& S, Index h, double min_var, int threads, MatrixXf* out) {
+void EnhanceReference1d(
+    const MatrixXf& S, Index h, double min_var, int threads, MatrixXf* out) {
   const Index m = S.rows();
   const Index n = S.cols();
 #pragma omp parallel for schedule(static) num_threads(threads)
@@ -172,12 +178,16 @@ void EnhanceContrast(const MatrixXf& difference,
                      MatrixXf* enhanced) {
   ThrowIfInvalid(options, "ContrastEnhancementOptions");
   ARTIS_THROW_CHECK(enhanced != nullptr, "EnhanceContrast: null output");
-  ARTIS_THROW_CHECK(enhanced != &difference, "EnhanceContrast: output aliases the input");
+  ARTIS_THROW_CHECK(enhanced != &difference,
+                    "EnhanceContrast: output aliases the input");
   ARTIS_THROW_CHECK(difference.size() > 0,
-                    "EnhanceContrast: empty matrix (" << difference.rows() << " x "
-                                                      << difference.cols() << ")");
-  ARTIS_THROW_CHECK(difference.allFinite(), "EnhanceContrast: the matrix holds NaN or infinity");
-  const int threads = options.num_threads > 0 ? options.num_threads : omp_get_max_threads();
+                    "EnhanceContrast: empty matrix ("
+                        << difference.rows() << " x " << difference.cols()
+                        << ")");
+  ARTIS_THROW_CHECK(difference.allFinite(),
+                    "EnhanceContrast: the matrix holds NaN or infinity");
+  const int threads =
+      options.num_threads > 0 ? options.num_threads : omp_get_max_threads();
   // Global mean and std (double), for centring and the guard.
   const Index m = difference.rows();
   const Index n = difference.cols();
@@ -194,8 +204,10 @@ void EnhanceContrast(const MatrixXf& difference,
     const float* s = difference.col(j).data();
     for (Index i = 0; i < m; ++i) ss += (s[i] - mean) * (s[i] - mean);
   }
-  const double global_var = m * n > 1 ? ss / static_cast<double>(m * n - 1) : 0.0;
-  const double min_var = options.min_relative_std * options.min_relative_std * global_var;
+  const double global_var =
+      m * n > 1 ? ss / static_cast<double>(m * n - 1) : 0.0;
+  const double min_var =
+      options.min_relative_std * options.min_relative_std * global_var;
   const Index h = options.window / 2;
 
   enhanced->resize(m, n);

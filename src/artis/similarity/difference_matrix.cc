@@ -22,15 +22,19 @@ std::string DifferenceMetricToString(DifferenceMetric metric) {
   return metric == DifferenceMetric::kSsd ? "ssd" : "sad";
 }
 
-DifferenceNormalisation DifferenceNormalisationFromString(const std::string& name) {
+DifferenceNormalisation DifferenceNormalisationFromString(
+    const std::string& name) {
   if (name == "dimension") return DifferenceNormalisation::kDimension;
-  if (name == "reference_count") return DifferenceNormalisation::kReferenceCount;
+  if (name == "reference_count")
+    return DifferenceNormalisation::kReferenceCount;
   if (name == "none") return DifferenceNormalisation::kNone;
-  throw std::invalid_argument("Unknown difference normalisation \"" + name +
-                              "\"; valid: \"dimension\", \"reference_count\", \"none\"");
+  throw std::invalid_argument(
+      "Unknown difference normalisation \"" + name +
+      "\"; valid: \"dimension\", \"reference_count\", \"none\"");
 }
 
-std::string DifferenceNormalisationToString(DifferenceNormalisation normalisation) {
+std::string DifferenceNormalisationToString(
+    DifferenceNormalisation normalisation) {
   switch (normalisation) {
     case DifferenceNormalisation::kDimension:
       return "dimension";
@@ -60,18 +64,22 @@ void CheckInputs(const Descriptors& reference,
   ThrowIfInvalid(options, "DifferenceMatrixOptions");
   ARTIS_THROW_CHECK(reference.rows() > 0 && reference.cols() > 0,
                     "difference matrix: the reference descriptors are empty ("
-                        << reference.rows() << " x " << reference.cols() << ")");
+                        << reference.rows() << " x " << reference.cols()
+                        << ")");
   ARTIS_THROW_CHECK(n > 0 && d_obs > 0,
-                    "difference matrix: the observation descriptors are empty (" << n << " x "
-                                                                                  << d_obs << ")");
+                    "difference matrix: the observation descriptors are empty ("
+                        << n << " x " << d_obs << ")");
   ARTIS_THROW_CHECK(reference.cols() == d_obs,
                     "difference matrix: descriptor sizes differ: reference has "
-                        << reference.cols() << " values per frame, observation has " << d_obs);
-  ARTIS_THROW_CHECK(reference.allFinite(),
-                    "difference matrix: the reference descriptors hold NaN or infinity");
+                        << reference.cols()
+                        << " values per frame, observation has " << d_obs);
+  ARTIS_THROW_CHECK(
+      reference.allFinite(),
+      "difference matrix: the reference descriptors hold NaN or infinity");
   const Eigen::Map<const Eigen::ArrayXf> o(obs, n * d_obs);
-  ARTIS_THROW_CHECK(o.allFinite(),
-                    "difference matrix: the observation descriptors hold NaN or infinity");
+  ARTIS_THROW_CHECK(
+      o.allFinite(),
+      "difference matrix: the observation descriptors hold NaN or infinity");
 }
 
 double Divisor(const DifferenceMatrixOptions& options, Index m, Index d) {
@@ -102,7 +110,8 @@ std::vector<double> SquaredNorms(const float* rows, Index n, Index d) {
 // Scoped Eigen thread count (Eigen's GEMM parallelises with OpenMP).
 class EigenThreads {
  public:
-  explicit EigenThreads(int n) : previous_(Eigen::nbThreads()), changed_(n > 0) {
+  explicit EigenThreads(int n)
+      : previous_(Eigen::nbThreads()), changed_(n > 0) {
     if (changed_) Eigen::setNbThreads(n);
   }
   ~EigenThreads() {
@@ -116,7 +125,8 @@ class EigenThreads {
   bool changed_;
 };
 
-// Sum of absolute differences of four reference rows against one observation row.
+// Sum of absolute differences of four reference rows against one observation
+// row.
 inline void Sad4(const float* r0,
                  const float* r1,
                  const float* r2,
@@ -186,7 +196,8 @@ void Compute(const Descriptors& reference,
              float* out) {
   const Index m = reference.rows();
   const double divisor = Divisor(options, m, d);
-  const int threads = options.num_threads > 0 ? options.num_threads : omp_get_max_threads();
+  const int threads =
+      options.num_threads > 0 ? options.num_threads : omp_get_max_threads();
   const Index block = options.block_columns;
   if (options.metric == DifferenceMetric::kSsd) {
     const std::vector<double> rn = SquaredNorms(reference.data(), m, d);
@@ -205,7 +216,8 @@ void Compute(const Descriptors& reference,
       for (Index jj = 0; jj < bc; ++jj) {
         float* col = dst.col(jj).data();
         const float oj = static_cast<float>(on[j0 + jj]) * inv;
-        for (Index i = 0; i < m; ++i) col[i] = std::max(0.0f, col[i] + (rnf[i] + oj));
+        for (Index i = 0; i < m; ++i)
+          col[i] = std::max(0.0f, col[i] + (rnf[i] + oj));
       }
     }
   } else {
@@ -241,8 +253,13 @@ void ComputeDifferenceMatrix(const Descriptors& reference,
                              const Descriptors& observation,
                              const DifferenceMatrixOptions& options,
                              MatrixXf* difference) {
-  ARTIS_THROW_CHECK(difference != nullptr, "ComputeDifferenceMatrix: null output");
-  CheckInputs(reference, observation.data(), observation.rows(), observation.cols(), options);
+  ARTIS_THROW_CHECK(difference != nullptr,
+                    "ComputeDifferenceMatrix: null output");
+  CheckInputs(reference,
+              observation.data(),
+              observation.rows(),
+              observation.cols(),
+              options);
   difference->resize(reference.rows(), observation.rows());
   Compute(reference,
           observation.data(),
@@ -252,10 +269,11 @@ void ComputeDifferenceMatrix(const Descriptors& reference,
           difference->data());
 }
 
-void ComputeDifferenceColumn(const Descriptors& reference,
-                             const Eigen::Ref<const Eigen::RowVectorXf>& observation,
-                             const DifferenceMatrixOptions& options,
-                             Eigen::VectorXf* column) {
+void ComputeDifferenceColumn(
+    const Descriptors& reference,
+    const Eigen::Ref<const Eigen::RowVectorXf>& observation,
+    const DifferenceMatrixOptions& options,
+    Eigen::VectorXf* column) {
   ARTIS_THROW_CHECK(column != nullptr, "ComputeDifferenceColumn: null output");
   const Eigen::RowVectorXf o = observation;  // contiguous copy (d floats)
   CheckInputs(reference, o.data(), 1, o.size(), options);
@@ -263,15 +281,18 @@ void ComputeDifferenceColumn(const Descriptors& reference,
   Compute(reference, o.data(), 1, o.size(), options, column->data());
 }
 
-void AppendDifferenceColumn(const Descriptors& reference,
-                            const Eigen::Ref<const Eigen::RowVectorXf>& observation,
-                            const DifferenceMatrixOptions& options,
-                            MatrixXf* difference) {
-  ARTIS_THROW_CHECK(difference != nullptr, "AppendDifferenceColumn: null output");
-  ARTIS_THROW_CHECK(difference->size() == 0 || difference->rows() == reference.rows(),
-                    "AppendDifferenceColumn: the matrix has " << difference->rows()
-                                                              << " rows but the reference has "
-                                                              << reference.rows() << " frames");
+void AppendDifferenceColumn(
+    const Descriptors& reference,
+    const Eigen::Ref<const Eigen::RowVectorXf>& observation,
+    const DifferenceMatrixOptions& options,
+    MatrixXf* difference) {
+  ARTIS_THROW_CHECK(difference != nullptr,
+                    "AppendDifferenceColumn: null output");
+  ARTIS_THROW_CHECK(
+      difference->size() == 0 || difference->rows() == reference.rows(),
+      "AppendDifferenceColumn: the matrix has "
+          << difference->rows() << " rows but the reference has "
+          << reference.rows() << " frames");
   Eigen::VectorXf column;
   ComputeDifferenceColumn(reference, observation, options, &column);
   const Index n = difference->rows() == 0 ? 0 : difference->cols();
