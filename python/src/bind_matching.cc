@@ -1,0 +1,221 @@
+// artis.seqslam_search, artis.seqslam_descriptor, artis.seqslam_baseline:
+// thin wrappers of matching/seqslam_search.h, features/seqslam_descriptor.h and
+// matching/seqslam_baseline.h.
+#include "artis/features/seqslam_descriptor.h"
+#include "artis/matching/seqslam_baseline.h"
+#include "artis/matching/seqslam_search.h"
+#include "bindings.h"
+
+namespace artis::python {
+
+namespace {
+
+MatrixXf ToMatrixF(const py::array& array, const char* name) {
+  if (array.ndim() != 2) {
+    throw std::invalid_argument(std::string(name) + " must be a 2-D array, got " +
+                                std::to_string(array.ndim()) + " dimensions");
+  }
+  auto f = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(array);
+  if (!f) throw std::invalid_argument(std::string(name) + " must be a numeric array");
+  const Eigen::Map<const Descriptors> rows(f.data(), f.shape(0), f.shape(1));
+  return rows;
+}
+
+matching::SeqslamSearchOptions SearchOptions(int ds,
+                                             double vmin,
+                                             double vmax,
+                                             double vstep,
+                                             int rwindow,
+                                             bool exclusion_end_inclusive,
+                                             double max_ratio,
+                                             const std::string& placement,
+                                             bool velocity_aware_index) {
+  matching::SeqslamSearchOptions o;
+  o.ds = ds;
+  o.vmin = vmin;
+  o.vmax = vmax;
+  o.vstep = vstep;
+  o.rwindow = rwindow;
+  o.exclusion_end_inclusive = exclusion_end_inclusive;
+  o.max_ratio = max_ratio;
+  o.placement = matching::TrajectoryPlacementFromString(placement);
+  o.velocity_aware_index = velocity_aware_index;
+  return o;
+}
+
+features::SeqslamDescriptorOptions DescriptorOptions(int width,
+                                                     int height,
+                                                     int patch_size,
+                                                     bool round_gray,
+                                                     bool round_output,
+                                                     const std::string& resize) {
+  features::SeqslamDescriptorOptions o;
+  o.width = width;
+  o.height = height;
+  o.patch_size = patch_size;
+  o.round_gray = round_gray;
+  o.round_output = round_output;
+  if (resize == "area") {
+    o.resize = features::SeqslamResize::kArea;
+  } else if (resize == "lanczos") {
+    o.resize = features::SeqslamResize::kLanczos;
+  } else {
+    throw std::invalid_argument("resize must be \"area\" or \"lanczos\", got \"" + resize + "\"");
+  }
+  return o;
+}
+
+constexpr const char* kSearchDoc = R"doc(
+
+ds: trajectory length (ds + 1 observation frames; even for "centred").
+vmin, vmax, vstep: velocities searched (OpenSeqSLAM: 0.8, 0.9, ..., 1.2).
+rwindow: the second best lies outside +-rwindow/2 rows of the best;
+exclusion_end_inclusive=False gives the Python ports' [m-5, m+5).
+max_ratio: accept when best/second-best <= max_ratio (1.0 accepts every best
+trajectory; OpenSeqSLAM's demo uses 0.9; inf gives raw argmins).
+placement: "centred" (OpenSeqSLAM, needs ds/2 future frames) or "trailing"
+(causal: the trajectory ends at the current frame).
+velocity_aware_index: centred only, report the trajectory's row at the frame
+instead of OpenSeqSLAM's start + ds/2.
+Returns an (n, 4) float64 array [obs_frame, ref_frame (-1 = none), score,
+ratio]; score/ratio are NaN where the window does not fit.)doc";
+
+}  // namespace
+
+void BindMatching(py::module_& m) {
+  m.def(
+      "seqslam_search",
+      [](const py::array& difference,
+         int ds,
+         double vmin,
+         double vmax,
+         double vstep,
+         int rwindow,
+         bool exclusion_end_inclusive,
+         double max_ratio,
+         const std::string& placement,
+         bool velocity_aware_index,
+         int num_threads) {
+        matching::SeqslamSearchOptions options = SearchOptions(ds,
+                                                               vmin,
+                                                               vmax,
+                                                               vstep,
+                                                               rwindow,
+                                                               exclusion_end_inclusive,
+                                                               max_ratio,
+                                                               placement,
+                                                               velocity_aware_index);
+        options.num_threads = num_threads;
+        const MatrixXf d = ToMatrixF(difference, "difference");
+        Matches matches;
+        {
+          py::gil_scoped_release release;
+          matching::SeqslamSearch(d, options, &matches);
+        }
+        return MatchesToNumpy(matches);
+      },
+      py::arg("difference"),
+      py::arg("ds") = 10,
+      py::arg("vmin") = 0.8,
+      py::arg("vmax") = 1.2,
+      py::arg("vstep") = 0.1,
+      py::arg("rwindow") = 10,
+      py::arg("exclusion_end_inclusive") = true,
+      py::arg("max_ratio") = 1.0,
+      py::arg("placement") = "centred",
+      py::arg("velocity_aware_index") = false,
+      py::arg("num_threads") = 0,
+      (std::string("SeqSLAM trajectory search (OpenSeqSLAM doFindMatches semantics) on an "
+                   "enhanced difference matrix (m reference x n observation frames, lower = "
+                   "more similar, >= 0).") +
+       kSearchDoc)
+          .c_str());
+
+  m.def(
+      "seqslam_descriptor",
+      [](const py::array& image,
+         int width,
+         int height,
+         int patch_size,
+         bool round_gray,
+         bool round_output,
+         const std::string& resize) {
+        const features::SeqslamDescriptorOptions options =
+            DescriptorOptions(width, height, patch_size, round_gray, round_output, resize);
+        const cv::Mat view = ImageView(image, "image");
+        Descriptors d(1, features::SeqslamDescriptorDimension(options));
+        features::ComputeSeqslamDescriptor(view, options, d.data());
+        // Written through the float* overload: a 1-D float32 array of width * height.
+        py::array out = ToNumpy(d);
+        return out.reshape({static_cast<py::ssize_t>(d.cols())});
+      },
+      py::arg("image"),
+      py::arg("width") = 64,
+      py::arg("height") = 32,
+      py::arg("patch_size") = 8,
+      py::arg("round_gray") = true,
+      py::arg("round_output") = true,
+      py::arg("resize") = "area",
+      R"doc(SeqSLAM baseline descriptor of one uint8 image (H x W gray, or
+H x W x 3 BGR / x 4 BGRA): gray, resized to width x height ("area" or
+"lanczos", skipped when already that size), every whole patch_size^2 patch
+-> 127 + round((P - mean)/std) (N-1 std, uint8 saturation, constant patch -> 0).
+round_gray=False keeps float gray; round_output=False skips rounding.
+Returns a float32 vector of width * height values (row-major).)doc");
+
+  m.def(
+      "seqslam_baseline",
+      [](const py::array& reference,
+         const py::array& observation,
+         int ds,
+         double vmin,
+         double vmax,
+         double vstep,
+         int rwindow,
+         bool exclusion_end_inclusive,
+         double max_ratio,
+         const std::string& placement,
+         bool velocity_aware_index,
+         int window) {
+        matching::SeqslamBaselineOptions options;
+        options.search = SearchOptions(ds,
+                                       vmin,
+                                       vmax,
+                                       vstep,
+                                       rwindow,
+                                       exclusion_end_inclusive,
+                                       max_ratio,
+                                       placement,
+                                       velocity_aware_index);
+        options.enhancement.window = window;
+        const Descriptors r = ToDescriptors(reference, "reference");
+        const Descriptors o = ToDescriptors(observation, "observation");
+        Matches matches;
+        MatrixXf enhanced;
+        {
+          py::gil_scoped_release release;
+          matching::MatchSeqslamBaseline(r, o, options, &matches, &enhanced);
+        }
+        return py::make_tuple(MatchesToNumpy(matches), ToNumpy(enhanced));
+      },
+      py::arg("reference"),
+      py::arg("observation"),
+      py::arg("ds") = 10,
+      py::arg("vmin") = 0.8,
+      py::arg("vmax") = 1.2,
+      py::arg("vstep") = 0.1,
+      py::arg("rwindow") = 10,
+      py::arg("exclusion_end_inclusive") = true,
+      py::arg("max_ratio") = 1.0,
+      py::arg("placement") = "centred",
+      py::arg("velocity_aware_index") = false,
+      py::arg("window") = 10,
+      (std::string("The SeqSLAM baseline on SeqSLAM descriptors (m x d reference, n x d "
+                   "observation): SAD / m, 1-D contrast enhancement along the reference "
+                   "(R = window), centred search. Returns (matches (n, 4), enhanced matrix "
+                   "(m, n)).") +
+       kSearchDoc)
+          .c_str());
+}
+
+}  // namespace artis::python

@@ -1,0 +1,97 @@
+// artis.difference_matrix, artis.enhance_contrast: thin wrappers of
+// similarity/difference_matrix.h and similarity/contrast_enhancement.h.
+#include "artis/similarity/contrast_enhancement.h"
+#include "artis/similarity/difference_matrix.h"
+#include "bindings.h"
+
+namespace artis::python {
+
+namespace {
+
+// (m, n) float array -> column-major MatrixXf (copy).
+MatrixXf ToMatrix(const py::array& array, const char* name) {
+  if (array.ndim() != 2) {
+    throw std::invalid_argument(std::string(name) + " must be a 2-D array, got " +
+                                std::to_string(array.ndim()) + " dimensions");
+  }
+  auto f = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(array);
+  if (!f) throw std::invalid_argument(std::string(name) + " must be a numeric array");
+  const Eigen::Map<const Descriptors> rows(f.data(), f.shape(0), f.shape(1));
+  return rows;
+}
+
+}  // namespace
+
+void BindSimilarity(py::module_& m) {
+  m.def(
+      "difference_matrix",
+      [](const py::array& reference,
+         const py::array& observation,
+         const std::string& metric,
+         const std::string& normalisation,
+         int num_threads) {
+        similarity::DifferenceMatrixOptions options;
+        options.metric = similarity::DifferenceMetricFromString(metric);
+        options.normalisation = similarity::DifferenceNormalisationFromString(normalisation);
+        options.num_threads = num_threads;
+        const Descriptors r = ToDescriptors(reference, "reference");
+        const Descriptors o = ToDescriptors(observation, "observation");
+        MatrixXf d;
+        {
+          py::gil_scoped_release release;
+          similarity::ComputeDifferenceMatrix(r, o, options, &d);
+        }
+        return ToNumpy(d);
+      },
+      py::arg("reference"),
+      py::arg("observation"),
+      py::arg("metric") = "ssd",
+      py::arg("normalisation") = "dimension",
+      py::arg("num_threads") = 0,
+      R"doc(Difference matrix D (m x n float32) between reference (m x d) and
+observation (n x d) descriptors; rows = reference frames, lower = more similar.
+
+metric: "ssd" (the paper's sum of squared differences, via an Eigen GEMM) or
+"sad" (SeqSLAM). normalisation: D is divided by "dimension" (d, default),
+"reference_count" (m, OpenSeqSLAM) or "none". Raises ValueError on mismatched
+descriptor sizes, empty input or NaN/inf. Releases the GIL.)doc");
+
+  m.def(
+      "enhance_contrast",
+      [](const py::array& difference,
+         const std::string& mode,
+         int window,
+         double min_relative_std,
+         bool subtract_min,
+         int num_threads) {
+        similarity::ContrastEnhancementOptions options;
+        options.mode = similarity::ContrastModeFromString(mode);
+        options.window = window;
+        options.min_relative_std = min_relative_std;
+        options.subtract_min = subtract_min;
+        options.num_threads = num_threads;
+        const MatrixXf d = ToMatrix(difference, "difference");
+        MatrixXf out;
+        {
+          py::gil_scoped_release release;
+          similarity::EnhanceContrast(d, options, &out);
+        }
+        return ToNumpy(out);
+      },
+      py::arg("difference"),
+      py::arg("mode") = "square",
+      py::arg("window") = 10,
+      py::arg("min_relative_std") = 1e-6,
+      py::arg("subtract_min") = true,
+      py::arg("num_threads") = 0,
+      R"doc(Local contrast enhancement (S - mean_W) / std_W (N-1 std) of a
+difference matrix (m x n).
+
+mode: "square" (the paper: (2h+1)^2 window, h = window // 2), "square_causal"
+(past observation columns only, for on-line use) or "reference_1d"
+(OpenSeqSLAM: rows i-h..i+h of column j). Windows are clipped at the edges;
+windows with std <= min_relative_std * std(S) give 0. subtract_min shifts the
+result so that its minimum is 0 (OpenSeqSLAM). Releases the GIL.)doc");
+}
+
+}  // namespace artis::python
