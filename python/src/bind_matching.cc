@@ -12,11 +12,15 @@ namespace {
 
 MatrixXf ToMatrixF(const py::array& array, const char* name) {
   if (array.ndim() != 2) {
-    throw std::invalid_argument(std::string(name) + " must be a 2-D array, got " +
+    throw std::invalid_argument(std::string(name) +
+                                " must be a 2-D array, got " +
                                 std::to_string(array.ndim()) + " dimensions");
   }
-  auto f = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(array);
-  if (!f) throw std::invalid_argument(std::string(name) + " must be a numeric array");
+  auto f =
+      py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(
+          array);
+  if (!f)
+    throw std::invalid_argument(std::string(name) + " must be a numeric array");
   const Eigen::Map<const Descriptors> rows(f.data(), f.shape(0), f.shape(1));
   return rows;
 }
@@ -43,12 +47,13 @@ matching::SeqslamSearchOptions SearchOptions(int ds,
   return o;
 }
 
-features::SeqslamDescriptorOptions DescriptorOptions(int width,
-                                                     int height,
-                                                     int patch_size,
-                                                     bool round_gray,
-                                                     bool round_output,
-                                                     const std::string& resize) {
+features::SeqslamDescriptorOptions DescriptorOptions(
+    int width,
+    int height,
+    int patch_size,
+    bool round_gray,
+    bool round_output,
+    const std::string& resize) {
   features::SeqslamDescriptorOptions o;
   o.width = width;
   o.height = height;
@@ -60,7 +65,8 @@ features::SeqslamDescriptorOptions DescriptorOptions(int width,
   } else if (resize == "lanczos") {
     o.resize = features::SeqslamResize::kLanczos;
   } else {
-    throw std::invalid_argument("resize must be \"area\" or \"lanczos\", got \"" + resize + "\"");
+    throw std::invalid_argument(
+        "resize must be \"area\" or \"lanczos\", got \"" + resize + "\"");
   }
   return o;
 }
@@ -96,15 +102,16 @@ void BindMatching(py::module_& m) {
          const std::string& placement,
          bool velocity_aware_index,
          int num_threads) {
-        matching::SeqslamSearchOptions options = SearchOptions(ds,
-                                                               vmin,
-                                                               vmax,
-                                                               vstep,
-                                                               rwindow,
-                                                               exclusion_end_inclusive,
-                                                               max_ratio,
-                                                               placement,
-                                                               velocity_aware_index);
+        matching::SeqslamSearchOptions options =
+            SearchOptions(ds,
+                          vmin,
+                          vmax,
+                          vstep,
+                          rwindow,
+                          exclusion_end_inclusive,
+                          max_ratio,
+                          placement,
+                          velocity_aware_index);
         options.num_threads = num_threads;
         const MatrixXf d = ToMatrixF(difference, "difference");
         Matches matches;
@@ -125,8 +132,10 @@ void BindMatching(py::module_& m) {
       py::arg("placement") = "centred",
       py::arg("velocity_aware_index") = false,
       py::arg("num_threads") = 0,
-      (std::string("SeqSLAM trajectory search (OpenSeqSLAM doFindMatches semantics) on an "
-                   "enhanced difference matrix (m reference x n observation frames, lower = "
+      (std::string("SeqSLAM trajectory search (OpenSeqSLAM doFindMatches "
+                   "semantics) on an "
+                   "enhanced difference matrix (m reference x n observation "
+                   "frames, lower = "
                    "more similar, >= 0).") +
        kSearchDoc)
           .c_str());
@@ -140,12 +149,13 @@ void BindMatching(py::module_& m) {
          bool round_gray,
          bool round_output,
          const std::string& resize) {
-        const features::SeqslamDescriptorOptions options =
-            DescriptorOptions(width, height, patch_size, round_gray, round_output, resize);
+        const features::SeqslamDescriptorOptions options = DescriptorOptions(
+            width, height, patch_size, round_gray, round_output, resize);
         const cv::Mat view = ImageView(image, "image");
         Descriptors d(1, features::SeqslamDescriptorDimension(options));
         features::ComputeSeqslamDescriptor(view, options, d.data());
-        // Written through the float* overload: a 1-D float32 array of width * height.
+        // Written through the float* overload: a 1-D float32 array of width *
+        // height.
         py::array out = ToNumpy(d);
         return out.reshape({static_cast<py::ssize_t>(d.cols())});
       },
@@ -210,9 +220,12 @@ Returns a float32 vector of width * height values (row-major).)doc");
       py::arg("placement") = "centred",
       py::arg("velocity_aware_index") = false,
       py::arg("window") = 10,
-      (std::string("The SeqSLAM baseline on SeqSLAM descriptors (m x d reference, n x d "
-                   "observation): SAD / m, 1-D contrast enhancement along the reference "
-                   "(R = window), centred search. Returns (matches (n, 4), enhanced matrix "
+      (std::string("The SeqSLAM baseline on SeqSLAM descriptors (m x d "
+                   "reference, n x d "
+                   "observation): SAD / m, 1-D contrast enhancement along the "
+                   "reference "
+                   "(R = window), centred search. Returns (matches (n, 4), "
+                   "enhanced matrix "
                    "(m, n)).") +
        kSearchDoc)
           .c_str());

@@ -11,11 +11,15 @@ namespace {
 // (m, n) float array -> column-major MatrixXf (copy).
 MatrixXf ToMatrix(const py::array& array, const char* name) {
   if (array.ndim() != 2) {
-    throw std::invalid_argument(std::string(name) + " must be a 2-D array, got " +
+    throw std::invalid_argument(std::string(name) +
+                                " must be a 2-D array, got " +
                                 std::to_string(array.ndim()) + " dimensions");
   }
-  auto f = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(array);
-  if (!f) throw std::invalid_argument(std::string(name) + " must be a numeric array");
+  auto f =
+      py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(
+          array);
+  if (!f)
+    throw std::invalid_argument(std::string(name) + " must be a numeric array");
   const Eigen::Map<const Descriptors> rows(f.data(), f.shape(0), f.shape(1));
   return rows;
 }
@@ -32,7 +36,8 @@ void BindSimilarity(py::module_& m) {
          int num_threads) {
         similarity::DifferenceMatrixOptions options;
         options.metric = similarity::DifferenceMetricFromString(metric);
-        options.normalisation = similarity::DifferenceNormalisationFromString(normalisation);
+        options.normalisation =
+            similarity::DifferenceNormalisationFromString(normalisation);
         options.num_threads = num_threads;
         const Descriptors r = ToDescriptors(reference, "reference");
         const Descriptors o = ToDescriptors(observation, "observation");
