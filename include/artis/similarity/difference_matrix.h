@@ -59,7 +59,7 @@ struct DifferenceMatrixOptions {
   DifferenceNormalisation normalisation = DifferenceNormalisation::kDimension;
   /// Observation columns per GEMM / SAD block (bounds the working set; results
   /// do not depend on it).
-  int block_columns = 512;
+  int block_columns = 2048;
   /// Threads (OpenMP); 0 uses OpenMP's default (OMP_NUM_THREADS / all cores).
   int num_threads = 0;
 
