@@ -53,7 +53,8 @@ features::SeqslamDescriptorOptions DescriptorOptions(
     int patch_size,
     bool round_gray,
     bool round_output,
-    const std::string& resize) {
+    const std::string& resize,
+    const std::string& gray_weights) {
   features::SeqslamDescriptorOptions o;
   o.width = width;
   o.height = height;
@@ -67,6 +68,15 @@ features::SeqslamDescriptorOptions DescriptorOptions(
   } else {
     throw std::invalid_argument(
         "resize must be \"area\" or \"lanczos\", got \"" + resize + "\"");
+  }
+  if (gray_weights == "matlab") {
+    o.gray_weights = features::SeqslamGrayWeights::kMatlab;
+  } else if (gray_weights == "opencv") {
+    o.gray_weights = features::SeqslamGrayWeights::kOpenCv;
+  } else {
+    throw std::invalid_argument(
+        "gray_weights must be \"matlab\" or \"opencv\", got \"" + gray_weights +
+        "\"");
   }
   return o;
 }
@@ -148,9 +158,16 @@ void BindMatching(py::module_& m) {
          int patch_size,
          bool round_gray,
          bool round_output,
-         const std::string& resize) {
-        const features::SeqslamDescriptorOptions options = DescriptorOptions(
-            width, height, patch_size, round_gray, round_output, resize);
+         const std::string& resize,
+         const std::string& gray_weights) {
+        const features::SeqslamDescriptorOptions options =
+            DescriptorOptions(width,
+                              height,
+                              patch_size,
+                              round_gray,
+                              round_output,
+                              resize,
+                              gray_weights);
         const cv::Mat view = ImageView(image, "image");
         Descriptors d(1, features::SeqslamDescriptorDimension(options));
         features::ComputeSeqslamDescriptor(view, options, d.data());
@@ -166,11 +183,14 @@ void BindMatching(py::module_& m) {
       py::arg("round_gray") = true,
       py::arg("round_output") = true,
       py::arg("resize") = "area",
+      py::arg("gray_weights") = "matlab",
       R"doc(SeqSLAM baseline descriptor of one uint8 image (H x W gray, or
 H x W x 3 BGR / x 4 BGRA): gray, resized to width x height ("area" or
 "lanczos", skipped when already that size), every whole patch_size^2 patch
 -> 127 + round((P - mean)/std) (N-1 std, uint8 saturation, constant patch -> 0).
-round_gray=False keeps float gray; round_output=False skips rounding.
+gray_weights: "matlab" (rgb2gray's 0.2989/0.5870/0.1140, default) or "opencv".
+round_gray=False keeps unrounded double gray (the Python port of the reference
+file); round_output=False skips rounding.
 Returns a float32 vector of width * height values (row-major).)doc");
 
   m.def(

@@ -108,6 +108,37 @@ TEST(SeqslamDescriptor, ColourGrayAndResize) {
   EXPECT_GT((d.array() == a.array()).cast<float>().mean(), 0.9f);
 }
 
+TEST(SeqslamDescriptor, GrayWeightsAndThePortsConstantPatchArtefact) {
+  // BGR (10, 20, 200): Matlab 0.2989*200 + 0.5870*20 + 0.1140*10 = 72.66 -> 73.
+  cv::Mat image(32, 64, CV_8UC3, cv::Scalar(10, 20, 200));
+  image.at<cv::Vec3b>(0, 0) = cv::Vec3b(0, 0, 0);
+  SeqslamDescriptorOptions options;
+  options.round_output = false;
+  Eigen::RowVectorXf d;
+  ComputeSeqslamDescriptor(image, options, &d);
+  // Patch (0, 0): one 0 among 63 x 73: z of a 73 pixel = (73 - 73*63/64) / std.
+  const double mean = 73.0 * 63 / 64;
+  const double sd = std::sqrt((63 * std::pow(73 - mean, 2) + mean * mean) / 63);
+  EXPECT_NEAR(d[1], 127.0 + (73 - mean) / sd, 1e-4);
+  // A constant gray 8 image: Matlab's weights give 7.9992 unrounded; summed in
+  // numpy's order the patch mean is not exactly 7.9992, so the port sees a std
+  // of ~1e-15 and writes 126 or 128 where Matlab (rounded gray, std 0) writes
+  // 0.
+  cv::Mat eight(32, 64, CV_8UC3, cv::Scalar(8, 8, 8));
+  ComputeSeqslamDescriptor(eight, SeqslamDescriptorOptions{}, &d);
+  EXPECT_EQ(d.cwiseAbs().maxCoeff(), 0.0f);
+  SeqslamDescriptorOptions port;
+  port.round_gray = false;
+  ComputeSeqslamDescriptor(eight, port, &d);
+  EXPECT_TRUE(d[0] == 126.0f || d[0] == 128.0f) << d[0];
+  EXPECT_EQ(d.minCoeff(), d.maxCoeff());
+  // OpenCV weights on a gray-valued colour image: exactly the gray value,
+  // constant -> 0.
+  port.gray_weights = SeqslamGrayWeights::kOpenCv;
+  ComputeSeqslamDescriptor(eight, port, &d);
+  EXPECT_EQ(d.cwiseAbs().maxCoeff(), 0.0f);
+}
+
 TEST(SeqslamDescriptor, OtherSizesAndPartialPatches) {
   SeqslamDescriptorOptions options;
   options.width = 20;  // 2 whole patches + 4 columns that keep their gray value

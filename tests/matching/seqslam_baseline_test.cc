@@ -147,39 +147,56 @@ TEST(SeqslamBaseline, NordlandEvery12thFrameAgreesWithOpenSeqSlam) {
         100.0 * far_agreement,
         ratio_err,
         100.0 * ArgminAccuracy(matches));
-    EXPECT_GE(far_agreement, 0.95);
-    EXPECT_GE(agreement, 0.65);
+    if (variant == 0) {
+      EXPECT_GE(agreement, 0.95);  // the port, reproduced
+    } else {
+      // Rounded gray turns the port's non-integer constant patches back into
+      // Matlab's NaN -> 0: the two differ near dark frames only.
+      EXPECT_GE(far_agreement, 0.95);
+      EXPECT_GE(agreement, 0.65);
+    }
   }
 }
 
 TEST(SeqslamBaseline, NordlandFullSetArgminAccuracy) {
   ARTIS_REQUIRE_SHARED(summer, "data/nordland/summer");
   ARTIS_REQUIRE_SHARED(winter, "data/nordland/winter");
-  SeqslamBaselineOptions options;
-  options.search.max_ratio = std::numeric_limits<double>::infinity();
-  const Descriptors r = LoadDescriptors(summer, 1, options.descriptor);
-  const Descriptors q = LoadDescriptors(winter, 1, options.descriptor);
-  ASSERT_EQ(r.rows(), 3576);
-  Matches matches;
-  MatchSeqslamBaseline(r, q, options, &matches);
-  const double accuracy = ArgminAccuracy(matches);
-  int accepted = 0, accepted_correct = 0;
-  for (const Match& m : matches) {
-    if (!std::isnan(m.ratio) && m.ratio <= 0.9) {
-      ++accepted;
-      accepted_correct += m.ref_frame == m.obs_frame;
+  for (int variant = 0; variant < 2; ++variant) {
+    SeqslamBaselineOptions options = PortOptions();
+    if (variant == 1) {  // Matlab original
+      options.descriptor.round_gray = true;
+      options.search.exclusion_end_inclusive = true;
+    }
+    const Descriptors r = LoadDescriptors(summer, 1, options.descriptor);
+    const Descriptors q = LoadDescriptors(winter, 1, options.descriptor);
+    ASSERT_EQ(r.rows(), 3576);
+    Matches matches;
+    MatchSeqslamBaseline(r, q, options, &matches);
+    const double accuracy = ArgminAccuracy(matches);
+    int accepted = 0, accepted_correct = 0;
+    for (const Match& m : matches) {
+      if (!std::isnan(m.ratio) && m.ratio <= 0.9) {
+        ++accepted;
+        accepted_correct += m.ref_frame == m.obs_frame;
+      }
+    }
+    std::printf(
+        "[nordland full, %s] argmin accuracy %.1f %% of 3566 queries "
+        "(OpenSeqSLAM port: "
+        "52.6 %%, TimQuelch CLAHE variant: 90.8 %%); demo.m threshold ratio <= "
+        "0.9 keeps %d, "
+        "%.1f %% correct\n",
+        variant == 0 ? "port options" : "Matlab defaults",
+        100.0 * accuracy,
+        accepted,
+        accepted > 0 ? 100.0 * accepted_correct / accepted : 0.0);
+    if (variant == 0) {
+      EXPECT_NEAR(accuracy, 0.526, 0.01);
+    } else {
+      EXPECT_GT(accuracy, 0.40);
+      EXPECT_LT(accuracy, 0.60);
     }
   }
-  std::printf(
-      "[nordland full, Matlab defaults] argmin accuracy %.1f %% of 3566 "
-      "queries "
-      "(OpenSeqSLAM semantics: 52.6 %%, TimQuelch CLAHE variant: 90.8 %%); "
-      "demo.m threshold ratio <= 0.9 keeps %d, %.1f %% correct\n",
-      100.0 * accuracy,
-      accepted,
-      accepted > 0 ? 100.0 * accepted_correct / accepted : 0.0);
-  EXPECT_GT(accuracy, 0.40);
-  EXPECT_LT(accuracy, 0.60);
 }
 
 TEST(SeqslamBaseline, MismatchedDescriptorsAreRejected) {

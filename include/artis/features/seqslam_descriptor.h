@@ -39,6 +39,12 @@ enum class SeqslamResize {
   kLanczos,  ///< cv::INTER_LANCZOS4 (closest to Matlab's imresize 'lanczos3').
 };
 
+/// Weights of the colour-to-gray conversion.
+enum class SeqslamGrayWeights {
+  kMatlab,  ///< 0.2989 R + 0.5870 G + 0.1140 B in double (Matlab rgb2gray).
+  kOpenCv,  ///< cv::cvtColor BGR2GRAY: 0.299 R + 0.587 G + 0.114 B.
+};
+
 struct SeqslamDescriptorOptions {
   /// Width of the down-sampled image (OpenSeqSLAM: 64).
   int width = 64;
@@ -46,6 +52,8 @@ struct SeqslamDescriptorOptions {
   int height = 32;
   /// Side of the square normalisation patches (OpenSeqSLAM sideLength: 8).
   int patch_size = 8;
+  /// Colour-to-gray weights (Matlab's rgb2gray by default).
+  SeqslamGrayWeights gray_weights = SeqslamGrayWeights::kMatlab;
   /// Interpolation when the frame is not width x height already.
   SeqslamResize resize = SeqslamResize::kArea;
   /// Round the gray image to integers before normalising (Matlab's uint8
