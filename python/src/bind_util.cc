@@ -5,19 +5,14 @@ namespace artis::python {
 
 Descriptors ToDescriptors(const py::array& array, const char* name) {
   if (array.ndim() != 2) {
-    throw std::invalid_argument(std::string(name) +
-                                " must be a 2-D array (frames x dims), got " +
+    throw std::invalid_argument(std::string(name) + " must be a 2-D array (frames x dims), got " +
                                 std::to_string(array.ndim()) + " dimensions");
   }
-  if (!py::dtype::of<float>().is(array.dtype()) &&
-      !py::dtype::of<double>().is(array.dtype())) {
-    throw std::invalid_argument(std::string(name) +
-                                " must be float32 or float64, got " +
+  if (!py::dtype::of<float>().is(array.dtype()) && !py::dtype::of<double>().is(array.dtype())) {
+    throw std::invalid_argument(std::string(name) + " must be float32 or float64, got " +
                                 std::string(py::str(array.dtype())));
   }
-  auto f =
-      py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(
-          array);
+  auto f = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(array);
   Descriptors d(f.shape(0), f.shape(1));
   std::copy(f.data(), f.data() + f.size(), d.data());
   return d;
@@ -39,28 +34,23 @@ py::array_t<float> ToNumpy(const MatrixXf& m) {
 
 cv::Mat ImageView(const py::array& array, const char* name) {
   if (!py::dtype::of<uint8_t>().is(array.dtype())) {
-    throw std::invalid_argument(std::string(name) +
-                                " must be a uint8 image, got dtype " +
+    throw std::invalid_argument(std::string(name) + " must be a uint8 image, got dtype " +
                                 std::string(py::str(array.dtype())));
   }
   if (array.ndim() != 2 && array.ndim() != 3) {
-    throw std::invalid_argument(std::string(name) +
-                                " must be H x W or H x W x C, got " +
+    throw std::invalid_argument(std::string(name) + " must be H x W or H x W x C, got " +
                                 std::to_string(array.ndim()) + " dimensions");
   }
   const int channels = array.ndim() == 3 ? static_cast<int>(array.shape(2)) : 1;
   if (channels != 1 && channels != 3 && channels != 4) {
-    throw std::invalid_argument(std::string(name) +
-                                " must have 1, 3 or 4 channels, got " +
+    throw std::invalid_argument(std::string(name) + " must have 1, 3 or 4 channels, got " +
                                 std::to_string(channels));
   }
   if (!(array.flags() & py::array::c_style)) {
     throw std::invalid_argument(std::string(name) + " must be C-contiguous");
   }
-  return cv::Mat(static_cast<int>(array.shape(0)),
-                 static_cast<int>(array.shape(1)),
-                 CV_8UC(channels),
-                 const_cast<void*>(array.data()));
+  return cv::Mat(static_cast<int>(array.shape(0)), static_cast<int>(array.shape(1)),
+                 CV_8UC(channels), const_cast<void*>(array.data()));
 }
 
 py::array MatToNumpy(const cv::Mat& mat) {
@@ -82,8 +72,7 @@ py::array MatToNumpy(const cv::Mat& mat) {
 }
 
 py::array_t<double> MatchesToNumpy(const Matches& matches) {
-  py::array_t<double> out(
-      {static_cast<py::ssize_t>(matches.size()), py::ssize_t{4}});
+  py::array_t<double> out({static_cast<py::ssize_t>(matches.size()), py::ssize_t{4}});
   auto r = out.mutable_unchecked<2>();
   for (size_t i = 0; i < matches.size(); ++i) {
     r(i, 0) = matches[i].obs_frame;
@@ -95,13 +84,10 @@ py::array_t<double> MatchesToNumpy(const Matches& matches) {
 }
 
 Matches MatchesFromNumpy(const py::array& array, const char* name) {
-  auto a =
-      py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(
-          array);
+  auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(array);
   if (!a || a.ndim() != 2 || a.shape(1) < 2 || a.shape(1) > 4) {
-    throw std::invalid_argument(
-        std::string(name) +
-        " must be an (N, 2..4) array [obs_frame, ref_frame, score, ratio]");
+    throw std::invalid_argument(std::string(name) +
+                                " must be an (N, 2..4) array [obs_frame, ref_frame, score, ratio]");
   }
   Matches out(a.shape(0));
   auto r = a.unchecked<2>();
