@@ -1,0 +1,1 @@
+artis_add_test(MODULE similarity NAME cosine_similarity)
