@@ -69,6 +69,12 @@ enum class ApproximateRankPoolingInput {
   kPreprocessed,  ///< beta_t = 2t-T-1 weights on the rows v_t (steps 1-3)
 };
 
+/// Which Ceres entry point solves the (small, dense) SVR.
+enum class CeresInterface {
+  kTinySolver,  ///< ceres::TinySolver: dense LM without the Problem machinery
+  kSolve,       ///< ceres::Problem + ceres::Solve (LM, DENSE_QR)
+};
+
 struct RankPoolingOptions {
   /// SVR cost C (VideoDarwin's CVAL = 1; Fernando's dynamic-image code uses
   /// 10).
@@ -88,6 +94,10 @@ struct RankPoolingOptions {
   /// Solve in the span of the preprocessed rows (exact; see the header
   /// comment).
   bool solve_in_span = true;
+  /// Ceres entry point (both Levenberg-Marquardt on the same residuals;
+  /// kTinySolver is used for problems of at most 512 unknowns, i.e. always
+  /// with solve_in_span and W <= 512; larger ones use ceres::Solve).
+  CeresInterface ceres_interface = CeresInterface::kTinySolver;
 
   /// Sliding-window length W in frames (the paper gives no number; 1 s at 30
   /// fps).
@@ -97,10 +107,12 @@ struct RankPoolingOptions {
   /// Also pool the last window [n-W, n), giving n-W+1 windows instead of the
   /// paper's n-W.
   bool include_last_window = false;
-  /// Start each window's solve from the previous window's solution
-  /// (sequential over windows; with false, windows run in parallel with
-  /// OpenMP).
+  /// Start each window's solve from the previous window's solution. Windows
+  /// are split into one contiguous block per thread, warm-started within it
+  /// (results agree with cold solves to the solver tolerance).
   bool warm_start = true;
+  /// OpenMP threads over windows (0: as many as OpenMP offers).
+  int num_threads = 0;
 
   /// Ceres convergence: gradient_tolerance (liblinear uses -e 1e-4 relative;
   /// we solve tighter).

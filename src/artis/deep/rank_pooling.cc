@@ -1,8 +1,10 @@
 #include "artis/deep/rank_pooling.h"
 
 #include <ceres/ceres.h>
+#include <ceres/tiny_solver.h>
+#include <omp.h>
 
-#include <Eigen/QR>
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -76,10 +78,65 @@ class L2RegulariserCost : public ceres::CostFunction {
   }
 };
 
+// The same residuals (SVR loss, then regulariser) for ceres::TinySolver.
+struct TinySvrFunction {
+  using Scalar = double;
+  enum { NUM_RESIDUALS = Eigen::Dynamic, NUM_PARAMETERS = Eigen::Dynamic };
+  const Eigen::MatrixXd& F;
+  double scale;
+  double epsilon;
+  int NumResiduals() const { return static_cast<int>(F.rows() + F.cols()); }
+  int NumParameters() const { return static_cast<int>(F.cols()); }
+  bool operator()(const double* parameters,
+                  double* residuals,
+                  double* jacobian) const {
+    const Eigen::Index T = F.rows();
+    const Eigen::Index K = F.cols();
+    const Eigen::Map<const Eigen::VectorXd> w(parameters, K);
+    const Eigen::VectorXd pred = F * w;
+    // Column-major (T + K) x K Jacobian.
+    Eigen::Map<Eigen::MatrixXd> J(
+        jacobian, jacobian ? T + K : 0, jacobian ? K : 0);
+    if (jacobian != nullptr) {
+      J.setZero();
+      J.bottomRows(K).setIdentity();
+    }
+    for (Eigen::Index t = 0; t < T; ++t) {
+      const double z = static_cast<double>(t + 1) - pred[t];
+      const double excess = std::abs(z) - epsilon;
+      const bool active = excess > 0.0;
+      residuals[t] = active ? scale * std::copysign(excess, z) : 0.0;
+      if (jacobian != nullptr && active) J.row(t) = -scale * F.row(t);
+    }
+    std::copy(parameters, parameters + K, residuals + T);
+    return true;
+  }
+};
+
+int SolveTinySvr(const Eigen::MatrixXd& F,
+                 const RankPoolingOptions& options,
+                 Eigen::VectorXd* w) {
+  const TinySvrFunction function{
+      F, std::sqrt(2.0 * options.C), options.epsilon};
+  ceres::TinySolver<TinySvrFunction> solver;
+  solver.options.max_num_iterations = options.max_iterations;
+  solver.options.gradient_tolerance = options.tolerance;
+  solver.options.parameter_tolerance = 1e-14;
+  solver.options.function_tolerance = 1e-15;
+  solver.options.initial_trust_region_radius = 1e12;
+  const auto& summary = solver.Solve(function, w);
+  ARTIS_THROW_CHECK(w->allFinite(), "rank pooling: TinySolver diverged");
+  return summary.iterations;
+}
+
 // Ceres solve of the SVR on rows F (T x K) from w (K), in place.
 int SolveDenseSvr(const Eigen::MatrixXd& F,
                   const RankPoolingOptions& options,
                   Eigen::VectorXd* w) {
+  if (options.ceres_interface == CeresInterface::kTinySolver &&
+      F.cols() <= 512) {
+    return SolveTinySvr(F, options, w);
+  }
   const int K = static_cast<int>(F.cols());
   SvrLossCost loss(F, options.C, options.epsilon);
   L2RegulariserCost reg(K);
@@ -121,19 +178,33 @@ Eigen::VectorXd SolveOnColumns(const Eigen::MatrixXd& Vt,
   int its = 0;
   Eigen::VectorXd w;
   if (options.solve_in_span && K > T) {
-    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(Vt);
-    // F = R^T: row t holds the coordinates of v_t in the basis Q.
-    const Eigen::MatrixXd F = qr.matrixQR()
-                                  .topRows(T)
-                                  .triangularView<Eigen::Upper>()
-                                  .toDenseMatrix()
-                                  .transpose();
-    Eigen::VectorXd beta = Eigen::VectorXd::Zero(T);
-    if (init.size() == K) beta = (qr.householderQ().transpose() * init).head(T);
-    its = SolveDenseSvr(F, options, &beta);
-    Eigen::VectorXd padded = Eigen::VectorXd::Zero(K);
-    padded.head(T) = beta;
-    w = qr.householderQ() * padded;
+    // V V^T = U diag(lambda) U^T (a T x T GEMM and eigen-decomposition): the
+    // orthonormal basis q_k = V^T u_k / sqrt(lambda_k) of span(V) gives
+    // beta_k = q_k^T w, ||w|| = ||beta|| and V w = F beta with F = U
+    // sqrt(lambda). Directions with lambda_k below 1e-14 lambda_max
+    // (numerically outside the span) are dropped. (SYRK: unlike the GEMM it
+    // does not start Eigen's OpenMP threads.)
+    Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(T, T);
+    gram.selfadjointView<Eigen::Lower>().rankUpdate(Vt.transpose());
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(gram);
+    const Eigen::VectorXd& lambda = eig.eigenvalues();  // increasing
+    const double floor = 1e-14 * std::max(lambda[T - 1], 1e-300);
+    Eigen::Index first = 0;
+    while (first < T && lambda[first] <= floor) ++first;
+    const Eigen::Index r = T - first;
+    if (r == 0) {  // V = 0: w = 0 is optimal
+      w = Eigen::VectorXd::Zero(K);
+    } else {
+      const Eigen::MatrixXd U = eig.eigenvectors().rightCols(r);
+      const Eigen::ArrayXd root = lambda.tail(r).array().sqrt();
+      const Eigen::MatrixXd F = U * root.matrix().asDiagonal();
+      // Basis coefficients: w = Vt * (U diag(1/sqrt(lambda)) beta).
+      const Eigen::MatrixXd to_w = U * root.inverse().matrix().asDiagonal();
+      Eigen::VectorXd beta = Eigen::VectorXd::Zero(r);
+      if (init.size() == K) beta = to_w.transpose() * (Vt.transpose() * init);
+      its = SolveDenseSvr(F, options, &beta);
+      w.noalias() = Vt * (to_w * beta);
+    }
   } else {
     const Eigen::MatrixXd F = Vt.transpose();
     w = init.size() == K ? init : Eigen::VectorXd::Zero(K);
@@ -160,22 +231,21 @@ Eigen::MatrixXd PreprocessColumns(const RowsRef& X,
   for (Eigen::Index t = 0; t < T; ++t) {
     const Eigen::Index row = reversed ? T - 1 - t : t;
     sum += X.row(row).transpose().cast<double>();
-    const Eigen::VectorXd mean = sum / static_cast<double>(t + 1);
+    const double inv_t = 1.0 / static_cast<double>(t + 1);
     auto v = Vt.col(t);
     switch (options.nonlinearity) {
       case RankPoolingNonlinearity::kSsr:
-        v = mean.unaryExpr(
-            [](double m) { return std::copysign(std::sqrt(std::abs(m)), m); });
+        v = (sum.array() * inv_t).abs().sqrt() * sum.array().sign();
         break;
       case RankPoolingNonlinearity::kNone:
-        v = mean;
+        v = sum * inv_t;
         break;
       case RankPoolingNonlinearity::kTanh:
-        v = mean.array().tanh().matrix();
+        v = (sum.array() * inv_t).tanh().matrix();
         break;
       case RankPoolingNonlinearity::kRootExpand:
-        v.head(D) = mean.array().max(0.0).sqrt().matrix();
-        v.tail(D) = (-mean.array()).max(0.0).sqrt().matrix();
+        v.head(D) = (sum.array() * inv_t).max(0.0).sqrt().matrix();
+        v.tail(D) = (-sum.array() * inv_t).max(0.0).sqrt().matrix();
         break;
     }
     const double norm = v.norm();
@@ -250,6 +320,7 @@ bool RankPoolingOptions::Check(std::string* why) const {
   ARTIS_CHECK_OPTION_GE(stride, 1);
   ARTIS_CHECK_OPTION_GT(tolerance, 0.0);
   ARTIS_CHECK_OPTION_GE(max_iterations, 1);
+  ARTIS_CHECK_OPTION_GE(num_threads, 0);
   return true;
 }
 
@@ -326,26 +397,25 @@ Descriptors RankPoolSequence(const Descriptors& X,
           : PreprocessedDim(X.cols(), options);
   if (options.reverse) dim *= 2;
   Descriptors out(windows, dim);
-  const bool sequential =
-      options.warm_start && options.solver == RankPoolingSolver::kCeres;
-  if (sequential) {
+  // Each thread pools one contiguous block of windows (schedule(static)),
+  // warm-starting every solve from its previous window when warm_start.
+  const bool warm = options.warm_start;
+  bool failed = false;
+  std::string error;
+  const int threads =
+      options.num_threads > 0 ? options.num_threads : omp_get_max_threads();
+#pragma omp parallel num_threads(threads)
+  {
     Eigen::VectorXd fwd;
     Eigen::VectorXd rev;
-    for (int i = 0; i < windows; ++i) {
-      out.row(i) =
-          PoolClip(X.middleRows(i * options.stride, W), options, &fwd, &rev)
-              .transpose();
-    }
-  } else {
-    bool failed = false;
-    std::string error;
-#pragma omp parallel for schedule(dynamic, 8)
+#pragma omp for schedule(static)
     for (int i = 0; i < windows; ++i) {
       try {
-        out.row(i) =
-            PoolClip(
-                X.middleRows(i * options.stride, W), options, nullptr, nullptr)
-                .transpose();
+        out.row(i) = PoolClip(X.middleRows(i * options.stride, W),
+                              options,
+                              warm ? &fwd : nullptr,
+                              warm ? &rev : nullptr)
+                         .transpose();
       } catch (const std::exception& e) {
 #pragma omp critical
         {
@@ -354,8 +424,8 @@ Descriptors RankPoolSequence(const Descriptors& X,
         }
       }
     }
-    ARTIS_THROW_CHECK(!failed, error);
   }
+  ARTIS_THROW_CHECK(!failed, error);
   return out;
 }
 
