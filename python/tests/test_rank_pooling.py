@@ -153,3 +153,42 @@ def test_tpdf_pipeline_on_order_swapped_nordland():
         expected = j + 80 if j < 80 else j - 80
         good += i >= 0 and abs(i - expected) <= 3
     assert good > 0.8 * inside, (good, inside)
+
+
+GESTURES = os.path.join(SHARED, "data", "gestures")
+
+
+def gesture_task(person, order, trial, width=32, height=24):
+    """One person's gesture clips played back to back: SeqSLAM-like 32 x 24
+    gray frames, and the gesture label of every frame."""
+    frames, labels = [], []
+    for gesture in order:
+        path = os.path.join(GESTURES, f"PS7A{gesture}P{person}T{trial}.avi")
+        before = len(frames)
+        for frame in artis.VideoSource(path, width=width, height=height, grayscale=True):
+            frames.append(np.asarray(frame, dtype=np.float32).ravel() / 255.0)
+        labels += [gesture] * (len(frames) - before)
+    return np.asarray(frames), np.asarray(labels)
+
+
+def test_tpdf_on_gesture_tasks_in_another_macro_order():
+    """Person 1's task in order 1 2 3 (trial 1) as reference, the same
+    person's task in order 2 3 1 (trial 2) as observation: the matched
+    reference window shows the same gesture as the observed one."""
+    if not os.path.isdir(GESTURES):
+        pytest.skip("../shared/data/gestures is absent; skip")
+    ref, ref_labels = gesture_task(1, (1, 2, 3), 1)
+    obs, obs_labels = gesture_task(1, (2, 3, 1), 2)
+    W = 30
+    A, S, _ = artis.cosine_similarity(
+        artis.rank_pool_sequence(ref, window=W), artis.rank_pool_sequence(obs, window=W)
+    )
+    matches, chains = artis.temporal_consistency_search(S)
+    assert len(chains) >= 2  # the macro order differs: several line segments
+    centre = W // 2
+    j = matches[:, 0].astype(int)
+    i = matches[:, 1].astype(int)
+    matched = i >= 0
+    assert matched.mean() > 0.8
+    correct = ref_labels[i[matched] + centre] == obs_labels[j[matched] + centre]
+    assert correct.mean() > 0.9, correct.mean()

@@ -128,18 +128,46 @@ TEST(TemporalConsistency, GapBridging) {
   EXPECT_EQ(matches[16].ref_frame, 16);
 }
 
-// A slower observer (each reference frame seen twice) needs ref step 0.
-TEST(TemporalConsistency, SlowerObserverUsesZeroReferenceSteps) {
+// A slower observer (each reference frame seen twice): with the default
+// strictly increasing steps the chain skips every other observation frame
+// and the gaps are interpolated (within one frame; an end frame may be left
+// out); min_ref_step = 0 matches every frame exactly; steps that allow
+// neither find nothing.
+TEST(TemporalConsistency, SlowerObserver) {
   MatrixXf S = Empty(20, 40);
   for (int j = 0; j < 40; ++j) S(j / 2, j) = 0.8f;
   Matches matches;
   TemporalConsistencySearch(S, {}, &matches);
+  int matched = 0;
+  for (int j = 0; j < 40; ++j) {
+    if (matches[j].ref_frame == kNoMatch) continue;
+    ++matched;
+    EXPECT_LE(std::abs(matches[j].ref_frame - j / 2), 1) << j;
+  }
+  EXPECT_GE(matched, 38);
+  TemporalConsistencyOptions repeat;
+  repeat.min_ref_step = 0;
+  TemporalConsistencySearch(S, repeat, &matches);
   for (int j = 0; j < 40; ++j) EXPECT_EQ(matches[j].ref_frame, j / 2);
   TemporalConsistencyOptions strict;
-  strict.min_ref_step = 1;
   strict.max_obs_step = 1;
   TemporalConsistencySearch(S, strict, &matches);
   for (const Match& match : matches) EXPECT_EQ(match.ref_frame, kNoMatch);
+}
+
+// A row that is similar to everything does not capture the observation with
+// the default steps (it does with min_ref_step = 0).
+TEST(TemporalConsistency, NoHorizontalChainsByDefault) {
+  MatrixXf S = Empty(40, 30);
+  S.row(39).setConstant(0.99f);
+  for (int j = 0; j < 30; ++j) S(j, j) = 0.9f;
+  Matches matches;
+  TemporalConsistencySearch(S, {}, &matches);
+  for (int j = 0; j < 30; ++j) EXPECT_EQ(matches[j].ref_frame, j) << j;
+  TemporalConsistencyOptions repeat;
+  repeat.min_ref_step = 0;
+  TemporalConsistencySearch(S, repeat, &matches);
+  EXPECT_EQ(matches[29].ref_frame, 39);
 }
 
 MatrixXf RandomThresholded(int m, int n, unsigned seed) {
@@ -183,22 +211,23 @@ TEST(TemporalConsistency, CausalVariantWaitsForMinimumLength) {
                std::invalid_argument);
 }
 
-// End to end on synthetic features: three "actions" (smooth random walks in
+// End to end on synthetic features: three "actions" (random walks in
 // D = 64), observed in the order C A B with noise; TPDF finds the segments.
 TEST(TemporalConsistency, SyntheticOrderSwappedPairThroughTpdf) {
   std::mt19937 rng(3);
   std::normal_distribution<float> g;
   const int D = 64;
   const int len = 60;
+  // Each action is a random walk: its windows differ along the action (a
+  // constant drift would pool every window of an action to the same vector).
   auto action = [&]() {
     Descriptors X(len, D);
-    Eigen::RowVectorXf level(D), drift(D);
-    for (int d = 0; d < D; ++d) {
-      level[d] = std::abs(g(rng));
-      drift[d] = 0.05f * g(rng);
-    }
+    Eigen::RowVectorXf level(D);
+    for (int d = 0; d < D; ++d) level[d] = std::abs(g(rng));
     for (int t = 0; t < len; ++t) {
-      X.row(t) = (level + t * drift).cwiseMax(0.0f);
+      for (int d = 0; d < D; ++d)
+        level[d] = std::max(0.0f, level[d] + 0.1f * g(rng));
+      X.row(t) = level;
     }
     return X;
   };

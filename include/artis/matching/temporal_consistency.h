@@ -15,12 +15,17 @@
 //   step, 1 <= j_{k+1} - j_k <= max_obs_step and
 //   min_ref_step <= i_{k+1} - i_k <= max_ref_step. The observation index
 //   strictly increases, so a chain matches each observation frame at most
-//   once; with min_ref_step = 0 (default) a later reference frame always maps
-//   to a later observation frame, which is the paper's condition (t > 0 =>
-//   t' > 0), while one reference frame may serve several consecutive
-//   observation frames (a slower observer). max_obs_step - 1 is the largest
-//   run of below-threshold observation frames a chain may bridge, and
-//   max_ref_step / 1 the largest relative speed. L is the chain length.
+//   once. With min_ref_step = 1 (default) both indices strictly increase:
+//   a later reference frame maps to a later observation frame and vice
+//   versa, and the slope of a chain lies in [1 / max_obs_step, max_ref_step]
+//   (default [1/2, 2]: either sequence may be up to twice as fast).
+//   min_ref_step = 0 is the paper's condition read literally (t > 0 =>
+//   t' > 0 only), which lets one reference frame serve any number of
+//   consecutive observation frames; on real data (gesture clips) that gives
+//   degenerate "horizontal" chains stuck on one reference frame that is
+//   similar to everything, so it is not the default. max_obs_step - 1 is the
+//   largest run of observation frames a chain may bridge (below-threshold
+//   frames, or a slower observer). L is the chain length (nodes).
 // * Chain score: sum over its nodes of (node_reward + S_ij). With
 //   node_reward = 1 and cosine similarities in [-1, 1] every node adds >= 0,
 //   so longer chains win, and among chains of equal length the more similar.
@@ -60,8 +65,9 @@ struct TemporalConsistencyOptions {
   /// Largest observation step between consecutive chain nodes (>= 1); 2
   /// bridges one below-threshold observation frame.
   int max_obs_step = 2;
-  /// Smallest reference step (0: the same reference frame may repeat).
-  int min_ref_step = 0;
+  /// Smallest reference step (0: the same reference frame may repeat; see
+  /// the header comment).
+  int min_ref_step = 1;
   /// Largest reference step (bounds the relative speed of the two sequences).
   int max_ref_step = 2;
   /// Chains with fewer nodes are dropped (the paper gives no value).
