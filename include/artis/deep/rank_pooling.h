@@ -21,13 +21,16 @@
 // Gauss-Newton step is the generalised Newton step of liblinear's primal
 // solver), and the residuals w_i for the regulariser. By the representer
 // theorem the minimiser lies in the span of the T rows v_t, so with
-// solve_in_span = true (default) we factor V^T = Q R (thin Householder QR,
-// O(D T^2)) and solve the *identical* problem in the T coordinates
-// beta = Q^T w, whose features are the columns of R (||w|| = ||beta|| and
-// w^T v_t = beta^T R_t); then u = Q beta. This is exact, not an
-// approximation, and makes a D = 2048, T = 30 solve cost a T-dimensional
-// Ceres problem. solve_in_span = false gives Ceres the D-dimensional problem
-// (DENSE_NORMAL_CHOLESKY; for checks and small D).
+// solve_in_span = true (default) we decompose V V^T = U diag(lambda) U^T
+// (T x T SYRK + eigen-decomposition, O(D T^2)) and solve the *identical*
+// problem in the coordinates beta of w in the orthonormal basis
+// q_k = V^T u_k / sqrt(lambda_k) of span(V): the features are the rows of
+// F = U diag(sqrt(lambda)) (||w|| = ||beta||, V w = F beta); then
+// u = V^T U diag(1/sqrt(lambda)) beta. Directions with lambda_k below
+// 1e-14 lambda_max are dropped. This is exact, not an approximation, and
+// makes a D = 2048, T = 30 solve a 30-unknown Ceres problem (about 1000x
+// faster). solve_in_span = false gives Ceres the D-dimensional problem
+// (ceres::Solve with DENSE_NORMAL_CHOLESKY; for checks and small D).
 //
 // Approximate rank pooling (solver = kApproximate, Bilen et al.'s
 // vl_nnarpooltemporal): d = sum_t alpha_t x_t over the raw frames with
@@ -40,8 +43,9 @@
 // (0-based) pools the W frames [i, i + W); the paper gives n - W of them, so
 // the last possible window [n - W, n) is dropped unless
 // include_last_window = true (n - W + 1 windows). The paper gives no value
-// of W; we choose W = 30 frames (1 s at 30 fps, the frame rate of the
-// assembly and gesture videos).
+// of W; we choose W = 30 frames (1 s at 30 fps, the gesture clips' rate; the
+// paper does not state its videos' rate). On the gesture tasks W = 30 beat
+// 10 and 15 (docs/TPDF.md).
 
 #include <string>
 
