@@ -91,6 +91,57 @@ void BindTemporalConsistency(py::module_& m) {
 matches is (n, 4) [obs_frame, ref_frame, score, ratio] with ref_frame = -1 for
 no match; chains a list of (ref_frames, obs_frames, similarity) (empty when
 causal=True, which decides frame j from columns <= j only).)doc");
+
+  py::class_<matching::CausalTemporalConsistency>(
+      m,
+      "CausalTemporalConsistency",
+      "On-line TPDF temporal-consistency search: add one observation column "
+      "(m similarities, non-candidates -inf) at a time; each frame is decided "
+      "from the columns seen so far.")
+      .def(py::init([](int num_reference,
+                       int max_obs_step,
+                       int min_ref_step,
+                       int max_ref_step,
+                       int min_chain_length,
+                       double node_reward,
+                       float min_similarity) {
+             return matching::CausalTemporalConsistency(
+                 MakeTemporalConsistencyOptions(max_obs_step,
+                                                min_ref_step,
+                                                max_ref_step,
+                                                min_chain_length,
+                                                node_reward,
+                                                min_similarity,
+                                                false),
+                 num_reference);
+           }),
+           py::arg("num_reference"),
+           py::arg("max_obs_step") = defaults.max_obs_step,
+           py::arg("min_ref_step") = defaults.min_ref_step,
+           py::arg("max_ref_step") = defaults.max_ref_step,
+           py::arg("min_chain_length") = defaults.min_chain_length,
+           py::arg("node_reward") = defaults.node_reward,
+           py::arg("min_similarity") = defaults.min_similarity)
+      .def(
+          "add_column",
+          [](matching::CausalTemporalConsistency& self,
+             const py::array& column) {
+            // (Converted by hand: pybind11 2.10's Eigen caster cannot load
+            // from numpy 2 arrays.)
+            auto a =
+                py::array_t<float, py::array::c_style | py::array::forcecast>::
+                    ensure(column);
+            if (!a || a.ndim() != 1)
+              throw std::invalid_argument("column must be a 1-D array");
+            const Eigen::Map<const Eigen::VectorXf> v(a.data(), a.shape(0));
+            const Match match = self.AddColumn(v);
+            return py::make_tuple(
+                match.obs_frame, match.ref_frame, match.score);
+          },
+          py::arg("column"),
+          "Adds the next column; returns (obs_frame, ref_frame or -1, score).")
+      .def_property_readonly("num_columns",
+                             &matching::CausalTemporalConsistency::num_columns);
 }
 
 }  // namespace

@@ -192,3 +192,19 @@ def test_tpdf_on_gesture_tasks_in_another_macro_order():
     assert matched.mean() > 0.8
     correct = ref_labels[i[matched] + centre] == obs_labels[j[matched] + centre]
     assert correct.mean() > 0.9, correct.mean()
+
+
+def test_causal_search_is_the_online_class():
+    rng = np.random.default_rng(5)
+    S = rng.uniform(-1, 1, (40, 60)).astype(np.float32)
+    for j in range(60):
+        S[min(39, 5 + j // 2), j] = 0.95
+    S[S < 0.3] = -np.inf
+    batch, chains = artis.temporal_consistency_search(S, causal=True)
+    assert chains == []
+    online = artis.CausalTemporalConsistency(40)
+    for j in range(60):
+        obs, ref, _ = online.add_column(S[:, j])
+        assert obs == j and ref == batch[j, 1]
+    assert online.num_columns == 60
+    assert (batch[:, 1] >= 0).sum() > 30

@@ -121,10 +121,12 @@ TEST(RankPooling, CeresSolutionIsStationary) {
   const Descriptors X = RandomFeatures(30, 200, 1);
   const Eigen::MatrixXd V = RankPoolingPreprocess(X, RankPoolingOptions());
   for (double C : {1.0, 10.0}) {
-    for (bool span : {true, false}) {
+    for (int variant = 0; variant < 3; ++variant) {
+      const bool span = variant != 1;
       RankPoolingOptions options;
       options.C = C;
       options.solve_in_span = span;
+      if (variant == 2) options.ceres_interface = CeresInterface::kSolve;
       const Eigen::VectorXd w = SolveRankSvr(V, options);
       const Eigen::VectorXd g = SvrGradient(V, w, C, options.epsilon);
       EXPECT_LT(g.norm(), 1e-6 * (1.0 + w.norm()))
