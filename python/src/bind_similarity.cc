@@ -1,14 +1,71 @@
-// artis.difference_matrix, artis.enhance_contrast: thin wrappers of
-// similarity/difference_matrix.h and similarity/contrast_enhancement.h.
+// Bindings of the similarity module.
+#include <pybind11/eigen.h>
+
 #include "artis/similarity/contrast_enhancement.h"
+#include "artis/similarity/cosine_similarity.h"
 #include "artis/similarity/difference_matrix.h"
 #include "bindings.h"
 
 namespace artis::python {
-
 namespace {
 
-// (m, n) float array -> column-major MatrixXf (copy).
+// ---- Cosine similarity and the TPDF threshold (cosine_similarity.h) --------
+
+void BindCosineSimilarity(py::module_& m) {
+  m.def(
+      "cosine_similarity",
+      [](const py::array& reference,
+         const py::array& observation,
+         bool normalize,
+         double k,
+         const std::string& scope,
+         bool population_std,
+         float below_threshold_value) {
+        similarity::CosineSimilarityOptions options;
+        options.normalize = normalize;
+        options.k = k;
+        if (scope == "global") {
+          options.scope = similarity::ThresholdScope::kGlobal;
+        } else if (scope == "row") {
+          options.scope = similarity::ThresholdScope::kPerRow;
+        } else if (scope == "column") {
+          options.scope = similarity::ThresholdScope::kPerColumn;
+        } else {
+          throw std::invalid_argument(
+              "scope must be \"global\", \"row\" or \"column\", got \"" +
+              scope + "\"");
+        }
+        options.population_std = population_std;
+        options.below_threshold_value = below_threshold_value;
+        options.keep_similarity = true;
+        const Descriptors r = ToDescriptors(reference, "reference");
+        const Descriptors o = ToDescriptors(observation, "observation");
+        similarity::CosineSimilarityResult result;
+        {
+          py::gil_scoped_release release;
+          similarity::CosineSimilarity(r, o, options, &result);
+        }
+        return py::make_tuple(ToNumpy(result.similarity),
+                              ToNumpy(result.thresholded),
+                              Eigen::VectorXf(result.thresholds));
+      },
+      py::arg("reference"),
+      py::arg("observation"),
+      py::arg("normalize") = true,
+      py::arg("k") = 0.5,
+      py::arg("scope") = "global",
+      py::arg("population_std") = false,
+      py::arg("below_threshold_value") =
+          -std::numeric_limits<float>::infinity(),
+      R"doc(TPDF similarity: A = normalise(R) normalise(O)^T (m x n, rows =
+reference), threshold T = mean(A) + k std(A) over the whole matrix ("global",
+the paper), per reference row ("row") or per observation column ("column"),
+sample std unless population_std. Returns (A, thresholded A, thresholds)
+where entries below T are below_threshold_value.)doc");
+}
+
+// ---- SeqSLAM-style matching (difference_matrix.h, contrast_enhancement.h)
+// ---- (m, n) float array -> column-major MatrixXf (copy).
 MatrixXf ToMatrix(const py::array& array, const char* name) {
   if (array.ndim() != 2) {
     throw std::invalid_argument(std::string(name) +
@@ -24,9 +81,7 @@ MatrixXf ToMatrix(const py::array& array, const char* name) {
   return rows;
 }
 
-}  // namespace
-
-void BindSimilarity(py::module_& m) {
+void BindDifferenceAndContrast(py::module_& m) {
   m.def(
       "difference_matrix",
       [](const py::array& reference,
@@ -97,6 +152,13 @@ mode: "square" (the paper: (2h+1)^2 window, h = window // 2), "square_causal"
 (OpenSeqSLAM: rows i-h..i+h of column j). Windows are clipped at the edges;
 windows with std <= min_relative_std * std(S) give 0. subtract_min shifts the
 result so that its minimum is 0 (OpenSeqSLAM). Releases the GIL.)doc");
+}
+
+}  // namespace
+
+void BindSimilarity(py::module_& m) {
+  BindCosineSimilarity(m);
+  BindDifferenceAndContrast(m);
 }
 
 }  // namespace artis::python

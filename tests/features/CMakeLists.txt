@@ -1,1 +1,4 @@
+artis_add_test(MODULE features NAME fast_hessian LINK opencv_imgcodecs opencv_imgproc)
+artis_add_test(MODULE features NAME keypoint_detector LINK opencv_imgcodecs opencv_imgproc)
+artis_add_test(MODULE features NAME feature_histogram)
 artis_add_test(MODULE features NAME seqslam_descriptor LINK opencv_imgproc)
