@@ -6,6 +6,16 @@ target_compile_definitions(fast_hessian_bench PRIVATE ARTIS_SOURCE_DIR="${PROJEC
 set_target_properties(fast_hessian_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 artis_set_warnings(fast_hessian_bench)
 
+add_executable(tpdf_bench tpdf_bench.cc)
+target_link_libraries(tpdf_bench PRIVATE benchmark::benchmark artis::artis)
+set_target_properties(tpdf_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+artis_set_warnings(tpdf_bench)
+
+add_executable(matching_bench matching_bench.cc)
+target_link_libraries(matching_bench PRIVATE benchmark::benchmark artis::artis OpenMP::OpenMP_CXX)
+set_target_properties(matching_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+artis_set_warnings(matching_bench)
+
 # FHDOF extraction fps on 1920x1080 video (a bench app printing figures).
 add_executable(fhdof_bench fhdof_bench.cc)
 target_link_libraries(fhdof_bench PRIVATE artis::artis opencv_imgproc opencv_videoio)

@@ -169,8 +169,7 @@ def test_extract_shared_sample_video(shared):
 
 
 def test_extract_seqslam(square_video):
-    if "seqslam" not in artis.feature_methods():
-        pytest.skip("seqslam descriptor not in this build yet")
+    assert "seqslam" in artis.feature_methods()
     x, meta = artis.extract_features(str(square_video), method="seqslam")
     assert x.shape == (8, 64 * 32) and meta["method"] == "seqslam"
     assert (meta["grid_cols"], meta["grid_rows"]) == (64, 32)

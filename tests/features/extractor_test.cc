@@ -8,11 +8,8 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "artis/util/check.h"
-#if __has_include("artis/features/seqslam_descriptor.h")
 #include "artis/features/seqslam_descriptor.h"
-#define ARTIS_TEST_SEQSLAM 1
-#endif
+#include "artis/util/check.h"
 #include "test_util/test_util.h"
 
 namespace artis::features {
@@ -161,7 +158,6 @@ TEST(Extractor, RegistryAcceptsLaterModules) {
   EXPECT_FLOAT_EQ(row[0], 7.0f);
 }
 
-#ifdef ARTIS_TEST_SEQSLAM
 // "seqslam" wraps ComputeSeqslamDescriptor with options from JSON.
 TEST(Extractor, SeqslamMethod) {
   ExtractorOptions o;
@@ -174,7 +170,9 @@ TEST(Extractor, SeqslamMethod) {
   Eigen::RowVectorXf expected;
   ComputeSeqslamDescriptor(frame, SeqslamDescriptorOptions(), &expected);
   EXPECT_EQ(e->Push(frame), expected);
-  ApplyOptionsJson(R"({"width": 32, "height": 16, "resize": "lanczos"})", &o);
+  ApplyOptionsJson(
+      R"({"width": 32, "height": 16, "resize": "lanczos", "gray_weights": "opencv"})",
+      &o);
   auto small = FrameFeatureExtractor::Create(o);
   EXPECT_EQ(small->dim(), 32 * 16);
   EXPECT_EQ(nlohmann::json::parse(small->OptionsJson())["resize"], "lanczos");
@@ -183,7 +181,6 @@ TEST(Extractor, SeqslamMethod) {
   ApplyOptionsJson(R"({"widht": 3})", &bad);
   EXPECT_THROW(FrameFeatureExtractor::Create(bad), std::invalid_argument);
 }
-#endif
 
 TEST(Extractor, StreamingMatchesFrameByFrameThreadedOrNot) {
   const std::string path = WriteTestVideo(test::TempDir() + "/square.avi", 12);

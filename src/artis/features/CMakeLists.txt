@@ -2,6 +2,7 @@ set(ARTIS_FEATURES_SRCS
     fast_hessian.cc
     keypoint_detector.cc
     feature_histogram.cc
+    seqslam_descriptor.cc
     dense_flow.cc
     fhdof.cc
     extractor.cc)

@@ -11,16 +11,8 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "artis/util/check.h"
-
-// The SeqSLAM baseline descriptor comes from the matching branch; "seqslam" is
-// registered as soon as its header is in the tree.
-// TODO(lead): drop the __has_include guard once seqslam_descriptor.h is on
-// main.
-#if __has_include("artis/features/seqslam_descriptor.h")
 #include "artis/features/seqslam_descriptor.h"
-#define ARTIS_HAVE_SEQSLAM_DESCRIPTOR 1
-#endif
+#include "artis/util/check.h"
 
 namespace artis::features {
 namespace {
@@ -231,7 +223,6 @@ class FhdofFrameExtractor : public FrameFeatureExtractor {
   FhdofPreparedFrame pushed_;
 };
 
-#ifdef ARTIS_HAVE_SEQSLAM_DESCRIPTOR
 // The SeqSLAM baseline ("seqslam").
 
 Json SeqslamToJson(const SeqslamDescriptorOptions& o) {
@@ -239,6 +230,8 @@ Json SeqslamToJson(const SeqslamDescriptorOptions& o) {
   j["width"] = o.width;
   j["height"] = o.height;
   j["patch_size"] = o.patch_size;
+  j["gray_weights"] =
+      o.gray_weights == SeqslamGrayWeights::kOpenCv ? "opencv" : "matlab";
   j["resize"] = o.resize == SeqslamResize::kLanczos ? "lanczos" : "area";
   j["round_gray"] = o.round_gray;
   j["round_output"] = o.round_output;
@@ -264,15 +257,23 @@ SeqslamDescriptorOptions SeqslamFromJson(const std::string& text) {
           "option \"resize\" must be \"area\" or \"lanczos\", got " << r);
       o.resize =
           r == "lanczos" ? SeqslamResize::kLanczos : SeqslamResize::kArea;
+    } else if (k == "gray_weights") {
+      const std::string g = GetString(v, k);
+      ARTIS_THROW_CHECK(
+          g == "matlab" || g == "opencv",
+          "option \"gray_weights\" must be \"matlab\" or \"opencv\", got "
+              << g);
+      o.gray_weights = g == "opencv" ? SeqslamGrayWeights::kOpenCv
+                                     : SeqslamGrayWeights::kMatlab;
     } else if (k == "round_gray") {
       o.round_gray = GetBool(v, k);
     } else if (k == "round_output") {
       o.round_output = GetBool(v, k);
     } else {
-      throw std::invalid_argument(
-          "Unknown seqslam option \"" + k +
-          "\"; valid: width, height, patch_size, resize, round_gray, "
-          "round_output");
+      throw std::invalid_argument("Unknown seqslam option \"" + k +
+                                  "\"; valid: width, height, patch_size, "
+                                  "gray_weights, resize, round_gray, "
+                                  "round_output");
     }
   }
   ThrowIfInvalid(o, "SeqslamDescriptorOptions");
@@ -299,7 +300,6 @@ class SeqslamFrameExtractor : public FrameFeatureExtractor {
  private:
   SeqslamDescriptorOptions options_;
 };
-#endif  // ARTIS_HAVE_SEQSLAM_DESCRIPTOR
 
 // Registry.
 
@@ -315,13 +315,11 @@ Registry& GetRegistry() {
         -> std::unique_ptr<FrameFeatureExtractor> {
       return std::make_unique<FhdofFrameExtractor>(o.fhdof);
     };
-#ifdef ARTIS_HAVE_SEQSLAM_DESCRIPTOR
     r->factories["seqslam"] = [](const ExtractorOptions& o)
         -> std::unique_ptr<FrameFeatureExtractor> {
       return std::make_unique<SeqslamFrameExtractor>(
           SeqslamFromJson(o.method_options_json));
     };
-#endif
     return r;
   }();
   return *registry;

@@ -1,0 +1,3 @@
+artis_add_test(MODULE similarity NAME cosine_similarity)
+artis_add_test(MODULE similarity NAME difference_matrix)
+artis_add_test(MODULE similarity NAME contrast_enhancement)
