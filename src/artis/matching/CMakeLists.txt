@@ -1,4 +1,4 @@
 artis_add_library(NAME matching
-  SRCS temporal_consistency.cc seqslam_search.cc seqslam_baseline.cc
-  PUBLIC_LINK artis::util artis::features artis::similarity
+  SRCS temporal_consistency.cc seqslam_search.cc seqslam_baseline.cc matcher.cc
+  PUBLIC_LINK artis::util artis::features artis::deep artis::similarity
   PRIVATE_LINK OpenMP::OpenMP_CXX)

@@ -1,0 +1,122 @@
+#pragma once
+
+// One entry point for the three matchers of the paper, on per-frame
+// descriptors of a reference and an observation run:
+//
+//  * "fhdof"   (paper §III-A): SSD difference matrix S (m x n), contrast
+//              enhancement over a square window, SeqSLAM sequence search.
+//  * "seqslam" (the baseline, Milford & Wyeth 2012 as OpenSeqSLAM computes
+//              it): SAD, 1-D enhancement along the reference, SeqSLAM search.
+//  * "tpdf"    (paper §III-B): temporal rank pooling over windows of W frames,
+//              cosine similarity of the L2-normalised pooled features,
+//              threshold T = mean + 0.5 std, temporal-consistency search.
+//
+// The descriptors come from features::FrameFeatureExtractor ("fhdof",
+// "seqslam", "cnn"); matching never sees pixels.
+
+#include <string>
+
+#include "artis/deep/rank_pooling.h"
+#include "artis/matching/seqslam_baseline.h"
+#include "artis/matching/seqslam_search.h"
+#include "artis/matching/temporal_consistency.h"
+#include "artis/similarity/contrast_enhancement.h"
+#include "artis/similarity/cosine_similarity.h"
+#include "artis/similarity/difference_matrix.h"
+#include "artis/util/types.h"
+
+namespace artis::matching {
+
+enum class MatchMethod { kFhdof, kSeqslam, kTpdf };
+
+/// "fhdof", "seqslam", "tpdf"; throws std::invalid_argument otherwise.
+MatchMethod MatchMethodFromString(const std::string& name);
+std::string MatchMethodToString(MatchMethod method);
+/// The frame-feature method each matcher consumes: fhdof -> "fhdof",
+/// seqslam -> "seqslam", tpdf -> "cnn".
+std::string FeatureMethodFor(MatchMethod method);
+
+/// Which frame of its window a rank-pooled feature stands for.
+enum class PooledFrameAnchor {
+  kCentre,  ///< frame start + W/2 (off-line default).
+  kEnd,     ///< frame start + W - 1 (causal; what the on-line matcher uses).
+};
+
+/// FHDOF matching (defaults: the paper).
+struct FhdofMatchOptions {
+  /// The paper's S(i, j): sum of squared differences, divided by the
+  /// descriptor dimension ("normalized"; no effect after enhancement).
+  similarity::DifferenceMatrixOptions difference;
+  /// The paper's square window (w = 10) rather than OpenSeqSLAM's 1-D one.
+  similarity::ContrastEnhancementOptions enhancement;
+  /// OpenSeqSLAM's search (ds = 10, v = 0.8..1.2, uniqueness window 10).
+  SeqslamSearchOptions search;
+
+  bool Check(std::string* why = nullptr) const;
+};
+
+/// TPDF matching (defaults: the paper where it gives values).
+struct TpdfMatchOptions {
+  /// Temporal rank pooling (VideoDarwin: C = 1, eps = 0.1, SSR, forward +
+  /// reverse, Ceres) over sliding windows of `pooling.window` frames.
+  deep::RankPoolingOptions pooling;
+  /// Cosine similarity of L2-normalised pooled features and the paper's
+  /// threshold T = mean(A) + 0.5 std(A) over the whole matrix.
+  similarity::CosineSimilarityOptions similarity;
+  /// Temporally consistent chains above T.
+  TemporalConsistencyOptions consistency;
+  /// Frame a pooled window stands for in the output matches.
+  PooledFrameAnchor anchor = PooledFrameAnchor::kCentre;
+
+  bool Check(std::string* why = nullptr) const;
+};
+
+struct MatcherOptions {
+  MatchMethod method = MatchMethod::kFhdof;
+  FhdofMatchOptions fhdof;
+  /// The baseline's matching stages (its `descriptor` is used at extraction).
+  SeqslamBaselineOptions seqslam;
+  TpdfMatchOptions tpdf;
+
+  bool Check(std::string* why = nullptr) const;
+};
+
+/// What a matcher found.
+struct MatchResult {
+  MatchMethod method = MatchMethod::kFhdof;
+  /// One entry per observation frame the matcher decided on (frame indices of
+  /// the input runs; ref_frame = kNoMatch where it found none).
+  Matches matches;
+  /// The matrix the search ran on, rows = reference, columns = observation:
+  /// the enhanced difference matrix (fhdof, seqslam: lower = more similar) or
+  /// the thresholded similarity matrix (tpdf: higher = more similar).
+  MatrixXf matrix;
+  bool higher_is_better = false;
+  /// Matrix row r stands for reference frame ref_frame_offset + r * frame_step
+  /// (tpdf: pooled windows); column c likewise for the observation.
+  int ref_frame_offset = 0;
+  int obs_frame_offset = 0;
+  int frame_step = 1;
+  /// tpdf: the similarity threshold T (global scope), NaN otherwise.
+  double threshold = std::numeric_limits<double>::quiet_NaN();
+  /// Wall-clock seconds of the stages.
+  double pooling_seconds = 0.0;
+  double matrix_seconds = 0.0;
+  double enhancement_seconds = 0.0;
+  double search_seconds = 0.0;
+
+  /// Number of observation frames with a match.
+  int NumMatched() const;
+  /// One paragraph: method, sizes, matched frames, stage times.
+  std::string Report() const;
+};
+
+/// Aligns `observation` with `reference` (frames x dims each, same dims).
+/// Throws std::invalid_argument on bad options, mismatched dimensions,
+/// sequences too short for the method, or non-finite values.
+void MatchSequences(const Descriptors& reference,
+                    const Descriptors& observation,
+                    const MatcherOptions& options,
+                    MatchResult* result);
+
+}  // namespace artis::matching

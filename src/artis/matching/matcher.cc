@@ -1,0 +1,205 @@
+#include "artis/matching/matcher.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "artis/util/check.h"
+
+namespace artis::matching {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void CheckInputs(const Descriptors& reference, const Descriptors& observation) {
+  ARTIS_THROW_CHECK(reference.rows() > 0 && observation.rows() > 0,
+                    "MatchSequences: empty sequence (reference "
+                        << reference.rows() << " frames, observation "
+                        << observation.rows() << " frames)");
+  ARTIS_THROW_CHECK(reference.cols() == observation.cols(),
+                    "MatchSequences: descriptor sizes differ: reference has "
+                        << reference.cols() << " dimensions, observation "
+                        << observation.cols());
+  ARTIS_THROW_CHECK(reference.allFinite(),
+                    "MatchSequences: the reference descriptors contain NaN "
+                    "or infinite values");
+  ARTIS_THROW_CHECK(observation.allFinite(),
+                    "MatchSequences: the observation descriptors contain NaN "
+                    "or infinite values");
+}
+
+// Difference-matrix matchers: FHDOF and the SeqSLAM baseline.
+void MatchByDifference(
+    const Descriptors& reference,
+    const Descriptors& observation,
+    const similarity::DifferenceMatrixOptions& difference,
+    const similarity::ContrastEnhancementOptions& enhancement,
+    const SeqslamSearchOptions& search,
+    MatchResult* result) {
+  auto t0 = Clock::now();
+  MatrixXf d;
+  similarity::ComputeDifferenceMatrix(reference, observation, difference, &d);
+  result->matrix_seconds = SecondsSince(t0);
+  t0 = Clock::now();
+  similarity::EnhanceContrast(d, enhancement, &result->matrix);
+  result->enhancement_seconds = SecondsSince(t0);
+  t0 = Clock::now();
+  SeqslamSearch(result->matrix, search, &result->matches);
+  result->search_seconds = SecondsSince(t0);
+  result->higher_is_better = false;
+}
+
+void MatchTpdf(const Descriptors& reference,
+               const Descriptors& observation,
+               const TpdfMatchOptions& options,
+               MatchResult* result) {
+  const int w = options.pooling.window;
+  ARTIS_THROW_CHECK(
+      reference.rows() > w && observation.rows() > w,
+      "MatchSequences (tpdf): both runs need more frames than the pooling "
+      "window W = "
+          << w << " (reference " << reference.rows() << ", observation "
+          << observation.rows() << ")");
+  auto t0 = Clock::now();
+  const Descriptors pr = deep::RankPoolSequence(reference, options.pooling);
+  const Descriptors po = deep::RankPoolSequence(observation, options.pooling);
+  result->pooling_seconds = SecondsSince(t0);
+  t0 = Clock::now();
+  similarity::CosineSimilarityResult sim;
+  similarity::CosineSimilarity(pr, po, options.similarity, &sim);
+  result->matrix_seconds = SecondsSince(t0);
+  result->threshold =
+      sim.thresholds.size() == 1 ? sim.thresholds(0) : std::nan("");
+  t0 = Clock::now();
+  Matches pooled;
+  TemporalConsistencySearch(sim.thresholded, options.consistency, &pooled);
+  result->search_seconds = SecondsSince(t0);
+  result->matrix = std::move(sim.thresholded);
+  result->higher_is_better = true;
+
+  // Pooled index i covers frames [i * stride, i * stride + W).
+  const int stride = options.pooling.stride;
+  const int anchor =
+      options.anchor == PooledFrameAnchor::kCentre ? w / 2 : w - 1;
+  result->frame_step = stride;
+  result->ref_frame_offset = anchor;
+  result->obs_frame_offset = anchor;
+  result->matches.clear();
+  result->matches.reserve(pooled.size());
+  for (Match m : pooled) {
+    m.obs_frame = m.obs_frame * stride + anchor;
+    if (m.ref_frame != kNoMatch) m.ref_frame = m.ref_frame * stride + anchor;
+    result->matches.push_back(m);
+  }
+}
+
+}  // namespace
+
+MatchMethod MatchMethodFromString(const std::string& name) {
+  if (name == "fhdof") return MatchMethod::kFhdof;
+  if (name == "seqslam") return MatchMethod::kSeqslam;
+  if (name == "tpdf") return MatchMethod::kTpdf;
+  throw std::invalid_argument("Unknown match method '" + name +
+                              "' (valid: fhdof, seqslam, tpdf)");
+}
+
+std::string MatchMethodToString(MatchMethod method) {
+  switch (method) {
+    case MatchMethod::kFhdof:
+      return "fhdof";
+    case MatchMethod::kSeqslam:
+      return "seqslam";
+    case MatchMethod::kTpdf:
+      return "tpdf";
+  }
+  return "?";
+}
+
+std::string FeatureMethodFor(MatchMethod method) {
+  switch (method) {
+    case MatchMethod::kFhdof:
+      return "fhdof";
+    case MatchMethod::kSeqslam:
+      return "seqslam";
+    case MatchMethod::kTpdf:
+      return "cnn";
+  }
+  return "?";
+}
+
+bool FhdofMatchOptions::Check(std::string* why) const {
+  return difference.Check(why) && enhancement.Check(why) && search.Check(why);
+}
+
+bool TpdfMatchOptions::Check(std::string* why) const {
+  return pooling.Check(why) && similarity.Check(why) && consistency.Check(why);
+}
+
+bool MatcherOptions::Check(std::string* why) const {
+  switch (method) {
+    case MatchMethod::kFhdof:
+      return fhdof.Check(why);
+    case MatchMethod::kSeqslam:
+      return seqslam.Check(why);
+    case MatchMethod::kTpdf:
+      return tpdf.Check(why);
+  }
+  return false;
+}
+
+int MatchResult::NumMatched() const {
+  int n = 0;
+  for (const Match& m : matches) n += m.ref_frame != kNoMatch;
+  return n;
+}
+
+std::string MatchResult::Report() const {
+  std::ostringstream out;
+  out << MatchMethodToString(method) << ": " << matrix.rows() << " x "
+      << matrix.cols() << " matrix, " << NumMatched() << " of "
+      << matches.size() << " observation frames matched";
+  if (std::isfinite(threshold)) out << ", threshold T = " << threshold;
+  out.precision(3);
+  out << std::fixed << "; pooling " << pooling_seconds << " s, matrix "
+      << matrix_seconds << " s, enhancement " << enhancement_seconds
+      << " s, search " << search_seconds << " s";
+  return out.str();
+}
+
+void MatchSequences(const Descriptors& reference,
+                    const Descriptors& observation,
+                    const MatcherOptions& options,
+                    MatchResult* result) {
+  ARTIS_THROW_CHECK(result != nullptr, "MatchSequences: result is null");
+  ThrowIfInvalid(options, "MatcherOptions");
+  CheckInputs(reference, observation);
+  *result = MatchResult();
+  result->method = options.method;
+  switch (options.method) {
+    case MatchMethod::kFhdof:
+      MatchByDifference(reference,
+                        observation,
+                        options.fhdof.difference,
+                        options.fhdof.enhancement,
+                        options.fhdof.search,
+                        result);
+      break;
+    case MatchMethod::kSeqslam:
+      MatchByDifference(reference,
+                        observation,
+                        options.seqslam.difference,
+                        options.seqslam.enhancement,
+                        options.seqslam.search,
+                        result);
+      break;
+    case MatchMethod::kTpdf:
+      MatchTpdf(reference, observation, options.tpdf, result);
+      break;
+  }
+}
+
+}  // namespace artis::matching
