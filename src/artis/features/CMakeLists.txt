@@ -5,7 +5,8 @@ set(ARTIS_FEATURES_SRCS
     seqslam_descriptor.cc
     dense_flow.cc
     fhdof.cc
-    extractor.cc)
+    extractor.cc
+    feature_cache.cc)
 set(ARTIS_FEATURES_PRIVATE_LINK opencv_imgproc opencv_video nlohmann_json::nlohmann_json
     Threads::Threads)
 if(ARTIS_HAVE_XFEATURES2D)
