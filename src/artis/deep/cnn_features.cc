@@ -1,0 +1,452 @@
+#include "artis/deep/cnn_features.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <opencv2/dnn.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+#include <utility>
+
+#include "artis/util/check.h"
+
+#ifndef ARTIS_MODEL_DIR_DEFAULT
+#define ARTIS_MODEL_DIR_DEFAULT "models"
+#endif
+
+namespace artis::deep {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kDefaultModel = "efficientnet_lite0.onnx";
+
+const std::vector<std::pair<std::string, int>>& Backends() {
+  static const std::vector<std::pair<std::string, int>> kBackends = {
+      {"opencv", cv::dnn::DNN_BACKEND_OPENCV},
+      {"default", cv::dnn::DNN_BACKEND_DEFAULT},
+      {"openvino", cv::dnn::DNN_BACKEND_INFERENCE_ENGINE},
+      {"cuda", cv::dnn::DNN_BACKEND_CUDA},
+      {"vkcom", cv::dnn::DNN_BACKEND_VKCOM},
+  };
+  return kBackends;
+}
+
+const std::vector<std::pair<std::string, int>>& Targets() {
+  static const std::vector<std::pair<std::string, int>> kTargets = {
+      {"cpu", cv::dnn::DNN_TARGET_CPU},
+      {"opencl", cv::dnn::DNN_TARGET_OPENCL},
+      {"opencl_fp16", cv::dnn::DNN_TARGET_OPENCL_FP16},
+      {"cuda", cv::dnn::DNN_TARGET_CUDA},
+      {"cuda_fp16", cv::dnn::DNN_TARGET_CUDA_FP16},
+  };
+  return kTargets;
+}
+
+const std::vector<std::string>& Frameworks() {
+  static const std::vector<std::string> kFrameworks = {
+      "onnx", "caffe", "tensorflow", "darknet", "torch"};
+  return kFrameworks;
+}
+
+int Lookup(const std::vector<std::pair<std::string, int>>& table, const std::string& name) {
+  for (const auto& [key, value] : table) {
+    if (key == name) return value;
+  }
+  return -1;
+}
+
+std::string Keys(const std::vector<std::pair<std::string, int>>& table) {
+  std::string out;
+  for (const auto& entry : table) out += (out.empty() ? "" : ", ") + entry.first;
+  return out;
+}
+
+std::string Join(const std::vector<std::string>& items, const std::string& sep = ", ") {
+  std::string out;
+  for (const auto& item : items) out += (out.empty() ? "" : sep) + item;
+  return out;
+}
+
+std::string Lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+// The framework of a model file from its extension ("" when unknown).
+std::string FrameworkFromExtension(const std::string& path) {
+  const std::string ext = Lower(fs::path(path).extension().string());
+  if (ext == ".onnx") return "onnx";
+  if (ext == ".caffemodel" || ext == ".prototxt") return "caffe";
+  if (ext == ".pb" || ext == ".pbtxt") return "tensorflow";
+  if (ext == ".weights" || ext == ".cfg") return "darknet";
+  if (ext == ".t7" || ext == ".net") return "torch";
+  return "";
+}
+
+int EditDistance(const std::string& a, const std::string& b) {
+  std::vector<int> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
+  for (size_t i = 1; i <= a.size(); ++i) {
+    int diag = row[0];
+    row[0] = static_cast<int>(i);
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const int up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// "N layers; nearest: ...; last: ..." for error messages.
+std::string DescribeLayers(const std::vector<std::string>& names, const std::string& asked) {
+  std::ostringstream out;
+  out << names.size() << " layers";
+  if (!asked.empty() && !names.empty()) {
+    std::vector<std::pair<int, std::string>> scored;
+    for (const auto& n : names) scored.emplace_back(EditDistance(asked, n), n);
+    std::stable_sort(scored.begin(), scored.end(), [](const auto& x, const auto& y) {
+      return x.first < y.first;
+    });
+    std::vector<std::string> nearest;
+    for (size_t i = 0; i < std::min<size_t>(5, scored.size()); ++i) {
+      nearest.push_back("\"" + scored[i].second + "\"");
+    }
+    out << "; nearest: " << Join(nearest);
+  }
+  std::vector<std::string> last;
+  for (size_t i = names.size() > 6 ? names.size() - 6 : 0; i < names.size(); ++i) {
+    last.push_back("\"" + names[i] + "\"");
+  }
+  out << "; last: " << Join(last);
+  return out.str();
+}
+
+std::string ShapeString(const cv::Mat& m) {
+  std::string out;
+  for (int i = 0; i < m.dims; ++i) out += (i ? " x " : "") + std::to_string(m.size[i]);
+  return out;
+}
+
+// 8-bit gray/BGR/BGRA -> 8-bit BGR (no copy for BGR input).
+cv::Mat ToBgr(const cv::Mat& frame, size_t index) {
+  ARTIS_THROW_CHECK(!frame.empty(), "CnnFeatureExtractor: frame " << index << " is empty");
+  ARTIS_THROW_CHECK(frame.depth() == CV_8U,
+                    "CnnFeatureExtractor: frame " << index
+                                                  << " must be 8-bit (CV_8U), got depth "
+                                                  << frame.depth());
+  switch (frame.channels()) {
+    case 3:
+      return frame;
+    case 1: {
+      cv::Mat bgr;
+      cv::cvtColor(frame, bgr, cv::COLOR_GRAY2BGR);
+      return bgr;
+    }
+    case 4: {
+      cv::Mat bgr;
+      cv::cvtColor(frame, bgr, cv::COLOR_BGRA2BGR);
+      return bgr;
+    }
+    default:
+      ARTIS_THROW_CHECK(false,
+                        "CnnFeatureExtractor: frame " << index << " has " << frame.channels()
+                                                      << " channels; expected 1, 3 or 4");
+  }
+  return {};
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+CnnFeatureOptions CnnFeatureOptions::Lite0() { return CnnFeatureOptions(); }
+
+CnnFeatureOptions CnnFeatureOptions::ResNet152Torchvision(const std::string& model_path) {
+  CnnFeatureOptions o;
+  o.model_path = model_path;
+  o.output_layer = "pool5";
+  o.mean = cv::Scalar(0.485 * 255, 0.456 * 255, 0.406 * 255);
+  o.std = cv::Scalar(0.229 * 255, 0.224 * 255, 0.225 * 255);
+  o.swap_rb = true;
+  return o;
+}
+
+CnnFeatureOptions CnnFeatureOptions::ResNet152Caffe(const std::string& caffemodel,
+                                                    const std::string& prototxt) {
+  CnnFeatureOptions o;
+  o.model_path = caffemodel;
+  o.config_path = prototxt;
+  o.framework = "caffe";
+  o.output_layer = "pool5";
+  o.mean = cv::Scalar(103.0626, 115.9029, 123.1516);
+  o.std = cv::Scalar(1.0, 1.0, 1.0);
+  o.swap_rb = false;
+  return o;
+}
+
+bool CnnFeatureOptions::Check(std::string* why) const {
+  ARTIS_CHECK_OPTION(framework.empty() || std::find(Frameworks().begin(), Frameworks().end(),
+                                                    framework) != Frameworks().end(),
+                     framework,
+                     "must be empty (infer from the extension) or one of " + Join(Frameworks()));
+  ARTIS_CHECK_OPTION_GT(input_width, 0);
+  ARTIS_CHECK_OPTION_LE(input_width, 8192);
+  ARTIS_CHECK_OPTION_GT(input_height, 0);
+  ARTIS_CHECK_OPTION_LE(input_height, 8192);
+  ARTIS_CHECK_OPTION(std::isfinite(scale) && scale > 0, scale, "must be finite and > 0");
+  for (int c = 0; c < 3; ++c) {
+    ARTIS_CHECK_OPTION(std::isfinite(mean[c]), mean[c], "must be finite");
+    ARTIS_CHECK_OPTION(std::isfinite(std[c]) && std[c] > 0, std[c], "must be finite and > 0");
+  }
+  ARTIS_CHECK_OPTION_GE(batch_size, 1);
+  ARTIS_CHECK_OPTION_LE(batch_size, 1024);
+  ARTIS_CHECK_OPTION(Lookup(Backends(), backend) >= 0, backend, "must be one of " + Keys(Backends()));
+  ARTIS_CHECK_OPTION(Lookup(Targets(), target) >= 0, target, "must be one of " + Keys(Targets()));
+  ARTIS_CHECK_OPTION_GE(threads, 0);
+  return true;
+}
+
+std::string ModelDir() {
+  const char* env = std::getenv("ARTIS_MODEL_DIR");
+  if (env != nullptr && *env != '\0') return env;
+  return ARTIS_MODEL_DIR_DEFAULT;
+}
+
+std::string ResolveModelPath(const std::string& path) {
+  const std::string name = path.empty() ? kDefaultModel : path;
+  std::vector<std::string> tried;
+  if (!path.empty()) {
+    if (fs::exists(path)) return fs::absolute(path).string();
+    tried.push_back(path);
+  }
+  const fs::path p(name);
+  if (p.is_relative()) {
+    const fs::path candidate = fs::path(ModelDir()) / p;
+    if (fs::exists(candidate)) return fs::absolute(candidate).string();
+    tried.push_back(candidate.string());
+  }
+  std::string hint = path.empty() || path == kDefaultModel
+                         ? "; run scripts/export_models.py to create it"
+                         : "";
+  throw IoError("model file \"" + name + "\" not found (tried: " + Join(tried) +
+                "; model folder from ARTIS_MODEL_DIR or the build: " + ModelDir() + ")" + hint);
+}
+
+// ---------------------------------------------------------------------------
+struct CnnFeatureExtractor::Impl {
+  CnnFeatureOptions options;
+  cv::dnn::Net net;
+  std::string model_path;
+  std::string config_path;
+  std::string layer;
+  int dim = 0;
+  std::vector<cv::Mat> bgr;  // scratch
+  cv::Mat blob;              // scratch
+
+  // Preprocesses frames[begin, end) into `blob` (N x 3 x H x W float32).
+  void MakeBlob(const std::vector<cv::Mat>& frames, size_t begin, size_t end) {
+    bgr.clear();
+    for (size_t i = begin; i < end; ++i) bgr.push_back(ToBgr(frames[i], i));
+    blob = cv::dnn::blobFromImages(bgr,
+                                   1.0,
+                                   cv::Size(options.input_width, options.input_height),
+                                   cv::Scalar(),
+                                   options.swap_rb,
+                                   options.center_crop,
+                                   CV_32F);
+    Normalise();
+  }
+
+  // In place: value = scale * (value - mean[c]) / std[c].
+  void Normalise() {
+    const int n = blob.size[0];
+    const int channels = blob.size[1];
+    const size_t plane = static_cast<size_t>(blob.size[2]) * blob.size[3];
+    float* data = blob.ptr<float>();
+    for (int i = 0; i < n; ++i) {
+      for (int c = 0; c < channels; ++c) {
+        const float alpha = static_cast<float>(options.scale / options.std[c]);
+        const float beta = static_cast<float>(-options.mean[c] * options.scale / options.std[c]);
+        float* p = data + (static_cast<size_t>(i) * channels + c) * plane;
+        for (size_t k = 0; k < plane; ++k) p[k] = p[k] * alpha + beta;
+      }
+    }
+  }
+
+  // Runs the network on `blob` and returns the output of `name`.
+  cv::Mat Forward(const std::string& name) {
+    net.setInput(blob);
+    return net.forward(name);
+  }
+
+  // Forward on the current blob; copies one row per frame into out.
+  void ForwardInto(float* out, int n) {
+    cv::Mat result;
+    try {
+      result = Forward(layer);
+    } catch (const cv::Exception& e) {
+      throw std::invalid_argument("CnnFeatureExtractor: forward of " + model_path + " to layer \"" +
+                                  layer + "\" failed for input " + ShapeString(blob) + ": " +
+                                  e.what());
+    }
+    ARTIS_THROW_CHECK(result.size[0] == n && static_cast<int>(result.total()) == n * dim,
+                      "CnnFeatureExtractor: layer \"" << layer << "\" gave shape "
+                                                      << ShapeString(result) << " for " << n
+                                                      << " frames; expected " << n << " x "
+                                                      << dim);
+    cv::Mat flat = result.isContinuous() ? result : result.clone();
+    std::copy(flat.ptr<float>(), flat.ptr<float>() + static_cast<size_t>(n) * dim, out);
+  }
+};
+
+CnnFeatureExtractor::CnnFeatureExtractor(const CnnFeatureOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  ThrowIfInvalid(options, "CnnFeatureOptions");
+  Impl& m = *impl_;
+  m.options = options;
+  m.model_path = ResolveModelPath(options.model_path);
+  if (!options.config_path.empty()) m.config_path = ResolveModelPath(options.config_path);
+  std::string framework = options.framework;
+  if (framework.empty()) framework = FrameworkFromExtension(m.model_path);
+  if (framework.empty() && !m.config_path.empty()) {
+    framework = FrameworkFromExtension(m.config_path);
+  }
+  if (framework.empty()) {
+    throw std::invalid_argument(
+        "CnnFeatureOptions.framework: cannot infer the framework of \"" + m.model_path +
+        "\" from its extension (known: .onnx, .caffemodel/.prototxt, .pb/.pbtxt, "
+        ".weights/.cfg, .t7/.net); set framework to one of " +
+        Join(Frameworks()));
+  }
+  if (options.threads > 0) cv::setNumThreads(options.threads);
+
+  try {
+    m.net = cv::dnn::readNet(m.model_path, m.config_path, framework);
+  } catch (const cv::Exception& e) {
+    throw IoError("cannot read model \"" + m.model_path + "\"" +
+                  (m.config_path.empty() ? "" : " with config \"" + m.config_path + "\"") +
+                  " as " + framework + ": " + e.what());
+  }
+  if (m.net.empty()) {
+    throw IoError("cannot read model \"" + m.model_path + "\" as " + framework +
+                  ": OpenCV returned an empty network");
+  }
+
+  const int backend = Lookup(Backends(), options.backend);
+  const int target = Lookup(Targets(), options.target);
+  const auto available = cv::dnn::getAvailableTargets(static_cast<cv::dnn::Backend>(backend));
+  if (std::find(available.begin(), available.end(), target) == available.end()) {
+    std::vector<std::string> names;
+    for (const auto& [name, value] : Targets()) {
+      if (std::find(available.begin(), available.end(), value) != available.end()) {
+        names.push_back(name);
+      }
+    }
+    throw std::invalid_argument("CnnFeatureOptions.target = \"" + options.target +
+                                "\" is not available with backend \"" + options.backend +
+                                "\" in this OpenCV build (available: " +
+                                (names.empty() ? "none" : Join(names)) + ")");
+  }
+  m.net.setPreferableBackend(backend);
+  m.net.setPreferableTarget(target);
+
+  const std::vector<std::string> names = m.net.getLayerNames();
+  // A probe frame: a mid-grey image at the input size.
+  const std::vector<cv::Mat> probe = {
+      cv::Mat(options.input_height, options.input_width, CV_8UC3, cv::Scalar::all(128))};
+  m.MakeBlob(probe, 0, 1);
+  auto input_failure = [&](const cv::Exception& e) {
+    return std::invalid_argument(
+        "CnnFeatureExtractor: " + m.model_path + " cannot run at input " + ShapeString(m.blob) +
+        " (CnnFeatureOptions.input_width = " + std::to_string(options.input_width) +
+        ", input_height = " + std::to_string(options.input_height) +
+        "; ImageNet models expect 224 x 224): " + e.what());
+  };
+
+  if (options.output_layer.empty()) {
+    // The last pooling layer with a 1 x 1 spatial output.
+    std::vector<std::string> pools;
+    for (const auto& name : names) {
+      if (m.net.getLayer(m.net.getLayerId(name))->type == "Pooling") pools.push_back(name);
+    }
+    if (!pools.empty()) {
+      std::vector<cv::Mat> outs;
+      try {
+        m.net.setInput(m.blob);
+        m.net.forward(outs, pools);
+      } catch (const cv::Exception& e) {
+        throw input_failure(e);
+      }
+      for (size_t i = pools.size(); i-- > 0;) {
+        const cv::Mat& o = outs[i];
+        if (o.dims == 4 && o.size[2] == 1 && o.size[3] == 1) {
+          m.layer = pools[i];
+          break;
+        }
+      }
+    }
+    if (m.layer.empty()) {
+      throw std::invalid_argument("CnnFeatureExtractor: " + m.model_path +
+                                  " has no global pooling layer (Pooling with a 1 x 1 output); "
+                                  "set CnnFeatureOptions.output_layer. The network has " +
+                                  DescribeLayers(names, ""));
+    }
+  } else {
+    if (std::find(names.begin(), names.end(), options.output_layer) == names.end()) {
+      throw std::invalid_argument("CnnFeatureOptions.output_layer = \"" + options.output_layer +
+                                  "\" is not a layer of " + m.model_path + "; it has " +
+                                  DescribeLayers(names, options.output_layer));
+    }
+    m.layer = options.output_layer;
+  }
+
+  cv::Mat out;
+  try {
+    out = m.Forward(m.layer);
+  } catch (const cv::Exception& e) {
+    throw input_failure(e);
+  }
+  ARTIS_THROW_CHECK(out.dims >= 1 && out.size[0] == 1 && out.total() > 0,
+                    "CnnFeatureExtractor: layer \"" << m.layer << "\" of " << m.model_path
+                                                    << " gave an empty or unbatched output "
+                                                    << ShapeString(out));
+  ARTIS_THROW_CHECK(out.depth() == CV_32F,
+                    "CnnFeatureExtractor: layer \"" << m.layer << "\" output is not float32");
+  m.dim = static_cast<int>(out.total());
+}
+
+CnnFeatureExtractor::~CnnFeatureExtractor() = default;
+CnnFeatureExtractor::CnnFeatureExtractor(CnnFeatureExtractor&&) noexcept = default;
+CnnFeatureExtractor& CnnFeatureExtractor::operator=(CnnFeatureExtractor&&) noexcept = default;
+
+void CnnFeatureExtractor::Extract(const cv::Mat& frame, float* out) {
+  ARTIS_THROW_CHECK(out != nullptr, "CnnFeatureExtractor::Extract: out is null");
+  const std::vector<cv::Mat> one = {frame};
+  impl_->MakeBlob(one, 0, 1);
+  impl_->ForwardInto(out, 1);
+}
+
+void CnnFeatureExtractor::ExtractBatch(const std::vector<cv::Mat>& frames,
+                                       Descriptors* features) {
+  ARTIS_THROW_CHECK(features != nullptr, "CnnFeatureExtractor::ExtractBatch: features is null");
+  features->resize(static_cast<Eigen::Index>(frames.size()), impl_->dim);
+  const size_t batch = static_cast<size_t>(impl_->options.batch_size);
+  for (size_t begin = 0; begin < frames.size(); begin += batch) {
+    const size_t end = std::min(frames.size(), begin + batch);
+    impl_->MakeBlob(frames, begin, end);
+    impl_->ForwardInto(features->data() + begin * impl_->dim, static_cast<int>(end - begin));
+  }
+}
+
+int CnnFeatureExtractor::dim() const { return impl_->dim; }
+const std::string& CnnFeatureExtractor::output_layer() const { return impl_->layer; }
+const std::string& CnnFeatureExtractor::model_path() const { return impl_->model_path; }
+const std::string& CnnFeatureExtractor::config_path() const { return impl_->config_path; }
+std::vector<std::string> CnnFeatureExtractor::LayerNames() const {
+  return impl_->net.getLayerNames();
+}
+const CnnFeatureOptions& CnnFeatureExtractor::options() const { return impl_->options; }
+
+}  // namespace artis::deep
