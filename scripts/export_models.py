@@ -189,7 +189,16 @@ def export(model, path, output_names):
         import onnx
 
         m = onnx.load(tmp)
+        # OpenCV 4.6 names an ONNX layer "onnx_node!<node name>" (or
+        # "onnx_node_output_0!<output>" for an unnamed node). Name the nodes of
+        # the graph outputs after them, so that cv::dnn calls those layers
+        # "onnx_node!pool", "onnx_node!logits", "onnx_node!pool5",
+        # "onnx_node!fc1000" (ARTiS accepts the short names "pool", ...).
+        for node in m.graph.node:
+            if len(node.output) == 1 and node.output[0] in output_names:
+                node.name = node.output[0]
         onnx.checker.check_model(m)
+        onnx.save(m, tmp)
         bad = sorted({n.op_type for n in m.graph.node} & {"Identity"})
         if bad:
             raise RuntimeError(f"{path}: exported graph contains {bad} nodes (OpenCV 4.6 rejects them)")

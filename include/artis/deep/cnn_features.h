@@ -25,6 +25,10 @@
 
 #include "artis/util/types.h"
 
+namespace artis::io {
+class VideoSource;
+}  // namespace artis::io
+
 namespace artis::deep {
 
 /// How frames become network input. Fields default to the embedded
@@ -47,9 +51,13 @@ struct CnnFeatureOptions {
   /// .weights/.cfg; .t7/.net).
   std::string framework;
   /// Layer whose output is the frame feature. Empty: the last pooling layer
-  /// whose output is 1 x 1 spatially (the global average pool): "pool" in the
-  /// embedded Lite0, "pool5" in ResNet-152 (ONNX export or Kaiming He's Caffe
-  /// release). Outputs N x C x H x W are flattened to C*H*W per frame.
+  /// whose output is 1 x 1 spatially (the global average pool): "pool"
+  /// ("onnx_node!pool") in the embedded Lite0, "pool5" in ResNet-152 (ONNX
+  /// export: "onnx_node!pool5"; Kaiming He's Caffe release: "pool5"). Outputs N
+  /// x C x H x W are flattened to C*H*W per frame. Names are cv::dnn's layer
+  /// names. OpenCV 4.6 calls an ONNX node "onnx_node!<node name>"
+  /// ("onnx_node_output_0!<output>" when unnamed); "name" is accepted for
+  /// either, so "pool" finds "onnx_node!pool".
   std::string output_layer;
   /// Network input width in pixels (224 for ImageNet models).
   int input_width = 224;
@@ -88,7 +96,8 @@ struct CnnFeatureOptions {
   /// Preset for ResNet-152 as exported by scripts/export_models.py from
   /// torchvision weights: RGB, ImageNet mean/std, layer "pool5".
   /// `model_path` defaults to "resnet152.onnx".
-  static CnnFeatureOptions ResNet152Torchvision(const std::string& model_path = "resnet152.onnx");
+  static CnnFeatureOptions ResNet152Torchvision(
+      const std::string& model_path = "resnet152.onnx");
   /// Preset for the paper's network, Kaiming He's Caffe ResNet-152
   /// (ResNet-152-deploy.prototxt + ResNet-152-model.caffemodel): BGR,
   /// mean (103.06, 115.90, 123.15) (the per-channel mean of his
@@ -133,10 +142,17 @@ class CnnFeatureExtractor {
   /// Features of several frames, one row each (frames.size() x dim()), in
   /// forward passes of options().batch_size frames.
   void ExtractBatch(const std::vector<cv::Mat>& frames, Descriptors* features);
+  /// Features of every frame `source` returns, streamed in batches of
+  /// options().batch_size (frames are not held beyond one batch). With
+  /// `show_progress`, prints progress to stderr.
+  void ExtractSource(io::VideoSource* source,
+                     Descriptors* features,
+                     bool show_progress = false);
 
   /// Length of one feature vector.
   int dim() const;
-  /// The layer the features come from (resolved when output_layer is empty).
+  /// The cv::dnn name of the layer the features come from (resolved when
+  /// output_layer is empty or a short ONNX name), e.g. "onnx_node!pool".
   const std::string& output_layer() const;
   /// Absolute paths of the model (and config) files loaded.
   const std::string& model_path() const;

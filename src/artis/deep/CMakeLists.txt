@@ -1,6 +1,6 @@
 artis_add_library(NAME deep
   SRCS cnn_features.cc
-  PUBLIC_LINK artis::util opencv_core
+  PUBLIC_LINK artis::util artis::io opencv_core
   PRIVATE_LINK opencv_imgproc opencv_dnn)
 # Bare model names resolve in $ARTIS_MODEL_DIR, else in the source tree's
 # models/ folder (where scripts/export_models.py writes).

@@ -9,7 +9,9 @@
 #include <sstream>
 #include <utility>
 
+#include "artis/io/video_source.h"
 #include "artis/util/check.h"
+#include "artis/util/progress.h"
 
 #ifndef ARTIS_MODEL_DIR_DEFAULT
 #define ARTIS_MODEL_DIR_DEFAULT "models"
@@ -50,7 +52,8 @@ const std::vector<std::string>& Frameworks() {
   return kFrameworks;
 }
 
-int Lookup(const std::vector<std::pair<std::string, int>>& table, const std::string& name) {
+int Lookup(const std::vector<std::pair<std::string, int>>& table,
+           const std::string& name) {
   for (const auto& [key, value] : table) {
     if (key == name) return value;
   }
@@ -59,18 +62,22 @@ int Lookup(const std::vector<std::pair<std::string, int>>& table, const std::str
 
 std::string Keys(const std::vector<std::pair<std::string, int>>& table) {
   std::string out;
-  for (const auto& entry : table) out += (out.empty() ? "" : ", ") + entry.first;
+  for (const auto& entry : table)
+    out += (out.empty() ? "" : ", ") + entry.first;
   return out;
 }
 
-std::string Join(const std::vector<std::string>& items, const std::string& sep = ", ") {
+std::string Join(const std::vector<std::string>& items,
+                 const std::string& sep = ", ") {
   std::string out;
   for (const auto& item : items) out += (out.empty() ? "" : sep) + item;
   return out;
 }
 
 std::string Lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) {
+    return std::tolower(c);
+  });
   return s;
 }
 
@@ -93,7 +100,8 @@ int EditDistance(const std::string& a, const std::string& b) {
     row[0] = static_cast<int>(i);
     for (size_t j = 1; j <= b.size(); ++j) {
       const int up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      row[j] = std::min(
+          {row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
       diag = up;
     }
   }
@@ -101,15 +109,24 @@ int EditDistance(const std::string& a, const std::string& b) {
 }
 
 // "N layers; nearest: ...; last: ..." for error messages.
-std::string DescribeLayers(const std::vector<std::string>& names, const std::string& asked) {
+std::string DescribeLayers(const std::vector<std::string>& names,
+                           const std::string& asked) {
   std::ostringstream out;
   out << names.size() << " layers";
   if (!asked.empty() && !names.empty()) {
     std::vector<std::pair<int, std::string>> scored;
-    for (const auto& n : names) scored.emplace_back(EditDistance(asked, n), n);
-    std::stable_sort(scored.begin(), scored.end(), [](const auto& x, const auto& y) {
-      return x.first < y.first;
-    });
+    for (const auto& n : names) {
+      // Compare without OpenCV's "onnx_node!" / "onnx_node_output_0!" prefix.
+      const size_t bang =
+          n.rfind("onnx_node", 0) == 0 ? n.find('!') : std::string::npos;
+      const std::string bare =
+          bang == std::string::npos ? n : n.substr(bang + 1);
+      scored.emplace_back(EditDistance(asked, bare), n);
+    }
+    std::stable_sort(
+        scored.begin(), scored.end(), [](const auto& x, const auto& y) {
+          return x.first < y.first;
+        });
     std::vector<std::string> nearest;
     for (size_t i = 0; i < std::min<size_t>(5, scored.size()); ++i) {
       nearest.push_back("\"" + scored[i].second + "\"");
@@ -117,7 +134,8 @@ std::string DescribeLayers(const std::vector<std::string>& names, const std::str
     out << "; nearest: " << Join(nearest);
   }
   std::vector<std::string> last;
-  for (size_t i = names.size() > 6 ? names.size() - 6 : 0; i < names.size(); ++i) {
+  for (size_t i = names.size() > 6 ? names.size() - 6 : 0; i < names.size();
+       ++i) {
     last.push_back("\"" + names[i] + "\"");
   }
   out << "; last: " << Join(last);
@@ -126,17 +144,19 @@ std::string DescribeLayers(const std::vector<std::string>& names, const std::str
 
 std::string ShapeString(const cv::Mat& m) {
   std::string out;
-  for (int i = 0; i < m.dims; ++i) out += (i ? " x " : "") + std::to_string(m.size[i]);
+  for (int i = 0; i < m.dims; ++i)
+    out += (i ? " x " : "") + std::to_string(m.size[i]);
   return out;
 }
 
 // 8-bit gray/BGR/BGRA -> 8-bit BGR (no copy for BGR input).
 cv::Mat ToBgr(const cv::Mat& frame, size_t index) {
-  ARTIS_THROW_CHECK(!frame.empty(), "CnnFeatureExtractor: frame " << index << " is empty");
+  ARTIS_THROW_CHECK(!frame.empty(),
+                    "CnnFeatureExtractor: frame " << index << " is empty");
   ARTIS_THROW_CHECK(frame.depth() == CV_8U,
-                    "CnnFeatureExtractor: frame " << index
-                                                  << " must be 8-bit (CV_8U), got depth "
-                                                  << frame.depth());
+                    "CnnFeatureExtractor: frame "
+                        << index << " must be 8-bit (CV_8U), got depth "
+                        << frame.depth());
   switch (frame.channels()) {
     case 3:
       return frame;
@@ -152,8 +172,9 @@ cv::Mat ToBgr(const cv::Mat& frame, size_t index) {
     }
     default:
       ARTIS_THROW_CHECK(false,
-                        "CnnFeatureExtractor: frame " << index << " has " << frame.channels()
-                                                      << " channels; expected 1, 3 or 4");
+                        "CnnFeatureExtractor: frame "
+                            << index << " has " << frame.channels()
+                            << " channels; expected 1, 3 or 4");
   }
   return {};
 }
@@ -163,7 +184,8 @@ cv::Mat ToBgr(const cv::Mat& frame, size_t index) {
 // ---------------------------------------------------------------------------
 CnnFeatureOptions CnnFeatureOptions::Lite0() { return CnnFeatureOptions(); }
 
-CnnFeatureOptions CnnFeatureOptions::ResNet152Torchvision(const std::string& model_path) {
+CnnFeatureOptions CnnFeatureOptions::ResNet152Torchvision(
+    const std::string& model_path) {
   CnnFeatureOptions o;
   o.model_path = model_path;
   o.output_layer = "pool5";
@@ -173,8 +195,8 @@ CnnFeatureOptions CnnFeatureOptions::ResNet152Torchvision(const std::string& mod
   return o;
 }
 
-CnnFeatureOptions CnnFeatureOptions::ResNet152Caffe(const std::string& caffemodel,
-                                                    const std::string& prototxt) {
+CnnFeatureOptions CnnFeatureOptions::ResNet152Caffe(
+    const std::string& caffemodel, const std::string& prototxt) {
   CnnFeatureOptions o;
   o.model_path = caffemodel;
   o.config_path = prototxt;
@@ -187,23 +209,32 @@ CnnFeatureOptions CnnFeatureOptions::ResNet152Caffe(const std::string& caffemode
 }
 
 bool CnnFeatureOptions::Check(std::string* why) const {
-  ARTIS_CHECK_OPTION(framework.empty() || std::find(Frameworks().begin(), Frameworks().end(),
-                                                    framework) != Frameworks().end(),
-                     framework,
-                     "must be empty (infer from the extension) or one of " + Join(Frameworks()));
+  ARTIS_CHECK_OPTION(
+      framework.empty() ||
+          std::find(Frameworks().begin(), Frameworks().end(), framework) !=
+              Frameworks().end(),
+      framework,
+      "must be empty (infer from the extension) or one of " +
+          Join(Frameworks()));
   ARTIS_CHECK_OPTION_GT(input_width, 0);
   ARTIS_CHECK_OPTION_LE(input_width, 8192);
   ARTIS_CHECK_OPTION_GT(input_height, 0);
   ARTIS_CHECK_OPTION_LE(input_height, 8192);
-  ARTIS_CHECK_OPTION(std::isfinite(scale) && scale > 0, scale, "must be finite and > 0");
+  ARTIS_CHECK_OPTION(
+      std::isfinite(scale) && scale > 0, scale, "must be finite and > 0");
   for (int c = 0; c < 3; ++c) {
     ARTIS_CHECK_OPTION(std::isfinite(mean[c]), mean[c], "must be finite");
-    ARTIS_CHECK_OPTION(std::isfinite(std[c]) && std[c] > 0, std[c], "must be finite and > 0");
+    ARTIS_CHECK_OPTION(
+        std::isfinite(std[c]) && std[c] > 0, std[c], "must be finite and > 0");
   }
   ARTIS_CHECK_OPTION_GE(batch_size, 1);
   ARTIS_CHECK_OPTION_LE(batch_size, 1024);
-  ARTIS_CHECK_OPTION(Lookup(Backends(), backend) >= 0, backend, "must be one of " + Keys(Backends()));
-  ARTIS_CHECK_OPTION(Lookup(Targets(), target) >= 0, target, "must be one of " + Keys(Targets()));
+  ARTIS_CHECK_OPTION(Lookup(Backends(), backend) >= 0,
+                     backend,
+                     "must be one of " + Keys(Backends()));
+  ARTIS_CHECK_OPTION(Lookup(Targets(), target) >= 0,
+                     target,
+                     "must be one of " + Keys(Targets()));
   ARTIS_CHECK_OPTION_GE(threads, 0);
   return true;
 }
@@ -231,7 +262,8 @@ std::string ResolveModelPath(const std::string& path) {
                          ? "; run scripts/export_models.py to create it"
                          : "";
   throw IoError("model file \"" + name + "\" not found (tried: " + Join(tried) +
-                "; model folder from ARTIS_MODEL_DIR or the build: " + ModelDir() + ")" + hint);
+                "; model folder from ARTIS_MODEL_DIR or the build: " +
+                ModelDir() + ")" + hint);
 }
 
 // ---------------------------------------------------------------------------
@@ -249,13 +281,14 @@ struct CnnFeatureExtractor::Impl {
   void MakeBlob(const std::vector<cv::Mat>& frames, size_t begin, size_t end) {
     bgr.clear();
     for (size_t i = begin; i < end; ++i) bgr.push_back(ToBgr(frames[i], i));
-    blob = cv::dnn::blobFromImages(bgr,
-                                   1.0,
-                                   cv::Size(options.input_width, options.input_height),
-                                   cv::Scalar(),
-                                   options.swap_rb,
-                                   options.center_crop,
-                                   CV_32F);
+    blob = cv::dnn::blobFromImages(
+        bgr,
+        1.0,
+        cv::Size(options.input_width, options.input_height),
+        cv::Scalar(),
+        options.swap_rb,
+        options.center_crop,
+        CV_32F);
     Normalise();
   }
 
@@ -268,7 +301,8 @@ struct CnnFeatureExtractor::Impl {
     for (int i = 0; i < n; ++i) {
       for (int c = 0; c < channels; ++c) {
         const float alpha = static_cast<float>(options.scale / options.std[c]);
-        const float beta = static_cast<float>(-options.mean[c] * options.scale / options.std[c]);
+        const float beta = static_cast<float>(-options.mean[c] * options.scale /
+                                              options.std[c]);
         float* p = data + (static_cast<size_t>(i) * channels + c) * plane;
         for (size_t k = 0; k < plane; ++k) p[k] = p[k] * alpha + beta;
       }
@@ -287,17 +321,19 @@ struct CnnFeatureExtractor::Impl {
     try {
       result = Forward(layer);
     } catch (const cv::Exception& e) {
-      throw std::invalid_argument("CnnFeatureExtractor: forward of " + model_path + " to layer \"" +
-                                  layer + "\" failed for input " + ShapeString(blob) + ": " +
-                                  e.what());
+      throw std::invalid_argument(
+          "CnnFeatureExtractor: forward of " + model_path + " to layer \"" +
+          layer + "\" failed for input " + ShapeString(blob) + ": " + e.what());
     }
-    ARTIS_THROW_CHECK(result.size[0] == n && static_cast<int>(result.total()) == n * dim,
-                      "CnnFeatureExtractor: layer \"" << layer << "\" gave shape "
-                                                      << ShapeString(result) << " for " << n
-                                                      << " frames; expected " << n << " x "
-                                                      << dim);
+    ARTIS_THROW_CHECK(
+        result.size[0] == n && static_cast<int>(result.total()) == n * dim,
+        "CnnFeatureExtractor: layer \""
+            << layer << "\" gave shape " << ShapeString(result) << " for " << n
+            << " frames; expected " << n << " x " << dim);
     cv::Mat flat = result.isContinuous() ? result : result.clone();
-    std::copy(flat.ptr<float>(), flat.ptr<float>() + static_cast<size_t>(n) * dim, out);
+    std::copy(flat.ptr<float>(),
+              flat.ptr<float>() + static_cast<size_t>(n) * dim,
+              out);
   }
 };
 
@@ -307,7 +343,8 @@ CnnFeatureExtractor::CnnFeatureExtractor(const CnnFeatureOptions& options)
   Impl& m = *impl_;
   m.options = options;
   m.model_path = ResolveModelPath(options.model_path);
-  if (!options.config_path.empty()) m.config_path = ResolveModelPath(options.config_path);
+  if (!options.config_path.empty())
+    m.config_path = ResolveModelPath(options.config_path);
   std::string framework = options.framework;
   if (framework.empty()) framework = FrameworkFromExtension(m.model_path);
   if (framework.empty() && !m.config_path.empty()) {
@@ -315,8 +352,10 @@ CnnFeatureExtractor::CnnFeatureExtractor(const CnnFeatureOptions& options)
   }
   if (framework.empty()) {
     throw std::invalid_argument(
-        "CnnFeatureOptions.framework: cannot infer the framework of \"" + m.model_path +
-        "\" from its extension (known: .onnx, .caffemodel/.prototxt, .pb/.pbtxt, "
+        "CnnFeatureOptions.framework: cannot infer the framework of \"" +
+        m.model_path +
+        "\" from its extension (known: .onnx, .caffemodel/.prototxt, "
+        ".pb/.pbtxt, "
         ".weights/.cfg, .t7/.net); set framework to one of " +
         Join(Frameworks()));
   }
@@ -326,7 +365,9 @@ CnnFeatureExtractor::CnnFeatureExtractor(const CnnFeatureOptions& options)
     m.net = cv::dnn::readNet(m.model_path, m.config_path, framework);
   } catch (const cv::Exception& e) {
     throw IoError("cannot read model \"" + m.model_path + "\"" +
-                  (m.config_path.empty() ? "" : " with config \"" + m.config_path + "\"") +
+                  (m.config_path.empty()
+                       ? ""
+                       : " with config \"" + m.config_path + "\"") +
                   " as " + framework + ": " + e.what());
   }
   if (m.net.empty()) {
@@ -336,31 +377,38 @@ CnnFeatureExtractor::CnnFeatureExtractor(const CnnFeatureOptions& options)
 
   const int backend = Lookup(Backends(), options.backend);
   const int target = Lookup(Targets(), options.target);
-  const auto available = cv::dnn::getAvailableTargets(static_cast<cv::dnn::Backend>(backend));
-  if (std::find(available.begin(), available.end(), target) == available.end()) {
+  const auto available =
+      cv::dnn::getAvailableTargets(static_cast<cv::dnn::Backend>(backend));
+  if (std::find(available.begin(), available.end(), target) ==
+      available.end()) {
     std::vector<std::string> names;
     for (const auto& [name, value] : Targets()) {
-      if (std::find(available.begin(), available.end(), value) != available.end()) {
+      if (std::find(available.begin(), available.end(), value) !=
+          available.end()) {
         names.push_back(name);
       }
     }
-    throw std::invalid_argument("CnnFeatureOptions.target = \"" + options.target +
-                                "\" is not available with backend \"" + options.backend +
-                                "\" in this OpenCV build (available: " +
-                                (names.empty() ? "none" : Join(names)) + ")");
+    throw std::invalid_argument(
+        "CnnFeatureOptions.target = \"" + options.target +
+        "\" is not available with backend \"" + options.backend +
+        "\" in this OpenCV build (available: " +
+        (names.empty() ? "none" : Join(names)) + ")");
   }
   m.net.setPreferableBackend(backend);
   m.net.setPreferableTarget(target);
 
   const std::vector<std::string> names = m.net.getLayerNames();
   // A probe frame: a mid-grey image at the input size.
-  const std::vector<cv::Mat> probe = {
-      cv::Mat(options.input_height, options.input_width, CV_8UC3, cv::Scalar::all(128))};
+  const std::vector<cv::Mat> probe = {cv::Mat(options.input_height,
+                                              options.input_width,
+                                              CV_8UC3,
+                                              cv::Scalar::all(128))};
   m.MakeBlob(probe, 0, 1);
   auto input_failure = [&](const cv::Exception& e) {
     return std::invalid_argument(
-        "CnnFeatureExtractor: " + m.model_path + " cannot run at input " + ShapeString(m.blob) +
-        " (CnnFeatureOptions.input_width = " + std::to_string(options.input_width) +
+        "CnnFeatureExtractor: " + m.model_path + " cannot run at input " +
+        ShapeString(m.blob) + " (CnnFeatureOptions.input_width = " +
+        std::to_string(options.input_width) +
         ", input_height = " + std::to_string(options.input_height) +
         "; ImageNet models expect 224 x 224): " + e.what());
   };
@@ -369,7 +417,8 @@ CnnFeatureExtractor::CnnFeatureExtractor(const CnnFeatureOptions& options)
     // The last pooling layer with a 1 x 1 spatial output.
     std::vector<std::string> pools;
     for (const auto& name : names) {
-      if (m.net.getLayer(m.net.getLayerId(name))->type == "Pooling") pools.push_back(name);
+      if (m.net.getLayer(m.net.getLayerId(name))->type == "Pooling")
+        pools.push_back(name);
     }
     if (!pools.empty()) {
       std::vector<cv::Mat> outs;
@@ -388,18 +437,27 @@ CnnFeatureExtractor::CnnFeatureExtractor(const CnnFeatureOptions& options)
       }
     }
     if (m.layer.empty()) {
-      throw std::invalid_argument("CnnFeatureExtractor: " + m.model_path +
-                                  " has no global pooling layer (Pooling with a 1 x 1 output); "
-                                  "set CnnFeatureOptions.output_layer. The network has " +
-                                  DescribeLayers(names, ""));
+      throw std::invalid_argument(
+          "CnnFeatureExtractor: " + m.model_path +
+          " has no global pooling layer (Pooling with a 1 x 1 output); "
+          "set CnnFeatureOptions.output_layer. The network has " +
+          DescribeLayers(names, ""));
     }
   } else {
-    if (std::find(names.begin(), names.end(), options.output_layer) == names.end()) {
-      throw std::invalid_argument("CnnFeatureOptions.output_layer = \"" + options.output_layer +
-                                  "\" is not a layer of " + m.model_path + "; it has " +
-                                  DescribeLayers(names, options.output_layer));
-    }
     m.layer = options.output_layer;
+    auto has = [&](const std::string& name) {
+      return std::find(names.begin(), names.end(), name) != names.end();
+    };
+    // OpenCV's ONNX importer prefixes named nodes with "onnx_node!".
+    for (const char* prefix : {"onnx_node!", "onnx_node_output_0!"}) {
+      if (!has(m.layer) && has(prefix + m.layer)) m.layer = prefix + m.layer;
+    }
+    if (!has(m.layer)) {
+      throw std::invalid_argument(
+          "CnnFeatureOptions.output_layer = \"" + options.output_layer +
+          "\" is not a layer of " + m.model_path + "; it has " +
+          DescribeLayers(names, options.output_layer));
+    }
   }
 
   cv::Mat out;
@@ -409,20 +467,25 @@ CnnFeatureExtractor::CnnFeatureExtractor(const CnnFeatureOptions& options)
     throw input_failure(e);
   }
   ARTIS_THROW_CHECK(out.dims >= 1 && out.size[0] == 1 && out.total() > 0,
-                    "CnnFeatureExtractor: layer \"" << m.layer << "\" of " << m.model_path
-                                                    << " gave an empty or unbatched output "
-                                                    << ShapeString(out));
-  ARTIS_THROW_CHECK(out.depth() == CV_32F,
-                    "CnnFeatureExtractor: layer \"" << m.layer << "\" output is not float32");
+                    "CnnFeatureExtractor: layer \""
+                        << m.layer << "\" of " << m.model_path
+                        << " gave an empty or unbatched output "
+                        << ShapeString(out));
+  ARTIS_THROW_CHECK(
+      out.depth() == CV_32F,
+      "CnnFeatureExtractor: layer \"" << m.layer << "\" output is not float32");
   m.dim = static_cast<int>(out.total());
 }
 
 CnnFeatureExtractor::~CnnFeatureExtractor() = default;
-CnnFeatureExtractor::CnnFeatureExtractor(CnnFeatureExtractor&&) noexcept = default;
-CnnFeatureExtractor& CnnFeatureExtractor::operator=(CnnFeatureExtractor&&) noexcept = default;
+CnnFeatureExtractor::CnnFeatureExtractor(CnnFeatureExtractor&&) noexcept =
+    default;
+CnnFeatureExtractor& CnnFeatureExtractor::operator=(
+    CnnFeatureExtractor&&) noexcept = default;
 
 void CnnFeatureExtractor::Extract(const cv::Mat& frame, float* out) {
-  ARTIS_THROW_CHECK(out != nullptr, "CnnFeatureExtractor::Extract: out is null");
+  ARTIS_THROW_CHECK(out != nullptr,
+                    "CnnFeatureExtractor::Extract: out is null");
   const std::vector<cv::Mat> one = {frame};
   impl_->MakeBlob(one, 0, 1);
   impl_->ForwardInto(out, 1);
@@ -430,23 +493,72 @@ void CnnFeatureExtractor::Extract(const cv::Mat& frame, float* out) {
 
 void CnnFeatureExtractor::ExtractBatch(const std::vector<cv::Mat>& frames,
                                        Descriptors* features) {
-  ARTIS_THROW_CHECK(features != nullptr, "CnnFeatureExtractor::ExtractBatch: features is null");
+  ARTIS_THROW_CHECK(features != nullptr,
+                    "CnnFeatureExtractor::ExtractBatch: features is null");
   features->resize(static_cast<Eigen::Index>(frames.size()), impl_->dim);
   const size_t batch = static_cast<size_t>(impl_->options.batch_size);
   for (size_t begin = 0; begin < frames.size(); begin += batch) {
     const size_t end = std::min(frames.size(), begin + batch);
     impl_->MakeBlob(frames, begin, end);
-    impl_->ForwardInto(features->data() + begin * impl_->dim, static_cast<int>(end - begin));
+    impl_->ForwardInto(features->data() + begin * impl_->dim,
+                       static_cast<int>(end - begin));
   }
 }
 
+void CnnFeatureExtractor::ExtractSource(io::VideoSource* source,
+                                        Descriptors* features,
+                                        bool show_progress) {
+  ARTIS_THROW_CHECK(source != nullptr,
+                    "CnnFeatureExtractor::ExtractSource: source is null");
+  ARTIS_THROW_CHECK(features != nullptr,
+                    "CnnFeatureExtractor::ExtractSource: features is null");
+  const int expected = source->frame_count();
+  Progress progress("cnn features", std::max(expected, 0), show_progress);
+  const size_t batch = static_cast<size_t>(impl_->options.batch_size);
+  const size_t d = static_cast<size_t>(impl_->dim);
+  std::vector<float> rows;
+  if (expected > 0) rows.reserve(static_cast<size_t>(expected) * d);
+  std::vector<cv::Mat> frames;
+  frames.reserve(batch);
+  size_t done = 0;
+  bool more = true;
+  while (more) {
+    frames.clear();
+    while (frames.size() < batch) {
+      cv::Mat frame;
+      if (!source->Read(&frame)) {
+        more = false;
+        break;
+      }
+      frames.push_back(std::move(frame));
+    }
+    if (frames.empty()) break;
+    impl_->MakeBlob(frames, 0, frames.size());
+    rows.resize((done + frames.size()) * d);
+    impl_->ForwardInto(rows.data() + done * d, static_cast<int>(frames.size()));
+    done += frames.size();
+    progress.Update(static_cast<int64_t>(done));
+  }
+  progress.Finish();
+  features->resize(static_cast<Eigen::Index>(done), impl_->dim);
+  std::copy(rows.begin(), rows.end(), features->data());
+}
+
 int CnnFeatureExtractor::dim() const { return impl_->dim; }
-const std::string& CnnFeatureExtractor::output_layer() const { return impl_->layer; }
-const std::string& CnnFeatureExtractor::model_path() const { return impl_->model_path; }
-const std::string& CnnFeatureExtractor::config_path() const { return impl_->config_path; }
+const std::string& CnnFeatureExtractor::output_layer() const {
+  return impl_->layer;
+}
+const std::string& CnnFeatureExtractor::model_path() const {
+  return impl_->model_path;
+}
+const std::string& CnnFeatureExtractor::config_path() const {
+  return impl_->config_path;
+}
 std::vector<std::string> CnnFeatureExtractor::LayerNames() const {
   return impl_->net.getLayerNames();
 }
-const CnnFeatureOptions& CnnFeatureExtractor::options() const { return impl_->options; }
+const CnnFeatureOptions& CnnFeatureExtractor::options() const {
+  return impl_->options;
+}
 
 }  // namespace artis::deep

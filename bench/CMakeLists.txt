@@ -1,0 +1,10 @@
+# Benchmarks: Google Benchmark binaries or bench apps printing figures, all in
+# ${PROJECT_BINARY_DIR}/bin. Run them briefly; they compete with builds.
+find_package(benchmark QUIET)
+
+if(TARGET artis::deep)
+  add_executable(artis_cnn_bench cnn_bench.cc)
+  target_link_libraries(artis_cnn_bench PRIVATE artis::artis)
+  set_target_properties(artis_cnn_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  artis_set_warnings(artis_cnn_bench)
+endif()

@@ -1,0 +1,1 @@
+artis_add_test(MODULE deep NAME cnn_features)
