@@ -98,6 +98,8 @@ TEST(CnnFeatures, PreprocessingMeanStdSwapKnownAnswer) {
   o.swap_rb = false;
   CnnFeatureExtractor net(o);
   EXPECT_EQ(net.output_layer(), "gap");  // found as the global pool
+  EXPECT_EQ(CnnFeatureExtractor::DescribeLayers(o),
+            std::vector<std::string>{"gap (Pooling)"});
   ASSERT_EQ(net.dim(), 3);
   const cv::Mat img(100, 100, CV_8UC3, cv::Scalar(50, 100, 200));  // B, G, R
   float f[3];

@@ -159,6 +159,11 @@ class CnnFeatureExtractor {
   const std::string& config_path() const;
   /// Names of all layers of the loaded network, in network order.
   std::vector<std::string> LayerNames() const;
+  /// Loads only the network of `options` (model, config, framework) and
+  /// returns "name (type)" of every layer, to find a layer to ask for.
+  /// Throws like the constructor.
+  static std::vector<std::string> DescribeLayers(
+      const CnnFeatureOptions& options);
   const CnnFeatureOptions& options() const;
 
  private:

@@ -109,8 +109,8 @@ int EditDistance(const std::string& a, const std::string& b) {
 }
 
 // "N layers; nearest: ...; last: ..." for error messages.
-std::string DescribeLayers(const std::vector<std::string>& names,
-                           const std::string& asked) {
+std::string SummariseLayers(const std::vector<std::string>& names,
+                            const std::string& asked) {
   std::ostringstream out;
   out << names.size() << " layers";
   if (!asked.empty() && !names.empty()) {
@@ -266,6 +266,49 @@ std::string ResolveModelPath(const std::string& path) {
                 ModelDir() + ")" + hint);
 }
 
+namespace {
+
+// Resolves the files of `options` and reads the network; throws IoError /
+// invalid_argument naming the files.
+cv::dnn::Net LoadNet(const CnnFeatureOptions& options,
+                     std::string* model_path,
+                     std::string* config_path) {
+  *model_path = ResolveModelPath(options.model_path);
+  config_path->clear();
+  if (!options.config_path.empty())
+    *config_path = ResolveModelPath(options.config_path);
+  std::string framework = options.framework;
+  if (framework.empty()) framework = FrameworkFromExtension(*model_path);
+  if (framework.empty() && !config_path->empty()) {
+    framework = FrameworkFromExtension(*config_path);
+  }
+  if (framework.empty()) {
+    throw std::invalid_argument(
+        "CnnFeatureOptions.framework: cannot infer the framework of \"" +
+        *model_path +
+        "\" from its extension (known: .onnx, .caffemodel/.prototxt, "
+        ".pb/.pbtxt, "
+        ".weights/.cfg, .t7/.net); set framework to one of " +
+        Join(Frameworks()));
+  }
+  cv::dnn::Net net;
+  try {
+    net = cv::dnn::readNet(*model_path, *config_path, framework);
+  } catch (const cv::Exception& e) {
+    throw IoError(
+        "cannot read model \"" + *model_path + "\"" +
+        (config_path->empty() ? "" : " with config \"" + *config_path + "\"") +
+        " as " + framework + ": " + e.what());
+  }
+  if (net.empty()) {
+    throw IoError("cannot read model \"" + *model_path + "\" as " + framework +
+                  ": OpenCV returned an empty network");
+  }
+  return net;
+}
+
+}  // namespace
+
 // ---------------------------------------------------------------------------
 struct CnnFeatureExtractor::Impl {
   CnnFeatureOptions options;
@@ -342,38 +385,8 @@ CnnFeatureExtractor::CnnFeatureExtractor(const CnnFeatureOptions& options)
   ThrowIfInvalid(options, "CnnFeatureOptions");
   Impl& m = *impl_;
   m.options = options;
-  m.model_path = ResolveModelPath(options.model_path);
-  if (!options.config_path.empty())
-    m.config_path = ResolveModelPath(options.config_path);
-  std::string framework = options.framework;
-  if (framework.empty()) framework = FrameworkFromExtension(m.model_path);
-  if (framework.empty() && !m.config_path.empty()) {
-    framework = FrameworkFromExtension(m.config_path);
-  }
-  if (framework.empty()) {
-    throw std::invalid_argument(
-        "CnnFeatureOptions.framework: cannot infer the framework of \"" +
-        m.model_path +
-        "\" from its extension (known: .onnx, .caffemodel/.prototxt, "
-        ".pb/.pbtxt, "
-        ".weights/.cfg, .t7/.net); set framework to one of " +
-        Join(Frameworks()));
-  }
+  m.net = LoadNet(options, &m.model_path, &m.config_path);
   if (options.threads > 0) cv::setNumThreads(options.threads);
-
-  try {
-    m.net = cv::dnn::readNet(m.model_path, m.config_path, framework);
-  } catch (const cv::Exception& e) {
-    throw IoError("cannot read model \"" + m.model_path + "\"" +
-                  (m.config_path.empty()
-                       ? ""
-                       : " with config \"" + m.config_path + "\"") +
-                  " as " + framework + ": " + e.what());
-  }
-  if (m.net.empty()) {
-    throw IoError("cannot read model \"" + m.model_path + "\" as " + framework +
-                  ": OpenCV returned an empty network");
-  }
 
   const int backend = Lookup(Backends(), options.backend);
   const int target = Lookup(Targets(), options.target);
@@ -441,7 +454,7 @@ CnnFeatureExtractor::CnnFeatureExtractor(const CnnFeatureOptions& options)
           "CnnFeatureExtractor: " + m.model_path +
           " has no global pooling layer (Pooling with a 1 x 1 output); "
           "set CnnFeatureOptions.output_layer. The network has " +
-          DescribeLayers(names, ""));
+          SummariseLayers(names, ""));
     }
   } else {
     m.layer = options.output_layer;
@@ -456,7 +469,7 @@ CnnFeatureExtractor::CnnFeatureExtractor(const CnnFeatureOptions& options)
       throw std::invalid_argument(
           "CnnFeatureOptions.output_layer = \"" + options.output_layer +
           "\" is not a layer of " + m.model_path + "; it has " +
-          DescribeLayers(names, options.output_layer));
+          SummariseLayers(names, options.output_layer));
     }
   }
 
@@ -557,6 +570,18 @@ const std::string& CnnFeatureExtractor::config_path() const {
 std::vector<std::string> CnnFeatureExtractor::LayerNames() const {
   return impl_->net.getLayerNames();
 }
+std::vector<std::string> CnnFeatureExtractor::DescribeLayers(
+    const CnnFeatureOptions& options) {
+  ThrowIfInvalid(options, "CnnFeatureOptions");
+  std::string model_path, config_path;
+  const cv::dnn::Net net = LoadNet(options, &model_path, &config_path);
+  std::vector<std::string> out;
+  for (const auto& name : net.getLayerNames()) {
+    out.push_back(name + " (" + net.getLayer(net.getLayerId(name))->type + ")");
+  }
+  return out;
+}
+
 const CnnFeatureOptions& CnnFeatureExtractor::options() const {
   return impl_->options;
 }

@@ -1,0 +1,292 @@
+// Python bindings of the deep module: CNN frame features through cv::dnn.
+#include <memory>
+#include <sstream>
+
+#include "artis/deep/cnn_features.h"
+#include "artis/io/video_source.h"
+#include "bindings.h"
+
+namespace artis::python {
+
+namespace {
+
+py::tuple ScalarToTuple(const cv::Scalar& s) {
+  return py::make_tuple(s[0], s[1], s[2]);
+}
+
+cv::Scalar ScalarFromObject(const py::object& value, const char* name) {
+  if (py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value)) {
+    return cv::Scalar::all(value.cast<double>());
+  }
+  const auto v = value.cast<std::vector<double>>();
+  if (v.size() != 3) {
+    throw std::invalid_argument(std::string(name) +
+                                " must be a number or 3 numbers, got " +
+                                std::to_string(v.size()));
+  }
+  return cv::Scalar(v[0], v[1], v[2]);
+}
+
+std::string Repr(const deep::CnnFeatureOptions& o) {
+  std::ostringstream out;
+  out << "CnnFeatureOptions(model_path='" << o.model_path << "', config_path='"
+      << o.config_path << "', framework='" << o.framework << "', output_layer='"
+      << o.output_layer << "', input_width=" << o.input_width
+      << ", input_height=" << o.input_height << ", scale=" << o.scale
+      << ", mean=(" << o.mean[0] << ", " << o.mean[1] << ", " << o.mean[2]
+      << "), std=(" << o.std[0] << ", " << o.std[1] << ", " << o.std[2]
+      << "), swap_rb=" << (o.swap_rb ? "True" : "False")
+      << ", center_crop=" << (o.center_crop ? "True" : "False")
+      << ", batch_size=" << o.batch_size << ", backend='" << o.backend
+      << "', target='" << o.target << "', threads=" << o.threads << ")";
+  return out.str();
+}
+
+// Options from an optional CnnFeatureOptions plus keyword overrides (any
+// field name; "model" and "layer" as short names).
+deep::CnnFeatureOptions MakeOptions(const py::object& options,
+                                    const std::string& model,
+                                    const std::string& layer,
+                                    const py::kwargs& kwargs) {
+  deep::CnnFeatureOptions o;
+  if (!options.is_none()) o = options.cast<deep::CnnFeatureOptions>();
+  if (!model.empty()) o.model_path = model;
+  if (!layer.empty()) o.output_layer = layer;
+  py::object obj = py::cast(o);
+  for (const auto& item : kwargs) {
+    const std::string key = py::str(item.first);
+    if (!py::hasattr(obj, key.c_str()) || key.rfind("_", 0) == 0 ||
+        key == "check") {
+      throw py::type_error(
+          "cnn_features() got an unexpected keyword argument '" + key +
+          "' (use a CnnFeatureOptions field name)");
+    }
+    py::setattr(obj, key.c_str(), item.second);
+  }
+  return obj.cast<deep::CnnFeatureOptions>();
+}
+
+}  // namespace
+
+void BindDeep(py::module_& m) {
+  py::class_<deep::CnnFeatureOptions>(
+      m,
+      "CnnFeatureOptions",
+      "How frames become CNN features through cv::dnn (defaults: the embedded "
+      "EfficientNet-Lite0, its global-average-pool layer, RGB, (x - 127) / "
+      "128, "
+      "centre crop 224 x 224). Input value = scale * (pixel - mean[c]) / "
+      "std[c].")
+      .def(py::init<>())
+      .def_readwrite("model_path",
+                     &deep::CnnFeatureOptions::model_path,
+                     "Model weights: a path or a bare name in the model folder "
+                     "(ARTIS_MODEL_DIR or the build's models/); '' = "
+                     "efficientnet_lite0.onnx.")
+      .def_readwrite("config_path",
+                     &deep::CnnFeatureOptions::config_path,
+                     "Network description (Caffe .prototxt, TensorFlow .pbtxt, "
+                     "Darknet .cfg).")
+      .def_readwrite(
+          "framework",
+          &deep::CnnFeatureOptions::framework,
+          "'onnx', 'caffe', 'tensorflow', 'darknet', 'torch' or '' (from the "
+          "extension).")
+      .def_readwrite(
+          "output_layer",
+          &deep::CnnFeatureOptions::output_layer,
+          "Layer giving the feature; '' = the last global pooling layer "
+          "('pool' in Lite0, 'pool5' in ResNet-152).")
+      .def_readwrite("input_width",
+                     &deep::CnnFeatureOptions::input_width,
+                     "Network input width (224).")
+      .def_readwrite("input_height",
+                     &deep::CnnFeatureOptions::input_height,
+                     "Network input height (224).")
+      .def_readwrite("scale",
+                     &deep::CnnFeatureOptions::scale,
+                     "Multiplier after mean subtraction and std division.")
+      .def_property(
+          "mean",
+          [](const deep::CnnFeatureOptions& o) {
+            return ScalarToTuple(o.mean);
+          },
+          [](deep::CnnFeatureOptions& o, const py::object& v) {
+            o.mean = ScalarFromObject(v, "mean");
+          },
+          "Per-channel mean of pixels in [0, 255], network channel order.")
+      .def_property(
+          "std",
+          [](const deep::CnnFeatureOptions& o) { return ScalarToTuple(o.std); },
+          [](deep::CnnFeatureOptions& o, const py::object& v) {
+            o.std = ScalarFromObject(v, "std");
+          },
+          "Per-channel standard deviation, network channel order.")
+      .def_readwrite(
+          "swap_rb",
+          &deep::CnnFeatureOptions::swap_rb,
+          "Feed RGB (True: PyTorch/TensorFlow) or BGR (False: Caffe).")
+      .def_readwrite(
+          "center_crop",
+          &deep::CnnFeatureOptions::center_crop,
+          "Resize the shorter side and centre-crop (True) or resize the frame.")
+      .def_readwrite("batch_size",
+                     &deep::CnnFeatureOptions::batch_size,
+                     "Frames per forward pass.")
+      .def_readwrite(
+          "backend",
+          &deep::CnnFeatureOptions::backend,
+          "cv::dnn backend: 'opencv', 'default', 'openvino', 'cuda', 'vkcom'.")
+      .def_readwrite("target",
+                     &deep::CnnFeatureOptions::target,
+                     "cv::dnn target: 'cpu', 'opencl', 'opencl_fp16', 'cuda', "
+                     "'cuda_fp16'.")
+      .def_readwrite("threads",
+                     &deep::CnnFeatureOptions::threads,
+                     "cv::setNumThreads (process-wide); 0 leaves it unchanged.")
+      .def_static("lite0",
+                  &deep::CnnFeatureOptions::Lite0,
+                  "Preset of the embedded Lite0.")
+      .def_static("resnet152_torchvision",
+                  &deep::CnnFeatureOptions::ResNet152Torchvision,
+                  py::arg("model_path") = "resnet152.onnx",
+                  "Preset of ResNet-152 exported from torchvision weights "
+                  "(layer pool5).")
+      .def_static("resnet152_caffe",
+                  &deep::CnnFeatureOptions::ResNet152Caffe,
+                  py::arg("caffemodel") = "ResNet-152-model.caffemodel",
+                  py::arg("prototxt") = "ResNet-152-deploy.prototxt",
+                  "Preset of the paper's Caffe ResNet-152 (BGR, mean "
+                  "subtraction, pool5).")
+      .def(
+          "check",
+          [](const deep::CnnFeatureOptions& o) {
+            std::string why;
+            const bool ok = o.Check(&why);
+            return py::make_tuple(ok, why);
+          },
+          "(ok, why): whether the options are valid, and why not.")
+      .def("__repr__", &Repr);
+
+  m.def("model_dir", &deep::ModelDir, "Folder bare model names resolve in.");
+  m.def("resolve_model_path",
+        &deep::ResolveModelPath,
+        py::arg("path") = "",
+        "Absolute path of a model file (bare names looked up in model_dir()); "
+        "raises IoError naming the paths tried.");
+
+  m.def(
+      "cnn_layers",
+      [](const std::string& model,
+         const py::object& options,
+         const py::kwargs& kwargs) {
+        const deep::CnnFeatureOptions o =
+            MakeOptions(options, model, "", kwargs);
+        py::gil_scoped_release release;
+        return deep::CnnFeatureExtractor::DescribeLayers(o);
+      },
+      py::arg("model") = "",
+      py::arg("options") = py::none(),
+      "'name (type)' of every layer of a model as cv::dnn names them, to "
+      "choose `layer`.");
+
+  m.def(
+      "cnn_features",
+      [](const py::object& frames,
+         const std::string& model,
+         const std::string& layer,
+         const py::object& options,
+         int start_frame,
+         int end_frame,
+         int stride,
+         bool progress,
+         const py::kwargs& kwargs) {
+        const deep::CnnFeatureOptions o =
+            MakeOptions(options, model, layer, kwargs);
+        Descriptors features;
+        // A video source: a path, a list of paths, or an artis.VideoSource.
+        std::unique_ptr<io::VideoSource> owned;
+        io::VideoSource* source = nullptr;
+        if (py::isinstance<io::VideoSource>(frames)) {
+          source = frames.cast<io::VideoSource*>();
+        } else if (py::isinstance<py::str>(frames) ||
+                   py::hasattr(frames, "__fspath__") ||
+                   (py::isinstance<py::list>(frames) && py::len(frames) > 0 &&
+                    py::isinstance<py::str>(frames.cast<py::list>()[0]))) {
+          io::VideoSourceOptions vo;
+          vo.start_frame = start_frame;
+          vo.end_frame = end_frame;
+          vo.stride = stride;
+          if (py::isinstance<py::list>(frames)) {
+            owned = io::VideoSource::Open(
+                frames.cast<std::vector<std::string>>(), vo);
+          } else {
+            owned =
+                io::VideoSource::Open(py::str(frames).cast<std::string>(), vo);
+          }
+          source = owned.get();
+        }
+        if (source != nullptr) {
+          py::gil_scoped_release release;
+          deep::CnnFeatureExtractor net(o);
+          net.ExtractSource(source, &features, progress);
+        } else {
+          // Images: an (N, H, W, C) or (N, H, W) uint8 array, or a sequence of
+          // (H, W[, C]) uint8 arrays. Views stay valid: the arrays are held
+          // by `keep` while the GIL is released.
+          std::vector<py::array> keep;
+          std::vector<cv::Mat> images;
+          if (py::isinstance<py::array>(frames)) {
+            py::array a = py::array::ensure(frames, py::array::c_style);
+            if (!a || (a.ndim() != 3 && a.ndim() != 4)) {
+              throw std::invalid_argument(
+                  "frames: an image array must be (N, H, W, C) or (N, H, W); "
+                  "pass a single "
+                  "image as [image]");
+            }
+            keep.push_back(a);
+            for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+              py::array one = a[py::int_(i)].cast<py::array>();
+              keep.push_back(one);
+              images.push_back(ImageView(one, "frames[i]"));
+            }
+          } else {
+            for (const auto& item : frames) {
+              py::array one = py::array::ensure(item, py::array::c_style);
+              if (!one)
+                throw std::invalid_argument(
+                    "frames: every item must be an image array");
+              keep.push_back(one);
+              images.push_back(ImageView(one, "frames[i]"));
+            }
+          }
+          py::gil_scoped_release release;
+          deep::CnnFeatureExtractor net(o);
+          net.ExtractBatch(images, &features);
+        }
+        return ToNumpy(features);
+      },
+      py::arg("frames"),
+      py::arg("model") = "",
+      py::arg("layer") = "",
+      py::arg("options") = py::none(),
+      py::arg("start_frame") = 0,
+      py::arg("end_frame") = -1,
+      py::arg("stride") = 1,
+      py::arg("progress") = false,
+      R"(CNN features of frames through cv::dnn -> (n, d) float32.
+
+frames: a video source (path, image folder, clip list .txt, list of paths, or
+  an artis.VideoSource; start_frame/end_frame/stride apply to paths), or
+  images: an (N, H, W, 3|4) / (N, H, W) uint8 array or a list of uint8 images
+  (BGR, as OpenCV reads them).
+model: model file or bare name in model_dir() ('' = efficientnet_lite0.onnx).
+layer: output layer ('' = the global average pool: 'pool' in Lite0, 'pool5'
+  in ResNet-152).
+options: a CnnFeatureOptions; further keyword arguments set its fields
+  (e.g. batch_size=8, swap_rb=False, mean=(103.06, 115.90, 123.15)).
+Raises artis.IoError for missing/unreadable models, ValueError for unknown
+layers (listing existing ones) and bad options. The GIL is released.)");
+}
+
+}  // namespace artis::python
