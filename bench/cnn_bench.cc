@@ -9,6 +9,8 @@
 // models/); a model that is absent is skipped with a message. Frames are
 // 640 x 480 synthetic pictures (the size of the project's videos), so the
 // preprocessing (resize + crop) is included in the timing.
+#include <time.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -57,6 +59,13 @@ cv::Mat Picture(int seed) {
   return img;
 }
 
+// CPU seconds of the whole process (all threads).
+double CpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -93,8 +102,16 @@ int main(int argc, char** argv) {
       frames,
       threads > 0 ? threads : cv::getNumThreads(),
       threads > 0 ? "set" : "OpenCV default");
-  std::printf(
-      "%-8s %5s %5s %10s %8s\n", "model", "size", "batch", "ms/frame", "fps");
+  // cpu ms/frame: CPU time of all threads per frame. On a shared machine the
+  // wall clock is inflated by other processes; threads * 1000 / (cpu ms/frame)
+  // estimates the fps with the cores to ourselves (perfect scaling).
+  std::printf("%-8s %5s %5s %10s %8s %14s\n",
+              "model",
+              "size",
+              "batch",
+              "ms/frame",
+              "fps",
+              "cpu ms/frame");
   for (const std::string& model : models) {
     artis::deep::CnnFeatureOptions base;
     if (model == "resnet") {
@@ -123,17 +140,20 @@ int main(int argc, char** argv) {
         net.ExtractBatch(
             std::vector<cv::Mat>(pictures.begin(), pictures.begin() + batch),
             &features);
+        const double c0 = CpuSeconds();
         const auto t0 = std::chrono::steady_clock::now();
         net.ExtractBatch(pictures, &features);
         const double s =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
                 .count();
-        std::printf("%-8s %5d %5d %10.1f %8.2f\n",
+        const double cpu = CpuSeconds() - c0;
+        std::printf("%-8s %5d %5d %10.1f %8.2f %14.1f\n",
                     model.c_str(),
                     size,
                     batch,
                     1000.0 * s / frames,
-                    frames / s);
+                    frames / s,
+                    1000.0 * cpu / frames);
         std::fflush(stdout);
       }
     }

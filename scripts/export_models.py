@@ -34,6 +34,7 @@ import argparse
 import os
 import sys
 import tempfile
+import warnings
 from pathlib import Path
 
 import torch
@@ -174,7 +175,9 @@ def export(model, path, output_names):
         dynamic = {"input": {0: "batch"}}
         for name in output_names:
             dynamic[name] = {0: "batch"}
-        with torch.no_grad():
+        with torch.no_grad(), warnings.catch_warnings():
+            # opset 9 needs the TorchScript exporter; it warns that it is legacy.
+            warnings.filterwarnings("ignore", message=".*legacy TorchScript-based ONNX export.*")
             torch.onnx.export(
                 model,
                 (dummy,),
