@@ -108,8 +108,18 @@ TEST(CnnFeatures, PreprocessingMeanStdSwapKnownAnswer) {
   EXPECT_NEAR(f[1], 0.5 * (100 - 20) / 4.0, 1e-4);
   EXPECT_NEAR(f[2], 0.5 * (200 - 30) / 5.0, 1e-4);
 
-  o.swap_rb =
-      true;  // network channel 0 is now R; mean/std stay in network order
+  cv::Mat input;
+  net.MakeInput({img, img}, &input);
+  ASSERT_EQ(input.size[0], 2);
+  float g[6];
+  net.ExtractInput(input, g);
+  EXPECT_NEAR(g[3], f[0], 1e-5);
+  EXPECT_NEAR(g[5], f[2], 1e-5);
+  EXPECT_THROW(net.ExtractInput(cv::Mat(3, 3, CV_32F), g),
+               std::invalid_argument);
+
+  // Network channel 0 is now R; mean and std stay in network order.
+  o.swap_rb = true;
   CnnFeatureExtractor rgb(o);
   rgb.Extract(img, f);
   EXPECT_NEAR(f[0], 0.5 * (200 - 10) / 2.0, 1e-4);

@@ -81,7 +81,7 @@ struct CnnFeatureOptions {
   bool center_crop = true;
   /// Frames per forward pass in ExtractBatch() (batched inference for
   /// throughput; results equal batch 1).
-  int batch_size = 8;
+  int batch_size = 4;
   /// cv::dnn backend: "opencv" (default, CPU reference implementation),
   /// "default" (OpenCV's choice), "openvino", "cuda", "vkcom".
   std::string backend = "opencv";
@@ -148,6 +148,13 @@ class CnnFeatureExtractor {
   void ExtractSource(io::VideoSource* source,
                      Descriptors* features,
                      bool show_progress = false);
+
+  /// The preprocessed network input of `frames` (N x 3 x H x W float32, see
+  /// CnnFeatureOptions). Thread-safe (no shared state), so that a decode
+  /// thread can prepare frames while another runs the network.
+  void MakeInput(const std::vector<cv::Mat>& frames, cv::Mat* input) const;
+  /// Features of a MakeInput() blob: input.size[0] rows of dim() floats.
+  void ExtractInput(const cv::Mat& input, float* out);
 
   /// Length of one feature vector.
   int dim() const;

@@ -268,6 +268,39 @@ std::string ResolveModelPath(const std::string& path) {
 
 namespace {
 
+// Preprocesses frames[begin, end) into an N x 3 x H x W float32 blob:
+// value = scale * (pixel - mean[c]) / std[c]. No shared state.
+cv::Mat MakeInputBlob(const CnnFeatureOptions& options,
+                      const std::vector<cv::Mat>& frames,
+                      size_t begin,
+                      size_t end) {
+  std::vector<cv::Mat> bgr;
+  bgr.reserve(end - begin);
+  for (size_t i = begin; i < end; ++i) bgr.push_back(ToBgr(frames[i], i));
+  cv::Mat blob = cv::dnn::blobFromImages(
+      bgr,
+      1.0,
+      cv::Size(options.input_width, options.input_height),
+      cv::Scalar(),
+      options.swap_rb,
+      options.center_crop,
+      CV_32F);
+  const int n = blob.size[0];
+  const int channels = blob.size[1];
+  const size_t plane = static_cast<size_t>(blob.size[2]) * blob.size[3];
+  float* data = blob.ptr<float>();
+  for (int c = 0; c < channels; ++c) {
+    const float alpha = static_cast<float>(options.scale / options.std[c]);
+    const float beta =
+        static_cast<float>(-options.mean[c] * options.scale / options.std[c]);
+    for (int i = 0; i < n; ++i) {
+      float* p = data + (static_cast<size_t>(i) * channels + c) * plane;
+      for (size_t k = 0; k < plane; ++k) p[k] = p[k] * alpha + beta;
+    }
+  }
+  return blob;
+}
+
 // Resolves the files of `options` and reads the network; throws IoError /
 // invalid_argument naming the files.
 cv::dnn::Net LoadNet(const CnnFeatureOptions& options,
@@ -317,39 +350,10 @@ struct CnnFeatureExtractor::Impl {
   std::string config_path;
   std::string layer;
   int dim = 0;
-  std::vector<cv::Mat> bgr;  // scratch
-  cv::Mat blob;              // scratch
+  cv::Mat blob;  // the current network input
 
-  // Preprocesses frames[begin, end) into `blob` (N x 3 x H x W float32).
   void MakeBlob(const std::vector<cv::Mat>& frames, size_t begin, size_t end) {
-    bgr.clear();
-    for (size_t i = begin; i < end; ++i) bgr.push_back(ToBgr(frames[i], i));
-    blob = cv::dnn::blobFromImages(
-        bgr,
-        1.0,
-        cv::Size(options.input_width, options.input_height),
-        cv::Scalar(),
-        options.swap_rb,
-        options.center_crop,
-        CV_32F);
-    Normalise();
-  }
-
-  // In place: value = scale * (value - mean[c]) / std[c].
-  void Normalise() {
-    const int n = blob.size[0];
-    const int channels = blob.size[1];
-    const size_t plane = static_cast<size_t>(blob.size[2]) * blob.size[3];
-    float* data = blob.ptr<float>();
-    for (int i = 0; i < n; ++i) {
-      for (int c = 0; c < channels; ++c) {
-        const float alpha = static_cast<float>(options.scale / options.std[c]);
-        const float beta = static_cast<float>(-options.mean[c] * options.scale /
-                                              options.std[c]);
-        float* p = data + (static_cast<size_t>(i) * channels + c) * plane;
-        for (size_t k = 0; k < plane; ++k) p[k] = p[k] * alpha + beta;
-      }
-    }
+    blob = MakeInputBlob(options, frames, begin, end);
   }
 
   // Runs the network on `blob` and returns the output of `name`.
@@ -502,6 +506,30 @@ void CnnFeatureExtractor::Extract(const cv::Mat& frame, float* out) {
   const std::vector<cv::Mat> one = {frame};
   impl_->MakeBlob(one, 0, 1);
   impl_->ForwardInto(out, 1);
+}
+
+void CnnFeatureExtractor::MakeInput(const std::vector<cv::Mat>& frames,
+                                    cv::Mat* input) const {
+  ARTIS_THROW_CHECK(input != nullptr,
+                    "CnnFeatureExtractor::MakeInput: input is null");
+  ARTIS_THROW_CHECK(!frames.empty(),
+                    "CnnFeatureExtractor::MakeInput: no frames");
+  *input = MakeInputBlob(impl_->options, frames, 0, frames.size());
+}
+
+void CnnFeatureExtractor::ExtractInput(const cv::Mat& input, float* out) {
+  ARTIS_THROW_CHECK(out != nullptr,
+                    "CnnFeatureExtractor::ExtractInput: out is null");
+  const Impl& m = *impl_;
+  ARTIS_THROW_CHECK(
+      input.dims == 4 && input.type() == CV_32F && input.size[1] == 3 &&
+          input.size[2] == m.options.input_height &&
+          input.size[3] == m.options.input_width,
+      "CnnFeatureExtractor::ExtractInput: input must be an N x 3 x "
+          << m.options.input_height << " x " << m.options.input_width
+          << " float32 blob (from MakeInput), got " << ShapeString(input));
+  impl_->blob = input;
+  impl_->ForwardInto(out, input.size[0]);
 }
 
 void CnnFeatureExtractor::ExtractBatch(const std::vector<cv::Mat>& frames,
