@@ -11,8 +11,20 @@ target_link_libraries(tpdf_bench PRIVATE benchmark::benchmark artis::artis)
 set_target_properties(tpdf_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 artis_set_warnings(tpdf_bench)
 
+add_executable(matching_bench matching_bench.cc)
+target_link_libraries(matching_bench PRIVATE benchmark::benchmark artis::artis OpenMP::OpenMP_CXX)
+set_target_properties(matching_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+artis_set_warnings(matching_bench)
+
+# FHDOF extraction fps on 1920x1080 video (a bench app printing figures).
+add_executable(fhdof_bench fhdof_bench.cc)
+target_link_libraries(fhdof_bench PRIVATE artis::artis opencv_imgproc opencv_videoio)
+target_compile_definitions(fhdof_bench PRIVATE ARTIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(fhdof_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+artis_set_warnings(fhdof_bench)
+
 # CNN frame features through cv::dnn: a bench app printing fps (skips absent models).
-add_executable(artis_cnn_bench cnn_bench.cc)
-target_link_libraries(artis_cnn_bench PRIVATE artis::artis)
-set_target_properties(artis_cnn_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-artis_set_warnings(artis_cnn_bench)
+add_executable(cnn_bench cnn_bench.cc)
+target_link_libraries(cnn_bench PRIVATE artis::artis)
+set_target_properties(cnn_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+artis_set_warnings(cnn_bench)

@@ -1,7 +1,7 @@
 // Frames per second of CNN frame features (TPDF) through cv::dnn, at batch 1
 // and batched, for the exported EfficientNet-Lite0 and ResNet-152.
 //
-//   artis_cnn_bench [--frames N] [--threads T] [--batches 1,4,8] [--sizes
+//   cnn_bench [--frames N] [--threads T] [--batches 1,4,8] [--sizes
 //   224,160]
 //                   [--models lite0,resnet] [--backend opencv]
 //
