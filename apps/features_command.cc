@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app_util.h"
+#include "artis/deep/cnn_frame_features.h"
 #include "artis/features/extractor.h"
 #include "artis/io/feature_file.h"
 #include "artis/io/video_source.h"
@@ -20,6 +21,7 @@ namespace artis::apps {
 
 int RunFeatures(int argc, char** argv) {
   return RunGuarded("artis_features", [&]() -> int {
+    deep::RegisterCnnFrameFeatures();  // method "cnn" (deep module)
     CLI::App app{
         "Extract per-frame features (FHDOF, SeqSLAM, ...) into an HDF5 file",
         "artis_features"};

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "artis/deep/cnn_features.h"
+#include "artis/deep/cnn_frame_features.h"
 #include "artis/deep/rank_pooling.h"
 #include "artis/io/video_source.h"
 #include "bindings.h"
@@ -518,6 +519,8 @@ windows run in parallel. Other arguments as in rank_pool.)doc");
 }  // namespace
 
 void BindDeep(py::module_& m) {
+  // extract_features(..., method="cnn") and FeatureExtractor("cnn").
+  deep::RegisterCnnFrameFeatures();
   BindCnnFeatures(m);
   BindRankPooling(m);
 }

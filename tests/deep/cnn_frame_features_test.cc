@@ -1,0 +1,113 @@
+#include "artis/deep/cnn_frame_features.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "artis/features/extractor.h"
+#include "artis/io/video_source.h"
+#include "artis/util/check.h"
+#include "test_util/test_util.h"
+
+namespace artis::deep {
+namespace {
+namespace fs = std::filesystem;
+
+// A weightless Caffe net: the global average pool of the preprocessed input.
+std::string WriteMeanNet(const std::string& dir) {
+  const std::string path = (fs::path(dir) / "mean.prototxt").string();
+  std::ofstream(path) << R"(name: "mean"
+input: "data"
+input_shape { dim: 1 dim: 3 dim: 224 dim: 224 }
+layer { name: "gap" type: "Pooling" bottom: "data" top: "gap"
+        pooling_param { pool: AVE global_pooling: true } }
+)";
+  return path;
+}
+
+TEST(CnnFrameFeatures, OptionsJsonRoundTrip) {
+  CnnFeatureOptions a =
+      CnnFeatureOptions::ResNet152Caffe("m.caffemodel", "d.prototxt");
+  a.batch_size = 3;
+  a.input_width = 192;
+  CnnFeatureOptions b;
+  ApplyCnnOptionsJson(CnnOptionsToJson(a), &b);
+  EXPECT_EQ(CnnOptionsToJson(a), CnnOptionsToJson(b));
+  EXPECT_EQ(b.model_path, "m.caffemodel");
+  EXPECT_EQ(b.mean, a.mean);
+  EXPECT_FALSE(b.swap_rb);
+  ApplyCnnOptionsJson(R"({"mean": 5, "std": [1, 2, 3]})", &b);
+  EXPECT_EQ(b.mean, cv::Scalar::all(5));
+  EXPECT_EQ(b.std, cv::Scalar(1, 2, 3));
+}
+
+TEST(CnnFrameFeatures, BadJsonNamesTheKey) {
+  CnnFeatureOptions o;
+  try {
+    ApplyCnnOptionsJson(R"({"layer": "pool5"})", &o);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("\"layer\""), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("output_layer"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(ApplyCnnOptionsJson(R"({"input_width": "wide"})", &o),
+               std::invalid_argument);
+  EXPECT_THROW(ApplyCnnOptionsJson(R"({"mean": [1, 2]})", &o),
+               std::invalid_argument);
+  EXPECT_THROW(ApplyCnnOptionsJson("{not json", &o), std::invalid_argument);
+}
+
+TEST(CnnFrameFeatures, RegisteredAsCnnMethod) {
+  RegisterCnnFrameFeatures();
+  RegisterCnnFrameFeatures();  // idempotent
+  const auto methods = features::RegisteredExtractors();
+  EXPECT_NE(std::find(methods.begin(), methods.end(), "cnn"), methods.end());
+  features::ExtractorOptions options;
+  options.method = "cnn";
+  options.method_options_json = R"({"model_path": ")" +
+                                WriteMeanNet(test::TempDir()) +
+                                R"(", "mean": 0, "std": 1})";
+  auto extractor = features::FrameFeatureExtractor::Create(options);
+  EXPECT_EQ(extractor->method(), "cnn");
+  ASSERT_EQ(extractor->dim(), 3);
+  const Eigen::RowVectorXf f =
+      extractor->Push(cv::Mat(40, 50, CV_8UC3, cv::Scalar(10, 20, 30)));
+  EXPECT_NEAR(f[0], 30, 1e-4);  // RGB order by default
+  EXPECT_NEAR(f[2], 10, 1e-4);
+  EXPECT_NE(extractor->OptionsJson().find(R"("output_layer":"gap")"),
+            std::string::npos)
+      << extractor->OptionsJson();
+}
+
+TEST(CnnFrameFeatures, PipelineEqualsBatchedExtraction) {
+  std::string model;
+  try {
+    model = ResolveModelPath("efficientnet_lite0.onnx");
+  } catch (const IoError& e) {
+    GTEST_SKIP()
+        << "efficientnet_lite0.onnx is absent (run scripts/export_models.py)";
+  }
+  ARTIS_REQUIRE_SHARED(video, "data/video-samples/cup.mp4");
+  RegisterCnnFrameFeatures();
+  io::VideoSourceOptions vo;
+  vo.end_frame = 4;
+  features::ExtractorOptions options;
+  options.method = "cnn";
+  auto extractor = features::FrameFeatureExtractor::Create(options);
+  ASSERT_EQ(extractor->dim(), 1280);
+  Descriptors piped;
+  auto source = io::VideoSource::Open(video, vo);
+  features::ExtractFeatures(source.get(), extractor.get(), &piped);
+  CnnFeatureExtractor net;
+  Descriptors batched;
+  auto again = io::VideoSource::Open(video, vo);
+  net.ExtractSource(again.get(), &batched);
+  ASSERT_EQ(piped.rows(), 4);
+  EXPECT_LT((piped - batched).cwiseAbs().maxCoeff(), 1e-4f);
+}
+
+}  // namespace
+}  // namespace artis::deep
