@@ -22,3 +22,9 @@ target_link_libraries(fhdof_bench PRIVATE artis::artis opencv_imgproc opencv_vid
 target_compile_definitions(fhdof_bench PRIVATE ARTIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(fhdof_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 artis_set_warnings(fhdof_bench)
+
+# CNN frame features through cv::dnn: a bench app printing fps (skips absent models).
+add_executable(cnn_bench cnn_bench.cc)
+target_link_libraries(cnn_bench PRIVATE artis::artis)
+set_target_properties(cnn_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+artis_set_warnings(cnn_bench)
