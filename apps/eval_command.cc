@@ -1,0 +1,186 @@
+// artis_eval DATASET [--methods fhdof,tpdf,seqslam] [--pairs
+// all|first-as-reference]
+//            --out DIR [--cache DIR] [--figures N] [matcher and feature
+//            options]
+//
+// Evaluates matchers on a dataset (one folder per task) as the paper does:
+// features once per run (cached HDF5), every pair of runs of a task matched,
+// class-coverage and frame-based metrics per pair (DIR/pairs.csv), the
+// Table II analogue (DIR/summary.csv, DIR/summary.md), P/R curves and
+// Fig. 3-style match plots. A rerun reuses cached features and finished pairs.
+// See eval_runner.h for the files and rules.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "app_util.h"
+#include "artis/matching/matcher_options_json.h"
+#include "artis/util/atomic_file.h"
+#include "commands.h"
+#include "eval_runner.h"
+
+namespace artis::apps {
+
+int RunEval(int argc, char** argv) {
+  return RunGuarded("artis_eval", [&]() -> int {
+    CLI::App app{
+        "Evaluate matchers on a dataset of task folders (class-coverage and "
+        "frame-based P/R/F1, Table II analogue, P/R curves, match plots)",
+        "artis_eval"};
+    DatasetEvaluationOptions o;
+    std::string methods = "fhdof,tpdf,seqslam";
+    std::string pairs = "all";
+    std::string fhdof_features, seqslam_features, cnn_features;
+    std::string matcher_json;
+    int flow_width = -1;
+    bool no_progress = false;
+    std::string area_mode = eval::AreaModeName(o.coverage.area_mode);
+
+    app.add_option("DATASET", o.dataset, "Dataset root or one task folder")
+        ->required();
+    app.add_option("--out,-o", o.out_dir, "Output folder")->required();
+    app.add_option("--methods",
+                   methods,
+                   "Comma-separated matchers: fhdof, tpdf, seqslam")
+        ->capture_default_str();
+    app.add_option(
+           "--pairs", pairs, "all (every ordered pair) or first-as-reference")
+        ->capture_default_str();
+    app.add_option(
+        "--cache", o.cache_dir, "Feature cache folder (default OUT/cache)");
+    app.add_option("--figures",
+                   o.figures,
+                   "Match plots per task and method (first N pairs; -1 = all)")
+        ->capture_default_str();
+    app.add_option(
+           "--fixed-threshold",
+           o.coverage.fixed_threshold,
+           "Class-coverage threshold of summary.csv (hit: coverage > it)")
+        ->capture_default_str()
+        ->group("Evaluation");
+    app.add_option(
+           "--area-mode", area_mode, "class-union (paper) or segment-pairs")
+        ->capture_default_str()
+        ->group("Evaluation");
+    app.add_option("--frame-tolerance",
+                   o.frames.frame_tolerance,
+                   "Frames within which an aligned match counts as close")
+        ->capture_default_str()
+        ->group("Evaluation");
+    app.add_option(
+           "--count-unmatchable-frames",
+           o.frames.count_unmatchable_frames,
+           "Frame recall also counts frames of actions the reference lacks")
+        ->capture_default_str()
+        ->group("Evaluation");
+    app.add_option("--fhdof-features",
+                   fhdof_features,
+                   "FHDOF frame-feature options as a flat JSON object (keys as "
+                   "artis_features --options, e.g. {\"flow_width\": 0})")
+        ->group("Features");
+    app.add_option("--flow-width",
+                   flow_width,
+                   "FHDOF flow working width; 0 = native resolution (paper); "
+                   "default: the library's 320")
+        ->group("Features");
+    app.add_option("--seqslam-features",
+                   seqslam_features,
+                   "SeqSLAM descriptor options as a flat JSON object")
+        ->group("Features");
+    app.add_option(
+           "--cnn-features",
+           cnn_features,
+           "CNN (TPDF) frame-feature options as a flat JSON object, e.g. "
+           "{\"model_path\": \"efficientnet_lite0.onnx\"}")
+        ->group("Features");
+    app.add_option("--matcher-json",
+                   matcher_json,
+                   "Matcher options file (nested JSON as "
+                   "matching/matcher_options_json.h); flags override it")
+        ->group("Matcher");
+    // Every matcher option as a flag named by its dotted path.
+    std::map<std::string, std::string> matcher_values;
+    std::map<std::string, CLI::Option*> matcher_flags;
+    for (const auto& info : matching::DescribeMatcherOptions(o.matcher)) {
+      if (info.path == "method") continue;  // --methods chooses
+      matcher_values[info.path] = info.value;
+      matcher_flags[info.path] =
+          app.add_option("--" + info.path, matcher_values[info.path], info.help)
+              ->capture_default_str()
+              ->group("Matcher");
+    }
+    app.add_flag("--no-progress", no_progress, "Do not print progress");
+    AddConfigFileOption(&app);
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      return app.exit(e) == 0 ? 0 : 2;
+    }
+
+    o.methods.clear();
+    std::string item;
+    for (size_t b = 0; b <= methods.size();) {
+      const size_t e = std::min(methods.find(',', b), methods.size());
+      item = methods.substr(b, e - b);
+      if (!item.empty()) o.methods.push_back(item);
+      b = e + 1;
+    }
+    o.pairs = PairModeFromString(pairs);
+    if (area_mode == "class-union") {
+      o.coverage.area_mode = eval::AreaMode::kClassUnion;
+    } else if (area_mode == "segment-pairs") {
+      o.coverage.area_mode = eval::AreaMode::kSegmentPairs;
+    } else {
+      throw std::invalid_argument("--area-mode: unknown mode '" + area_mode +
+                                  "' (class-union, segment-pairs)");
+    }
+    if (flow_width >= 0) {
+      o.feature_options_json["fhdof"] =
+          "{\"flow_width\": " + std::to_string(flow_width) + "}";
+    }
+    if (!fhdof_features.empty()) {
+      if (flow_width >= 0) {
+        throw std::invalid_argument(
+            "give either --flow-width or --fhdof-features, not both");
+      }
+      o.feature_options_json["fhdof"] = fhdof_features;
+    }
+    if (!seqslam_features.empty())
+      o.feature_options_json["seqslam"] = seqslam_features;
+    if (!cnn_features.empty()) o.feature_options_json["cnn"] = cnn_features;
+    if (!matcher_json.empty()) {
+      matching::ApplyMatcherOptionsJson(ReadFileToString(matcher_json),
+                                        &o.matcher);
+    }
+    for (const auto& [path, flag] : matcher_flags) {
+      if (flag->count() > 0)
+        matching::SetMatcherOption(path, matcher_values[path], &o.matcher);
+    }
+    o.progress = !no_progress;
+
+    const DatasetEvaluationReport report = EvaluateDataset(o);
+    std::printf(
+        "artis_eval: %d task(s), %d pairs: computed %d, reused %d pairs -> "
+        "%s/summary.md\n",
+        report.tasks,
+        report.pairs_total,
+        report.pairs_computed,
+        report.pairs_reused,
+        o.out_dir.c_str());
+    for (const auto& s : report.summaries) {
+      std::printf("  %-16s %-8s P %.3f  R %.3f  F1 %.3f  (%d pairs)\n",
+                  s.task.c_str(),
+                  s.method.c_str(),
+                  s.coverage.at_fixed.precision,
+                  s.coverage.at_fixed.recall,
+                  s.coverage.at_fixed.f1,
+                  s.coverage.pairs);
+    }
+    return 0;
+  });
+}
+
+}  // namespace artis::apps

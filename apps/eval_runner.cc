@@ -1,0 +1,682 @@
+#include "eval_runner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "artis/deep/cnn_frame_features.h"
+#include "artis/features/feature_cache.h"
+#include "artis/io/task_dataset.h"
+#include "artis/matching/matcher_options_json.h"
+#include "artis/util/atomic_file.h"
+#include "artis/util/check.h"
+#include "artis/util/progress.h"
+#include "artis/vis/plots.h"
+
+namespace artis::apps {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// Bump when the per-pair JSON or the way results are computed changes.
+constexpr int kPairFormat = 1;
+
+uint64_t Fnv1a(const std::string& text, uint64_t h = 1469598103934665603ull) {
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+std::string Hex(uint64_t v) {
+  char buf[17];
+  std::snprintf(
+      buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+std::string FileText(const std::string& path) {
+  return fs::exists(path) ? ReadFileToString(path) : std::string();
+}
+
+json CountsToJson(const eval::CoverageCounts& c) {
+  return {{"threshold", c.threshold},
+          {"tp", c.tp},
+          {"fp", c.fp},
+          {"fn", c.fn},
+          {"precision", c.precision},
+          {"recall", c.recall},
+          {"f1", c.f1}};
+}
+
+eval::CoverageCounts CountsFromJson(const json& j) {
+  eval::CoverageCounts c;
+  c.threshold = j.at("threshold").get<double>();
+  c.tp = j.at("tp").get<int>();
+  c.fp = j.at("fp").get<int>();
+  c.fn = j.at("fn").get<int>();
+  c.UpdateRatios();
+  return c;
+}
+
+json FramesToJson(const eval::FrameEvaluationResult& f) {
+  return {{"precision", f.precision},
+          {"recall", f.recall},
+          {"f1", f.f1},
+          {"num_evaluated", f.num_evaluated},
+          {"num_correct", f.num_correct},
+          {"num_recall_frames", f.num_recall_frames},
+          {"num_recalled_frames", f.num_recalled_frames},
+          {"has_alignment", f.has_alignment},
+          {"num_aligned", f.num_aligned},
+          {"mean_abs_frame_error", f.mean_abs_frame_error},
+          {"median_abs_frame_error", f.median_abs_frame_error},
+          {"max_abs_frame_error", f.max_abs_frame_error},
+          {"within_tolerance", f.within_tolerance}};
+}
+
+eval::FrameEvaluationResult FramesFromJson(const json& j) {
+  eval::FrameEvaluationResult f;
+  f.precision = j.at("precision").get<double>();
+  f.recall = j.at("recall").get<double>();
+  f.f1 = j.at("f1").get<double>();
+  f.num_evaluated = j.at("num_evaluated").get<int>();
+  f.num_correct = j.at("num_correct").get<int>();
+  f.num_recall_frames = j.at("num_recall_frames").get<int>();
+  f.num_recalled_frames = j.at("num_recalled_frames").get<int>();
+  f.has_alignment = j.at("has_alignment").get<bool>();
+  f.num_aligned = j.at("num_aligned").get<int>();
+  f.mean_abs_frame_error = j.at("mean_abs_frame_error").get<double>();
+  f.median_abs_frame_error = j.at("median_abs_frame_error").get<double>();
+  f.max_abs_frame_error = j.at("max_abs_frame_error").get<int>();
+  f.within_tolerance = j.at("within_tolerance").get<double>();
+  return f;
+}
+
+// What the summary and pairs.csv need of one pair.
+struct PairRecord {
+  std::string task, method, reference, observation;
+  eval::ClassCoverageResult coverage;  // sweep, at_fixed, best only
+  eval::FrameEvaluationResult frames;
+  int matched_frames = 0;
+  int ref_frames = 0;
+  int obs_frames = 0;
+  double seconds = 0.0;
+  Matches matches;
+};
+
+json RecordToJson(const PairRecord& r, const std::string& key) {
+  json sweep = json::array();
+  for (const auto& c : r.coverage.sweep) sweep.push_back(CountsToJson(c));
+  json matches = json::array();
+  for (const Match& m : r.matches) {
+    if (m.ref_frame != kNoMatch) matches.push_back({m.obs_frame, m.ref_frame});
+  }
+  return {{"format", kPairFormat},
+          {"key", key},
+          {"task", r.task},
+          {"method", r.method},
+          {"reference", r.reference},
+          {"observation", r.observation},
+          {"coverage",
+           {{"fixed", CountsToJson(r.coverage.at_fixed)},
+            {"best", CountsToJson(r.coverage.best)},
+            {"sweep", sweep}}},
+          {"frames", FramesToJson(r.frames)},
+          {"matched_frames", r.matched_frames},
+          {"ref_frames", r.ref_frames},
+          {"obs_frames", r.obs_frames},
+          {"seconds", r.seconds},
+          {"matches", matches}};
+}
+
+// Reads a stored pair; false when absent, unreadable, or of another key.
+bool ReadRecord(const std::string& path,
+                const std::string& key,
+                PairRecord* r) {
+  if (!fs::exists(path)) return false;
+  try {
+    const json j = json::parse(ReadFileToString(path));
+    if (j.at("format").get<int>() != kPairFormat ||
+        j.at("key").get<std::string>() != key) {
+      return false;
+    }
+    const json& c = j.at("coverage");
+    r->coverage.at_fixed = CountsFromJson(c.at("fixed"));
+    r->coverage.best = CountsFromJson(c.at("best"));
+    r->coverage.sweep.clear();
+    for (const auto& s : c.at("sweep"))
+      r->coverage.sweep.push_back(CountsFromJson(s));
+    r->frames = FramesFromJson(j.at("frames"));
+    r->matched_frames = j.at("matched_frames").get<int>();
+    r->ref_frames = j.at("ref_frames").get<int>();
+    r->obs_frames = j.at("obs_frames").get<int>();
+    r->seconds = j.at("seconds").get<double>();
+    r->matches.clear();
+    for (const auto& m : j.at("matches")) {
+      Match match;
+      match.obs_frame = m.at(0).get<int>();
+      match.ref_frame = m.at(1).get<int>();
+      r->matches.push_back(match);
+    }
+    return true;
+  } catch (const std::exception&) {
+    return false;  // Damaged or foreign file: recompute.
+  }
+}
+
+std::string Fmt(double v, int digits = 3) {
+  if (!std::isfinite(v)) return "";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+std::string CsvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+// The per-method part of the matcher options (what a pair depends on).
+std::string MatcherKeyJson(matching::MatcherOptions options,
+                           const std::string& method) {
+  options.method = matching::MatchMethodFromString(method);
+  const json all = json::parse(matching::MatcherOptionsToJson(options, -1));
+  return json{{"method", method}, {method, all.at(method)}}.dump();
+}
+
+std::string CoverageKeyJson(const eval::ClassCoverageOptions& c,
+                            const eval::FrameEvaluationOptions& f) {
+  return json{{"area_mode", eval::AreaModeName(c.area_mode)},
+              {"fixed_threshold", c.fixed_threshold},
+              {"sweep", c.sweep_thresholds},
+              {"count_unmatchable_frames", f.count_unmatchable_frames},
+              {"frame_tolerance", f.frame_tolerance}}
+      .dump();
+}
+
+void RenderPairFigure(const std::string& path,
+                      const MatrixXf& matrix,
+                      bool higher_is_better,
+                      const PairRecord& r,
+                      const io::RunLabels& ref_labels,
+                      const io::RunLabels& obs_labels,
+                      const eval::ClassCoverageOptions& coverage) {
+  vis::MatchPlotOptions plot;
+  plot.area_mode = coverage.area_mode;
+  plot.matrix_is_similarity = higher_is_better;
+  std::ostringstream title;
+  title << r.task << " " << r.method << ": ref " << r.reference << ", obs "
+        << r.observation << "  P " << Fmt(r.coverage.at_fixed.precision, 2)
+        << " R " << Fmt(r.coverage.at_fixed.recall, 2) << " F1 "
+        << Fmt(r.coverage.at_fixed.f1, 2);
+  plot.title = title.str();
+  // Draw the matrix only where it is indexed by frames (not for pooled
+  // windows); otherwise a white background.
+  const bool by_frame =
+      matrix.rows() == r.ref_frames && matrix.cols() == r.obs_frames;
+  const MatrixXf none;
+  vis::WritePng(
+      path,
+      vis::RenderMatchPlot(
+          by_frame ? matrix : none, r.matches, ref_labels, obs_labels, plot));
+}
+
+std::vector<std::pair<int, int>> PairsOf(int runs, PairMode mode) {
+  std::vector<std::pair<int, int>> pairs;
+  for (int i = 0; i < runs; ++i) {
+    for (int j = 0; j < runs; ++j) {
+      if (i == j) continue;
+      if (mode == PairMode::kFirstAsReference && i != 0) continue;
+      pairs.emplace_back(i, j);
+    }
+  }
+  return pairs;
+}
+
+MethodSummary Summarize(const std::string& task,
+                        const std::string& method,
+                        const std::vector<const PairRecord*>& records) {
+  MethodSummary s;
+  s.task = task;
+  s.method = method;
+  std::vector<eval::ClassCoverageResult> results;
+  int64_t evaluated = 0, correct = 0, recall_frames = 0, recalled = 0;
+  int64_t aligned = 0;
+  double error_sum = 0.0, seconds = 0.0;
+  for (const PairRecord* r : records) {
+    results.push_back(r->coverage);
+    evaluated += r->frames.num_evaluated;
+    correct += r->frames.num_correct;
+    recall_frames += r->frames.num_recall_frames;
+    recalled += r->frames.num_recalled_frames;
+    if (r->frames.has_alignment) {
+      s.has_alignment = true;
+      aligned += r->frames.num_aligned;
+      error_sum += r->frames.mean_abs_frame_error * r->frames.num_aligned;
+    }
+    seconds += r->seconds;
+  }
+  s.coverage = eval::SummarizeClassCoverage(results);
+  s.frame_precision = evaluated > 0 ? double(correct) / evaluated : 0.0;
+  s.frame_recall = recall_frames > 0 ? double(recalled) / recall_frames : 0.0;
+  const double pr = s.frame_precision + s.frame_recall;
+  s.frame_f1 = pr > 0 ? 2 * s.frame_precision * s.frame_recall / pr : 0.0;
+  s.mean_abs_frame_error = aligned > 0
+                               ? error_sum / aligned
+                               : std::numeric_limits<double>::quiet_NaN();
+  s.mean_seconds = records.empty() ? 0.0 : seconds / records.size();
+  return s;
+}
+
+std::string SummaryMarkdown(const std::vector<MethodSummary>& summaries,
+                            const std::vector<std::string>& methods,
+                            const DatasetEvaluationOptions& options) {
+  std::vector<std::string> tasks;
+  for (const auto& s : summaries) {
+    if (std::find(tasks.begin(), tasks.end(), s.task) == tasks.end())
+      tasks.push_back(s.task);
+  }
+  auto find = [&](const std::string& t,
+                  const std::string& m) -> const MethodSummary* {
+    for (const auto& s : summaries)
+      if (s.task == t && s.method == m) return &s;
+    return nullptr;
+  };
+  std::ostringstream md;
+  auto header = [&](const std::string& first) {
+    md << "| " << first << " |";
+    for (const auto& m : methods)
+      md << " " << m << " P | " << m << " R | " << m << " F1 |";
+    md << "\n|---|";
+    for (size_t i = 0; i < methods.size(); ++i) md << "---:|---:|---:|";
+    md << "\n";
+  };
+  md << "# artis_eval summary\n\n"
+     << "Pairs: " << PairModeToString(options.pairs)
+     << "; class-coverage counts pooled over pairs (micro-average).\n\n";
+  md << "## Class coverage at the fixed threshold "
+     << Fmt(options.coverage.fixed_threshold, 2) << " (Table II analogue)\n\n";
+  header("task (pairs)");
+  for (const auto& t : tasks) {
+    int pairs = 0;
+    for (const auto& m : methods)
+      if (const auto* s = find(t, m))
+        pairs = std::max(pairs, s->coverage.pairs);
+    md << "| " << t << " (" << pairs << ") |";
+    for (const auto& m : methods) {
+      const auto* s = find(t, m);
+      if (!s) {
+        md << " | | |";
+        continue;
+      }
+      md << " " << Fmt(s->coverage.at_fixed.precision) << " | "
+         << Fmt(s->coverage.at_fixed.recall) << " | "
+         << Fmt(s->coverage.at_fixed.f1) << " |";
+    }
+    md << "\n";
+  }
+  md << "\n## Class coverage at the best threshold of the sweep "
+        "(optimistic: chosen on the same data; threshold in brackets)\n\n";
+  header("task");
+  for (const auto& t : tasks) {
+    md << "| " << t << " |";
+    for (const auto& m : methods) {
+      const auto* s = find(t, m);
+      if (!s) {
+        md << " | | |";
+        continue;
+      }
+      md << " " << Fmt(s->coverage.best.precision) << " | "
+         << Fmt(s->coverage.best.recall) << " | " << Fmt(s->coverage.best.f1)
+         << " (" << Fmt(s->coverage.best.threshold, 2) << ") |";
+    }
+    md << "\n";
+  }
+  md << "\n## Frame-based evaluation (pooled; mean absolute frame error "
+        "where the true alignment is known; mean matcher seconds per pair)\n\n"
+     << "| task | method | precision | recall | F1 | mean abs frame error |"
+        " seconds/pair |\n|---|---|---:|---:|---:|---:|---:|\n";
+  for (const auto& t : tasks) {
+    for (const auto& m : methods) {
+      const auto* s = find(t, m);
+      if (!s) continue;
+      md << "| " << t << " | " << m << " | " << Fmt(s->frame_precision) << " | "
+         << Fmt(s->frame_recall) << " | " << Fmt(s->frame_f1) << " | "
+         << (s->has_alignment ? Fmt(s->mean_abs_frame_error, 1) : "n/a")
+         << " | " << Fmt(s->mean_seconds, 3) << " |\n";
+    }
+  }
+  return md.str();
+}
+
+}  // namespace
+
+PairMode PairModeFromString(const std::string& name) {
+  if (name == "all") return PairMode::kAll;
+  if (name == "first-as-reference") return PairMode::kFirstAsReference;
+  throw std::invalid_argument("unknown pair mode '" + name +
+                              "' (expected all or first-as-reference)");
+}
+
+std::string PairModeToString(PairMode mode) {
+  return mode == PairMode::kAll ? "all" : "first-as-reference";
+}
+
+bool DatasetEvaluationOptions::Check(std::string* why) const {
+  ARTIS_CHECK_OPTION(!dataset.empty(), dataset, "must name a dataset folder");
+  ARTIS_CHECK_OPTION(!out_dir.empty(), out_dir, "must name an output folder");
+  ARTIS_CHECK_OPTION(!methods.empty(), methods.size(), "must be at least 1");
+  for (const auto& m : methods) {
+    const bool known = m == "fhdof" || m == "seqslam" || m == "tpdf";
+    ARTIS_CHECK_OPTION(known, m, "is not a method (fhdof, seqslam, tpdf)");
+    const int n =
+        static_cast<int>(std::count(methods.begin(), methods.end(), m));
+    ARTIS_CHECK_OPTION(n == 1, m, "is listed more than once");
+  }
+  ARTIS_CHECK_OPTION_GE(figures, -1);
+  std::string sub;
+  if (!matcher.Check(&sub)) {
+    ARTIS_CHECK_OPTION(false, sub, "(matcher options)");
+  }
+  if (!coverage.Check(&sub)) {
+    ARTIS_CHECK_OPTION(false, sub, "(class-coverage options)");
+  }
+  if (!frames.Check(&sub)) {
+    ARTIS_CHECK_OPTION(false, sub, "(frame-evaluation options)");
+  }
+  return true;
+}
+
+std::vector<int> ReadAlignmentFile(const std::string& path) {
+  std::istringstream in(ReadFileToString(path));
+  std::string line;
+  std::vector<int> align;
+  int lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (lineno == 1 && line.rfind("frame", 0) == 0) continue;
+    if (line.empty() || line == "\r") continue;
+    int frame = 0, ref = 0;
+    char comma = 0;
+    std::istringstream row(line);
+    if (!(row >> frame >> comma >> ref) || comma != ',' || frame < 0 ||
+        ref < -1) {
+      throw IoError(path + ":" + std::to_string(lineno) +
+                    ": expected 'frame,ref_frame', got '" + line + "'");
+    }
+    if (frame >= static_cast<int>(align.size())) align.resize(frame + 1, -1);
+    align[frame] = ref;
+  }
+  return align;
+}
+
+std::vector<int> ComposeAlignment(const std::vector<int>& ref_to_run0,
+                                  bool ref_is_run0,
+                                  const std::vector<int>& obs_to_run0,
+                                  bool obs_is_run0,
+                                  int ref_frames,
+                                  int obs_frames) {
+  if ((ref_to_run0.empty() && !ref_is_run0) ||
+      (obs_to_run0.empty() && !obs_is_run0)) {
+    return {};
+  }
+  auto to_run0 = [](const std::vector<int>& a, bool is_run0, int n, int f) {
+    if (a.empty() && is_run0) return f < n ? f : -1;
+    return f < static_cast<int>(a.size()) ? a[f] : -1;
+  };
+  // Run-0 frame -> first reference frame showing it.
+  int max0 = 0;
+  for (int g = 0; g < ref_frames; ++g)
+    max0 = std::max(max0, to_run0(ref_to_run0, ref_is_run0, ref_frames, g));
+  for (int f = 0; f < obs_frames; ++f)
+    max0 = std::max(max0, to_run0(obs_to_run0, obs_is_run0, obs_frames, f));
+  std::vector<int> from_run0(max0 + 1, -1);
+  for (int g = ref_frames - 1; g >= 0; --g) {
+    const int r = to_run0(ref_to_run0, ref_is_run0, ref_frames, g);
+    if (r >= 0) from_run0[r] = g;
+  }
+  std::vector<int> truth(obs_frames, -1);
+  for (int f = 0; f < obs_frames; ++f) {
+    const int r = to_run0(obs_to_run0, obs_is_run0, obs_frames, f);
+    if (r >= 0) truth[f] = from_run0[r];
+  }
+  return truth;
+}
+
+DatasetEvaluationReport EvaluateDataset(
+    const DatasetEvaluationOptions& options) {
+  ThrowIfInvalid(options, "DatasetEvaluationOptions");
+  const std::vector<io::TaskDataset> tasks = io::LoadDatasets(options.dataset);
+  const std::string cache_dir =
+      options.cache_dir.empty() ? (fs::path(options.out_dir) / "cache").string()
+                                : options.cache_dir;
+  fs::create_directories(options.out_dir);
+
+  // Frame-feature options per method.
+  std::map<std::string, features::ExtractorOptions> extractors;
+  for (const auto& m : options.methods) {
+    features::ExtractorOptions ext;
+    ext.method = matching::FeatureMethodFor(matching::MatchMethodFromString(m));
+    if (ext.method == "cnn") deep::RegisterCnnFrameFeatures();
+    const auto it = options.feature_options_json.find(ext.method);
+    if (it != options.feature_options_json.end())
+      features::ApplyOptionsJson(it->second, &ext);
+    // Fail early on bad options (and unknown methods) before any work.
+    features::FrameFeatureExtractor::Create(ext);
+    extractors[m] = ext;
+  }
+  for (const auto& [method, json_text] : options.feature_options_json) {
+    (void)json_text;
+    const bool used =
+        method == "fhdof" || method == "seqslam" || method == "cnn";
+    ARTIS_THROW_CHECK(used,
+                      "feature options given for unknown feature method '"
+                          << method << "' (fhdof, seqslam, cnn)");
+  }
+  features::FeatureCacheOptions cache;
+  cache.cache_dir = cache_dir;
+  cache.progress = options.progress;
+
+  DatasetEvaluationReport report;
+  report.tasks = static_cast<int>(tasks.size());
+  for (const auto& t : tasks) {
+    report.pairs_total += static_cast<int>(
+        PairsOf(static_cast<int>(t.runs.size()), options.pairs).size() *
+        options.methods.size());
+  }
+  Progress progress("artis_eval pairs", report.pairs_total, options.progress);
+  const std::string coverage_key =
+      CoverageKeyJson(options.coverage, options.frames);
+
+  std::vector<std::unique_ptr<PairRecord>> records;
+  int done = 0;
+  for (const io::TaskDataset& task : tasks) {
+    const int n = static_cast<int>(task.runs.size());
+    ARTIS_THROW_CHECK(n >= 2,
+                      "task " << task.dir << " has " << n
+                              << " run(s); at least 2 are needed");
+    const auto pairs = PairsOf(n, options.pairs);
+    std::vector<io::RunLabels> labels(n);
+    std::vector<std::vector<int>> align(n);
+    std::vector<std::string> run_key(n);
+    for (int i = 0; i < n; ++i) {
+      labels[i] = task.LoadLabels(i);
+      const std::string align_path =
+          (fs::path(task.dir) / (task.runs[i].name + ".align.csv")).string();
+      if (fs::exists(align_path)) align[i] = ReadAlignmentFile(align_path);
+      run_key[i] =
+          FileText(task.runs[i].labels_path) + "\n" + FileText(align_path);
+    }
+    const bool has_alignment = std::any_of(
+        align.begin() + 1, align.end(), [](const std::vector<int>& a) {
+          return !a.empty();
+        });
+    std::vector<vis::PrCurve> curves;
+    for (size_t mi = 0; mi < options.methods.size(); ++mi) {
+      const std::string& method = options.methods[mi];
+      const features::ExtractorOptions& ext = extractors.at(method);
+      matching::MatcherOptions matcher = options.matcher;
+      matcher.method = matching::MatchMethodFromString(method);
+      const std::string matcher_key = MatcherKeyJson(options.matcher, method);
+      const fs::path dir = fs::path(options.out_dir) / task.name / method;
+      fs::create_directories(dir);
+      std::vector<std::string> cache_path(n);
+      for (int i = 0; i < n; ++i)
+        cache_path[i] =
+            features::FeatureCachePath(task.runs[i].video, ext, cache);
+      std::map<int, Descriptors> features_of;
+      auto features = [&](int i) -> const Descriptors& {
+        auto it = features_of.find(i);
+        if (it == features_of.end()) {
+          it = features_of
+                   .emplace(i,
+                            features::LoadOrExtractFeatures(
+                                task.runs[i].video, ext, cache))
+                   .first;
+        }
+        return it->second;
+      };
+      std::vector<const PairRecord*> method_records;
+      for (size_t p = 0; p < pairs.size(); ++p) {
+        const auto [i, j] = pairs[p];
+        auto rec = std::make_unique<PairRecord>();
+        rec->task = task.name;
+        rec->method = method;
+        rec->reference = task.runs[i].name;
+        rec->observation = task.runs[j].name;
+        const std::string stem = rec->reference + "__" + rec->observation;
+        const std::string json_path = (dir / (stem + ".json")).string();
+        const std::string png_path = (dir / (stem + ".png")).string();
+        const bool want_figure =
+            options.figures < 0 || static_cast<int>(p) < options.figures;
+        const std::string key =
+            Hex(Fnv1a(std::to_string(kPairFormat) + "\n" + cache_path[i] +
+                      "\n" + cache_path[j] + "\n" + matcher_key + "\n" +
+                      coverage_key + "\n" + run_key[i] + "\n" + run_key[j] +
+                      "\n" + std::to_string(i == 0) + std::to_string(j == 0)));
+        if (ReadRecord(json_path, key, rec.get())) {
+          ++report.pairs_reused;
+          if (want_figure && !fs::exists(png_path)) {
+            RenderPairFigure(png_path,
+                             MatrixXf(),
+                             false,
+                             *rec,
+                             labels[i],
+                             labels[j],
+                             options.coverage);
+          }
+        } else {
+          const Descriptors& ref = features(i);
+          const Descriptors& obs = features(j);
+          const auto t0 = std::chrono::steady_clock::now();
+          matching::MatchResult result;
+          matching::MatchSequences(ref, obs, matcher, &result);
+          rec->seconds = std::chrono::duration<double>(
+                             std::chrono::steady_clock::now() - t0)
+                             .count();
+          rec->matches = result.matches;
+          rec->matched_frames = result.NumMatched();
+          rec->ref_frames = static_cast<int>(ref.rows());
+          rec->obs_frames = static_cast<int>(obs.rows());
+          const eval::ClassCoverageResult coverage =
+              eval::EvaluateClassCoverage(
+                  result.matches, labels[i], labels[j], options.coverage);
+          rec->coverage.sweep = coverage.sweep;
+          rec->coverage.at_fixed = coverage.at_fixed;
+          rec->coverage.best = coverage.best;
+          const std::vector<int> truth = has_alignment
+                                             ? ComposeAlignment(align[i],
+                                                                i == 0,
+                                                                align[j],
+                                                                j == 0,
+                                                                rec->ref_frames,
+                                                                rec->obs_frames)
+                                             : std::vector<int>();
+          rec->frames = eval::EvaluateFrames(
+              result.matches, labels[i], labels[j], truth, options.frames);
+          if (want_figure) {
+            RenderPairFigure(png_path,
+                             result.matrix,
+                             result.higher_is_better,
+                             *rec,
+                             labels[i],
+                             labels[j],
+                             options.coverage);
+          }
+          WriteStringAtomically(json_path, RecordToJson(*rec, key).dump(1));
+          ++report.pairs_computed;
+        }
+        method_records.push_back(rec.get());
+        records.push_back(std::move(rec));
+        progress.Update(++done);
+      }
+      MethodSummary summary = Summarize(task.name, method, method_records);
+      curves.push_back(vis::PrCurveFromSweep(
+          method, summary.coverage.sweep, summary.coverage.at_fixed));
+      report.summaries.push_back(std::move(summary));
+    }
+    vis::PrPlotOptions pr;
+    pr.title = task.name + ": class coverage P/R (" +
+               PairModeToString(options.pairs) + " pairs)";
+    vis::WritePng(
+        (fs::path(options.out_dir) / task.name / "pr_curves.png").string(),
+        vis::RenderPrCurves(curves, pr));
+  }
+  progress.Finish();
+
+  // pairs.csv
+  std::ostringstream csv;
+  csv << "task,method,reference,observation,precision,recall,f1,tp,fp,fn,"
+         "best_threshold,best_precision,best_recall,best_f1,frame_precision,"
+         "frame_recall,frame_f1,mean_abs_frame_error,matched_frames,"
+         "ref_frames,obs_frames,seconds\n";
+  for (const auto& r : records) {
+    const auto& f = r->coverage.at_fixed;
+    const auto& b = r->coverage.best;
+    csv << CsvField(r->task) << "," << CsvField(r->method) << ","
+        << CsvField(r->reference) << "," << CsvField(r->observation) << ","
+        << Fmt(f.precision, 4) << "," << Fmt(f.recall, 4) << "," << Fmt(f.f1, 4)
+        << "," << f.tp << "," << f.fp << "," << f.fn << ","
+        << Fmt(b.threshold, 2) << "," << Fmt(b.precision, 4) << ","
+        << Fmt(b.recall, 4) << "," << Fmt(b.f1, 4) << ","
+        << Fmt(r->frames.precision, 4) << "," << Fmt(r->frames.recall, 4) << ","
+        << Fmt(r->frames.f1, 4) << ","
+        << (r->frames.has_alignment ? Fmt(r->frames.mean_abs_frame_error, 2)
+                                    : "")
+        << "," << r->matched_frames << "," << r->ref_frames << ","
+        << r->obs_frames << "," << Fmt(r->seconds, 4) << "\n";
+  }
+  WriteStringAtomically(fs::path(options.out_dir) / "pairs.csv", csv.str());
+
+  // summary.csv and summary.md
+  std::ostringstream sum;
+  sum << "task,method,precision,recall,f1,pairs\n";
+  for (const auto& s : report.summaries) {
+    sum << CsvField(s.task) << "," << CsvField(s.method) << ","
+        << Fmt(s.coverage.at_fixed.precision, 4) << ","
+        << Fmt(s.coverage.at_fixed.recall, 4) << ","
+        << Fmt(s.coverage.at_fixed.f1, 4) << "," << s.coverage.pairs << "\n";
+  }
+  WriteStringAtomically(fs::path(options.out_dir) / "summary.csv", sum.str());
+  WriteStringAtomically(
+      fs::path(options.out_dir) / "summary.md",
+      SummaryMarkdown(report.summaries, options.methods, options));
+  return report;
+}
+
+}  // namespace artis::apps

@@ -1,0 +1,121 @@
+#pragma once
+
+// The dataset evaluation loop behind artis_eval: for every task folder of a
+// dataset and every method, extract the runs' features once (cached HDF5,
+// features/feature_cache.h), match pairs of runs (matching/matcher.h),
+// evaluate each pair by class coverage and frame by frame (eval/), and write
+//
+//   OUT/pairs.csv                      one row per (task, method, ref, obs)
+//   OUT/summary.csv                    task,method,precision,recall,f1,pairs
+//                                      (pooled TP/FP/FN at the fixed
+//                                      threshold, SummarizeClassCoverage)
+//   OUT/summary.md                     the same as Markdown tables (fixed and
+//                                      best threshold, frame-based metrics)
+//   OUT/<task>/pr_curves.png           P/R curves of all methods
+//   OUT/<task>/<method>/<ref>__<obs>.json  per-pair result (idempotence)
+//   OUT/<task>/<method>/<ref>__<obs>.png   Fig. 3 / Fig. 4 style match plot
+//
+// Idempotent: a pair whose input key (feature cache files of both runs, label
+// and alignment files, matcher and evaluation options) equals the one stored
+// in its JSON is not recomputed; features are loaded (or extracted) only for
+// pairs that need computing. All files are written atomically.
+//
+// True alignment: a synthetic run <run>.align.csv ("frame,ref_frame") maps
+// its frames onto run 0 (-1 = undefined). For a pair (ref i, obs j) the truth
+// of obs frame f is the first frame of run i that its alignment maps to the
+// same run-0 frame as f (run 0 maps onto itself); -1 where there is none.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "artis/eval/class_coverage.h"
+#include "artis/eval/frame_evaluation.h"
+#include "artis/features/extractor.h"
+#include "artis/matching/matcher.h"
+
+namespace artis::apps {
+
+enum class PairMode {
+  kAll,               ///< Every ordered pair (i, j), i != j.
+  kFirstAsReference,  ///< Run 0 as reference, every other run observed.
+};
+
+/// "all", "first-as-reference"; throws std::invalid_argument otherwise.
+PairMode PairModeFromString(const std::string& name);
+std::string PairModeToString(PairMode mode);
+
+struct DatasetEvaluationOptions {
+  /// Dataset root (folder of task folders) or one task folder.
+  std::string dataset;
+  /// Matchers: "fhdof", "seqslam", "tpdf" (tpdf needs the "cnn" features).
+  std::vector<std::string> methods = {"fhdof", "tpdf", "seqslam"};
+  /// Which pairs of runs of a task are matched.
+  PairMode pairs = PairMode::kAll;
+  /// Output folder (created).
+  std::string out_dir;
+  /// Feature cache folder; empty = <out_dir>/cache.
+  std::string cache_dir;
+  /// Per-pair match plots per task and method: the first N pairs in pair
+  /// order; -1 = all pairs, 0 = none.
+  int figures = 3;
+  /// Frame-feature options per feature method ("fhdof", "seqslam", "cnn"):
+  /// a flat JSON object as features::ApplyOptionsJson reads ("{}" = the
+  /// method's defaults).
+  std::map<std::string, std::string> feature_options_json;
+  /// Matcher options (method is set per method).
+  matching::MatcherOptions matcher;
+  /// Class-coverage evaluation (fixed threshold 0.5, sweep 0..1 step 0.05).
+  eval::ClassCoverageOptions coverage;
+  /// Frame-based evaluation.
+  eval::FrameEvaluationOptions frames;
+  /// Progress (pairs done, time left) and extraction progress on stderr.
+  bool progress = true;
+
+  bool Check(std::string* why = nullptr) const;
+};
+
+/// Pooled result of one task and method.
+struct MethodSummary {
+  std::string task;
+  std::string method;
+  eval::CoverageSummary coverage;
+  /// Frame-based metrics pooled over pairs (sums of the counts).
+  double frame_precision = 0.0;
+  double frame_recall = 0.0;
+  double frame_f1 = 0.0;
+  /// Mean absolute frame error over all aligned matches; NaN when unknown.
+  double mean_abs_frame_error = 0.0;
+  bool has_alignment = false;
+  /// Mean matcher time per pair (seconds).
+  double mean_seconds = 0.0;
+};
+
+struct DatasetEvaluationReport {
+  int tasks = 0;
+  int pairs_total = 0;
+  int pairs_reused = 0;
+  int pairs_computed = 0;
+  std::vector<MethodSummary> summaries;
+};
+
+/// Runs the evaluation and writes the files listed above. Throws
+/// std::invalid_argument on bad options or unknown methods, IoError on
+/// missing datasets and unwritable files.
+DatasetEvaluationReport EvaluateDataset(
+    const DatasetEvaluationOptions& options);
+
+/// Reads a true-alignment file ("frame,ref_frame" rows); throws IoError.
+std::vector<int> ReadAlignmentFile(const std::string& path);
+
+/// The truth of a pair from per-run alignments onto run 0 (see the header
+/// comment); an empty alignment stands for run 0 itself only when
+/// `*_is_run0`; otherwise the result is empty (unknown).
+std::vector<int> ComposeAlignment(const std::vector<int>& ref_to_run0,
+                                  bool ref_is_run0,
+                                  const std::vector<int>& obs_to_run0,
+                                  bool obs_is_run0,
+                                  int ref_frames,
+                                  int obs_frames);
+
+}  // namespace artis::apps
