@@ -9,3 +9,8 @@ foreach(module ${ARTIS_PRESENT_MODULES})
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# End-to-end tests of the apps.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/CMakeLists.txt)
+  add_subdirectory(apps)
+endif()

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# End-to-end test of artis_eval on a tiny synthetic dataset (2 runs of
+# lack_side at 160x90, methods fhdof and seqslam):
+#   outputs exist, summary.csv has the exact header and one row per method
+#   with 2 pairs (no self-pairs) and ratios in [0, 1]; a rerun reuses every
+#   pair; a changed matcher option recomputes only that method's pairs, and
+#   the same option from a --config file (dotted key) is the same input;
+#   bad inputs exit non-zero with a clear message.
+# Usage: eval_app_test.sh ARTIS_SYNTH ARTIS_EVAL WORK_DIR
+set -u
+synth=$1 evalapp=$2 work=$3
+fail() { echo "FAIL: $*" >&2; exit 1; }
+rm -rf "$work" && mkdir -p "$work" || fail "cannot make $work"
+
+"$synth" --task lack_side --runs 2 --size 160x90 --seed 3 --min-step-frames 15 \
+  --max-step-frames 20 --min-gap-frames 3 --max-gap-frames 6 --out "$work/ds" \
+  > "$work/synth.log" 2>&1 || fail "artis_synth failed: $(cat "$work/synth.log")"
+
+out=$work/out
+"$evalapp" "$work/ds" --methods fhdof,seqslam --out "$out" --no-progress \
+  > "$work/run1.log" 2>&1 || fail "first run failed: $(cat "$work/run1.log")"
+grep -q "computed 4, reused 0 pairs" "$work/run1.log" || fail "first run: $(cat "$work/run1.log")"
+for f in pairs.csv summary.csv summary.md lack_side/pr_curves.png \
+         lack_side/fhdof/run00__run01.json lack_side/fhdof/run00__run01.png \
+         lack_side/seqslam/run01__run00.json lack_side/seqslam/run01__run00.png; do
+  [ -s "$out/$f" ] || fail "missing output $f"
+done
+ls "$out"/cache/*.h5 > /dev/null 2>&1 || fail "no cached features in $out/cache"
+
+header=$(head -1 "$out/summary.csv")
+[ "$header" = "task,method,precision,recall,f1,pairs" ] || fail "summary.csv header '$header'"
+rows=$(tail -n +2 "$out/summary.csv")
+[ "$(echo "$rows" | wc -l)" = 2 ] || fail "summary.csv rows: $rows"
+echo "$rows" | awk -F, '
+  $1 != "lack_side" || ($2 != "fhdof" && $2 != "seqslam") { print "bad row " $0; bad = 1 }
+  $6 != 2 { print "pairs " $6 " != 2 in " $0; bad = 1 }
+  { for (i = 3; i <= 5; ++i) if ($i == "" || $i < 0 || $i > 1) { print "ratio out of [0,1] in " $0; bad = 1 } }
+  $2 == "seqslam" && $4 <= 0 { print "seqslam recall 0 on an easy task: " $0; bad = 1 }
+  END { exit bad }' || fail "summary.csv values"
+# pairs.csv: 2 methods x 2 ordered pairs, never a run against itself.
+[ "$(tail -n +2 "$out/pairs.csv" | wc -l)" = 4 ] || fail "pairs.csv rows"
+tail -n +2 "$out/pairs.csv" | awk -F, '$3 == $4 { exit 1 }' || fail "self-pair in pairs.csv"
+grep -q "^| lack_side (2) |" "$out/summary.md" || fail "summary.md table: $(cat "$out/summary.md")"
+
+# Rerun: nothing recomputed.
+"$evalapp" "$work/ds" --methods fhdof,seqslam --out "$out" --no-progress \
+  > "$work/run2.log" 2>&1 || fail "second run failed"
+grep -q "computed 0, reused 4 pairs" "$work/run2.log" || fail "second run: $(cat "$work/run2.log")"
+
+# A changed FHDOF option recomputes the 2 FHDOF pairs only; the same value
+# from a config file is the same input.
+"$evalapp" "$work/ds" --methods fhdof,seqslam --out "$out" --no-progress \
+  --fhdof.search.ds 8 > "$work/run3.log" 2>&1 || fail "third run failed: $(cat "$work/run3.log")"
+grep -q "computed 2, reused 2 pairs" "$work/run3.log" || fail "third run: $(cat "$work/run3.log")"
+printf '{"fhdof.search.ds": 8, "methods": "fhdof,seqslam", "no-progress": true}\n' > "$work/config.json"
+"$evalapp" "$work/ds" --out "$out" --config "$work/config.json" \
+  > "$work/run4.log" 2>&1 || fail "config run failed: $(cat "$work/run4.log")"
+grep -q "computed 0, reused 4 pairs" "$work/run4.log" || fail "config run: $(cat "$work/run4.log")"
+
+# Bad inputs.
+"$evalapp" "$work/missing" --methods fhdof --out "$work/o2" --no-progress > "$work/bad1.log" 2>&1
+rc=$?
+[ $rc -ne 0 ] || fail "missing dataset exited 0"
+grep -q "does not exist" "$work/bad1.log" || fail "missing dataset message: $(cat "$work/bad1.log")"
+"$evalapp" "$work/ds" --methods fhdof,sift --out "$work/o3" --no-progress > "$work/bad2.log" 2>&1
+rc=$?
+[ $rc -ne 0 ] || fail "unknown method exited 0"
+grep -q "sift" "$work/bad2.log" || fail "unknown method message: $(cat "$work/bad2.log")"
+"$evalapp" "$work/ds" --pairs some --out "$work/o4" --no-progress > "$work/bad3.log" 2>&1
+[ $? -ne 0 ] || fail "unknown pair mode exited 0"
+grep -q "first-as-reference" "$work/bad3.log" || fail "pair mode message: $(cat "$work/bad3.log")"
+echo "artis_eval end-to-end: OK"
