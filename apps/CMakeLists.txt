@@ -2,7 +2,7 @@
 # `int Run<Cmd>(int argc, char** argv)` (flags -> Options -> library call);
 # artis_<cmd> is a two-line main around it, and `artis <cmd> ...` dispatches.
 set(ARTIS_COMMANDS synth features match eval online)
-set(command_sources app_util.cc)
+set(command_sources app_util.cc feature_flags.cc matcher_flags.cc)
 set(command_defs "")
 set(present_commands "")
 foreach(cmd ${ARTIS_COMMANDS})

@@ -24,6 +24,29 @@ std::string JsonScalarToString(const nlohmann::json& v) {
   return v.dump();
 }
 
+// Nested JSON objects become dotted keys: {"fhdof": {"search": {"ds": 12}}}
+// sets --fhdof.search.ds.
+void Flatten(const nlohmann::json& j,
+             const std::string& prefix,
+             std::vector<CLI::ConfigItem>* items) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string name =
+        prefix.empty() ? it.key() : prefix + "." + it.key();
+    if (it->is_object()) {
+      Flatten(*it, name, items);
+      continue;
+    }
+    CLI::ConfigItem item;
+    item.name = name;
+    if (it->is_array()) {
+      for (const auto& v : *it) item.inputs.push_back(JsonScalarToString(v));
+    } else {
+      item.inputs.push_back(JsonScalarToString(*it));
+    }
+    items->push_back(item);
+  }
+}
+
 // CLI11 config reader for JSON objects and flat YAML ("key: value") files.
 class JsonYamlConfig : public CLI::Config {
  public:
@@ -58,21 +81,10 @@ class JsonYamlConfig : public CLI::Config {
         throw CLI::ConversionError("config file is not valid JSON: " +
                                    std::string(e.what()));
       }
-      for (auto it = j.begin(); it != j.end(); ++it) {
-        CLI::ConfigItem item;
-        item.name = it.key();
-        if (it->is_array()) {
-          for (const auto& v : *it)
-            item.inputs.push_back(JsonScalarToString(v));
-        } else if (it->is_object()) {
-          throw CLI::ConversionError(
-              "config key '" + it.key() +
-              "' must be a scalar or a list, not an object");
-        } else {
-          item.inputs.push_back(JsonScalarToString(*it));
-        }
-        items.push_back(item);
+      if (!j.is_object()) {
+        throw CLI::ConversionError("config file must hold a JSON object");
       }
+      Flatten(j, "", &items);
       return items;
     }
     std::istringstream lines(text);

@@ -170,3 +170,29 @@ TEST(Matcher, BadInputsAreRejectedWithNames) {
 
 }  // namespace
 }  // namespace artis::matching
+
+namespace artis::matching {
+namespace {
+
+TEST(MatrixInFrames, MapsPooledWindowsToFrames) {
+  MatchResult r;
+  r.matrix = MatrixXf::Zero(3, 2);
+  r.matrix << 1, 2, 3, 4, 5, 6;
+  r.ref_frame_offset = 2;
+  r.obs_frame_offset = 2;
+  r.frame_step = 1;
+  const MatrixXf f = MatrixInFrames(r, 6, 5);
+  EXPECT_TRUE(std::isnan(f(0, 0)));
+  EXPECT_TRUE(std::isnan(f(1, 2)));
+  EXPECT_EQ(f(2, 2), 1);  // window 0 of both
+  EXPECT_EQ(f(4, 3), 6);  // ref window 2, obs window 1
+  EXPECT_TRUE(std::isnan(f(5, 3)));
+  EXPECT_TRUE(std::isnan(f(2, 4)));
+  MatchResult plain;
+  plain.matrix = MatrixXf::Ones(4, 3);
+  EXPECT_EQ(MatrixInFrames(plain, 4, 3).sum(), 12);
+  EXPECT_THROW(MatrixInFrames(plain, 5, 3), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace artis::matching

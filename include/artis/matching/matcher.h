@@ -111,6 +111,12 @@ struct MatchResult {
   std::string Report() const;
 };
 
+/// The result's matrix in frame coordinates (num_ref_frames x
+/// num_obs_frames): for tpdf every frame takes the value of the pooled window
+/// that stands for it (NaN where none does); the other matchers' matrices are
+/// already per frame and are returned as they are (the sizes must agree).
+MatrixXf MatrixInFrames(const MatchResult& result, int num_ref_frames, int num_obs_frames);
+
 /// Aligns `observation` with `reference` (frames x dims each, same dims).
 /// Throws std::invalid_argument on bad options, mismatched dimensions,
 /// sequences too short for the method, or non-finite values.

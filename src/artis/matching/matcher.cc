@@ -1,7 +1,9 @@
 #include "artis/matching/matcher.h"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "artis/util/check.h"
@@ -168,6 +170,37 @@ std::string MatchResult::Report() const {
       << matrix_seconds << " s, enhancement " << enhancement_seconds
       << " s, search " << search_seconds << " s";
   return out.str();
+}
+
+MatrixXf MatrixInFrames(const MatchResult& result, int num_ref_frames, int num_obs_frames) {
+  ARTIS_THROW_CHECK(num_ref_frames >= 0 && num_obs_frames >= 0,
+                    "MatrixInFrames: negative frame counts");
+  const MatrixXf& m = result.matrix;
+  if (result.ref_frame_offset == 0 && result.obs_frame_offset == 0 && result.frame_step == 1) {
+    ARTIS_THROW_CHECK(m.rows() == num_ref_frames && m.cols() == num_obs_frames,
+                      "MatrixInFrames: the matrix is " << m.rows() << " x " << m.cols()
+                                                       << ", the runs have " << num_ref_frames
+                                                       << " and " << num_obs_frames << " frames");
+    return m;
+  }
+  const int step = std::max(1, result.frame_step);
+  auto pooled_index = [step](int frame, int offset, Eigen::Index count) {
+    // The window whose anchor frame is nearest to `frame`.
+    const double k = std::round(static_cast<double>(frame - offset) / step);
+    if (k < 0 || k >= static_cast<double>(count)) return -1;
+    return static_cast<int>(k);
+  };
+  MatrixXf out(num_ref_frames, num_obs_frames);
+  out.setConstant(std::numeric_limits<float>::quiet_NaN());
+  for (int j = 0; j < num_obs_frames; ++j) {
+    const int pj = pooled_index(j, result.obs_frame_offset, m.cols());
+    if (pj < 0) continue;
+    for (int i = 0; i < num_ref_frames; ++i) {
+      const int pi = pooled_index(i, result.ref_frame_offset, m.rows());
+      if (pi >= 0) out(i, j) = m(pi, pj);
+    }
+  }
+  return out;
 }
 
 void MatchSequences(const Descriptors& reference,

@@ -1,0 +1,182 @@
+#include "feature_flags.h"
+
+namespace artis::apps {
+
+void FeatureFlags::Add(CLI::App* app) {
+  app->add_option(
+         "--feature-options",
+         feature_options,
+         "Options of the feature method as a flat JSON object (keys as "
+         "in a feature file's 'options' attribute)")
+      ->capture_default_str()
+      ->group("Features");
+  // Source.
+  app->add_option("--start-frame", source.start_frame, "First frame")
+      ->capture_default_str()
+      ->group("Source");
+  app->add_option(
+         "--end-frame", source.end_frame, "One past the last frame; -1 = end")
+      ->capture_default_str()
+      ->group("Source");
+  app->add_option("--stride", source.stride, "Use every stride-th frame")
+      ->capture_default_str()
+      ->group("Source");
+  app->add_option("--allow-truncated",
+                  source.allow_truncated,
+                  "Read what a truncated video holds instead of failing")
+      ->capture_default_str()
+      ->group("Source");
+
+  // FHDOF: detector and histogram.
+  features::FhdofOptions& f = options.fhdof;
+  detector_ = features::DetectorTypeToString(f.detector.type);
+  app->add_option(
+         "--detector", detector_, "surf, opencv-surf, fast, orb, agast, gftt")
+      ->capture_default_str()
+      ->group("FHDOF detector");
+  app->add_option("--hessian-threshold",
+                  f.detector.hessian_threshold,
+                  "SURF Hessian threshold")
+      ->capture_default_str()
+      ->group("FHDOF detector");
+  app->add_option("--n-octaves", f.detector.n_octaves, "SURF octaves")
+      ->capture_default_str()
+      ->group("FHDOF detector");
+  app->add_option("--n-octave-layers",
+                  f.detector.n_octave_layers,
+                  "SURF layers per octave")
+      ->capture_default_str()
+      ->group("FHDOF detector");
+  app->add_option(
+         "--fast-threshold", f.detector.fast_threshold, "FAST/AGAST threshold")
+      ->capture_default_str()
+      ->group("FHDOF detector");
+  app->add_option(
+         "--max-keypoints", f.detector.max_keypoints, "ORB/GFTT keypoint limit")
+      ->capture_default_str()
+      ->group("FHDOF detector");
+  app->add_option(
+         "--grid-cols", f.histogram.grid_cols, "Grid columns (paper: 64)")
+      ->capture_default_str()
+      ->group("FHDOF histogram");
+  app->add_option("--grid-rows", f.histogram.grid_rows, "Grid rows (paper: 36)")
+      ->capture_default_str()
+      ->group("FHDOF histogram");
+  app->add_option(
+         "--working-width",
+         f.histogram.working_width,
+         "Detection working width (paper reading: 960 = 64 patches of 15 px)")
+      ->capture_default_str()
+      ->group("FHDOF histogram");
+  app->add_option("--working-height",
+                  f.histogram.working_height,
+                  "Detection working height (paper reading: 540 = 36 x 15 px)")
+      ->capture_default_str()
+      ->group("FHDOF histogram");
+  app->add_option("--patch-size",
+                  f.histogram.patch_size,
+                  "Cell side in working pixels (paper: 15); working size must "
+                  "be grid x "
+                  "patch; 0 = set grid and working size freely")
+      ->capture_default_str()
+      ->group("FHDOF histogram");
+  app->add_option("--normalize-histogram",
+                  f.histogram.normalize,
+                  "Histogram cells sum to 1 (paper: raw counts)")
+      ->capture_default_str()
+      ->group("FHDOF histogram");
+  // Flow.
+  flow_ = features::FlowAlgorithmToString(f.flow.algorithm);
+  dis_preset_ = features::DisPresetToString(f.flow.dis_preset);
+  grid_resize_ = features::GridResizeToString(f.flow.resize);
+  first_frame_ = features::FirstFrameRuleToString(f.first_frame);
+  app->add_option("--flow", flow_, "farneback (paper) or dis")
+      ->capture_default_str()
+      ->group("FHDOF flow");
+  app->add_option(
+         "--flow-width", f.flow.width, "Flow working width; 0 = native (paper)")
+      ->capture_default_str()
+      ->group("FHDOF flow");
+  app->add_option("--flow-height",
+                  f.flow.height,
+                  "Flow working height; 0 = aspect ratio")
+      ->capture_default_str()
+      ->group("FHDOF flow");
+  app->add_option("--pyr-scale", f.flow.pyr_scale, "Farnebäck pyramid scale")
+      ->capture_default_str()
+      ->group("FHDOF flow");
+  app->add_option("--levels", f.flow.levels, "Farnebäck pyramid levels")
+      ->capture_default_str()
+      ->group("FHDOF flow");
+  app->add_option("--winsize", f.flow.winsize, "Farnebäck window size")
+      ->capture_default_str()
+      ->group("FHDOF flow");
+  app->add_option(
+         "--iterations", f.flow.iterations, "Farnebäck iterations per level")
+      ->capture_default_str()
+      ->group("FHDOF flow");
+  app->add_option("--poly-n",
+                  f.flow.poly_n,
+                  "Farnebäck polynomial neighbourhood (5 or 7)")
+      ->capture_default_str()
+      ->group("FHDOF flow");
+  app->add_option(
+         "--poly-sigma", f.flow.poly_sigma, "Farnebäck polynomial sigma")
+      ->capture_default_str()
+      ->group("FHDOF flow");
+  app->add_option("--gaussian-window",
+                  f.flow.gaussian_window,
+                  "Farnebäck Gaussian window")
+      ->capture_default_str()
+      ->group("FHDOF flow");
+  app->add_option(
+         "--dis-preset", dis_preset_, "DIS preset: ultrafast, fast, medium")
+      ->capture_default_str()
+      ->group("FHDOF flow");
+  app->add_option("--grid-resize",
+                  grid_resize_,
+                  "Magnitude to grid: linear (paper) or area")
+      ->capture_default_str()
+      ->group("FHDOF flow");
+  app->add_option("--magnitude-in-source-pixels",
+                  f.flow.magnitude_in_source_pixels,
+                  "Scale flow magnitude to input-frame pixels")
+      ->capture_default_str()
+      ->group("FHDOF flow");
+  app->add_option("--first-frame", first_frame_, "zero or copy_second")
+      ->capture_default_str()
+      ->group("FHDOF flow");
+  app->add_option("--parallel-stages",
+                  f.parallel_stages,
+                  "Detect and compute flow of a frame on two threads")
+      ->capture_default_str()
+      ->group("Pipeline");
+  app->add_option("--threaded", pipeline.threaded, "Decode on a second thread")
+      ->capture_default_str()
+      ->group("Pipeline");
+  app->add_option("--queue-size", pipeline.queue_size, "Frames decoded ahead")
+      ->capture_default_str()
+      ->group("Pipeline");
+}
+
+void FeatureFlags::Apply() {
+  features::FhdofOptions& f = options.fhdof;
+  f.detector.type = features::DetectorTypeFromString(detector_);
+  f.flow.algorithm = features::FlowAlgorithmFromString(flow_);
+  f.flow.dis_preset = features::DisPresetFromString(dis_preset_);
+  f.flow.resize = features::GridResizeFromString(grid_resize_);
+  f.first_frame = features::FirstFrameRuleFromString(first_frame_);
+  features::ApplyOptionsJson(feature_options, &options);
+}
+
+features::FeatureCacheOptions FeatureFlags::CacheOptions(
+    const std::string& cache_dir, bool progress) const {
+  features::FeatureCacheOptions cache;
+  cache.cache_dir = cache_dir;
+  cache.video = source;
+  cache.pipeline = pipeline;
+  cache.progress = progress;
+  return cache;
+}
+
+}  // namespace artis::apps

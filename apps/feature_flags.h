@@ -1,0 +1,36 @@
+#pragma once
+
+// Flags of the per-frame features shared by artis_features, artis_match,
+// artis_eval and artis_online: how the video is read, every FHDOF option,
+// the decode pipeline, and JSON for the options of other methods.
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "artis/features/extractor.h"
+#include "artis/features/feature_cache.h"
+#include "artis/io/video_source.h"
+
+namespace artis::apps {
+
+class FeatureFlags {
+ public:
+  /// Adds the flags to `app`; values land in the public members.
+  void Add(CLI::App* app);
+  /// After parsing: converts enum names and applies --feature-options.
+  /// Throws std::invalid_argument on bad names or JSON.
+  void Apply();
+  /// The cache options (cache folder `cache_dir`, video, pipeline, progress).
+  features::FeatureCacheOptions CacheOptions(const std::string& cache_dir,
+                                             bool progress) const;
+
+  features::ExtractorOptions options;
+  io::VideoSourceOptions source;
+  features::PipelineOptions pipeline;
+  /// Flat JSON object of extra options of the feature method.
+  std::string feature_options = "{}";
+
+ private:
+  std::string detector_, flow_, dis_preset_, grid_resize_, first_frame_;
+};
+
+}  // namespace artis::apps

@@ -1,0 +1,38 @@
+#include "matcher_flags.h"
+
+#include <algorithm>
+
+namespace artis::apps {
+
+void MatcherFlags::Add(CLI::App* app, const std::vector<std::string>& methods) {
+  const auto info = matching::DescribeMatcherOptions(options);
+  values_.clear();
+  values_.reserve(info.size());
+  for (const auto& o : info) {
+    const std::string group = o.path.substr(0, o.path.find('.'));
+    if (o.path == "method") continue;
+    if (std::find(methods.begin(), methods.end(), group) == methods.end())
+      continue;
+    values_.emplace_back(o.path, o.value);
+  }
+  for (auto& [path, value] : values_) {
+    const std::string group = path.substr(0, path.find('.'));
+    CLI::Option* flag =
+        app->add_option("--" + path, value, "")->capture_default_str();
+    for (const auto& o : info) {
+      if (o.path == path) flag->description(o.help);
+    }
+    flag->group("Matcher: " + group);
+    flags_.push_back(flag);
+  }
+}
+
+void MatcherFlags::Apply() {
+  for (size_t i = 0; i < values_.size(); ++i) {
+    if (flags_[i]->count() > 0) {
+      matching::SetMatcherOption(values_[i].first, values_[i].second, &options);
+    }
+  }
+}
+
+}  // namespace artis::apps
