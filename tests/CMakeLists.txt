@@ -9,3 +9,8 @@ foreach(module ${ARTIS_PRESENT_MODULES})
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# End-to-end tests of the command-line apps.
+if(ARTIS_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
