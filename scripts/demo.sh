@@ -21,7 +21,7 @@ echo "[demo] observation: $OBS" >&2
 if [[ -x "$BIN/artis_match" ]]; then
   "$BIN/artis_match" "$REF" "$OBS" --method fhdof \
     --ref-labels "${REF%.mp4}.csv" --obs-labels "${OBS%.mp4}.csv" \
-    --out "$OUT/matches.csv" --plot "$OUT/matches.png"
+    --out "$OUT/matches.csv" --plot "$OUT/matches.png" --cache "$OUT/cache"
   echo "[demo] wrote $OUT/matches.csv and $OUT/matches.png" >&2
 else
   echo "[demo] artis_match is not built yet; it would consume:" >&2

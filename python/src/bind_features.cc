@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "artis/features/extractor.h"
+#include "artis/features/feature_cache.h"
 #include "artis/features/fast_hessian.h"
 #include "artis/features/feature_histogram.h"
 #include "artis/features/keypoint_detector.h"
@@ -304,6 +305,8 @@ void BindFrameFeatures(py::module_& m) {
         pipeline.queue_size =
             Pop<int>(&options, "queue_size", pipeline.queue_size);
         const bool show_progress = Pop<bool>(&options, "progress", false);
+        const std::string cache_dir =
+            Pop<std::string>(&options, "cache_dir", std::string());
         const features::ExtractorOptions eo =
             OptionsFromKwargs(method, options);
         std::vector<std::string> specs;
@@ -316,6 +319,20 @@ void BindFrameFeatures(py::module_& m) {
         }
         Descriptors d;
         io::FeatureFileMeta meta;
+        if (specs.size() == 1 &&
+            (!cache_dir.empty() || features::IsFeatureFile(specs[0]))) {
+          // Cached (or stored) features: see features/feature_cache.h.
+          features::FeatureCacheOptions cache;
+          cache.cache_dir = cache_dir;
+          cache.video = so;
+          cache.pipeline = pipeline;
+          cache.progress = show_progress;
+          {
+            py::gil_scoped_release release;
+            d = features::LoadOrExtractFeatures(specs[0], eo, cache, &meta);
+          }
+          return py::make_tuple(ToNumpy(d), FeatureMetaToDict(meta));
+        }
         {
           py::gil_scoped_release release;
           auto extractor = features::FrameFeatureExtractor::Create(eo);
@@ -349,7 +366,9 @@ options (keywords): the method's options, keys as in the 'options' of the
   working_width, working_height, patch_size, flow, flow_width, winsize,
   grid_resize, first_frame, ...);
   source: start_frame, end_frame, stride, allow_truncated; pipeline: threaded,
-  queue_size; progress=True prints progress to stderr.
+  queue_size; progress=True prints progress to stderr; cache_dir=DIR stores
+  and reuses the features as HDF5 there (features/feature_cache.h). An HDF5
+  feature file as source is read as it is (its method must match).
 Returns (features n x d float32, meta dict as load_features gives).
 Raises ValueError for bad options, artis.IoError for unreadable sources.)doc");
 }

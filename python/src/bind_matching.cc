@@ -1,5 +1,7 @@
 // Bindings of the matching module.
 #include "artis/features/seqslam_descriptor.h"
+#include "artis/matching/matcher.h"
+#include "artis/matching/matcher_options_json.h"
 #include "artis/matching/seqslam_baseline.h"
 #include "artis/matching/seqslam_search.h"
 #include "artis/matching/temporal_consistency.h"
@@ -390,9 +392,70 @@ Returns a float32 vector of width * height values (row-major).)doc");
 
 }  // namespace
 
+void BindMatcher(py::module_& m) {
+  m.def(
+      "match_sequences",
+      [](const py::array& reference,
+         const py::array& observation,
+         const std::string& method,
+         const std::string& options_json) {
+        matching::MatcherOptions options;
+        options.method = matching::MatchMethodFromString(method);
+        matching::ApplyMatcherOptionsJson(options_json, &options);
+        options.method = matching::MatchMethodFromString(method);
+        const Descriptors ref = ToDescriptors(reference, "reference");
+        const Descriptors obs = ToDescriptors(observation, "observation");
+        matching::MatchResult r;
+        {
+          py::gil_scoped_release release;
+          matching::MatchSequences(ref, obs, options, &r);
+        }
+        py::dict out;
+        out["method"] = method;
+        out["matches"] = MatchesToNumpy(r.matches);
+        out["matrix"] = ToNumpy(r.matrix);
+        out["higher_is_better"] = r.higher_is_better;
+        out["ref_frame_offset"] = r.ref_frame_offset;
+        out["obs_frame_offset"] = r.obs_frame_offset;
+        out["frame_step"] = r.frame_step;
+        out["threshold"] = r.threshold;
+        out["options"] = matching::MatcherOptionsToJson(options);
+        out["report"] = r.Report();
+        return out;
+      },
+      py::arg("reference"),
+      py::arg("observation"),
+      py::arg("method") = "fhdof",
+      py::arg("options_json") = "{}",
+      R"doc(Aligns two descriptor sequences (frames x dims float arrays) with
+the fhdof, seqslam or tpdf matcher (matching/matcher.h). options_json: a
+(partial) nested JSON object of matcher options, e.g.
+'{"fhdof": {"search": {"ds": 20}}}' (see matcher_options()). Returns a dict:
+matches (N, 4) [obs_frame, ref_frame (-1 = none), score, ratio], matrix (the
+enhanced difference or thresholded similarity, reference x observation),
+higher_is_better, frame offsets/step of the matrix, threshold, options, report.)doc");
+  m.def(
+      "matcher_options",
+      [](const std::string& options_json) {
+        matching::MatcherOptions options;
+        matching::ApplyMatcherOptionsJson(options_json, &options);
+        return matching::MatcherOptionsToJson(options);
+      },
+      py::arg("options_json") = "{}",
+      "All matcher options (defaults overlaid with options_json) as nested JSON.");
+  m.def(
+      "feature_method_for",
+      [](const std::string& method) {
+        return matching::FeatureMethodFor(matching::MatchMethodFromString(method));
+      },
+      py::arg("method"),
+      "The per-frame feature method a matcher consumes (tpdf -> 'cnn').");
+}
+
 void BindMatching(py::module_& m) {
   BindTemporalConsistency(m);
   BindSeqslam(m);
+  BindMatcher(m);
 }
 
 }  // namespace artis::python
