@@ -135,3 +135,17 @@ def test_export_script_is_idempotent_and_loads(tmp_path):
     assert "onnx_node!pool (Pooling)" in artis.cnn_layers(model)
     f = artis.cnn_features(pictures(1), model=model, layer="logits")
     assert f.shape == (1, 1000) and np.isfinite(f).all()
+
+
+def test_cnn_is_a_frame_feature_method(shared, mean_net):
+    assert "cnn" in artis.feature_methods()
+    e = artis.FeatureExtractor("cnn", model_path=mean_net, mean=0, std=1)
+    assert e.dim == 3 and e.options["output_layer"] == "gap"
+    img = np.zeros((40, 50, 3), np.uint8)
+    img[:] = (10, 20, 30)
+    np.testing.assert_allclose(e.push(img), [30, 20, 10], rtol=1e-5)
+    model_or_skip("efficientnet_lite0.onnx")
+    video = str(shared("data/video-samples/cup.mp4"))
+    f, meta = artis.extract_features(video, method="cnn", end_frame=3)
+    assert meta["method"] == "cnn" and meta["options"]["output_layer"] == "onnx_node!pool"
+    np.testing.assert_allclose(f, artis.cnn_features(video, end_frame=3), atol=1e-5)
