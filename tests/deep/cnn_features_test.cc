@@ -9,6 +9,7 @@
 #include <fstream>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "artis/io/video_source.h"
 #include "artis/util/check.h"
@@ -169,13 +170,21 @@ TEST(CnnFeatures, BareNamesResolveInArtisModelDir) {
   const std::string dir = test::TempDir() + "/models_env";
   fs::create_directories(dir);
   WriteMeanNet(dir);
+  // Restores the caller's ARTIS_MODEL_DIR (later tests find models with it).
+  const char* previous = std::getenv("ARTIS_MODEL_DIR");
+  const std::optional<std::string> saved =
+      previous ? std::optional<std::string>(previous) : std::nullopt;
   ::setenv("ARTIS_MODEL_DIR", dir.c_str(), 1);
   EXPECT_EQ(ModelDir(), dir);
   EXPECT_EQ(ResolveModelPath("mean.prototxt"),
             (fs::path(dir) / "mean.prototxt").string());
   const std::string missing =
       Message([] { ResolveModelPath("nothing_here.onnx"); });
-  ::unsetenv("ARTIS_MODEL_DIR");
+  if (saved) {
+    ::setenv("ARTIS_MODEL_DIR", saved->c_str(), 1);
+  } else {
+    ::unsetenv("ARTIS_MODEL_DIR");
+  }
   EXPECT_NE(missing.find("nothing_here.onnx"), std::string::npos) << missing;
   EXPECT_NE(missing.find(dir), std::string::npos) << missing;
 }
