@@ -21,6 +21,8 @@
 #include "artis/util/atomic_file.h"
 #include "commands.h"
 #include "eval_runner.h"
+#include "feature_flags.h"
+#include "matcher_flags.h"
 
 namespace artis::apps {
 
@@ -33,9 +35,8 @@ int RunEval(int argc, char** argv) {
     DatasetEvaluationOptions o;
     std::string methods = "fhdof,tpdf,seqslam";
     std::string pairs = "all";
-    std::string fhdof_features, seqslam_features, cnn_features;
+    std::string seqslam_features, cnn_features;
     std::string matcher_json;
-    int flow_width = -1;
     bool no_progress = false;
     std::string area_mode = eval::AreaModeName(o.coverage.area_mode);
 
@@ -76,16 +77,6 @@ int RunEval(int argc, char** argv) {
            "Frame recall also counts frames of actions the reference lacks")
         ->capture_default_str()
         ->group("Evaluation");
-    app.add_option("--fhdof-features",
-                   fhdof_features,
-                   "FHDOF frame-feature options as a flat JSON object (keys as "
-                   "artis_features --options, e.g. {\"flow_width\": 0})")
-        ->group("Features");
-    app.add_option("--flow-width",
-                   flow_width,
-                   "FHDOF flow working width; 0 = native resolution (paper); "
-                   "default: the library's 320")
-        ->group("Features");
     app.add_option("--seqslam-features",
                    seqslam_features,
                    "SeqSLAM descriptor options as a flat JSON object")
@@ -101,17 +92,13 @@ int RunEval(int argc, char** argv) {
                    "Matcher options file (nested JSON as "
                    "matching/matcher_options_json.h); flags override it")
         ->group("Matcher");
-    // Every matcher option as a flag named by its dotted path.
-    std::map<std::string, std::string> matcher_values;
-    std::map<std::string, CLI::Option*> matcher_flags;
-    for (const auto& info : matching::DescribeMatcherOptions(o.matcher)) {
-      if (info.path == "method") continue;  // --methods chooses
-      matcher_values[info.path] = info.value;
-      matcher_flags[info.path] =
-          app.add_option("--" + info.path, matcher_values[info.path], info.help)
-              ->capture_default_str()
-              ->group("Matcher");
-    }
+    // Every FHDOF feature option (--flow-width 0 = the paper's full
+    // resolution, --feature-options JSON for FHDOF), the video source and
+    // pipeline; every matcher option by its dotted path (--fhdof.search.ds).
+    FeatureFlags features;
+    features.Add(&app);
+    MatcherFlags matcher;
+    matcher.Add(&app);
     app.add_flag("--no-progress", no_progress, "Do not print progress");
     AddConfigFileOption(&app);
     try {
@@ -137,28 +124,19 @@ int RunEval(int argc, char** argv) {
       throw std::invalid_argument("--area-mode: unknown mode '" + area_mode +
                                   "' (class-union, segment-pairs)");
     }
-    if (flow_width >= 0) {
-      o.feature_options_json["fhdof"] =
-          "{\"flow_width\": " + std::to_string(flow_width) + "}";
-    }
-    if (!fhdof_features.empty()) {
-      if (flow_width >= 0) {
-        throw std::invalid_argument(
-            "give either --flow-width or --fhdof-features, not both");
-      }
-      o.feature_options_json["fhdof"] = fhdof_features;
-    }
+    features.Apply();
+    o.fhdof = features.options.fhdof;
+    o.video = features.source;
+    o.pipeline = features.pipeline;
     if (!seqslam_features.empty())
       o.feature_options_json["seqslam"] = seqslam_features;
     if (!cnn_features.empty()) o.feature_options_json["cnn"] = cnn_features;
     if (!matcher_json.empty()) {
       matching::ApplyMatcherOptionsJson(ReadFileToString(matcher_json),
-                                        &o.matcher);
+                                        &matcher.options);
     }
-    for (const auto& [path, flag] : matcher_flags) {
-      if (flag->count() > 0)
-        matching::SetMatcherOption(path, matcher_values[path], &o.matcher);
-    }
+    matcher.Apply();
+    o.matcher = matcher.options;
     o.progress = !no_progress;
 
     const DatasetEvaluationReport report = EvaluateDataset(o);

@@ -472,6 +472,7 @@ DatasetEvaluationReport EvaluateDataset(
   for (const auto& m : options.methods) {
     features::ExtractorOptions ext;
     ext.method = matching::FeatureMethodFor(matching::MatchMethodFromString(m));
+    ext.fhdof = options.fhdof;
     if (ext.method == "cnn") deep::RegisterCnnFrameFeatures();
     const auto it = options.feature_options_json.find(ext.method);
     if (it != options.feature_options_json.end())
@@ -482,14 +483,17 @@ DatasetEvaluationReport EvaluateDataset(
   }
   for (const auto& [method, json_text] : options.feature_options_json) {
     (void)json_text;
-    const bool used =
-        method == "fhdof" || method == "seqslam" || method == "cnn";
-    ARTIS_THROW_CHECK(used,
-                      "feature options given for unknown feature method '"
-                          << method << "' (fhdof, seqslam, cnn)");
+    const bool known = method == "seqslam" || method == "cnn";
+    ARTIS_THROW_CHECK(known,
+                      "feature options JSON given for '"
+                          << method
+                          << "'; only seqslam and cnn take them (FHDOF "
+                             "options are DatasetEvaluationOptions::fhdof)");
   }
   features::FeatureCacheOptions cache;
   cache.cache_dir = cache_dir;
+  cache.video = options.video;
+  cache.pipeline = options.pipeline;
   cache.progress = options.progress;
 
   DatasetEvaluationReport report;

@@ -32,6 +32,7 @@
 #include "artis/eval/class_coverage.h"
 #include "artis/eval/frame_evaluation.h"
 #include "artis/features/extractor.h"
+#include "artis/io/video_source.h"
 #include "artis/matching/matcher.h"
 
 namespace artis::apps {
@@ -59,10 +60,15 @@ struct DatasetEvaluationOptions {
   /// Per-pair match plots per task and method: the first N pairs in pair
   /// order; -1 = all pairs, 0 = none.
   int figures = 3;
-  /// Frame-feature options per feature method ("fhdof", "seqslam", "cnn"):
-  /// a flat JSON object as features::ApplyOptionsJson reads ("{}" = the
-  /// method's defaults).
+  /// Options of the "fhdof" frame features (defaults: fhdof.h).
+  features::FhdofOptions fhdof;
+  /// Options of the other frame-feature methods ("seqslam", "cnn"), each a
+  /// flat JSON object as features::ApplyOptionsJson reads (absent or "{}" =
+  /// the method's defaults).
   std::map<std::string, std::string> feature_options_json;
+  /// How the videos are read (range, stride) and decoded.
+  io::VideoSourceOptions video;
+  features::PipelineOptions pipeline;
   /// Matcher options (method is set per method).
   matching::MatcherOptions matcher;
   /// Class-coverage evaluation (fixed threshold 0.5, sweep 0..1 step 0.05).

@@ -10,7 +10,7 @@ foreach(module ${ARTIS_PRESENT_MODULES})
   endif()
 endforeach()
 
-# End-to-end tests of the apps.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/CMakeLists.txt)
+# End-to-end tests of the command-line apps.
+if(ARTIS_BUILD_APPS)
   add_subdirectory(apps)
 endif()

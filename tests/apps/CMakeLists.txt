@@ -1,8 +1,22 @@
-# End-to-end tests of the command-line apps (shell scripts calling the built
-# binaries).
-if(TARGET artis_eval_app AND TARGET artis_synth_app)
-  add_test(NAME apps/eval_app
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/eval_app_test.sh
-                   $<TARGET_FILE:artis_synth_app> $<TARGET_FILE:artis_eval_app>
-                   ${CMAKE_CURRENT_BINARY_DIR}/eval_app_work)
-endif()
+# End-to-end tests of the apps on a tiny synthetic task made by artis_synth.
+set(APPS_TEST_DIR ${CMAKE_CURRENT_BINARY_DIR}/work)
+add_test(NAME apps/synth_fixture
+         COMMAND ${CMAKE_COMMAND} -E env
+                 $<TARGET_FILE:artis_synth_app> --task kallax --runs 2 --size 160x90 --seed 3
+                 --out ${APPS_TEST_DIR})
+set_tests_properties(apps/synth_fixture PROPERTIES FIXTURES_SETUP apps_data)
+
+add_test(NAME apps/match_cli
+         COMMAND ${CMAKE_COMMAND}
+                 -DMATCH=$<TARGET_FILE:artis_match_app>
+                 -DDATA=${APPS_TEST_DIR}/kallax
+                 -DOUT=${APPS_TEST_DIR}/match
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/match_cli_test.cmake)
+set_tests_properties(apps/match_cli PROPERTIES FIXTURES_REQUIRED apps_data)
+
+# artis_eval on its own tiny dataset (2 runs of lack_side): outputs, summary
+# values, idempotent reruns, config file, bad inputs.
+add_test(NAME apps/eval_app
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/eval_app_test.sh
+                 $<TARGET_FILE:artis_synth_app> $<TARGET_FILE:artis_eval_app>
+                 ${CMAKE_CURRENT_BINARY_DIR}/eval_app_work)
