@@ -22,7 +22,7 @@ ds=$out/datasets
 res=$out/results
 docs=$root/docs/results
 mkdir -p "$ds" "$res" "$docs"
-# Copies a PNG into docs/ at 70 % size with a 64-colour palette (a full-size
+# Copies a PNG into docs/ at 60 % size with a 64-colour palette (a full-size
 # match plot with its heat map is ~0.9 MB).
 shrink() {
   "$py" - "$1" "$2" <<'PY'
@@ -30,7 +30,7 @@ import sys
 from PIL import Image
 im = Image.open(sys.argv[1]).convert("RGB")
 w, h = im.size
-im = im.resize((int(w * 0.7), int(h * 0.7)), Image.LANCZOS)
+im = im.resize((int(w * 0.6), int(h * 0.6)), Image.LANCZOS)
 im.quantize(colors=64, method=Image.Quantize.MEDIANCUT).save(sys.argv[2], optimize=True)
 PY
 }
@@ -53,8 +53,52 @@ common=(--out "$res/main" --cache "$res/cache" --figures 2)
 mkdir -p "$docs/gestures"
 cp "$res/main/summary.csv" "$res/main/summary.md" "$docs/gestures/"
 shrink "$res/main/gestures/pr_curves.png" "$docs/gestures/pr_curves.png"
-for m in fhdof tpdf seqslam; do
+for m in fhdof tpdf; do
   shrink "$res/main/gestures/$m/P1_o1__P1_o2.png" "$docs/gestures/${m}_P1_o1__P1_o2.png"
+done
+# 3b. TPDF on the synthetic tasks, runs run00-run03 (a folder of symlinks,
+#     every ordered pair = 12 per task). FHDOF and SeqSLAM on the same pairs
+#     are pooled from their per-pair results of step 2.
+link_runs() {  # TASK RUN...: symlinks to those runs in $out/datasets_links/TASK
+  local task=$1; shift
+  local sub=$out/datasets_links/$task
+  mkdir -p "$sub"
+  ln -sf "$ds/$task/actions.txt" "$sub/"
+  for r in "$@"; do
+    for e in mp4 csv align.csv; do ln -sf "$ds/$task/$r.$e" "$sub/$r.$e"; done
+  done
+}
+rm -rf "$out/datasets_links"
+for task in kallax lack_side; do link_runs "$task" run00 run01 run02 run03; done
+"$evalapp" "$out/datasets_links" --methods tpdf --pairs all --out "$res/sub4" --cache "$res/cache" --figures 1
+mkdir -p "$docs/sub4"
+"$py" - "$res" > "$docs/sub4/summary.csv" <<'PY'
+import glob, json, sys
+res = sys.argv[1]
+runs = {"run00", "run01", "run02", "run03"}
+print("task,method,precision,recall,f1,pairs")
+for task in ["kallax", "lack_side"]:
+    for m, root in [("fhdof", "main"), ("tpdf", "sub4"), ("seqslam", "main")]:
+        tp = fp = fn = n = 0
+        for f in glob.glob(f"{res}/{root}/{task}/{m}/*.json"):
+            j = json.load(open(f))
+            if j["reference"] not in runs or j["observation"] not in runs:
+                continue
+            c = j["coverage"]["fixed"]
+            tp, fp, fn, n = tp + c["tp"], fp + c["fp"], fn + c["fn"], n + 1
+        p = tp / (tp + fp) if tp + fp else 0.0
+        r = tp / (tp + fn) if tp + fn else 0.0
+        f1 = 2 * p * r / (p + r) if p + r else 0.0
+        print(f"{task},{m},{p:.4f},{r:.4f},{f1:.4f},{n}")
+PY
+# 3c. TPDF on all 10 runs of a synthetic task (the same symlinks, so the CNN
+#     features of run00-run03 come from the cache).
+for task in kallax lack_side; do
+  link_runs "$task" run04 run05 run06 run07 run08 run09
+  "$evalapp" "$out/datasets_links/$task" --methods tpdf --pairs all --out "$res/${task}_tpdf10" \
+    --cache "$res/cache" --figures 1
+  mkdir -p "$docs/${task}_tpdf10"
+  cp "$res/${task}_tpdf10/summary.csv" "$res/${task}_tpdf10/summary.md" "$docs/${task}_tpdf10/"
 done
 # 4. FHDOF at the paper's full resolution (flow on the native 640x480 frames
 #    instead of the default 320 px working width), gestures task.
@@ -65,13 +109,13 @@ cp "$res/gestures_flow_native/summary.csv" "$res/gestures_flow_native/summary.md
 # 5. Last, so that main/summary.* hold all tasks (reuses every pair).
 "$evalapp" "$ds" --methods fhdof,seqslam --pairs all "${common[@]}"
 cp "$res/main/summary.csv" "$res/main/summary.md" "$res/main/pairs.csv" "$docs/"
-# Figures: P/R curves of the synthetic tasks and their first match plot
-# (run00 vs run01) per method.
+# Figures (kept to a few 100 kB): P/R curves of the synthetic tasks and the
+# KALLAX run00 vs run01 match plots of FHDOF and SeqSLAM.
 for task in kallax lack_side; do
   mkdir -p "$docs/$task"
   shrink "$res/main/$task/pr_curves.png" "$docs/$task/pr_curves.png"
-  for m in fhdof seqslam; do
-    shrink "$res/main/$task/$m/run00__run01.png" "$docs/$task/${m}_run00__run01.png"
-  done
+done
+for m in fhdof seqslam; do
+  shrink "$res/main/kallax/$m/run00__run01.png" "$docs/kallax/${m}_run00__run01.png"
 done
 echo "make_results: tables and figures in $docs"
