@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "artis/deep/cnn_frame_features.h"
 #include "artis/util/check.h"
 
 namespace artis::apps {
@@ -118,6 +119,8 @@ class JsonYamlConfig : public CLI::Config {
 
 int RunGuarded(const std::string& app_name, const std::function<int()>& body) {
   try {
+    // The "cnn" frame features live in the deep module, above features.
+    deep::RegisterCnnFrameFeatures();
     return body();
   } catch (const CLI::ParseError& e) {
     // Only reached when a command rethrows parse errors; normally CLI11_PARSE

@@ -1,5 +1,9 @@
 #include "feature_flags.h"
 
+#include <nlohmann/json.hpp>
+
+#include "artis/deep/cnn_frame_features.h"
+
 namespace artis::apps {
 
 void FeatureFlags::Add(CLI::App* app) {
@@ -10,6 +14,24 @@ void FeatureFlags::Add(CLI::App* app) {
          "in a feature file's 'options' attribute)")
       ->capture_default_str()
       ->group("Features");
+  app->add_option(
+         "--cnn-preset",
+         cnn_preset,
+         "CNN for TPDF: lite0 (embedded EfficientNet-Lite0), resnet152 (ONNX "
+         "exported from torchvision), resnet152-caffe (the paper's)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"lite0", "resnet152", "resnet152-caffe"}))
+      ->group("CNN (tpdf)");
+  app->add_option(
+         "--cnn-model", cnn_model, "CNN model file (.onnx, .caffemodel, .pb)")
+      ->group("CNN (tpdf)");
+  app->add_option(
+         "--cnn-config", cnn_config, "CNN config file (.prototxt, .pbtxt)")
+      ->group("CNN (tpdf)");
+  app->add_option("--cnn-layer",
+                  cnn_layer,
+                  "CNN output layer (default: the global pool)")
+      ->group("CNN (tpdf)");
   // Source.
   app->add_option("--start-frame", source.start_frame, "First frame")
       ->capture_default_str()
@@ -166,6 +188,21 @@ void FeatureFlags::Apply() {
   f.flow.dis_preset = features::DisPresetFromString(dis_preset_);
   f.flow.resize = features::GridResizeFromString(grid_resize_);
   f.first_frame = features::FirstFrameRuleFromString(first_frame_);
+  if (options.method == "cnn") {
+    deep::CnnFeatureOptions cnn = deep::CnnFeatureOptions::Lite0();
+    if (cnn_preset == "resnet152") {
+      cnn = cnn_model.empty()
+                ? deep::CnnFeatureOptions::ResNet152Torchvision()
+                : deep::CnnFeatureOptions::ResNet152Torchvision(cnn_model);
+    } else if (cnn_preset == "resnet152-caffe") {
+      cnn = deep::CnnFeatureOptions::ResNet152Caffe();
+      if (!cnn_config.empty()) cnn.config_path = cnn_config;
+    }
+    if (!cnn_model.empty()) cnn.model_path = cnn_model;
+    if (!cnn_config.empty()) cnn.config_path = cnn_config;
+    if (!cnn_layer.empty()) cnn.output_layer = cnn_layer;
+    options.method_options_json = deep::CnnOptionsToJson(cnn);
+  }
   features::ApplyOptionsJson(feature_options, &options);
 }
 

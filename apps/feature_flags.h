@@ -28,6 +28,9 @@ class FeatureFlags {
   features::PipelineOptions pipeline;
   /// Flat JSON object of extra options of the feature method.
   std::string feature_options = "{}";
+  /// CNN ("cnn" method, TPDF): preset lite0 | resnet152 | resnet152-caffe,
+  /// model file(s) and output layer; empty = the preset's.
+  std::string cnn_preset = "lite0", cnn_model, cnn_config, cnn_layer;
 
  private:
   std::string detector_, flow_, dis_preset_, grid_resize_, first_frame_;

@@ -22,7 +22,6 @@ namespace artis::apps {
 
 int RunFeatures(int argc, char** argv) {
   return RunGuarded("artis_features", [&]() -> int {
-    deep::RegisterCnnFrameFeatures();  // method "cnn" (deep module)
     CLI::App app{
         "Extract per-frame features (FHDOF, SeqSLAM, CNN) into an HDF5 file",
         "artis_features"};

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "artis/features/extractor.h"
-#include "artis/features/feature_cache.h"
 #include "artis/features/fast_hessian.h"
+#include "artis/features/feature_cache.h"
 #include "artis/features/feature_histogram.h"
 #include "artis/features/keypoint_detector.h"
 #include "artis/io/feature_file.h"

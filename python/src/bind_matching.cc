@@ -442,11 +442,13 @@ higher_is_better, frame offsets/step of the matrix, threshold, options, report.)
         return matching::MatcherOptionsToJson(options);
       },
       py::arg("options_json") = "{}",
-      "All matcher options (defaults overlaid with options_json) as nested JSON.");
+      "All matcher options (defaults overlaid with options_json) as nested "
+      "JSON.");
   m.def(
       "feature_method_for",
       [](const std::string& method) {
-        return matching::FeatureMethodFor(matching::MatchMethodFromString(method));
+        return matching::FeatureMethodFor(
+            matching::MatchMethodFromString(method));
       },
       py::arg("method"),
       "The per-frame feature method a matcher consumes (tpdf -> 'cnn').");
