@@ -18,13 +18,9 @@ REF="$(ls "$DEMO"/*.mp4 | sort | head -1)"
 OBS="$(ls "$DEMO"/*.mp4 | sort | sed -n 2p)"
 echo "[demo] reference:   $REF" >&2
 echo "[demo] observation: $OBS" >&2
-if [[ -x "$BIN/artis_match" ]]; then
-  "$BIN/artis_match" "$REF" "$OBS" --method fhdof \
+for method in fhdof tpdf; do
+  "$BIN/artis_match" "$REF" "$OBS" --method "$method" \
     --ref-labels "${REF%.mp4}.csv" --obs-labels "${OBS%.mp4}.csv" \
-    --out "$OUT/matches.csv" --plot "$OUT/matches.png" --cache "$OUT/cache"
-  echo "[demo] wrote $OUT/matches.csv and $OUT/matches.png" >&2
-else
-  echo "[demo] artis_match is not built yet; it would consume:" >&2
-  echo "  reference $REF with labels ${REF%.mp4}.csv" >&2
-  echo "  observation $OBS with labels ${OBS%.mp4}.csv" >&2
-fi
+    --out "$OUT/matches_$method.csv" --plot "$OUT/matches_$method.png" --cache "$OUT/cache"
+  echo "[demo] $method: wrote $OUT/matches_$method.csv and $OUT/matches_$method.png" >&2
+done
