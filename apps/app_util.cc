@@ -8,16 +8,10 @@
 
 #include "artis/deep/cnn_frame_features.h"
 #include "artis/util/check.h"
+#include "artis/util/string.h"
 
 namespace artis::apps {
 namespace {
-
-std::string Trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r\n");
-  return s.substr(b, e - b + 1);
-}
 
 std::string JsonScalarToString(const nlohmann::json& v) {
   if (v.is_string()) return v.get<std::string>();

@@ -31,19 +31,6 @@ matching::TemporalConsistencyOptions MakeTemporalConsistencyOptions(
   return options;
 }
 
-MatrixXf ToMatrixXf(const py::array& array, const char* name) {
-  auto a =
-      py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(
-          array);
-  if (!a || a.ndim() != 2)
-    throw std::invalid_argument(std::string(name) + " must be a 2-D array");
-  MatrixXf out(a.shape(0), a.shape(1));
-  auto r = a.unchecked<2>();
-  for (py::ssize_t i = 0; i < a.shape(0); ++i)
-    for (py::ssize_t j = 0; j < a.shape(1); ++j) out(i, j) = r(i, j);
-  return out;
-}
-
 void BindTemporalConsistency(py::module_& m) {
   const matching::TemporalConsistencyOptions defaults;
   m.def(
@@ -64,7 +51,7 @@ void BindTemporalConsistency(py::module_& m) {
                                                             node_reward,
                                                             min_similarity,
                                                             fill_gaps);
-        const MatrixXf S = ToMatrixXf(similarity, "similarity");
+        const MatrixXf S = ToMatrix(similarity, "similarity");
         Matches matches;
         std::vector<matching::TemporalChain> chains;
         {
@@ -151,21 +138,6 @@ causal=True, which decides frame j from columns <= j only).)doc");
 
 // ---- SeqSLAM-style matching (seqslam_search.h, seqslam_descriptor.h,
 // seqslam_baseline.h) ----
-MatrixXf ToMatrixF(const py::array& array, const char* name) {
-  if (array.ndim() != 2) {
-    throw std::invalid_argument(std::string(name) +
-                                " must be a 2-D array, got " +
-                                std::to_string(array.ndim()) + " dimensions");
-  }
-  auto f =
-      py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(
-          array);
-  if (!f)
-    throw std::invalid_argument(std::string(name) + " must be a numeric array");
-  const Eigen::Map<const Descriptors> rows(f.data(), f.shape(0), f.shape(1));
-  return rows;
-}
-
 matching::SeqslamSearchOptions SearchOptions(int ds,
                                              double vmin,
                                              double vmax,
@@ -262,7 +234,7 @@ void BindSeqslam(py::module_& m) {
                           placement,
                           velocity_aware_index);
         options.num_threads = num_threads;
-        const MatrixXf d = ToMatrixF(difference, "difference");
+        const MatrixXf d = ToMatrix(difference, "difference");
         Matches matches;
         {
           py::gil_scoped_release release;

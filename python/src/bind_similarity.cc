@@ -66,21 +66,6 @@ where entries below T are below_threshold_value.)doc");
 
 // ---- SeqSLAM-style matching (difference_matrix.h, contrast_enhancement.h)
 // ---- (m, n) float array -> column-major MatrixXf (copy).
-MatrixXf ToMatrix(const py::array& array, const char* name) {
-  if (array.ndim() != 2) {
-    throw std::invalid_argument(std::string(name) +
-                                " must be a 2-D array, got " +
-                                std::to_string(array.ndim()) + " dimensions");
-  }
-  auto f =
-      py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(
-          array);
-  if (!f)
-    throw std::invalid_argument(std::string(name) + " must be a numeric array");
-  const Eigen::Map<const Descriptors> rows(f.data(), f.shape(0), f.shape(1));
-  return rows;
-}
-
 void BindDifferenceAndContrast(py::module_& m) {
   m.def(
       "difference_matrix",

@@ -23,6 +23,21 @@ Descriptors ToDescriptors(const py::array& array, const char* name) {
   return d;
 }
 
+MatrixXf ToMatrix(const py::array& array, const char* name) {
+  if (array.ndim() != 2) {
+    throw std::invalid_argument(std::string(name) +
+                                " must be a 2-D array, got " +
+                                std::to_string(array.ndim()) + " dimensions");
+  }
+  auto f =
+      py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(
+          array);
+  if (!f)
+    throw std::invalid_argument(std::string(name) + " must be a numeric array");
+  const Eigen::Map<const Descriptors> rows(f.data(), f.shape(0), f.shape(1));
+  return rows;
+}
+
 py::array_t<float> ToNumpy(const Descriptors& d) {
   py::array_t<float> out({d.rows(), d.cols()});
   std::copy(d.data(), d.data() + d.size(), out.mutable_data());

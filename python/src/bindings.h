@@ -30,6 +30,9 @@ void BindOnline(py::module_& m);
 /// A C-contiguous float32 2-D array -> Descriptors (copy). Rejects other
 /// dtypes and ranks with ValueError naming `name`.
 Descriptors ToDescriptors(const py::array& array, const char* name);
+/// A 2-D numeric array (m x n, any float/int dtype) -> column-major MatrixXf
+/// (copy); ValueError naming `name` otherwise.
+MatrixXf ToMatrix(const py::array& array, const char* name);
 /// Descriptors / matrices -> new numpy arrays.
 py::array_t<float> ToNumpy(const Descriptors& d);
 py::array_t<float> ToNumpy(const MatrixXf& m);

@@ -10,16 +10,10 @@
 
 #include "artis/util/atomic_file.h"
 #include "artis/util/check.h"
+#include "artis/util/string.h"
 
 namespace artis::io {
 namespace {
-
-std::string Trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r\n");
-  return s.substr(b, e - b + 1);
-}
 
 std::vector<std::string> SplitCsv(const std::string& line) {
   std::vector<std::string> out;

@@ -1,7 +1,7 @@
 #include "artis/matching/matcher.h"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -34,23 +34,23 @@ void CheckInputs(const Descriptors& reference, const Descriptors& observation) {
                     "or infinite values");
 }
 
-// Difference-matrix matchers: FHDOF and the SeqSLAM baseline.
-void MatchByDifference(
-    const Descriptors& reference,
-    const Descriptors& observation,
-    const similarity::DifferenceMatrixOptions& difference,
-    const similarity::ContrastEnhancementOptions& enhancement,
-    const SeqslamSearchOptions& search,
-    MatchResult* result) {
+// Difference-matrix matchers (FHDOF and the SeqSLAM baseline): `stages` has
+// the members difference, enhancement and search.
+template <typename Stages>
+void MatchByDifference(const Descriptors& reference,
+                       const Descriptors& observation,
+                       const Stages& stages,
+                       MatchResult* result) {
   auto t0 = Clock::now();
   MatrixXf d;
-  similarity::ComputeDifferenceMatrix(reference, observation, difference, &d);
+  similarity::ComputeDifferenceMatrix(
+      reference, observation, stages.difference, &d);
   result->matrix_seconds = SecondsSince(t0);
   t0 = Clock::now();
-  similarity::EnhanceContrast(d, enhancement, &result->matrix);
+  similarity::EnhanceContrast(d, stages.enhancement, &result->matrix);
   result->enhancement_seconds = SecondsSince(t0);
   t0 = Clock::now();
-  SeqslamSearch(result->matrix, search, &result->matches);
+  SeqslamSearch(result->matrix, stages.search, &result->matches);
   result->search_seconds = SecondsSince(t0);
   result->higher_is_better = false;
 }
@@ -172,15 +172,19 @@ std::string MatchResult::Report() const {
   return out.str();
 }
 
-MatrixXf MatrixInFrames(const MatchResult& result, int num_ref_frames, int num_obs_frames) {
+MatrixXf MatrixInFrames(const MatchResult& result,
+                        int num_ref_frames,
+                        int num_obs_frames) {
   ARTIS_THROW_CHECK(num_ref_frames >= 0 && num_obs_frames >= 0,
                     "MatrixInFrames: negative frame counts");
   const MatrixXf& m = result.matrix;
-  if (result.ref_frame_offset == 0 && result.obs_frame_offset == 0 && result.frame_step == 1) {
+  if (result.ref_frame_offset == 0 && result.obs_frame_offset == 0 &&
+      result.frame_step == 1) {
     ARTIS_THROW_CHECK(m.rows() == num_ref_frames && m.cols() == num_obs_frames,
-                      "MatrixInFrames: the matrix is " << m.rows() << " x " << m.cols()
-                                                       << ", the runs have " << num_ref_frames
-                                                       << " and " << num_obs_frames << " frames");
+                      "MatrixInFrames: the matrix is "
+                          << m.rows() << " x " << m.cols() << ", the runs have "
+                          << num_ref_frames << " and " << num_obs_frames
+                          << " frames");
     return m;
   }
   const int step = std::max(1, result.frame_step);
@@ -214,20 +218,10 @@ void MatchSequences(const Descriptors& reference,
   result->method = options.method;
   switch (options.method) {
     case MatchMethod::kFhdof:
-      MatchByDifference(reference,
-                        observation,
-                        options.fhdof.difference,
-                        options.fhdof.enhancement,
-                        options.fhdof.search,
-                        result);
+      MatchByDifference(reference, observation, options.fhdof, result);
       break;
     case MatchMethod::kSeqslam:
-      MatchByDifference(reference,
-                        observation,
-                        options.seqslam.difference,
-                        options.seqslam.enhancement,
-                        options.seqslam.search,
-                        result);
+      MatchByDifference(reference, observation, options.seqslam, result);
       break;
     case MatchMethod::kTpdf:
       MatchTpdf(reference, observation, options.tpdf, result);
