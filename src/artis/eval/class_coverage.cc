@@ -240,27 +240,8 @@ ClassCoverageResult EvaluateClassCoverage(const Matches& matches,
   r.num_between_areas = table.num_between;
   r.num_matches = static_cast<int>(matches.size());
 
-  std::vector<std::pair<int, int>> points;
-  points.reserve(matches.size());
-  for (size_t i = 0; i < matches.size(); ++i) {
-    const Match& m = matches[i];
-    ARTIS_THROW_CHECK(
-        m.obs_frame >= 0,
-        "matches[" << i << "].obs_frame = " << m.obs_frame << " must be >= 0");
-    ARTIS_THROW_CHECK(m.ref_frame >= kNoMatch,
-                      "matches[" << i << "].ref_frame = " << m.ref_frame
-                                 << " must be >= 0 or kNoMatch (" << kNoMatch
-                                 << ")");
-    if (m.ref_frame == kNoMatch) {
-      ++r.num_no_match;
-      continue;
-    }
-    points.emplace_back(m.obs_frame, m.ref_frame);
-  }
-  std::sort(points.begin(), points.end());
-  const auto unique_end = std::unique(points.begin(), points.end());
-  r.num_duplicates = static_cast<int>(points.end() - unique_end);
-  points.erase(unique_end, points.end());
+  const std::vector<std::pair<int, int>> points =
+      internal::MatchedPoints(matches, &r.num_no_match, &r.num_duplicates);
 
   const bool by_class = options.area_mode == AreaMode::kClassUnion;
   for (const auto& [obs, ref] : points) {

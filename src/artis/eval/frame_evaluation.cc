@@ -42,27 +42,8 @@ FrameEvaluationResult EvaluateFrames(const Matches& matches,
   r.has_alignment = !true_alignment.empty();
   r.frame_tolerance = options.frame_tolerance;
 
-  std::vector<std::pair<int, int>> points;
-  points.reserve(matches.size());
-  for (size_t i = 0; i < matches.size(); ++i) {
-    const Match& m = matches[i];
-    ARTIS_THROW_CHECK(
-        m.obs_frame >= 0,
-        "matches[" << i << "].obs_frame = " << m.obs_frame << " must be >= 0");
-    ARTIS_THROW_CHECK(m.ref_frame >= kNoMatch,
-                      "matches[" << i << "].ref_frame = " << m.ref_frame
-                                 << " must be >= 0 or kNoMatch (" << kNoMatch
-                                 << ")");
-    if (m.ref_frame == kNoMatch) {
-      ++r.num_no_match;
-    } else {
-      points.emplace_back(m.obs_frame, m.ref_frame);
-    }
-  }
-  std::sort(points.begin(), points.end());
-  const auto unique_end = std::unique(points.begin(), points.end());
-  r.num_duplicates = static_cast<int>(points.end() - unique_end);
-  points.erase(unique_end, points.end());
+  const std::vector<std::pair<int, int>> points =
+      internal::MatchedPoints(matches, &r.num_no_match, &r.num_duplicates);
 
   // Classes that occur in the reference.
   std::vector<bool> in_ref(labels.NumClasses(), false);

@@ -81,4 +81,32 @@ PairLabels IndexPairLabels(const io::RunLabels& ref, const io::RunLabels& obs) {
   return out;
 }
 
+std::vector<std::pair<int, int>> MatchedPoints(const Matches& matches,
+                                               int* num_no_match,
+                                               int* num_duplicates) {
+  std::vector<std::pair<int, int>> points;
+  points.reserve(matches.size());
+  *num_no_match = 0;
+  for (size_t i = 0; i < matches.size(); ++i) {
+    const Match& m = matches[i];
+    ARTIS_THROW_CHECK(
+        m.obs_frame >= 0,
+        "matches[" << i << "].obs_frame = " << m.obs_frame << " must be >= 0");
+    ARTIS_THROW_CHECK(m.ref_frame >= kNoMatch,
+                      "matches[" << i << "].ref_frame = " << m.ref_frame
+                                 << " must be >= 0 or kNoMatch (" << kNoMatch
+                                 << ")");
+    if (m.ref_frame == kNoMatch) {
+      ++*num_no_match;
+    } else {
+      points.emplace_back(m.obs_frame, m.ref_frame);
+    }
+  }
+  std::sort(points.begin(), points.end());
+  const auto unique_end = std::unique(points.begin(), points.end());
+  *num_duplicates = static_cast<int>(points.end() - unique_end);
+  points.erase(unique_end, points.end());
+  return points;
+}
+
 }  // namespace artis::eval::internal

@@ -3,9 +3,11 @@
 // Private helpers shared by the evaluations: validated labels of a pair of
 // runs, with classes mapped to common ids and per-frame lookups.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "artis/io/labels.h"
+#include "artis/util/types.h"
 
 namespace artis::eval::internal {
 
@@ -52,5 +54,12 @@ struct PairLabels {
 /// Segment::action_id when every segment of both runs has one (>= 0),
 /// otherwise the order of first appearance of the names (reference first).
 PairLabels IndexPairLabels(const io::RunLabels& ref, const io::RunLabels& obs);
+
+/// The distinct (obs_frame, ref_frame) points of `matches`, sorted; counts
+/// the matches without a reference frame and the duplicates. Throws
+/// std::invalid_argument on obs_frame < 0 or ref_frame < kNoMatch.
+std::vector<std::pair<int, int>> MatchedPoints(const Matches& matches,
+                                               int* num_no_match,
+                                               int* num_duplicates);
 
 }  // namespace artis::eval::internal
