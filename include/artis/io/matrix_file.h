@@ -5,8 +5,9 @@
 //
 //   /matrix              dataset, m x n float32, rows = reference frames,
 //                        columns = observation frames (row-major on disk, so
-//                        h5py's f["matrix"][i, j] is reference i, observation j);
-//                        non-finite cells (e.g. -inf below a threshold) allowed
+//                        h5py's f["matrix"][i, j] is reference i, observation
+//                        j); non-finite cells (e.g. -inf below a threshold)
+//                        allowed
 //   /matrix attributes   attributes (string, JSON object: method, options,
 //                        frame offsets ...), artis_version (string)
 //
@@ -23,6 +24,7 @@ void WriteMatrixFile(const std::string& path,
                      const std::string& attributes_json = "{}");
 
 /// Reads a matrix file; `attributes_json` (may be null) receives the JSON.
-MatrixXf ReadMatrixFile(const std::string& path, std::string* attributes_json = nullptr);
+MatrixXf ReadMatrixFile(const std::string& path,
+                        std::string* attributes_json = nullptr);
 
 }  // namespace artis::io

@@ -115,7 +115,9 @@ struct MatchResult {
 /// num_obs_frames): for tpdf every frame takes the value of the pooled window
 /// that stands for it (NaN where none does); the other matchers' matrices are
 /// already per frame and are returned as they are (the sizes must agree).
-MatrixXf MatrixInFrames(const MatchResult& result, int num_ref_frames, int num_obs_frames);
+MatrixXf MatrixInFrames(const MatchResult& result,
+                        int num_ref_frames,
+                        int num_obs_frames);
 
 /// Aligns `observation` with `reference` (frames x dims each, same dims).
 /// Throws std::invalid_argument on bad options, mismatched dimensions,

@@ -1,5 +1,4 @@
 #include "artis/io/feature_file.h"
-#include "artis/io/matrix_file.h"
 
 #include <hdf5.h>
 
@@ -10,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "artis/io/matrix_file.h"
 #include "artis/util/atomic_file.h"
 #include "artis/util/check.h"
 #include "artis/util/version.h"
@@ -418,7 +418,8 @@ Descriptors ReadFeatureFile(const std::string& path, FeatureFileMeta* meta) {
 
 }  // namespace artis::io
 
-// ---- Matrix files (matrix_file.h), sharing the HDF5 helpers above. ------------
+// ---- Matrix files (matrix_file.h), sharing the HDF5 helpers above.
+// ------------
 namespace artis::io {
 
 void WriteMatrixFile(const std::string& path,
@@ -428,18 +429,28 @@ void WriteMatrixFile(const std::string& path,
   SilenceHdf5 silence;
   const Descriptors rows = matrix;  // row-major on disk
   WriteFileAtomically(path, [&](const std::filesystem::path& tmp) {
-    Hid file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+    Hid file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+             H5Fclose);
     if (!file.valid()) Fail(path, "cannot create the file");
     const hsize_t dims[2] = {static_cast<hsize_t>(rows.rows()),
                              static_cast<hsize_t>(rows.cols())};
     Hid space(H5Screate_simple(2, dims, nullptr), H5Sclose);
     if (!space.valid()) Fail(path, "cannot create the dataspace");
-    Hid dset(H5Dcreate2(file.get(), "matrix", H5T_IEEE_F32LE, space.get(), H5P_DEFAULT,
-                        H5P_DEFAULT, H5P_DEFAULT),
+    Hid dset(H5Dcreate2(file.get(),
+                        "matrix",
+                        H5T_IEEE_F32LE,
+                        space.get(),
+                        H5P_DEFAULT,
+                        H5P_DEFAULT,
+                        H5P_DEFAULT),
              H5Dclose);
     if (!dset.valid()) Fail(path, "cannot create dataset matrix");
-    if (rows.size() > 0 && H5Dwrite(dset.get(), H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL,
-                                    H5P_DEFAULT, rows.data()) < 0) {
+    if (rows.size() > 0 && H5Dwrite(dset.get(),
+                                    H5T_NATIVE_FLOAT,
+                                    H5S_ALL,
+                                    H5S_ALL,
+                                    H5P_DEFAULT,
+                                    rows.data()) < 0) {
       Fail(path, "cannot write dataset matrix");
     }
     WriteStringAttr(dset.get(), "attributes", attributes_json, path);
@@ -456,16 +467,23 @@ MatrixXf ReadMatrixFile(const std::string& path, std::string* attributes_json) {
   if (H5Fis_hdf5(path.c_str()) <= 0) Fail(path, "not an HDF5 file");
   Hid file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!file.valid()) Fail(path, "cannot open the file");
-  if (H5Lexists(file.get(), "matrix", H5P_DEFAULT) <= 0) Fail(path, "no dataset 'matrix'");
+  if (H5Lexists(file.get(), "matrix", H5P_DEFAULT) <= 0)
+    Fail(path, "no dataset 'matrix'");
   Hid dset(H5Dopen2(file.get(), "matrix", H5P_DEFAULT), H5Dclose);
   Hid space(H5Dget_space(dset.get()), H5Sclose);
   if (!dset.valid() || !space.valid()) Fail(path, "cannot open dataset matrix");
-  if (H5Sget_simple_extent_ndims(space.get()) != 2) Fail(path, "dataset matrix is not 2-D");
+  if (H5Sget_simple_extent_ndims(space.get()) != 2)
+    Fail(path, "dataset matrix is not 2-D");
   hsize_t dims[2] = {0, 0};
   H5Sget_simple_extent_dims(space.get(), dims, nullptr);
-  Descriptors rows(static_cast<Eigen::Index>(dims[0]), static_cast<Eigen::Index>(dims[1]));
-  if (rows.size() > 0 &&
-      H5Dread(dset.get(), H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, rows.data()) < 0) {
+  Descriptors rows(static_cast<Eigen::Index>(dims[0]),
+                   static_cast<Eigen::Index>(dims[1]));
+  if (rows.size() > 0 && H5Dread(dset.get(),
+                                 H5T_NATIVE_FLOAT,
+                                 H5S_ALL,
+                                 H5S_ALL,
+                                 H5P_DEFAULT,
+                                 rows.data()) < 0) {
     Fail(path, "cannot read dataset matrix");
   }
   if (attributes_json != nullptr) {
