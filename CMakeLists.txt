@@ -24,6 +24,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Instruction set. Empty = the compiler's default (portable x86-64 on Debian).
+# x86-64-v3 (AVX2 + FMA) roughly doubles the GEMM-bound stages (difference and
+# similarity matrices) on CPUs that have it; see bench/matching_bench.cc.
+set(ARTIS_ARCH "" CACHE STRING "Value for -march= (e.g. x86-64-v3, native); empty = default")
+if(ARTIS_ARCH)
+  add_compile_options(-march=${ARTIS_ARCH})
+endif()
+
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
