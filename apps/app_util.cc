@@ -6,17 +6,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "artis/deep/cnn_frame_features.h"
 #include "artis/util/check.h"
+#include "artis/util/string.h"
 
 namespace artis::apps {
 namespace {
-
-std::string Trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r\n");
-  return s.substr(b, e - b + 1);
-}
 
 std::string JsonScalarToString(const nlohmann::json& v) {
   if (v.is_string()) return v.get<std::string>();
@@ -118,6 +113,8 @@ class JsonYamlConfig : public CLI::Config {
 
 int RunGuarded(const std::string& app_name, const std::function<int()>& body) {
   try {
+    // The "cnn" frame features live in the deep module, above features.
+    deep::RegisterCnnFrameFeatures();
     return body();
   } catch (const CLI::ParseError& e) {
     // Only reached when a command rethrows parse errors; normally CLI11_PARSE
