@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -84,7 +85,8 @@ int RunEval(int argc, char** argv) {
     app.add_option(
            "--cnn-features",
            cnn_features,
-           "CNN (TPDF) frame-feature options as a flat JSON object, e.g. "
+           "CNN (TPDF) frame-feature options as a flat JSON object, applied "
+           "after --cnn-preset/--cnn-model/--cnn-layer, e.g. "
            "{\"model_path\": \"efficientnet_lite0.onnx\"}")
         ->group("Features");
     app.add_option("--matcher-json",
@@ -130,7 +132,29 @@ int RunEval(int argc, char** argv) {
     o.pipeline = features.pipeline;
     if (!seqslam_features.empty())
       o.feature_options_json["seqslam"] = seqslam_features;
-    if (!cnn_features.empty()) o.feature_options_json["cnn"] = cnn_features;
+    // CNN features (TPDF): the --cnn-preset/--cnn-model/--cnn-layer flags,
+    // then --cnn-features on top.
+    {
+      FeatureFlags cnn = features;
+      cnn.options.method = "cnn";
+      cnn.feature_options = "{}";
+      cnn.Apply();
+      nlohmann::json j = nlohmann::json::parse(cnn.options.method_options_json);
+      if (!cnn_features.empty()) {
+        nlohmann::json extra;
+        try {
+          extra = nlohmann::json::parse(cnn_features);
+        } catch (const nlohmann::json::parse_error& e) {
+          throw std::invalid_argument("--cnn-features: not valid JSON: " +
+                                      std::string(e.what()));
+        }
+        if (!extra.is_object()) {
+          throw std::invalid_argument("--cnn-features must be a JSON object");
+        }
+        j.update(extra);
+      }
+      o.feature_options_json["cnn"] = j.dump();
+    }
     if (!matcher_json.empty()) {
       matching::ApplyMatcherOptionsJson(ReadFileToString(matcher_json),
                                         &matcher.options);
