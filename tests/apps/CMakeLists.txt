@@ -20,3 +20,9 @@ add_test(NAME apps/eval_app
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/eval_app_test.sh
                  $<TARGET_FILE:artis_synth_app> $<TARGET_FILE:artis_eval_app>
                  ${CMAKE_CURRENT_BINARY_DIR}/eval_app_work)
+
+# The apps-level helpers of artis_eval (pair modes, alignment composition).
+add_executable(test_apps_eval_runner eval_runner_test.cc)
+target_link_libraries(test_apps_eval_runner PRIVATE artis_test_util artis_apps)
+artis_set_warnings(test_apps_eval_runner)
+add_test(NAME apps/eval_runner COMMAND test_apps_eval_runner)
