@@ -225,8 +225,8 @@ void RenderPairFigure(const std::string& path,
         << " R " << Fmt(r.coverage.at_fixed.recall, 2) << " F1 "
         << Fmt(r.coverage.at_fixed.f1, 2);
   plot.title = title.str();
-  // Draw the matrix only where it is indexed by frames (not for pooled
-  // windows); otherwise a white background.
+  // The matrix is drawn where it is given in frame coordinates; otherwise
+  // (a reused pair, whose matrix is not kept) a white background.
   const bool by_frame =
       matrix.rows() == r.ref_frames && matrix.cols() == r.obs_frames;
   const MatrixXf none;
@@ -614,8 +614,10 @@ DatasetEvaluationReport EvaluateDataset(
           rec->frames = eval::EvaluateFrames(
               result.matches, labels[i], labels[j], truth, options.frames);
           if (want_figure) {
+            // In frame coordinates (TPDF: pooled windows mapped to frames).
             RenderPairFigure(png_path,
-                             result.matrix,
+                             matching::MatrixInFrames(
+                                 result, rec->ref_frames, rec->obs_frames),
                              result.higher_is_better,
                              *rec,
                              labels[i],
