@@ -4,6 +4,7 @@
 #include "artis/features/seqslam_descriptor.h"
 #include "artis/matching/seqslam_baseline.h"
 #include "artis/matching/seqslam_search.h"
+#include "artis/matching/temporal_consistency.h"
 #include "bindings.h"
 
 namespace artis::python {
@@ -12,11 +13,15 @@ namespace {
 
 MatrixXf ToMatrixF(const py::array& array, const char* name) {
   if (array.ndim() != 2) {
-    throw std::invalid_argument(std::string(name) + " must be a 2-D array, got " +
+    throw std::invalid_argument(std::string(name) +
+                                " must be a 2-D array, got " +
                                 std::to_string(array.ndim()) + " dimensions");
   }
-  auto f = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(array);
-  if (!f) throw std::invalid_argument(std::string(name) + " must be a numeric array");
+  auto f =
+      py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(
+          array);
+  if (!f)
+    throw std::invalid_argument(std::string(name) + " must be a numeric array");
   const Eigen::Map<const Descriptors> rows(f.data(), f.shape(0), f.shape(1));
   return rows;
 }
@@ -43,12 +48,13 @@ matching::SeqslamSearchOptions SearchOptions(int ds,
   return o;
 }
 
-features::SeqslamDescriptorOptions DescriptorOptions(int width,
-                                                     int height,
-                                                     int patch_size,
-                                                     bool round_gray,
-                                                     bool round_output,
-                                                     const std::string& resize) {
+features::SeqslamDescriptorOptions DescriptorOptions(
+    int width,
+    int height,
+    int patch_size,
+    bool round_gray,
+    bool round_output,
+    const std::string& resize) {
   features::SeqslamDescriptorOptions o;
   o.width = width;
   o.height = height;
@@ -60,7 +66,8 @@ features::SeqslamDescriptorOptions DescriptorOptions(int width,
   } else if (resize == "lanczos") {
     o.resize = features::SeqslamResize::kLanczos;
   } else {
-    throw std::invalid_argument("resize must be \"area\" or \"lanczos\", got \"" + resize + "\"");
+    throw std::invalid_argument(
+        "resize must be \"area\" or \"lanczos\", got \"" + resize + "\"");
   }
   return o;
 }
@@ -82,7 +89,100 @@ ratio]; score/ratio are NaN where the window does not fit.)doc";
 
 }  // namespace
 
+namespace {
+
+// ---- TPDF temporal-consistency search (temporal_consistency.h) -------------
+
+matching::TemporalConsistencyOptions MakeTemporalConsistencyOptions(
+    int max_obs_step,
+    int min_ref_step,
+    int max_ref_step,
+    int min_chain_length,
+    double node_reward,
+    float min_similarity,
+    bool fill_gaps) {
+  matching::TemporalConsistencyOptions options;
+  options.max_obs_step = max_obs_step;
+  options.min_ref_step = min_ref_step;
+  options.max_ref_step = max_ref_step;
+  options.min_chain_length = min_chain_length;
+  options.node_reward = node_reward;
+  options.min_similarity = min_similarity;
+  options.fill_gaps = fill_gaps;
+  return options;
+}
+
+MatrixXf ToMatrixXf(const py::array& array, const char* name) {
+  auto a =
+      py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(
+          array);
+  if (!a || a.ndim() != 2)
+    throw std::invalid_argument(std::string(name) + " must be a 2-D array");
+  MatrixXf out(a.shape(0), a.shape(1));
+  auto r = a.unchecked<2>();
+  for (py::ssize_t i = 0; i < a.shape(0); ++i)
+    for (py::ssize_t j = 0; j < a.shape(1); ++j) out(i, j) = r(i, j);
+  return out;
+}
+
+void BindTemporalConsistency(py::module_& m) {
+  const matching::TemporalConsistencyOptions defaults;
+  m.def(
+      "temporal_consistency_search",
+      [](const py::array& similarity,
+         bool causal,
+         int max_obs_step,
+         int min_ref_step,
+         int max_ref_step,
+         int min_chain_length,
+         double node_reward,
+         float min_similarity,
+         bool fill_gaps) {
+        const auto options = MakeTemporalConsistencyOptions(max_obs_step,
+                                                            min_ref_step,
+                                                            max_ref_step,
+                                                            min_chain_length,
+                                                            node_reward,
+                                                            min_similarity,
+                                                            fill_gaps);
+        const MatrixXf S = ToMatrixXf(similarity, "similarity");
+        Matches matches;
+        std::vector<matching::TemporalChain> chains;
+        {
+          py::gil_scoped_release release;
+          if (causal) {
+            matching::CausalTemporalConsistencySearch(S, options, &matches);
+          } else {
+            matching::TemporalConsistencySearch(S, options, &matches, &chains);
+          }
+        }
+        py::list chain_list;
+        for (const auto& chain : chains) {
+          chain_list.append(py::make_tuple(
+              chain.ref_frames, chain.obs_frames, chain.similarity));
+        }
+        return py::make_tuple(MatchesToNumpy(matches), chain_list);
+      },
+      py::arg("similarity"),
+      py::arg("causal") = false,
+      py::arg("max_obs_step") = defaults.max_obs_step,
+      py::arg("min_ref_step") = defaults.min_ref_step,
+      py::arg("max_ref_step") = defaults.max_ref_step,
+      py::arg("min_chain_length") = defaults.min_chain_length,
+      py::arg("node_reward") = defaults.node_reward,
+      py::arg("min_similarity") = defaults.min_similarity,
+      py::arg("fill_gaps") = defaults.fill_gaps,
+      R"doc(TPDF temporal-consistency search on a thresholded similarity matrix
+(m x n, rows = reference; non-candidates -inf). Returns (matches, chains):
+matches is (n, 4) [obs_frame, ref_frame, score, ratio] with ref_frame = -1 for
+no match; chains a list of (ref_frames, obs_frames, similarity) (empty when
+causal=True, which decides frame j from columns <= j only).)doc");
+}
+
+}  // namespace
+
 void BindMatching(py::module_& m) {
+  BindTemporalConsistency(m);
   m.def(
       "seqslam_search",
       [](const py::array& difference,
@@ -96,15 +196,16 @@ void BindMatching(py::module_& m) {
          const std::string& placement,
          bool velocity_aware_index,
          int num_threads) {
-        matching::SeqslamSearchOptions options = SearchOptions(ds,
-                                                               vmin,
-                                                               vmax,
-                                                               vstep,
-                                                               rwindow,
-                                                               exclusion_end_inclusive,
-                                                               max_ratio,
-                                                               placement,
-                                                               velocity_aware_index);
+        matching::SeqslamSearchOptions options =
+            SearchOptions(ds,
+                          vmin,
+                          vmax,
+                          vstep,
+                          rwindow,
+                          exclusion_end_inclusive,
+                          max_ratio,
+                          placement,
+                          velocity_aware_index);
         options.num_threads = num_threads;
         const MatrixXf d = ToMatrixF(difference, "difference");
         Matches matches;
@@ -125,8 +226,10 @@ void BindMatching(py::module_& m) {
       py::arg("placement") = "centred",
       py::arg("velocity_aware_index") = false,
       py::arg("num_threads") = 0,
-      (std::string("SeqSLAM trajectory search (OpenSeqSLAM doFindMatches semantics) on an "
-                   "enhanced difference matrix (m reference x n observation frames, lower = "
+      (std::string("SeqSLAM trajectory search (OpenSeqSLAM doFindMatches "
+                   "semantics) on an "
+                   "enhanced difference matrix (m reference x n observation "
+                   "frames, lower = "
                    "more similar, >= 0).") +
        kSearchDoc)
           .c_str());
@@ -140,12 +243,13 @@ void BindMatching(py::module_& m) {
          bool round_gray,
          bool round_output,
          const std::string& resize) {
-        const features::SeqslamDescriptorOptions options =
-            DescriptorOptions(width, height, patch_size, round_gray, round_output, resize);
+        const features::SeqslamDescriptorOptions options = DescriptorOptions(
+            width, height, patch_size, round_gray, round_output, resize);
         const cv::Mat view = ImageView(image, "image");
         Descriptors d(1, features::SeqslamDescriptorDimension(options));
         features::ComputeSeqslamDescriptor(view, options, d.data());
-        // Written through the float* overload: a 1-D float32 array of width * height.
+        // Written through the float* overload: a 1-D float32 array of width *
+        // height.
         py::array out = ToNumpy(d);
         return out.reshape({static_cast<py::ssize_t>(d.cols())});
       },
@@ -210,9 +314,12 @@ Returns a float32 vector of width * height values (row-major).)doc");
       py::arg("placement") = "centred",
       py::arg("velocity_aware_index") = false,
       py::arg("window") = 10,
-      (std::string("The SeqSLAM baseline on SeqSLAM descriptors (m x d reference, n x d "
-                   "observation): SAD / m, 1-D contrast enhancement along the reference "
-                   "(R = window), centred search. Returns (matches (n, 4), enhanced matrix "
+      (std::string("The SeqSLAM baseline on SeqSLAM descriptors (m x d "
+                   "reference, n x d "
+                   "observation): SAD / m, 1-D contrast enhancement along the "
+                   "reference "
+                   "(R = window), centred search. Returns (matches (n, 4), "
+                   "enhanced matrix "
                    "(m, n)).") +
        kSearchDoc)
           .c_str());
