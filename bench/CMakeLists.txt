@@ -1,3 +1,4 @@
+# Benchmarks (bench apps printing figures).
 find_package(benchmark REQUIRED)
 
 add_executable(matching_bench matching_bench.cc)
