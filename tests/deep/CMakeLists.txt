@@ -1,1 +1,2 @@
 artis_add_test(MODULE deep NAME rank_pooling)
+artis_add_test(MODULE deep NAME cnn_features)
