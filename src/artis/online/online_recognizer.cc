@@ -1,0 +1,838 @@
+#include "artis/online/online_recognizer.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+
+#include "artis/io/feature_file.h"
+#include "artis/io/video_source.h"
+#include "artis/util/check.h"
+
+namespace artis::online {
+namespace {
+
+constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
+
+bool EndsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+bool IsFeatureFile(const std::string& path) {
+  std::string lower = path;
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](char c) {
+    return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  });
+  return EndsWith(lower, ".h5") || EndsWith(lower, ".hdf5");
+}
+
+// Running mean / variance (Chan et al.'s merge of Welford accumulators).
+struct RunningStats {
+  double count = 0.0;
+  double mean = 0.0;
+  double m2 = 0.0;
+
+  void AddBatch(double n, double batch_mean, double batch_m2) {
+    if (n <= 0.0) return;
+    const double total = count + n;
+    const double delta = batch_mean - mean;
+    mean += delta * n / total;
+    m2 += batch_m2 + delta * delta * count * n / total;
+    count = total;
+  }
+  template <typename Vec>
+  void AddValues(const Vec& v) {
+    const double n = static_cast<double>(v.size());
+    if (n <= 0.0) return;
+    const double bm = v.template cast<double>().mean();
+    const double bm2 = (v.template cast<double>().array() - bm).square().sum();
+    AddBatch(n, bm, bm2);
+  }
+  double Variance() const { return count > 1.0 ? m2 / (count - 1.0) : 0.0; }
+};
+
+}  // namespace
+
+OnlineMethod OnlineMethodFromString(const std::string& name) {
+  if (name == "fhdof") return OnlineMethod::kFhdof;
+  if (name == "seqslam") return OnlineMethod::kSeqslam;
+  if (name == "tpdf") return OnlineMethod::kTpdf;
+  throw std::invalid_argument("unknown on-line method \"" + name +
+                              "\" (valid: fhdof, seqslam, tpdf)");
+}
+
+std::string OnlineMethodToString(OnlineMethod method) {
+  switch (method) {
+    case OnlineMethod::kFhdof:
+      return "fhdof";
+    case OnlineMethod::kSeqslam:
+      return "seqslam";
+    case OnlineMethod::kTpdf:
+      return "tpdf";
+  }
+  return "fhdof";
+}
+
+NextActionRule NextActionRuleFromString(const std::string& name) {
+  if (name == "first_pending") return NextActionRule::kFirstPending;
+  if (name == "reference_successor") return NextActionRule::kReferenceSuccessor;
+  throw std::invalid_argument("unknown next-action rule \"" + name +
+                              "\" (valid: first_pending, reference_successor)");
+}
+
+std::string NextActionRuleToString(NextActionRule rule) {
+  return rule == NextActionRule::kFirstPending ? "first_pending"
+                                               : "reference_successor";
+}
+
+similarity::DifferenceMatrixOptions
+OnlineRecognizerOptions::DefaultDifference() {
+  similarity::DifferenceMatrixOptions o;
+  o.num_threads = 1;
+  return o;
+}
+
+similarity::ContrastEnhancementOptions
+OnlineRecognizerOptions::DefaultEnhancement() {
+  similarity::ContrastEnhancementOptions o;
+  o.mode = similarity::ContrastMode::kSquareCausal;
+  o.num_threads = 1;
+  return o;
+}
+
+matching::SeqslamSearchOptions OnlineRecognizerOptions::DefaultSearch() {
+  matching::SeqslamSearchOptions o;
+  o.placement = matching::TrajectoryPlacement::kTrailing;
+  o.num_threads = 1;
+  return o;
+}
+
+matching::SeqslamBaselineOptions OnlineRecognizerOptions::DefaultSeqslam() {
+  matching::SeqslamBaselineOptions o;
+  o.search.placement = matching::TrajectoryPlacement::kTrailing;
+  o.search.num_threads = 1;
+  o.difference.num_threads = 1;
+  o.enhancement.num_threads = 1;
+  return o;
+}
+
+bool OnlineRecognizerOptions::Check(std::string* why) const {
+  if (method == OnlineMethod::kFhdof) {
+    if (!difference.Check(why) || !enhancement.Check(why) ||
+        !search.Check(why) || !extractor.Check(why)) {
+      return false;
+    }
+    ARTIS_CHECK_OPTION(
+        enhancement.mode != similarity::ContrastMode::kSquare,
+        similarity::ContrastModeToString(enhancement.mode),
+        "(enhancement.mode) is not causal: use square_causal or reference_1d");
+    ARTIS_CHECK_OPTION(
+        search.placement == matching::TrajectoryPlacement::kTrailing,
+        matching::TrajectoryPlacementToString(search.placement),
+        "(search.placement) is not causal: use trailing");
+  } else if (method == OnlineMethod::kSeqslam) {
+    if (!seqslam.Check(why)) return false;
+    ARTIS_CHECK_OPTION(
+        seqslam.enhancement.mode != similarity::ContrastMode::kSquare,
+        similarity::ContrastModeToString(seqslam.enhancement.mode),
+        "(seqslam.enhancement.mode) is not causal");
+    ARTIS_CHECK_OPTION(
+        seqslam.search.placement == matching::TrajectoryPlacement::kTrailing,
+        matching::TrajectoryPlacementToString(seqslam.search.placement),
+        "(seqslam.search.placement) is not causal: use trailing");
+  } else {
+    if (!pooling.Check(why) || !similarity.Check(why) ||
+        !consistency.Check(why)) {
+      return false;
+    }
+    ARTIS_CHECK_OPTION_EQ(pooling.stride, 1);
+  }
+  ARTIS_CHECK_OPTION_GE(hysteresis_frames, 1);
+  ARTIS_CHECK_OPTION_GE(min_confidence, 0.0);
+  ARTIS_CHECK_OPTION_LE(min_confidence, 1.0);
+  ARTIS_CHECK_OPTION_GE(speed_window, 2);
+  ARTIS_CHECK_OPTION_GT(min_speed, 0.0);
+  ARTIS_CHECK_OPTION_GE(max_speed, min_speed);
+  ARTIS_CHECK_OPTION_GE(fps, 0.0);
+  ARTIS_CHECK_OPTION_GE(num_threads, 0);
+  return true;
+}
+
+// ---------------------------------------------------------------------------
+
+struct OnlineRecognizer::Impl {
+  OnlineRecognizerOptions options;
+  // The rows matched against: reference frame descriptors (fhdof, seqslam)
+  // or L2-normalised pooled reference windows (tpdf).
+  Descriptors rows;
+  int ref_frames = 0;
+  int d = 0;  // frame descriptor length
+  // Row r stands for reference frame r + row_offset (tpdf: W - 1).
+  int row_offset = 0;
+  std::vector<std::string> actions;
+  io::RunLabels labels;
+  std::vector<int> segment_of_frame;  // per reference frame, -1 unlabelled
+  int labelled_total = 0;
+
+  // ---- difference-based matchers ----
+  similarity::DifferenceMatrixOptions diff_options;
+  similarity::ContrastEnhancementOptions enh_options;
+  matching::SeqslamSearchOptions search_options;
+  Eigen::VectorXf row_norms;  // ||R_i||^2 / z (SSD)
+  int h = 0;                  // contrast half width
+  int diff_cols = 1;          // raw columns kept (2h + 1 or 1)
+  MatrixXf diff_ring;         // m x diff_cols
+  MatrixXf enh_ring;          // m x (ds + 1)
+  MatrixXf window;            // m x (ds + 1), ordered, minus the minimum
+  Eigen::VectorXf column;     // m
+  std::vector<double> col_sum, col_sq, pre1, pre2;  // m, m, m+1, m+1
+  double centre = 0.0;
+  RunningStats diff_stats;
+  float enh_min = std::numeric_limits<float>::infinity();
+
+  // ---- tpdf ----
+  Descriptors frame_ring;  // W x d, slot t % W
+  Descriptors clip;        // W x d, ordered
+  Eigen::VectorXd warm_fwd, warm_rev;
+  std::unique_ptr<matching::CausalTemporalConsistency> consistency;
+  Eigen::VectorXf sim;  // m'
+  RunningStats sim_stats;
+  std::vector<RunningStats> row_stats;
+
+  // ---- frame features ----
+  std::unique_ptr<features::FrameFeatureExtractor> extractor;
+  std::unique_ptr<deep::CnnFeatureExtractor> cnn;
+  Eigen::RowVectorXf frame_descriptor;
+
+  // ---- action state ----
+  int frames = 0;
+  int raw_segment = -1;
+  int candidate = -1;
+  int candidate_count = 0;
+  int current = -1;
+  std::vector<char> visited;
+  int visited_frames = 0;  // frames of visited segments (current included)
+  std::vector<int> speed_obs, speed_ref;  // ring of speed_window matches
+  int speed_count = 0;
+  double speed = 1.0;
+
+  int m() const { return static_cast<int>(rows.rows()); }
+
+  void Init(const Descriptors& reference,
+            const io::RunLabels& ref_labels,
+            const std::vector<std::string>& action_list);
+  void ResetState();
+  Match MatchDifference(const Eigen::Ref<const Eigen::RowVectorXf>& x,
+                        float* confidence);
+  Match MatchTpdf(const Eigen::Ref<const Eigen::RowVectorXf>& x,
+                  float* confidence);
+  void Update(const Match& match, float confidence, Estimate* e);
+  int NextSegmentAction() const;
+  void ExtractFrame(const cv::Mat& frame);
+};
+
+void OnlineRecognizer::Impl::Init(const Descriptors& reference,
+                                  const io::RunLabels& ref_labels,
+                                  const std::vector<std::string>& action_list) {
+  ThrowIfInvalid(options, "OnlineRecognizerOptions");
+  ARTIS_THROW_CHECK(reference.rows() > 0 && reference.cols() > 0,
+                    "OnlineRecognizer: the reference is empty ("
+                        << reference.rows() << " x " << reference.cols()
+                        << ")");
+  ARTIS_THROW_CHECK(reference.allFinite(),
+                    "OnlineRecognizer: the reference holds NaN or infinity");
+  ref_frames = static_cast<int>(reference.rows());
+  d = static_cast<int>(reference.cols());
+
+  // Actions and labels.
+  actions = action_list;
+  labels = ref_labels;
+  ARTIS_THROW_CHECK(!labels.segments.empty(),
+                    "OnlineRecognizer: the reference labels have no segment");
+  for (auto& seg : labels.segments) {
+    auto it = std::find(actions.begin(), actions.end(), seg.action);
+    if (it == actions.end()) {
+      ARTIS_THROW_CHECK(action_list.empty(),
+                        "OnlineRecognizer: reference label action \""
+                            << seg.action << "\" is not in the action list");
+      actions.push_back(seg.action);
+      it = actions.end() - 1;
+    }
+    seg.action_id = static_cast<int>(it - actions.begin());
+    ARTIS_THROW_CHECK(seg.start >= 0 && seg.end >= seg.start,
+                      "OnlineRecognizer: bad reference segment "
+                          << seg.action << " [" << seg.start << ", " << seg.end
+                          << "]");
+    ARTIS_THROW_CHECK(seg.end < ref_frames,
+                      "OnlineRecognizer: reference segment "
+                          << seg.action << " ends at frame " << seg.end
+                          << " but the reference has " << ref_frames
+                          << " frames");
+  }
+  segment_of_frame.assign(ref_frames, -1);
+  labelled_total = 0;
+  for (size_t k = 0; k < labels.segments.size(); ++k) {
+    const auto& seg = labels.segments[k];
+    for (int f = seg.start; f <= seg.end; ++f) {
+      ARTIS_THROW_CHECK(
+          segment_of_frame[f] < 0,
+          "OnlineRecognizer: reference segments overlap at frame " << f);
+      segment_of_frame[f] = static_cast<int>(k);
+    }
+    labelled_total += seg.length();
+  }
+
+  if (options.method == OnlineMethod::kTpdf) {
+    deep::RankPoolingOptions pool = options.pooling;
+    pool.include_last_window = true;
+    const int W = pool.window;
+    ARTIS_THROW_CHECK(ref_frames >= W,
+                      "OnlineRecognizer: the reference has "
+                          << ref_frames << " frames, fewer than W = " << W);
+    rows = deep::RankPoolSequence(reference, pool);
+    for (Eigen::Index r = 0; r < rows.rows(); ++r) {
+      const float n = rows.row(r).norm();
+      if (n > 0.0f) rows.row(r) /= n;
+    }
+    row_offset = W - 1;
+    frame_ring.resize(W, d);
+    clip.resize(W, d);
+    sim.resize(m());
+  } else {
+    rows = reference;
+    row_offset = 0;
+    const bool fhdof = options.method == OnlineMethod::kFhdof;
+    diff_options = fhdof ? options.difference : options.seqslam.difference;
+    enh_options = fhdof ? options.enhancement : options.seqslam.enhancement;
+    search_options = fhdof ? options.search : options.seqslam.search;
+    search_options.num_threads = 1;
+    h = enh_options.window / 2;
+    diff_cols = enh_options.mode == similarity::ContrastMode::kReference1d
+                    ? 1
+                    : 2 * h + 1;
+    const int M = m();
+    double z = 1.0;
+    if (diff_options.normalisation ==
+        similarity::DifferenceNormalisation::kDimension) {
+      z = d;
+    } else if (diff_options.normalisation ==
+               similarity::DifferenceNormalisation::kReferenceCount) {
+      z = M;
+    }
+    row_norms.resize(M);
+    for (int i = 0; i < M; ++i) {
+      row_norms[i] =
+          static_cast<float>(rows.row(i).cast<double>().squaredNorm() / z);
+    }
+    diff_ring.setZero(M, diff_cols);
+    enh_ring.setZero(M, search_options.ds + 1);
+    window.setZero(M, search_options.ds + 1);
+    column.resize(M);
+    col_sum.assign(M, 0.0);
+    col_sq.assign(M, 0.0);
+    pre1.assign(M + 1, 0.0);
+    pre2.assign(M + 1, 0.0);
+  }
+  visited.assign(labels.segments.size(), 0);
+  speed_obs.assign(options.speed_window, 0);
+  speed_ref.assign(options.speed_window, 0);
+  ResetState();
+}
+
+void OnlineRecognizer::Impl::ResetState() {
+  frames = 0;
+  raw_segment = candidate = current = -1;
+  candidate_count = 0;
+  std::fill(visited.begin(), visited.end(), 0);
+  visited_frames = 0;
+  speed_count = 0;
+  speed = 1.0;
+  diff_stats = RunningStats();
+  enh_min = std::numeric_limits<float>::infinity();
+  centre = 0.0;
+  sim_stats = RunningStats();
+  row_stats.assign(
+      options.method == OnlineMethod::kTpdf &&
+              options.similarity.scope == similarity::ThresholdScope::kPerRow
+          ? m()
+          : 0,
+      RunningStats());
+  warm_fwd.resize(0);
+  warm_rev.resize(0);
+  if (options.method == OnlineMethod::kTpdf) {
+    consistency = std::make_unique<matching::CausalTemporalConsistency>(
+        options.consistency, m());
+  }
+  if (extractor) extractor->Reset();
+}
+
+Match OnlineRecognizer::Impl::MatchDifference(
+    const Eigen::Ref<const Eigen::RowVectorXf>& x, float* confidence) {
+  const int M = m();
+  const int t = frames;
+  // 1. The difference column against every reference frame.
+  const double z =
+      diff_options.normalisation ==
+              similarity::DifferenceNormalisation::kDimension
+          ? d
+          : (diff_options.normalisation ==
+                     similarity::DifferenceNormalisation::kReferenceCount
+                 ? M
+                 : 1.0);
+  if (diff_options.metric == similarity::DifferenceMetric::kSsd) {
+    const float on = static_cast<float>(x.cast<double>().squaredNorm() / z);
+    const float alpha = static_cast<float>(-2.0 / z);
+    const int threads =
+        options.num_threads > 0 ? options.num_threads : omp_get_max_threads();
+    if (threads <= 1 || M < 256) {
+      column.noalias() = rows * x.transpose();
+    } else {
+      // Row blocks of the GEMV on `threads` threads (Eigen's GEMV is serial).
+      const int block = (M + threads - 1) / threads;
+#pragma omp parallel for schedule(static) num_threads(threads)
+      for (int b = 0; b < threads; ++b) {
+        const int r0 = b * block;
+        const int r1 = std::min(M, r0 + block);
+        if (r0 < r1) {
+          column.segment(r0, r1 - r0).noalias() =
+              rows.middleRows(r0, r1 - r0) * x.transpose();
+        }
+      }
+    }
+    column = (alpha * column.array() + row_norms.array() + on).max(0.0f);
+  } else {
+    const float scale = static_cast<float>(1.0 / z);
+    for (int i = 0; i < M; ++i)
+      column[i] = (rows.row(i) - x).cwiseAbs().sum() * scale;
+  }
+  diff_stats.AddValues(column);
+  if (t == 0) centre = column.cast<double>().mean();
+  diff_ring.col(t % diff_cols) = column;
+
+  // 2. Causal contrast enhancement of column t.
+  const double min_var = enh_options.min_relative_std *
+                         enh_options.min_relative_std * diff_stats.Variance();
+  const int ncols = std::min(t + 1, diff_cols);
+  std::fill(col_sum.begin(), col_sum.end(), 0.0);
+  std::fill(col_sq.begin(), col_sq.end(), 0.0);
+  for (int k = 0; k < ncols; ++k) {
+    const float* c = diff_ring.col((t - k) % diff_cols).data();
+    for (int i = 0; i < M; ++i) {
+      const double v = c[i] - centre;
+      col_sum[i] += v;
+      col_sq[i] += v * v;
+    }
+  }
+  for (int i = 0; i < M; ++i) {
+    pre1[i + 1] = pre1[i] + col_sum[i];
+    pre2[i + 1] = pre2[i] + col_sq[i];
+  }
+  const int slot = t % (search_options.ds + 1);
+  float* enh = enh_ring.col(slot).data();
+  for (int i = 0; i < M; ++i) {
+    const int lo = std::max(0, i - h);
+    const int hi = std::min(M - 1, i + h);
+    const double cnt = static_cast<double>(hi - lo + 1) * ncols;
+    double value = 0.0;
+    if (cnt >= 2.0) {
+      const double s1 = pre1[hi + 1] - pre1[lo];
+      const double s2 = pre2[hi + 1] - pre2[lo];
+      const double mean = s1 / cnt;
+      const double var = (s2 - s1 * mean) / (cnt - 1.0);
+      if (var > min_var) value = ((column[i] - centre) - mean) / std::sqrt(var);
+    }
+    enh[i] = static_cast<float>(value);
+  }
+  if (enh_options.subtract_min) {
+    enh_min = std::min(enh_min, enh_ring.col(slot).minCoeff());
+  } else {
+    enh_min = 0.0f;
+  }
+
+  // 3. Trailing sequence search over the last ds + 1 columns.
+  const int cols = search_options.ds + 1;
+  if (t + 1 < cols) {
+    *confidence = 0.0f;
+    Match none;
+    none.obs_frame = t;
+    return none;
+  }
+  for (int k = 0; k < cols; ++k) {
+    const int src = (t - (cols - 1) + k) % cols;
+    window.col(k) = enh_ring.col(src).array() - enh_min;
+  }
+  Match match = matching::SeqslamSearchFrame(window, search_options, cols - 1);
+  match.obs_frame = t;
+  *confidence = std::isfinite(match.ratio)
+                    ? std::clamp(1.0f - match.ratio, 0.0f, 1.0f)
+                    : 0.0f;
+  if (match.ref_frame == kNoMatch) *confidence = 0.0f;
+  return match;
+}
+
+Match OnlineRecognizer::Impl::MatchTpdf(
+    const Eigen::Ref<const Eigen::RowVectorXf>& x, float* confidence) {
+  const int W = options.pooling.window;
+  const int t = frames;
+  frame_ring.row(t % W) = x;
+  Match none;
+  none.obs_frame = t;
+  *confidence = 0.0f;
+  if (t + 1 < W) return none;
+  for (int k = 0; k < W; ++k) clip.row(k) = frame_ring.row((t - W + 1 + k) % W);
+  // Rank pooling of frames t - W + 1 .. t, warm-started.
+  Eigen::VectorXf pooled;
+  const deep::RankPoolingOptions& pool = options.pooling;
+  if (pool.solver == deep::RankPoolingSolver::kApproximate ||
+      !pool.warm_start) {
+    pooled = deep::RankPool(clip, pool);
+  } else {
+    const Eigen::MatrixXd vf = deep::RankPoolingPreprocess(clip, pool);
+    warm_fwd = deep::SolveRankSvr(vf, pool, warm_fwd);
+    if (pool.reverse) {
+      const Descriptors reversed = clip.colwise().reverse();
+      const Eigen::MatrixXd vr = deep::RankPoolingPreprocess(reversed, pool);
+      warm_rev = deep::SolveRankSvr(vr, pool, warm_rev);
+      pooled.resize(warm_fwd.size() + warm_rev.size());
+      pooled << warm_fwd.cast<float>(), warm_rev.cast<float>();
+    } else {
+      pooled = warm_fwd.cast<float>();
+    }
+  }
+  ARTIS_THROW_CHECK(pooled.size() == rows.cols(),
+                    "OnlineRecognizer: pooled feature has "
+                        << pooled.size() << " values, the reference "
+                        << rows.cols());
+  const float n = pooled.norm();
+  if (n > 0.0f && options.similarity.normalize) pooled /= n;
+  sim.noalias() = rows * pooled;
+  // Causal threshold.
+  const auto& so = options.similarity;
+  auto threshold = [&](const RunningStats& s) {
+    const double var =
+        so.population_std ? (s.count > 0 ? s.m2 / s.count : 0.0) : s.Variance();
+    return static_cast<float>(s.mean + so.k * std::sqrt(var));
+  };
+  Eigen::VectorXf thresholds;
+  if (so.scope == similarity::ThresholdScope::kGlobal) {
+    sim_stats.AddValues(sim);
+    thresholds.setConstant(m(), threshold(sim_stats));
+  } else if (so.scope == similarity::ThresholdScope::kPerColumn) {
+    RunningStats s;
+    s.AddValues(sim);
+    thresholds.setConstant(m(), threshold(s));
+  } else {
+    thresholds.resize(m());
+    for (int i = 0; i < m(); ++i) {
+      row_stats[i].AddBatch(1.0, sim[i], 0.0);
+      thresholds[i] = threshold(row_stats[i]);
+    }
+  }
+  Eigen::VectorXf thresholded = sim;
+  for (int i = 0; i < m(); ++i)
+    if (!(sim[i] >= thresholds[i])) thresholded[i] = so.below_threshold_value;
+  Match match = consistency->AddColumn(thresholded);
+  match.obs_frame = t;
+  if (match.ref_frame != kNoMatch) {
+    const float T = thresholds[match.ref_frame];
+    *confidence =
+        T < 1.0f
+            ? std::clamp((sim[match.ref_frame] - T) / (1.0f - T), 0.0f, 1.0f)
+            : 1.0f;
+    match.ref_frame += row_offset;
+  }
+  return match;
+}
+
+int OnlineRecognizer::Impl::NextSegmentAction() const {
+  if (current < 0) {
+    return labels.segments.empty() ? -1 : labels.segments[0].action_id;
+  }
+  const int cur_action = labels.segments[current].action_id;
+  if (options.next_action_rule == NextActionRule::kFirstPending) {
+    for (size_t k = 0; k < labels.segments.size(); ++k) {
+      if (!visited[k] && labels.segments[k].action_id != cur_action)
+        return labels.segments[k].action_id;
+    }
+  }
+  const size_t next = static_cast<size_t>(current) + 1;
+  return next < labels.segments.size() ? labels.segments[next].action_id : -1;
+}
+
+void OnlineRecognizer::Impl::Update(const Match& match,
+                                    float confidence,
+                                    Estimate* e) {
+  e->frame = match.obs_frame;
+  e->ref_frame = match.ref_frame;
+  e->score = match.ref_frame == kNoMatch ? kNaNf : match.score;
+  e->confidence = confidence;
+  e->announced =
+      match.ref_frame != kNoMatch && confidence >= options.min_confidence;
+  if (e->announced) {
+    const int seg = segment_of_frame[match.ref_frame];
+    if (seg >= 0) raw_segment = seg;
+    if (raw_segment >= 0 && raw_segment != current) {
+      if (raw_segment == candidate) {
+        ++candidate_count;
+      } else {
+        candidate = raw_segment;
+        candidate_count = 1;
+      }
+      if (candidate_count >= options.hysteresis_frames) {
+        current = candidate;
+        candidate = -1;
+        candidate_count = 0;
+        speed_count = 0;  // a new segment: the speed restarts
+        if (!visited[current]) {
+          visited[current] = 1;
+          visited_frames += labels.segments[current].length();
+        }
+      }
+    } else {
+      candidate = -1;
+      candidate_count = 0;
+    }
+    // Speed: slope of the matched frame over the recent frames in the
+    // current segment.
+    if (current >= 0 && segment_of_frame[match.ref_frame] == current) {
+      const int W = options.speed_window;
+      const int slot = speed_count % W;
+      speed_obs[slot] = match.obs_frame;
+      speed_ref[slot] = match.ref_frame;
+      ++speed_count;
+      const int n = std::min(speed_count, W);
+      if (n >= 2) {
+        const int oldest = (speed_count - n) % W;
+        const double dobs = speed_obs[slot] - speed_obs[oldest];
+        const double dref = speed_ref[slot] - speed_ref[oldest];
+        if (dobs > 0.0) {
+          speed = std::clamp(dref / dobs, options.min_speed, options.max_speed);
+        }
+      }
+    }
+  }
+  e->segment = current;
+  e->speed = speed;
+  if (current >= 0) {
+    const auto& seg = labels.segments[current];
+    e->action_id = seg.action_id;
+    e->action = actions[seg.action_id];
+    // Where in the current segment: the matched frame when it lies in it,
+    // else the segment's start.
+    int pos = seg.start;
+    if (match.ref_frame != kNoMatch && match.ref_frame >= seg.start &&
+        match.ref_frame <= seg.end) {
+      pos = match.ref_frame;
+    }
+    const int done = visited_frames - seg.length() + (pos - seg.start + 1);
+    e->progress =
+        labelled_total > 0
+            ? std::clamp(static_cast<double>(done) / labelled_total, 0.0, 1.0)
+            : 0.0;
+    e->frames_to_next = (seg.end - pos + 1) / speed;
+    e->seconds_to_next = options.fps > 0.0
+                             ? e->frames_to_next / options.fps
+                             : std::numeric_limits<double>::quiet_NaN();
+  } else {
+    e->action_id = -1;
+    e->action.clear();
+  }
+  e->next_action_id = NextSegmentAction();
+  if (e->next_action_id >= 0) {
+    e->next_action = actions[e->next_action_id];
+  } else {
+    e->next_action.clear();
+  }
+}
+
+void OnlineRecognizer::Impl::ExtractFrame(const cv::Mat& frame) {
+  ARTIS_THROW_CHECK(!frame.empty(), "OnlineRecognizer::Push: empty frame");
+  switch (options.method) {
+    case OnlineMethod::kFhdof:
+      if (!extractor)
+        extractor = features::FrameFeatureExtractor::Create(options.extractor);
+      ARTIS_THROW_CHECK(extractor->dim() == d,
+                        "OnlineRecognizer: the extractor gives "
+                            << extractor->dim()
+                            << " values per frame, the reference has " << d);
+      frame_descriptor.resize(d);
+      extractor->Push(frame, frame_descriptor.data());
+      break;
+    case OnlineMethod::kSeqslam:
+      features::ComputeSeqslamDescriptor(
+          frame, options.seqslam.descriptor, &frame_descriptor);
+      break;
+    case OnlineMethod::kTpdf:
+      if (!cnn) cnn = std::make_unique<deep::CnnFeatureExtractor>(options.cnn);
+      ARTIS_THROW_CHECK(cnn->dim() == d,
+                        "OnlineRecognizer: the CNN gives "
+                            << cnn->dim()
+                            << " values per frame, the reference has " << d);
+      frame_descriptor.resize(d);
+      cnn->Extract(frame, frame_descriptor.data());
+      break;
+  }
+}
+
+// ---------------------------------------------------------------------------
+
+OnlineRecognizer::OnlineRecognizer(const Descriptors& reference,
+                                   const io::RunLabels& labels,
+                                   const std::vector<std::string>& actions,
+                                   const OnlineRecognizerOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->options = options;
+  impl_->Init(reference, labels, actions);
+}
+
+OnlineRecognizer::~OnlineRecognizer() = default;
+
+std::unique_ptr<OnlineRecognizer> OnlineRecognizer::FromReference(
+    const std::string& reference,
+    const io::RunLabels& labels,
+    const std::vector<std::string>& actions,
+    const OnlineRecognizerOptions& options) {
+  ThrowIfInvalid(options, "OnlineRecognizerOptions");
+  Descriptors features;
+  if (IsFeatureFile(reference)) {
+    features = io::ReadFeatureFile(reference);
+  } else {
+    auto source = io::VideoSource::Open(reference);
+    switch (options.method) {
+      case OnlineMethod::kFhdof: {
+        auto extractor =
+            features::FrameFeatureExtractor::Create(options.extractor);
+        features::ExtractFeatures(source.get(), extractor.get(), &features);
+        break;
+      }
+      case OnlineMethod::kSeqslam: {
+        const int dim =
+            features::SeqslamDescriptorDimension(options.seqslam.descriptor);
+        std::vector<float> values;
+        cv::Mat frame;
+        int n = 0;
+        while (source->Read(&frame)) {
+          values.resize(static_cast<size_t>(n + 1) * dim);
+          features::ComputeSeqslamDescriptor(
+              frame, options.seqslam.descriptor, values.data() + n * dim);
+          ++n;
+        }
+        if (n == 0)
+          throw IoError("OnlineRecognizer: no frame in reference " + reference);
+        features = Eigen::Map<const Descriptors>(values.data(), n, dim);
+        break;
+      }
+      case OnlineMethod::kTpdf: {
+        deep::CnnFeatureExtractor cnn(options.cnn);
+        cnn.ExtractSource(source.get(), &features);
+        break;
+      }
+    }
+  }
+  return std::make_unique<OnlineRecognizer>(features, labels, actions, options);
+}
+
+Estimate OnlineRecognizer::Push(const cv::Mat& frame) {
+  const auto start = std::chrono::steady_clock::now();
+  Estimate e;
+  {
+    std::lock_guard<std::mutex> lock(push_mutex_);
+    impl_->ExtractFrame(frame);
+    const Eigen::RowVectorXf descriptor = impl_->frame_descriptor;
+    float confidence = 0.0f;
+    const Match match = impl_->options.method == OnlineMethod::kTpdf
+                            ? impl_->MatchTpdf(descriptor, &confidence)
+                            : impl_->MatchDifference(descriptor, &confidence);
+    impl_->Update(match, confidence, &e);
+    ++impl_->frames;
+  }
+  e.latency_ms = std::chrono::duration<double, std::milli>(
+                     std::chrono::steady_clock::now() - start)
+                     .count();
+  {
+    std::lock_guard<std::mutex> lock(latest_mutex_);
+    latest_ = e;
+  }
+  return e;
+}
+
+Estimate OnlineRecognizer::Push(
+    const Eigen::Ref<const Eigen::RowVectorXf>& descriptor) {
+  const auto start = std::chrono::steady_clock::now();
+  Estimate e;
+  {
+    std::lock_guard<std::mutex> lock(push_mutex_);
+    ARTIS_THROW_CHECK(descriptor.size() == impl_->d,
+                      "OnlineRecognizer::Push: descriptor has "
+                          << descriptor.size() << " values, the reference has "
+                          << impl_->d);
+    ARTIS_THROW_CHECK(descriptor.allFinite(),
+                      "OnlineRecognizer::Push: descriptor holds NaN or "
+                      "infinity");
+    float confidence = 0.0f;
+    const Match match = impl_->options.method == OnlineMethod::kTpdf
+                            ? impl_->MatchTpdf(descriptor, &confidence)
+                            : impl_->MatchDifference(descriptor, &confidence);
+    impl_->Update(match, confidence, &e);
+    ++impl_->frames;
+  }
+  e.latency_ms = std::chrono::duration<double, std::milli>(
+                     std::chrono::steady_clock::now() - start)
+                     .count();
+  {
+    std::lock_guard<std::mutex> lock(latest_mutex_);
+    latest_ = e;
+  }
+  return e;
+}
+
+Estimate OnlineRecognizer::Latest() const {
+  std::lock_guard<std::mutex> lock(latest_mutex_);
+  return latest_;
+}
+
+void OnlineRecognizer::Reset() {
+  std::lock_guard<std::mutex> lock(push_mutex_);
+  impl_->ResetState();
+  std::lock_guard<std::mutex> lock2(latest_mutex_);
+  latest_ = Estimate();
+}
+
+int OnlineRecognizer::frames() const {
+  std::lock_guard<std::mutex> lock(push_mutex_);
+  return impl_->frames;
+}
+int OnlineRecognizer::reference_frames() const { return impl_->ref_frames; }
+int OnlineRecognizer::dim() const { return impl_->d; }
+const std::vector<std::string>& OnlineRecognizer::actions() const {
+  return impl_->actions;
+}
+const io::RunLabels& OnlineRecognizer::reference_labels() const {
+  return impl_->labels;
+}
+const OnlineRecognizerOptions& OnlineRecognizer::options() const {
+  return impl_->options;
+}
+
+BufferSizes OnlineRecognizer::buffer_sizes() const {
+  std::lock_guard<std::mutex> lock(push_mutex_);
+  const Impl& p = *impl_;
+  BufferSizes b;
+  b.difference_columns = static_cast<size_t>(p.diff_ring.cols());
+  b.enhanced_columns = static_cast<size_t>(p.enh_ring.cols());
+  b.frame_features = static_cast<size_t>(p.frame_ring.rows());
+  b.speed_history = p.speed_obs.size();
+  b.total_floats = static_cast<size_t>(
+      p.diff_ring.size() + p.enh_ring.size() + p.window.size() +
+      p.column.size() + p.frame_ring.size() + p.clip.size() + p.sim.size() +
+      p.warm_fwd.size() + p.warm_rev.size() + p.frame_descriptor.size());
+  b.total_floats += p.col_sum.size() + p.col_sq.size() + p.pre1.size() +
+                    p.pre2.size() + p.row_stats.size() * 3 + p.visited.size() +
+                    p.speed_obs.size() + p.speed_ref.size();
+  return b;
+}
+
+}  // namespace artis::online

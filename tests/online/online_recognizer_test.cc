@@ -1,0 +1,349 @@
+#include "artis/online/online_recognizer.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <thread>
+
+#include "artis/matching/seqslam_search.h"
+#include "artis/online/anticipation.h"
+#include "artis/similarity/contrast_enhancement.h"
+#include "artis/similarity/difference_matrix.h"
+#include "synthetic_runs.h"
+
+namespace artis::online {
+namespace {
+
+using test::MakeActions;
+using test::MakeRun;
+using test::RunSpec;
+
+constexpr int kActions = 5;
+constexpr int kDim = 48;
+
+struct Fixture {
+  std::vector<test::ActionModel> models =
+      MakeActions(kActions, kDim, /*keys_per_action=*/30, /*seed=*/7);
+  std::vector<std::string> names = test::ActionNames(kActions);
+  io::RunLabels ref_labels;
+  Descriptors reference;
+
+  Fixture() {
+    RunSpec spec;
+    spec.order = {0, 1, 2, 3, 4};
+    spec.lengths = {80, 100, 70, 90, 80};
+    spec.noise = 0.1f;
+    spec.seed = 11;
+    reference = MakeRun(models, spec, &ref_labels);
+  }
+};
+
+std::vector<Estimate> RunAll(OnlineRecognizer* r, const Descriptors& obs) {
+  std::vector<Estimate> out;
+  for (Eigen::Index t = 0; t < obs.rows(); ++t)
+    out.push_back(r->Push(obs.row(t)));
+  return out;
+}
+
+AnticipationReport Score(const io::RunLabels& labels,
+                         const std::vector<Estimate>& estimates,
+                         int warmup) {
+  AnticipationOptions o;
+  o.warmup_frames = warmup;
+  AnticipationEvaluator eval(labels, o);
+  for (const auto& e : estimates) eval.Add(e);
+  return eval.Finish();
+}
+
+TEST(OnlineRecognizer, SelfMatchFindsCurrentAction) {
+  Fixture fx;
+  OnlineRecognizer r(fx.reference, fx.ref_labels, fx.names);
+  const auto estimates = RunAll(&r, fx.reference);
+  const AnticipationReport rep = Score(fx.ref_labels, estimates, 20);
+  EXPECT_GE(rep.current_accuracy, 0.9) << rep.Report();
+  // Against itself, the matched frame is the frame itself once the window
+  // is full.
+  int exact = 0;
+  for (int t = 10; t < static_cast<int>(estimates.size()); ++t)
+    exact += std::abs(estimates[t].ref_frame - t) <= 1;
+  EXPECT_GE(exact, 0.95 * (estimates.size() - 10));
+  // In the reference order, every transition is announced ahead.
+  EXPECT_EQ(rep.num_transitions, 4);
+  EXPECT_EQ(rep.num_anticipated, 4) << rep.Report();
+  EXPECT_GE(rep.mean_frames_early, 50.0) << rep.Report();
+  // Progress and time to the next action follow the reference.
+  const Estimate& mid = estimates[220];  // segment C = [180, 249]
+  EXPECT_EQ(mid.action, "C");
+  EXPECT_EQ(mid.next_action, "D");
+  EXPECT_NEAR(mid.progress, 221.0 / 420.0, 0.02);
+  EXPECT_NEAR(mid.frames_to_next, 250 - 220, 3.0);
+  EXPECT_NEAR(mid.seconds_to_next, (250 - 220) / 30.0, 0.1);
+  EXPECT_GT(mid.confidence, 0.0f);
+  EXPECT_LE(mid.confidence, 1.0f);
+  // After the last segment there is no next action.
+  EXPECT_EQ(estimates.back().action, "E");
+  EXPECT_EQ(estimates.back().next_action, "");
+}
+
+TEST(OnlineRecognizer, OtherPersonRun) {
+  Fixture fx;
+  RunSpec spec;
+  spec.order = {0, 1, 2, 3, 4};
+  spec.lengths = {72, 110, 63, 99, 88};  // speeds 0.9 .. 1.1
+  spec.noise = 0.3f;
+  spec.warp = 1.15f;
+  spec.seed = 99;
+  io::RunLabels obs_labels;
+  const Descriptors obs = MakeRun(fx.models, spec, &obs_labels);
+  for (const OnlineMethod method :
+       {OnlineMethod::kFhdof, OnlineMethod::kSeqslam}) {
+    OnlineRecognizerOptions o;
+    o.method = method;
+    OnlineRecognizer r(fx.reference, fx.ref_labels, fx.names, o);
+    const auto estimates = RunAll(&r, obs);
+    const AnticipationReport rep = Score(obs_labels, estimates, 20);
+    EXPECT_GE(rep.current_accuracy, 0.9) << OnlineMethodToString(method) << "\n"
+                                         << rep.Report();
+    std::printf("%s, other person: %s",
+                OnlineMethodToString(method).c_str(),
+                rep.Report().c_str());
+    EXPECT_EQ(rep.num_anticipated, 4) << rep.Report();
+  }
+}
+
+TEST(OnlineRecognizer, SwappedActionsNextFollowsObservedOrder) {
+  Fixture fx;
+  RunSpec spec;
+  spec.order = {0, 2, 1, 3, 4};  // A C B D E: B and C swapped
+  spec.lengths = {80, 70, 100, 90, 80};
+  spec.noise = 0.2f;
+  spec.seed = 5;
+  io::RunLabels obs_labels;
+  const Descriptors obs = MakeRun(fx.models, spec, &obs_labels);
+  {
+    OnlineRecognizer r(fx.reference, fx.ref_labels, fx.names);
+    const auto estimates = RunAll(&r, obs);
+    const AnticipationReport rep = Score(obs_labels, estimates, 20);
+    ASSERT_EQ(rep.num_transitions, 4);
+    // A -> C cannot be foreseen (the reference says B) ...
+    EXPECT_FALSE(rep.transitions[0].anticipated) << rep.Report();
+    EXPECT_EQ(rep.transitions[0].announced_next, "B");
+    // ... but on C the skipped B is pending, and after B comes D.
+    EXPECT_TRUE(rep.transitions[1].anticipated) << rep.Report();
+    EXPECT_EQ(rep.transitions[1].to_action, "B");
+    EXPECT_GE(rep.transitions[1].frames_early, 40);
+    EXPECT_TRUE(rep.transitions[2].anticipated) << rep.Report();
+    EXPECT_EQ(rep.transitions[2].to_action, "D");
+    EXPECT_TRUE(rep.transitions[3].anticipated) << rep.Report();
+    EXPECT_GE(rep.current_accuracy, 0.85) << rep.Report();
+    EXPECT_EQ(estimates[120].action, "C");
+    EXPECT_EQ(estimates[120].next_action, "B");
+  }
+  {
+    // The plain reference order announces D after C instead.
+    OnlineRecognizerOptions o;
+    o.next_action_rule = NextActionRule::kReferenceSuccessor;
+    OnlineRecognizer r(fx.reference, fx.ref_labels, fx.names, o);
+    const auto estimates = RunAll(&r, obs);
+    const AnticipationReport rep = Score(obs_labels, estimates, 20);
+    EXPECT_FALSE(rep.transitions[1].anticipated);
+    EXPECT_EQ(rep.transitions[1].announced_next, "D");
+  }
+}
+
+void ExpectSame(const Estimate& a, const Estimate& b) {
+  EXPECT_EQ(a.frame, b.frame);
+  EXPECT_EQ(a.ref_frame, b.ref_frame);
+  if (!std::isnan(a.score) || !std::isnan(b.score)) {
+    EXPECT_EQ(a.score, b.score);
+  }
+  EXPECT_EQ(a.confidence, b.confidence);
+  EXPECT_EQ(a.action, b.action);
+  EXPECT_EQ(a.next_action, b.next_action);
+  EXPECT_EQ(a.progress, b.progress);
+  EXPECT_EQ(a.speed, b.speed);
+}
+
+class CausalTest : public ::testing::TestWithParam<OnlineMethod> {};
+
+TEST_P(CausalTest, PrefixGivesTheSameEstimates) {
+  Fixture fx;
+  OnlineRecognizerOptions o;
+  o.method = GetParam();
+  o.pooling.window = 10;
+  o.consistency.min_chain_length = 5;
+  RunSpec spec;
+  spec.order = {0, 2, 1, 3, 4};
+  spec.lengths = {60, 50, 70, 60, 60};
+  spec.noise = 0.2f;
+  spec.seed = 3;
+  io::RunLabels obs_labels;
+  const Descriptors obs = MakeRun(fx.models, spec, &obs_labels);
+  OnlineRecognizer full(fx.reference, fx.ref_labels, fx.names, o);
+  const auto all = RunAll(&full, obs);
+  // A prefix, followed by different frames: the estimates of the prefix's
+  // frames cannot change.
+  const int prefix = 150;
+  OnlineRecognizer part(fx.reference, fx.ref_labels, fx.names, o);
+  std::vector<Estimate> head;
+  for (int t = 0; t < prefix; ++t) head.push_back(part.Push(obs.row(t)));
+  for (int t = 0; t < prefix; ++t) ExpectSame(all[t], head[t]);
+  const Estimate after = part.Push(obs.row(obs.rows() - 1));
+  EXPECT_EQ(after.frame, prefix);
+  // Reset() starts a new run from scratch.
+  part.Reset();
+  EXPECT_EQ(part.Latest().frame, -1);
+  for (int t = 0; t < 40; ++t) ExpectSame(all[t], part.Push(obs.row(t)));
+  int matched = 0;
+  for (const auto& e : all) matched += e.ref_frame != kNoMatch;
+  EXPECT_GT(matched, obs.rows() / 2);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods,
+                         CausalTest,
+                         ::testing::Values(OnlineMethod::kFhdof,
+                                           OnlineMethod::kSeqslam,
+                                           OnlineMethod::kTpdf));
+
+// The on-line FHDOF pipeline reproduces the off-line stages on the columns
+// seen so far: causal square enhancement and the trailing search.
+TEST(OnlineRecognizer, MatchesOfflineCausalPipeline) {
+  Fixture fx;
+  RunSpec spec;
+  spec.order = {0, 1, 3, 2, 4};
+  spec.lengths = {50, 60, 40, 50, 40};
+  spec.noise = 0.3f;
+  spec.seed = 8;
+  io::RunLabels obs_labels;
+  const Descriptors obs = MakeRun(fx.models, spec, &obs_labels);
+  OnlineRecognizerOptions o;
+  // Accept every best trajectory: without subtract_min the scores may be
+  // negative and the ratio meaningless.
+  o.search.max_ratio = std::numeric_limits<double>::infinity();
+  OnlineRecognizer r(fx.reference, fx.ref_labels, fx.names, o);
+  const auto estimates = RunAll(&r, obs);
+
+  MatrixXf D, E;
+  similarity::ComputeDifferenceMatrix(fx.reference, obs, o.difference, &D);
+  similarity::ContrastEnhancementOptions eo = o.enhancement;
+  eo.subtract_min = false;  // a constant shift: the argmin is the same
+  similarity::EnhanceContrast(D, eo, &E);
+  Matches offline;
+  matching::SeqslamSearch(E, o.search, &offline);
+  ASSERT_EQ(offline.size(), estimates.size());
+  int same = 0, compared = 0;
+  for (size_t t = 0; t < offline.size(); ++t) {
+    if (offline[t].ref_frame == kNoMatch) {
+      EXPECT_EQ(estimates[t].ref_frame, kNoMatch) << t;
+      continue;
+    }
+    ++compared;
+    same += offline[t].ref_frame == estimates[t].ref_frame;
+  }
+  EXPECT_GT(compared, 200);
+  EXPECT_EQ(same, compared);
+}
+
+TEST(OnlineRecognizer, TpdfSelfMatch) {
+  Fixture fx;
+  OnlineRecognizerOptions o;
+  o.method = OnlineMethod::kTpdf;
+  o.pooling.window = 10;
+  o.consistency.min_chain_length = 5;
+  OnlineRecognizer r(fx.reference, fx.ref_labels, fx.names, o);
+  const auto estimates = RunAll(&r, fx.reference);
+  const AnticipationReport rep = Score(fx.ref_labels, estimates, 30);
+  EXPECT_GE(rep.current_accuracy, 0.9) << rep.Report();
+  // The pooled window [t - 9, t] of the reference is its own best match.
+  EXPECT_EQ(estimates[200].ref_frame, 200);
+  EXPECT_GT(estimates[200].score, 0.99f);
+}
+
+TEST(OnlineRecognizer, MemoryIsConstant) {
+  Fixture fx;
+  for (const OnlineMethod method :
+       {OnlineMethod::kFhdof, OnlineMethod::kSeqslam}) {
+    OnlineRecognizerOptions o;
+    o.method = method;
+    OnlineRecognizer r(fx.reference, fx.ref_labels, fx.names, o);
+    const BufferSizes before = r.buffer_sizes();
+    for (int t = 0; t < 100; ++t) r.Push(fx.reference.row(t % 420));
+    const BufferSizes warm = r.buffer_sizes();
+    for (int t = 0; t < 10000; ++t) r.Push(fx.reference.row((t * 7) % 420));
+    const BufferSizes after = r.buffer_sizes();
+    EXPECT_EQ(r.frames(), 10100);
+    EXPECT_EQ(warm.total_floats, after.total_floats);
+    EXPECT_EQ(before.difference_columns, after.difference_columns);
+    EXPECT_EQ(after.enhanced_columns, 11u);
+    EXPECT_EQ(after.difference_columns,
+              method == OnlineMethod::kFhdof ? 11u : 1u);
+    EXPECT_EQ(r.Latest().frame, 10099);
+  }
+}
+
+TEST(OnlineRecognizer, LatestFromAnotherThread) {
+  Fixture fx;
+  OnlineRecognizer r(fx.reference, fx.ref_labels, fx.names);
+  std::atomic<bool> done{false};
+  constexpr int kFrames = 1500;
+  std::thread producer([&] {
+    for (int t = 0; t < kFrames; ++t) r.Push(fx.reference.row(t % 420));
+    done = true;
+  });
+  int last = -1, reads = 0;
+  bool ok = true;
+  while (!done || last < kFrames - 1) {
+    const Estimate e = r.Latest();
+    ok = ok && e.frame >= last;  // never goes back
+    ok = ok && (e.action_id < 0 || e.action == fx.names[e.action_id]);
+    last = e.frame;
+    ++reads;
+    if (done && last == kFrames - 1) break;
+  }
+  producer.join();
+  EXPECT_TRUE(ok);
+  EXPECT_EQ(r.Latest().frame, kFrames - 1);
+  EXPECT_GT(reads, 0);
+}
+
+TEST(OnlineRecognizer, RejectsMisuse) {
+  Fixture fx;
+  OnlineRecognizerOptions o;
+  std::string why;
+  o.enhancement.mode = similarity::ContrastMode::kSquare;
+  EXPECT_FALSE(o.Check(&why));
+  EXPECT_NE(why.find("not causal"), std::string::npos) << why;
+  o = OnlineRecognizerOptions();
+  o.search.placement = matching::TrajectoryPlacement::kCentred;
+  EXPECT_FALSE(o.Check());
+  EXPECT_THROW(OnlineRecognizer(fx.reference, fx.ref_labels, fx.names, o),
+               std::invalid_argument);
+  o = OnlineRecognizerOptions();
+  o.hysteresis_frames = 0;
+  why.clear();
+  EXPECT_FALSE(o.Check(&why));
+  EXPECT_NE(why.find("hysteresis_frames"), std::string::npos) << why;
+
+  OnlineRecognizer r(fx.reference, fx.ref_labels, fx.names);
+  EXPECT_THROW(r.Push(Eigen::RowVectorXf::Zero(kDim + 1)),
+               std::invalid_argument);
+  Eigen::RowVectorXf bad = Eigen::RowVectorXf::Zero(kDim);
+  bad[3] = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_THROW(r.Push(bad), std::invalid_argument);
+  EXPECT_EQ(r.frames(), 0);
+
+  io::RunLabels outside = fx.ref_labels;
+  outside.segments.back().end = 1000;
+  EXPECT_THROW(OnlineRecognizer(fx.reference, outside, fx.names),
+               std::invalid_argument);
+  EXPECT_THROW(OnlineRecognizer(fx.reference, fx.ref_labels, {"A", "B"}),
+               std::invalid_argument);
+  // Without an action list the actions come from the labels.
+  OnlineRecognizer implicit(fx.reference, fx.ref_labels, {});
+  EXPECT_EQ(implicit.actions(), fx.names);
+  EXPECT_EQ(OnlineMethodFromString("tpdf"), OnlineMethod::kTpdf);
+  EXPECT_THROW(OnlineMethodFromString("dtw"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace artis::online
