@@ -111,15 +111,13 @@ int RunOnline(int argc, char** argv) {
                    options.min_confidence,
                    "Minimum confidence to announce")
         ->capture_default_str();
-    app.add_option("--next-rule",
-                   next_rule,
-                   "first_pending or reference_successor")
+    app.add_option(
+           "--next-rule", next_rule, "first_pending or reference_successor")
         ->capture_default_str();
     app.add_option("--ds", options.search.ds, "Sequence length (fhdof)")
         ->capture_default_str();
-    app.add_option("--window",
-                   options.pooling.window,
-                   "Rank-pooling window W (tpdf)")
+    app.add_option(
+           "--window", options.pooling.window, "Rank-pooling window W (tpdf)")
         ->capture_default_str();
     app.add_option("--fps", fps, "Observation fps (0: the source's)");
     app.add_option("--threads", options.num_threads, "Threads per frame")
@@ -133,10 +131,12 @@ int RunOnline(int argc, char** argv) {
     options.next_action_rule = online::NextActionRuleFromString(next_rule);
     std::vector<std::string> actions;
     if (!actions_path.empty()) actions = io::ReadActionList(actions_path);
-    const io::RunLabels ref_labels = io::ReadRunLabels(ref_labels_path, actions);
+    const io::RunLabels ref_labels =
+        io::ReadRunLabels(ref_labels_path, actions);
 
     auto source = io::VideoSource::Open(source_spec);
-    options.fps = fps > 0.0 ? fps : (source->fps() > 0.0 ? source->fps() : 30.0);
+    options.fps =
+        fps > 0.0 ? fps : (source->fps() > 0.0 ? source->fps() : 30.0);
     auto recognizer = online::OnlineRecognizer::FromReference(
         reference, ref_labels, actions, options);
 

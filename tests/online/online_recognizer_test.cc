@@ -244,6 +244,36 @@ TEST(OnlineRecognizer, MatchesOfflineCausalPipeline) {
   EXPECT_EQ(same, compared);
 }
 
+TEST(OnlineRecognizer, HalfFloatReferenceAgrees) {
+  Fixture fx;
+  RunSpec spec;
+  spec.order = {0, 1, 2, 3, 4};
+  spec.lengths = {72, 110, 63, 99, 88};
+  spec.noise = 0.3f;
+  spec.seed = 21;
+  io::RunLabels obs_labels;
+  const Descriptors obs = MakeRun(fx.models, spec, &obs_labels);
+  OnlineRecognizerOptions o;
+  OnlineRecognizer exact(fx.reference, fx.ref_labels, fx.names, o);
+  o.reference_precision = ReferencePrecision::kFloat16;
+  o.num_threads = 2;  // also the threaded row split
+  OnlineRecognizer half(fx.reference, fx.ref_labels, fx.names, o);
+  int same = 0, close = 0;
+  for (Eigen::Index t = 0; t < obs.rows(); ++t) {
+    const Estimate a = exact.Push(obs.row(t));
+    const Estimate b = half.Push(obs.row(t));
+    same += a.ref_frame == b.ref_frame;
+    close += std::abs(a.ref_frame - b.ref_frame) <= 1;
+    if (a.ref_frame != kNoMatch && a.ref_frame == b.ref_frame) {
+      EXPECT_NEAR(a.score, b.score, 1e-2 * std::abs(a.score) + 1e-3) << t;
+    }
+  }
+  EXPECT_GE(same, 0.98 * obs.rows());
+  EXPECT_GE(close, 0.995 * obs.rows());
+  o.method = OnlineMethod::kTpdf;
+  EXPECT_FALSE(o.Check());
+}
+
 TEST(OnlineRecognizer, TpdfSelfMatch) {
   Fixture fx;
   OnlineRecognizerOptions o;

@@ -115,6 +115,18 @@ enum class NextActionRule {
 NextActionRule NextActionRuleFromString(const std::string& name);
 std::string NextActionRuleToString(NextActionRule rule);
 
+/// Storage of the reference rows for the per-frame products (fhdof,
+/// seqslam). The per-frame step reads the whole reference (4000 x 2304
+/// floats = 37 MB), so it is bound by memory bandwidth.
+enum class ReferencePrecision {
+  kFloat32,  ///< Exact: the same values as the off-line matcher (default).
+  kFloat16,  ///< IEEE half floats: half the traffic; every reference value
+             ///< is rounded (relative error <= 2^-11). A departure for speed.
+};
+/// "float32" / "float16".
+ReferencePrecision ReferencePrecisionFromString(const std::string& name);
+std::string ReferencePrecisionToString(ReferencePrecision precision);
+
 struct OnlineRecognizerOptions {
   /// Matcher.
   OnlineMethod method = OnlineMethod::kFhdof;
@@ -166,8 +178,12 @@ struct OnlineRecognizerOptions {
   /// Frame rate of the observation, for seconds (0: seconds are NaN).
   double fps = 30.0;
 
-  /// Threads of the per-frame difference column (OpenMP; 0 = default).
+  /// Threads of the per-frame reference products (OpenMP; 0 = OpenMP's
+  /// default). 1 by default: the product is bound by memory bandwidth, and a
+  /// robot's other processes need the cores.
   int num_threads = 1;
+  /// Storage of the reference for the per-frame products (fhdof, seqslam).
+  ReferencePrecision reference_precision = ReferencePrecision::kFloat32;
 
   bool Check(std::string* why = nullptr) const;
 

@@ -10,6 +10,7 @@
 #include "artis/io/feature_file.h"
 #include "artis/io/video_source.h"
 #include "artis/util/check.h"
+#include "dot_kernels.h"
 
 namespace artis::online {
 namespace {
@@ -88,6 +89,17 @@ std::string NextActionRuleToString(NextActionRule rule) {
                                                : "reference_successor";
 }
 
+ReferencePrecision ReferencePrecisionFromString(const std::string& name) {
+  if (name == "float32") return ReferencePrecision::kFloat32;
+  if (name == "float16") return ReferencePrecision::kFloat16;
+  throw std::invalid_argument("unknown reference precision \"" + name +
+                              "\" (valid: float32, float16)");
+}
+
+std::string ReferencePrecisionToString(ReferencePrecision precision) {
+  return precision == ReferencePrecision::kFloat32 ? "float32" : "float16";
+}
+
 similarity::DifferenceMatrixOptions
 OnlineRecognizerOptions::DefaultDifference() {
   similarity::DifferenceMatrixOptions o;
@@ -150,6 +162,11 @@ bool OnlineRecognizerOptions::Check(std::string* why) const {
     }
     ARTIS_CHECK_OPTION_EQ(pooling.stride, 1);
   }
+  ARTIS_CHECK_OPTION(
+      reference_precision == ReferencePrecision::kFloat32 ||
+          method != OnlineMethod::kTpdf,
+      ReferencePrecisionToString(reference_precision),
+      "(reference_precision) is for the difference matchers only");
   ARTIS_CHECK_OPTION_GE(hysteresis_frames, 1);
   ARTIS_CHECK_OPTION_GE(min_confidence, 0.0);
   ARTIS_CHECK_OPTION_LE(min_confidence, 1.0);
@@ -219,7 +236,12 @@ struct OnlineRecognizer::Impl {
   int speed_count = 0;
   double speed = 1.0;
 
+  // Half-float copy of `rows` (reference_precision = kFloat16).
+  std::vector<uint16_t> rows_half;
+
   int m() const { return static_cast<int>(rows.rows()); }
+  // y = rows * x (m values), on options.num_threads threads.
+  void RowProducts(const Eigen::Ref<const Eigen::RowVectorXf>& x, float* y);
 
   void Init(const Descriptors& reference,
             const io::RunLabels& ref_labels,
@@ -304,6 +326,13 @@ void OnlineRecognizer::Impl::Init(const Descriptors& reference,
   } else {
     rows = reference;
     row_offset = 0;
+    if (options.reference_precision == ReferencePrecision::kFloat16) {
+      // Store half floats; the float copy holds the same rounded values, so
+      // that the norms (and SAD) agree with the products.
+      rows_half.resize(static_cast<size_t>(rows.size()));
+      internal::FloatToHalf(rows.data(), rows.size(), rows_half.data());
+      internal::HalfToFloat(rows_half.data(), rows.size(), rows.data());
+    }
     const bool fhdof = options.method == OnlineMethod::kFhdof;
     diff_options = fhdof ? options.difference : options.seqslam.difference;
     enh_options = fhdof ? options.enhancement : options.seqslam.enhancement;
@@ -369,6 +398,34 @@ void OnlineRecognizer::Impl::ResetState() {
   if (extractor) extractor->Reset();
 }
 
+void OnlineRecognizer::Impl::RowProducts(
+    const Eigen::Ref<const Eigen::RowVectorXf>& x, float* y) {
+  const int M = m();
+  const int D = static_cast<int>(rows.cols());
+  const Eigen::RowVectorXf xc = x;  // contiguous
+  const bool half = !rows_half.empty();
+  auto run = [&](int r0, int r1) {
+    if (half) {
+      internal::DotRowsF16(rows_half.data(), D, xc.data(), r0, r1, y);
+    } else {
+      internal::DotRowsF32(rows.data(), D, xc.data(), r0, r1, y);
+    }
+  };
+  const int threads =
+      options.num_threads > 0 ? options.num_threads : omp_get_max_threads();
+  if (threads <= 1 || M < 256) {
+    run(0, M);
+    return;
+  }
+  const int block = (M + threads - 1) / threads;
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (int b = 0; b < threads; ++b) {
+    const int r0 = b * block;
+    const int r1 = std::min(M, r0 + block);
+    if (r0 < r1) run(r0, r1);
+  }
+}
+
 Match OnlineRecognizer::Impl::MatchDifference(
     const Eigen::Ref<const Eigen::RowVectorXf>& x, float* confidence) {
   const int M = m();
@@ -385,23 +442,7 @@ Match OnlineRecognizer::Impl::MatchDifference(
   if (diff_options.metric == similarity::DifferenceMetric::kSsd) {
     const float on = static_cast<float>(x.cast<double>().squaredNorm() / z);
     const float alpha = static_cast<float>(-2.0 / z);
-    const int threads =
-        options.num_threads > 0 ? options.num_threads : omp_get_max_threads();
-    if (threads <= 1 || M < 256) {
-      column.noalias() = rows * x.transpose();
-    } else {
-      // Row blocks of the GEMV on `threads` threads (Eigen's GEMV is serial).
-      const int block = (M + threads - 1) / threads;
-#pragma omp parallel for schedule(static) num_threads(threads)
-      for (int b = 0; b < threads; ++b) {
-        const int r0 = b * block;
-        const int r1 = std::min(M, r0 + block);
-        if (r0 < r1) {
-          column.segment(r0, r1 - r0).noalias() =
-              rows.middleRows(r0, r1 - r0) * x.transpose();
-        }
-      }
-    }
+    RowProducts(x, column.data());
     column = (alpha * column.array() + row_norms.array() + on).max(0.0f);
   } else {
     const float scale = static_cast<float>(1.0 / z);
@@ -508,7 +549,7 @@ Match OnlineRecognizer::Impl::MatchTpdf(
                         << rows.cols());
   const float n = pooled.norm();
   if (n > 0.0f && options.similarity.normalize) pooled /= n;
-  sim.noalias() = rows * pooled;
+  RowProducts(pooled.transpose(), sim.data());
   // Causal threshold.
   const auto& so = options.similarity;
   auto threshold = [&](const RunningStats& s) {

@@ -1,0 +1,172 @@
+#include "dot_kernels.h"
+
+#include <immintrin.h>
+
+#include <Eigen/Core>
+#include <cmath>
+#include <cstring>
+
+namespace artis::online::internal {
+namespace {
+
+// Portable IEEE binary16 conversions (round to nearest even).
+uint16_t ToHalf(float f) {
+  uint32_t x;
+  std::memcpy(&x, &f, 4);
+  const uint32_t sign = (x >> 16) & 0x8000u;
+  const uint32_t absx = x & 0x7fffffffu;
+  if (absx >= 0x7f800000u) {  // inf / nan
+    return static_cast<uint16_t>(sign | 0x7c00u |
+                                 (absx > 0x7f800000u ? 0x200u : 0u));
+  }
+  if (absx >= 0x477ff000u)
+    return static_cast<uint16_t>(sign | 0x7c00u);  // overflow
+  if (absx < 0x38800000u) {                        // subnormal or zero in half
+    if (absx < 0x33000000u) return static_cast<uint16_t>(sign);
+    const uint32_t mant = (absx & 0x007fffffu) | 0x00800000u;
+    const int shift = 126 - static_cast<int>(absx >> 23);  // 14..24
+    const uint32_t half = mant >> (shift);
+    const uint32_t rem = mant & ((1u << shift) - 1u);
+    const uint32_t mid = 1u << (shift - 1);
+    uint32_t h = half;
+    if (rem > mid || (rem == mid && (half & 1u))) ++h;
+    return static_cast<uint16_t>(sign | h);
+  }
+  uint32_t h = ((absx - 0x38000000u) >> 13);
+  const uint32_t rem = absx & 0x1fffu;
+  if (rem > 0x1000u || (rem == 0x1000u && (h & 1u))) ++h;
+  return static_cast<uint16_t>(sign | h);
+}
+
+float FromHalf(uint16_t h) {
+  const uint32_t sign = (h & 0x8000u) << 16;
+  const uint32_t exp = (h >> 10) & 0x1fu;
+  const uint32_t mant = h & 0x3ffu;
+  float out;
+  if (exp == 0) {
+    out = std::ldexp(static_cast<float>(mant), -24);
+    if (sign) out = -out;
+    return out;
+  }
+  uint32_t x;
+  if (exp == 31) {
+    x = sign | 0x7f800000u | (mant << 13);
+  } else {
+    x = sign | ((exp + 112u) << 23) | (mant << 13);
+  }
+  std::memcpy(&out, &x, 4);
+  return out;
+}
+
+__attribute__((target("avx2,fma"))) float HSum(__m256 v) {
+  const __m128 lo = _mm256_castps256_ps128(v);
+  const __m128 hi = _mm256_extractf128_ps(v, 1);
+  __m128 s = _mm_add_ps(lo, hi);
+  s = _mm_hadd_ps(s, s);
+  s = _mm_hadd_ps(s, s);
+  return _mm_cvtss_f32(s);
+}
+
+__attribute__((target("avx2,fma"))) void DotRowsF32Simd(
+    const float* R, int d, const float* x, int r0, int r1, float* y) {
+  const int d8 = d / 8 * 8;
+  for (int i = r0; i < r1; ++i) {
+    const float* row = R + static_cast<int64_t>(i) * d;
+    __m256 a0 = _mm256_setzero_ps(), a1 = _mm256_setzero_ps();
+    int k = 0;
+    for (; k + 16 <= d8; k += 16) {
+      a0 =
+          _mm256_fmadd_ps(_mm256_loadu_ps(row + k), _mm256_loadu_ps(x + k), a0);
+      a1 = _mm256_fmadd_ps(
+          _mm256_loadu_ps(row + k + 8), _mm256_loadu_ps(x + k + 8), a1);
+    }
+    for (; k < d8; k += 8)
+      a0 =
+          _mm256_fmadd_ps(_mm256_loadu_ps(row + k), _mm256_loadu_ps(x + k), a0);
+    float s = HSum(_mm256_add_ps(a0, a1));
+    for (; k < d; ++k) s += row[k] * x[k];
+    y[i] = s;
+  }
+}
+
+__attribute__((target("avx2,fma,f16c"))) void DotRowsF16Simd(
+    const uint16_t* R, int d, const float* x, int r0, int r1, float* y) {
+  const int d8 = d / 8 * 8;
+  for (int i = r0; i < r1; ++i) {
+    const uint16_t* row = R + static_cast<int64_t>(i) * d;
+    __m256 a0 = _mm256_setzero_ps(), a1 = _mm256_setzero_ps();
+    int k = 0;
+    for (; k + 16 <= d8; k += 16) {
+      const __m256 r0v = _mm256_cvtph_ps(
+          _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + k)));
+      const __m256 r1v = _mm256_cvtph_ps(
+          _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + k + 8)));
+      a0 = _mm256_fmadd_ps(r0v, _mm256_loadu_ps(x + k), a0);
+      a1 = _mm256_fmadd_ps(r1v, _mm256_loadu_ps(x + k + 8), a1);
+    }
+    for (; k < d8; k += 8) {
+      const __m256 rv = _mm256_cvtph_ps(
+          _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + k)));
+      a0 = _mm256_fmadd_ps(rv, _mm256_loadu_ps(x + k), a0);
+    }
+    float s = HSum(_mm256_add_ps(a0, a1));
+    for (; k < d; ++k) s += FromHalf(row[k]) * x[k];
+    y[i] = s;
+  }
+}
+
+}  // namespace
+
+bool HaveSimdKernels() {
+  static const bool have = __builtin_cpu_supports("avx2") &&
+                           __builtin_cpu_supports("fma") &&
+                           __builtin_cpu_supports("f16c");
+  return have;
+}
+
+void DotRowsF32(const float* R,
+                int d,
+                const float* x,
+                int row_begin,
+                int row_end,
+                float* y) {
+  if (HaveSimdKernels()) {
+    DotRowsF32Simd(R, d, x, row_begin, row_end, y);
+    return;
+  }
+  using Rows =
+      Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const Eigen::Map<const Rows> rows(
+      R + static_cast<int64_t>(row_begin) * d, row_end - row_begin, d);
+  const Eigen::Map<const Eigen::VectorXf> v(x, d);
+  Eigen::Map<Eigen::VectorXf>(y + row_begin, row_end - row_begin).noalias() =
+      rows * v;
+}
+
+void DotRowsF16(const uint16_t* R,
+                int d,
+                const float* x,
+                int row_begin,
+                int row_end,
+                float* y) {
+  if (HaveSimdKernels()) {
+    DotRowsF16Simd(R, d, x, row_begin, row_end, y);
+    return;
+  }
+  for (int i = row_begin; i < row_end; ++i) {
+    const uint16_t* row = R + static_cast<int64_t>(i) * d;
+    float s = 0.0f;
+    for (int k = 0; k < d; ++k) s += FromHalf(row[k]) * x[k];
+    y[i] = s;
+  }
+}
+
+void FloatToHalf(const float* in, int64_t n, uint16_t* out) {
+  for (int64_t i = 0; i < n; ++i) out[i] = ToHalf(in[i]);
+}
+
+void HalfToFloat(const uint16_t* in, int64_t n, float* out) {
+  for (int64_t i = 0; i < n; ++i) out[i] = FromHalf(in[i]);
+}
+
+}  // namespace artis::online::internal

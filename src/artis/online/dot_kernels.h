@@ -1,0 +1,36 @@
+#pragma once
+
+// Private: the per-frame "reference rows · observation" products of the
+// on-line matcher, y_i = R_i · x for all rows i of a row-major reference, in
+// float32 or with the reference stored as IEEE half floats (halving the
+// memory traffic that bounds this step). AVX2/FMA/F16C kernels are compiled
+// with target attributes and chosen at run time; without those instructions a
+// portable loop (float32: Eigen) is used.
+
+#include <cstdint>
+
+namespace artis::online::internal {
+
+/// True when the AVX2 + FMA + F16C kernels run on this CPU.
+bool HaveSimdKernels();
+
+/// y[i] = sum_k R[i * d + k] * x[k], rows [row_begin, row_end).
+void DotRowsF32(const float* R,
+                int d,
+                const float* x,
+                int row_begin,
+                int row_end,
+                float* y);
+/// The same with R stored as half floats (binary16 bit patterns).
+void DotRowsF16(const uint16_t* R,
+                int d,
+                const float* x,
+                int row_begin,
+                int row_end,
+                float* y);
+
+/// Converts n floats to half floats (round to nearest even) and back.
+void FloatToHalf(const float* in, int64_t n, uint16_t* out);
+void HalfToFloat(const uint16_t* in, int64_t n, float* out);
+
+}  // namespace artis::online::internal
