@@ -96,23 +96,37 @@ int RunFeatures(int argc, char** argv) {
                    "ORB/GFTT keypoint limit")
         ->capture_default_str()
         ->group("FHDOF detector");
-    app.add_option("--grid-cols", f.grid_cols, "Grid columns (paper: 64)")
-        ->capture_default_str()
-        ->group("FHDOF grid");
-    app.add_option("--grid-rows", f.grid_rows, "Grid rows (paper: 36)")
-        ->capture_default_str()
-        ->group("FHDOF grid");
     app.add_option(
-           "--detection-width",
-           f.detection_width,
-           "Detection working width (960 = 64 patches of 15 px); 0 = native")
+           "--grid-cols", f.histogram.grid_cols, "Grid columns (paper: 64)")
         ->capture_default_str()
-        ->group("FHDOF grid");
-    app.add_option("--detection-height",
-                   f.detection_height,
-                   "Detection working height; 0 = follow the aspect ratio")
+        ->group("FHDOF histogram");
+    app.add_option(
+           "--grid-rows", f.histogram.grid_rows, "Grid rows (paper: 36)")
         ->capture_default_str()
-        ->group("FHDOF grid");
+        ->group("FHDOF histogram");
+    app.add_option(
+           "--working-width",
+           f.histogram.working_width,
+           "Detection working width (paper reading: 960 = 64 patches of 15 px)")
+        ->capture_default_str()
+        ->group("FHDOF histogram");
+    app.add_option("--working-height",
+                   f.histogram.working_height,
+                   "Detection working height (paper reading: 540 = 36 x 15 px)")
+        ->capture_default_str()
+        ->group("FHDOF histogram");
+    app.add_option("--patch-size",
+                   f.histogram.patch_size,
+                   "Cell side in working pixels (paper: 15); working size must "
+                   "be grid x "
+                   "patch; 0 = set grid and working size freely")
+        ->capture_default_str()
+        ->group("FHDOF histogram");
+    app.add_option("--normalize-histogram",
+                   f.histogram.normalize,
+                   "Histogram cells sum to 1 (paper: raw counts)")
+        ->capture_default_str()
+        ->group("FHDOF histogram");
     // Flow.
     std::string flow = features::FlowAlgorithmToString(f.flow.algorithm);
     std::string dis_preset = features::DisPresetToString(f.flow.dis_preset);
@@ -206,7 +220,7 @@ int RunFeatures(int argc, char** argv) {
                       ? io::VideoSource::Open(sources[0], source_options)
                       : io::VideoSource::Open(sources, source_options);
     Progress progress("artis_features " + options.method,
-                      source->frame_count(),
+                      std::max(source->frame_count(), 0),
                       !no_progress);
     Descriptors descriptors;
     features::ExtractTimings timings;

@@ -2,6 +2,19 @@
 # ${PROJECT_BINARY_DIR}/bin. Run them briefly; they compete with builds.
 find_package(benchmark REQUIRED)
 
+add_executable(fast_hessian_bench fast_hessian_bench.cc)
+target_link_libraries(fast_hessian_bench PRIVATE benchmark::benchmark artis::artis opencv_imgcodecs)
+target_compile_definitions(fast_hessian_bench PRIVATE ARTIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(fast_hessian_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+artis_set_warnings(fast_hessian_bench)
+
+# FHDOF extraction fps on 1920x1080 video (a bench app printing figures).
+add_executable(fhdof_bench fhdof_bench.cc)
+target_link_libraries(fhdof_bench PRIVATE artis::artis opencv_imgproc opencv_videoio)
+target_compile_definitions(fhdof_bench PRIVATE ARTIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(fhdof_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+artis_set_warnings(fhdof_bench)
+
 add_executable(matching_bench matching_bench.cc)
 target_link_libraries(matching_bench PRIVATE benchmark::benchmark artis::artis OpenMP::OpenMP_CXX)
 set_target_properties(matching_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -9,9 +9,10 @@ import pytest
 import artis
 
 # Small, fast settings for a 160x96 synthetic video: FAST keypoints (any
-# density works), native working sizes, a 16x8 grid of 10x12 px cells.
+# density works), native working sizes, a 16x8 grid of 10x12 px cells
+# (patch_size=0: grid and working size set freely).
 SMALL = dict(detector="fast", fast_threshold=20, grid_cols=16, grid_rows=8,
-             detection_width=0, flow_width=0)
+             working_width=160, working_height=96, patch_size=0, flow_width=0)
 
 
 def _noise(shape, seed):
@@ -158,8 +159,9 @@ def test_malformed_files_are_rejected_naming_the_file(tmp_path):
 
 def test_extract_shared_sample_video(shared):
     path = shared("data/video-samples/box.mp4")
-    x, meta = artis.extract_features(str(path), detector="fast", detection_width=320,
-                                     flow_width=160, end_frame=40)
+    x, meta = artis.extract_features(str(path), detector="fast", working_width=320,
+                                     working_height=180, patch_size=0, flow_width=160,
+                                     end_frame=40)
     assert x.shape == (40, 64 * 36)
     assert np.isfinite(x).all() and x.max() > 0
     assert (meta["frame_width"], meta["frame_height"]) == (640, 480)

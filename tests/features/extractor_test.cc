@@ -45,7 +45,8 @@ ExtractorOptions FastFhdof() {
   ExtractorOptions o;
   ApplyOptionsJson(
       R"({"detector": "fast", "fast_threshold": 20, "grid_cols": 32,
-                       "grid_rows": 18, "detection_width": 0, "flow_width": 0})",
+                       "grid_rows": 18, "working_width": 320, "working_height": 180,
+                       "patch_size": 10, "flow_width": 0})",
       &o);
   return o;
 }
@@ -97,11 +98,12 @@ TEST(Extractor, UnknownMethodListsRegisteredOnes) {
 TEST(Extractor, OptionsJsonRoundTripAndErrors) {
   ExtractorOptions o;
   ApplyOptionsJson(
-      R"({"grid_cols": 16, "grid_rows": 9, "flow": "dis", "dis_preset": "ultrafast",
+      R"({"grid_cols": 16, "grid_rows": 9, "patch_size": 0, "flow": "dis", "dis_preset": "ultrafast",
                        "grid_resize": "area", "first_frame": "copy_second", "poly_sigma": 1.5,
                        "poly_n": 7, "detector": "orb", "max_keypoints": 100})",
       &o);
-  EXPECT_EQ(o.fhdof.grid_cols, 16);
+  EXPECT_EQ(o.fhdof.histogram.grid_cols, 16);
+  EXPECT_EQ(o.fhdof.histogram.patch_size, 0);
   EXPECT_EQ(o.fhdof.flow.algorithm, FlowAlgorithm::kDis);
   EXPECT_EQ(o.fhdof.flow.dis_preset, DisPreset::kUltrafast);
   EXPECT_EQ(o.fhdof.flow.resize, GridResize::kArea);
@@ -253,7 +255,8 @@ TEST(Extractor, TruncatedVideoGivesIoErrorNamingTheFile) {
 TEST(Extractor, DamagedSampleVideo) {
   ARTIS_REQUIRE_SHARED(path, "data/video-samples/Megamind_bugy.avi");
   ExtractorOptions o = FastFhdof();
-  o.fhdof.detection_width = 240;
+  o.fhdof.histogram.working_width = 320;  // Megamind is 720 x 528
+  o.fhdof.histogram.working_height = 180;
   o.fhdof.flow.width = 160;
   auto e = FrameFeatureExtractor::Create(o);
   {

@@ -42,18 +42,20 @@ FhdofOptions TestOptions() {
   FhdofOptions o;
   o.detector.type = DetectorType::kFast;  // deterministic, any density works
   o.detector.fast_threshold = 20;
-  o.grid_cols = 32;  // 10 px cells on 320x180
-  o.grid_rows = 18;
-  o.detection_width = 0;  // native
-  o.flow.width = 0;       // native
+  o.histogram.grid_cols = 32;  // 10 px cells on 320x180
+  o.histogram.grid_rows = 18;
+  o.histogram.working_width = 320;  // native
+  o.histogram.working_height = 180;
+  o.histogram.patch_size = 10;
+  o.flow.width = 0;  // native
   return o;
 }
 
 TEST(Fhdof, OptionsCheck) {
   FhdofOptions o;
   EXPECT_TRUE(o.Check());
-  EXPECT_EQ(o.grid_cols * o.grid_rows, 64 * 36);
-  o.grid_cols = 0;
+  EXPECT_EQ(o.histogram.grid_cols * o.histogram.grid_rows, 64 * 36);
+  o.histogram.grid_cols = 0;
   std::string why;
   EXPECT_FALSE(o.Check(&why));
   EXPECT_NE(why.find("grid_cols"), std::string::npos) << why;
@@ -66,29 +68,19 @@ TEST(Fhdof, OptionsCheck) {
   EXPECT_THROW(FirstFrameRuleFromString("dup"), std::invalid_argument);
 }
 
-TEST(Fhdof, DetectionWorkingSizeReadsThePaper) {
-  FhdofOptions o;  // 960 wide: 64 x 36 patches of 15 x 15 px
-  EXPECT_EQ(DetectionWorkingSize(o, {1920, 1080}), cv::Size(960, 540));
-  EXPECT_EQ(DetectionWorkingSize(o, {1920, 1080}).width / o.grid_cols, 15);
-  EXPECT_EQ(DetectionWorkingSize(o, {1920, 1080}).height / o.grid_rows, 15);
-  o.detection_width = 0;
-  EXPECT_EQ(DetectionWorkingSize(o, {1920, 1080}), cv::Size(1920, 1080));
-}
-
-TEST(Fhdof, CountKeypointsPerCellHandWorked) {
-  // 100 x 50 image, 4 x 2 grid: cells 25 x 25.
-  std::vector<cv::KeyPoint> kps = {
-      cv::KeyPoint(0.0f, 0.0f, 1.0f),     // cell (0, 0)
-      cv::KeyPoint(24.9f, 24.9f, 1.0f),   // cell (0, 0)
-      cv::KeyPoint(25.0f, 0.0f, 1.0f),    // cell (0, 1)
-      cv::KeyPoint(99.9f, 49.9f, 1.0f),   // cell (1, 3)
-      cv::KeyPoint(60.0f, 30.0f, 1.0f),   // cell (1, 2)
-      cv::KeyPoint(100.0f, 10.0f, 1.0f),  // outside: ignored
-      cv::KeyPoint(-1.0f, 10.0f, 1.0f),   // outside: ignored
-  };
-  std::vector<float> h(8, -1.0f);
-  CountKeypointsPerCell(kps, {100, 50}, 4, 2, h.data());
-  EXPECT_EQ(h, (std::vector<float>{2, 1, 0, 0, 0, 0, 1, 1}));
+TEST(Fhdof, DefaultsReadThePaper) {
+  const FhdofOptions o;  // 64 x 36 patches of 15 x 15 px tile 960 x 540
+  EXPECT_EQ(o.histogram.working_width, 960);
+  EXPECT_EQ(o.histogram.working_height, 540);
+  EXPECT_EQ(o.histogram.working_width / o.histogram.grid_cols, 15);
+  EXPECT_EQ(o.detector.type, DetectorType::kSurf);
+  EXPECT_EQ(o.flow.algorithm, FlowAlgorithm::kFarneback);
+  FhdofExtractor e(o);
+  EXPECT_EQ(e.dim(), 64 * 36);
+  FhdofPreparedFrame p;
+  e.Prepare(cv::Mat(1080, 1920, CV_8UC3, cv::Scalar(1, 2, 3)), &p);
+  EXPECT_EQ(p.detection_gray.size(), cv::Size(960, 540));
+  EXPECT_EQ(p.flow_gray.size(), cv::Size(320, 180));
 }
 
 TEST(Fhdof, FirstFrameIsZeroAndStillFramesAreZero) {
@@ -152,9 +144,9 @@ TEST(Fhdof, NonZeroOnlyWhereFeaturesMove) {
     // Background keypoints exist there: FH alone would not be zero.
     std::vector<cv::KeyPoint> kps;
     KeypointDetector::Create(o.detector)->Detect(scene.Frame(103, 60), &kps);
-    std::vector<float> h(fhdof.dim());
-    CountKeypointsPerCell(kps, {320, 180}, 32, 18, h.data());
-    EXPECT_GT(h[2 * 32 + 2], 0.0f);
+    FeatureHistogram h;
+    ComputeFeatureHistogram(kps, {320, 180}, o.histogram, &h);
+    EXPECT_GT(h(2, 2), 0.0f);
     EXPECT_LT(d[2 * 32 + 2], 1e-3f);
   }
 }
@@ -166,7 +158,7 @@ TEST(Fhdof, DescriptorIsTheSchurProduct) {
   auto detector = KeypointDetector::Create(o.detector);
   const MovingSquare scene;
   std::vector<float> d(fhdof.dim());
-  std::vector<float> h(fhdof.dim());
+  FeatureHistogram h;
   cv::Mat magnitude;
   cv::Mat gray;
   for (int k = 0; k < 3; ++k) {
@@ -176,9 +168,9 @@ TEST(Fhdof, DescriptorIsTheSchurProduct) {
     cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY);
     std::vector<cv::KeyPoint> kps;
     detector->Detect(gray, &kps);
-    CountKeypointsPerCell(kps, frame.size(), 32, 18, h.data());
+    ComputeFeatureHistogram(kps, frame.size(), o.histogram, &h);
     for (int i = 0; i < fhdof.dim(); ++i) {
-      ASSERT_FLOAT_EQ(d[i], h[i] * magnitude.ptr<float>()[i])
+      ASSERT_FLOAT_EQ(d[i], h.data()[i] * magnitude.ptr<float>()[i])
           << "frame " << k << " cell " << i;
     }
   }
@@ -187,12 +179,15 @@ TEST(Fhdof, DescriptorIsTheSchurProduct) {
 TEST(Fhdof, GridAndResolutionOptions) {
   const MovingSquare scene;
   FhdofOptions o = TestOptions();
-  o.grid_cols = 16;
-  o.grid_rows = 9;
+  o.histogram.grid_cols = 16;
+  o.histogram.grid_rows = 9;
+  o.histogram.patch_size = 20;
   FhdofExtractor coarse(o);
   EXPECT_EQ(coarse.dim(), 16 * 9);
   o = TestOptions();
-  o.detection_width = 160;  // half resolution for detection and flow
+  o.histogram.working_width = 160;  // half resolution for detection and flow
+  o.histogram.working_height = 90;
+  o.histogram.patch_size = 0;
   o.flow.width = 160;
   FhdofExtractor half(o);
   EXPECT_EQ(half.dim(), 32 * 18);
@@ -208,7 +203,6 @@ TEST(Fhdof, GridAndResolutionOptions) {
     EXPECT_GT(*std::max_element(d.begin(), d.end()), 0.0f);
   }
   // Flow larger than detection: the flow image comes from the frame.
-  o.detection_width = 160;
   o.flow.width = 0;
   FhdofExtractor mixed(o);
   mixed.Prepare(scene.Frame(100, 60), &p);

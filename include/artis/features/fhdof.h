@@ -10,20 +10,20 @@
 // flattened row-major (index = row * grid_cols + col) into grid_rows *
 // grid_cols floats. Features that do not move (zero flow) vanish.
 //
-// Reading of the paper's sizes: frames are 1920x1080, 15x15 px patches and a
-// 64x36 matrix; 64x36 patches of 15x15 px tile 960x540, so detection runs at a
-// 960-px-wide working size (`detection_width`; 0 = native, then cells are
-// 30x30 px of a 1920x1080 frame). Cells are always the frame divided into
-// grid_cols x grid_rows equal parts, whatever the working size.
+// Reading of the paper's sizes (see feature_histogram.h): frames are
+// 1920x1080, 15x15 px patches and a 64x36 matrix; 64x36 patches of 15x15 px
+// tile 960x540, so detection runs at the histogram's working size 960x540
+// (`histogram.working_width/height`; frames of any size are resized to it).
+// Cells are always the frame divided into grid_cols x grid_rows equal parts.
 //
 // First-frame rule: frame 0 has no predecessor, so its flow and descriptor are
 // zero (`first_frame = kZero`, default). `kCopySecond` instead repeats frame
 // 1's descriptor for frame 0 in batch extraction (FrameFeatureExtractor::
 // Finalize); the streaming Push() always emits zeros for frame 0.
 //
-// Departures from the paper (all options): detection working size (see above),
-// the detector type (the paper: SURF; any density works, as the paper says),
-// and the flow's working size, algorithm and grid resampling (dense_flow.h).
+// Departures from the paper (all options): the detector type (the paper: SURF;
+// any density works, as the paper says), and the flow's working size, algorithm
+// and grid resampling (dense_flow.h).
 
 #include <memory>
 #include <opencv2/core.hpp>
@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "artis/features/dense_flow.h"
+#include "artis/features/feature_histogram.h"
 #include "artis/features/keypoint_detector.h"
 
 namespace artis::features {
@@ -48,16 +49,9 @@ struct FhdofOptions {
   /// Keypoint detector giving the feature density (paper: SURF, OpenCV's
   /// default hessian threshold 100, 4 octaves, 3 layers).
   KeypointDetectorOptions detector;
-  /// Grid columns of the feature histogram and of the descriptor (paper: 64).
-  int grid_cols = 64;
-  /// Grid rows (paper: 36).
-  int grid_rows = 36;
-  /// Working width for detection in pixels (paper reading: 960 = 64 patches
-  /// of 15 px); 0 = native width.
-  int detection_width = 960;
-  /// Working height for detection; 0 = follow the aspect ratio (540 for 16:9)
-  /// or the native height when detection_width is 0 too.
-  int detection_height = 0;
+  /// Feature histogram: grid (paper: 64 x 36), detection working size
+  /// (paper reading: 960 x 540) and patch size (15; 0 = grid set freely).
+  FeatureHistogramOptions histogram;
   /// Dense flow (algorithm, working size, Farnebäck parameters, resampling).
   DenseFlowOptions flow;
   /// What frame 0 gets (see the header comment).
@@ -68,20 +62,6 @@ struct FhdofOptions {
 
   bool Check(std::string* why = nullptr) const;
 };
-
-/// The working size of detection for an input of `input_size`.
-cv::Size DetectionWorkingSize(const FhdofOptions& options,
-                              const cv::Size& input_size);
-
-/// Counts keypoints per cell: cell (r, c) covers x in [c, c+1) * width /
-/// grid_cols and y likewise; keypoints outside the image are ignored. `out`
-/// gets grid_rows * grid_cols floats, row-major.
-/// TODO(fhdof): switch to features/feature_histogram.h once on main.
-void CountKeypointsPerCell(const std::vector<cv::KeyPoint>& keypoints,
-                           const cv::Size& image_size,
-                           int grid_cols,
-                           int grid_rows,
-                           float* out);
 
 /// The intermediate images of one frame (what Prepare() makes from a decoded
 /// frame; reused between frames).
@@ -101,7 +81,9 @@ class FhdofExtractor {
   FhdofExtractor& operator=(const FhdofExtractor&) = delete;
 
   /// grid_rows * grid_cols.
-  int dim() const { return options_.grid_rows * options_.grid_cols; }
+  int dim() const {
+    return options_.histogram.grid_rows * options_.histogram.grid_cols;
+  }
 
   /// Converts a decoded frame (8-bit, 1/3/4 channels) to the working images.
   /// Const and thread-safe: a decode thread may run it.
@@ -126,7 +108,7 @@ class FhdofExtractor {
   std::unique_ptr<KeypointDetector> detector_;
   DenseFlow flow_;
   std::vector<cv::KeyPoint> keypoints_;
-  std::vector<float> histogram_;
+  cv::Mat histogram_;
   cv::Mat magnitude_;
   FhdofPreparedFrame push_prepared_;
   double last_detection_ms_ = 0.0;

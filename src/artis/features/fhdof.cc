@@ -34,56 +34,9 @@ std::string FirstFrameRuleToString(FirstFrameRule rule) {
 
 bool FhdofOptions::Check(std::string* why) const {
   if (!detector.Check(why)) return false;
-  ARTIS_CHECK_OPTION_GT(grid_cols, 0);
-  ARTIS_CHECK_OPTION_GT(grid_rows, 0);
-  ARTIS_CHECK_OPTION_GE(detection_width, 0);
-  ARTIS_CHECK_OPTION_GE(detection_height, 0);
+  if (!histogram.Check(why)) return false;
   if (!flow.Check(why)) return false;
   return true;
-}
-
-cv::Size DetectionWorkingSize(const FhdofOptions& options,
-                              const cv::Size& input_size) {
-  ARTIS_THROW_CHECK(input_size.width > 0 && input_size.height > 0,
-                    "FHDOF: empty input size " << input_size);
-  int w = options.detection_width;
-  int h = options.detection_height;
-  if (w == 0 && h == 0) return input_size;
-  if (w == 0)
-    w = std::max(
-        1,
-        static_cast<int>(std::lround(static_cast<double>(h) * input_size.width /
-                                     input_size.height)));
-  if (h == 0)
-    h = std::max(
-        1,
-        static_cast<int>(std::lround(static_cast<double>(w) *
-                                     input_size.height / input_size.width)));
-  return {w, h};
-}
-
-void CountKeypointsPerCell(const std::vector<cv::KeyPoint>& keypoints,
-                           const cv::Size& image_size,
-                           int grid_cols,
-                           int grid_rows,
-                           float* out) {
-  ARTIS_THROW_CHECK(
-      grid_cols > 0 && grid_rows > 0,
-      "CountKeypointsPerCell: grid " << grid_cols << "x" << grid_rows);
-  ARTIS_THROW_CHECK(image_size.width > 0 && image_size.height > 0,
-                    "CountKeypointsPerCell: empty image size " << image_size);
-  std::fill(out, out + static_cast<size_t>(grid_cols) * grid_rows, 0.0f);
-  const double sx = static_cast<double>(grid_cols) / image_size.width;
-  const double sy = static_cast<double>(grid_rows) / image_size.height;
-  for (const cv::KeyPoint& kp : keypoints) {
-    if (!(kp.pt.x >= 0.0f && kp.pt.y >= 0.0f && kp.pt.x < image_size.width &&
-          kp.pt.y < image_size.height)) {
-      continue;
-    }
-    const int c = std::min(grid_cols - 1, static_cast<int>(kp.pt.x * sx));
-    const int r = std::min(grid_rows - 1, static_cast<int>(kp.pt.y * sy));
-    out[static_cast<size_t>(r) * grid_cols + c] += 1.0f;
-  }
 }
 
 // A persistent thread that runs one job at a time for PushPrepared().
@@ -148,7 +101,6 @@ FhdofExtractor::FhdofExtractor(const FhdofOptions& options)
     : options_(options),
       flow_((ThrowIfInvalid(options, "FhdofOptions"), options.flow)) {
   detector_ = KeypointDetector::Create(options_.detector);
-  histogram_.resize(static_cast<size_t>(dim()));
   if (options_.parallel_stages) worker_ = std::make_unique<Worker>();
 }
 
@@ -163,7 +115,8 @@ void FhdofExtractor::Prepare(const cv::Mat& frame,
   ARTIS_THROW_CHECK(
       frame.channels() == 1 || frame.channels() == 3 || frame.channels() == 4,
       "FHDOF: frame must have 1, 3 or 4 channels, got " << frame.channels());
-  const cv::Size det_size = DetectionWorkingSize(options_, frame.size());
+  const cv::Size det_size(options_.histogram.working_width,
+                          options_.histogram.working_height);
   const cv::Size flow_size = flow_.WorkingSize(frame.size());
   prepared->input_width = frame.cols;
   // Detection image: downscale (area averaging) first, then convert to gray
@@ -206,7 +159,9 @@ bool FhdofExtractor::PushPrepared(const FhdofPreparedFrame& prepared,
   ARTIS_THROW_CHECK(
       !prepared.detection_gray.empty() && !prepared.flow_gray.empty(),
       "FHDOF: prepared frame is empty (use Prepare())");
-  const cv::Size grid(options_.grid_cols, options_.grid_rows);
+  const int cols = options_.histogram.grid_cols;
+  const int rows = options_.histogram.grid_rows;
+  const cv::Size grid(cols, rows);
   bool has_flow = false;
   auto run_flow = [&] {
     const auto t0 = std::chrono::steady_clock::now();
@@ -217,11 +172,10 @@ bool FhdofExtractor::PushPrepared(const FhdofPreparedFrame& prepared,
   auto run_detection = [&] {
     const auto t0 = std::chrono::steady_clock::now();
     detector_->Detect(prepared.detection_gray, &keypoints_);
-    CountKeypointsPerCell(keypoints_,
-                          prepared.detection_gray.size(),
-                          options_.grid_cols,
-                          options_.grid_rows,
-                          histogram_.data());
+    ComputeFeatureHistogram(keypoints_,
+                            prepared.detection_gray.size(),
+                            options_.histogram,
+                            &histogram_);
     last_detection_ms_ = MsSince(t0);
   };
   if (worker_) {
@@ -243,12 +197,11 @@ bool FhdofExtractor::PushPrepared(const FhdofPreparedFrame& prepared,
     std::fill(out, out + dim(), 0.0f);
     return false;
   }
-  for (int r = 0; r < options_.grid_rows; ++r) {
+  for (int r = 0; r < rows; ++r) {
     const float* m = magnitude_.ptr<float>(r);
-    const float* h =
-        histogram_.data() + static_cast<size_t>(r) * options_.grid_cols;
-    float* o = out + static_cast<size_t>(r) * options_.grid_cols;
-    for (int c = 0; c < options_.grid_cols; ++c) o[c] = h[c] * m[c];
+    const float* h = histogram_.ptr<float>(r);
+    float* o = out + static_cast<size_t>(r) * cols;
+    for (int c = 0; c < cols; ++c) o[c] = h[c] * m[c];
   }
   return true;
 }
