@@ -21,13 +21,16 @@
 // Gauss-Newton step is the generalised Newton step of liblinear's primal
 // solver), and the residuals w_i for the regulariser. By the representer
 // theorem the minimiser lies in the span of the T rows v_t, so with
-// solve_in_span = true (default) we factor V^T = Q R (thin Householder QR,
-// O(D T^2)) and solve the *identical* problem in the T coordinates
-// beta = Q^T w, whose features are the columns of R (||w|| = ||beta|| and
-// w^T v_t = beta^T R_t); then u = Q beta. This is exact, not an
-// approximation, and makes a D = 2048, T = 30 solve cost a T-dimensional
-// Ceres problem. solve_in_span = false gives Ceres the D-dimensional problem
-// (DENSE_NORMAL_CHOLESKY; for checks and small D).
+// solve_in_span = true (default) we decompose V V^T = U diag(lambda) U^T
+// (T x T SYRK + eigen-decomposition, O(D T^2)) and solve the *identical*
+// problem in the coordinates beta of w in the orthonormal basis
+// q_k = V^T u_k / sqrt(lambda_k) of span(V): the features are the rows of
+// F = U diag(sqrt(lambda)) (||w|| = ||beta||, V w = F beta); then
+// u = V^T U diag(1/sqrt(lambda)) beta. Directions with lambda_k below
+// 1e-14 lambda_max are dropped. This is exact, not an approximation, and
+// makes a D = 2048, T = 30 solve a 30-unknown Ceres problem (about 1000x
+// faster). solve_in_span = false gives Ceres the D-dimensional problem
+// (ceres::Solve with DENSE_NORMAL_CHOLESKY; for checks and small D).
 //
 // Approximate rank pooling (solver = kApproximate, Bilen et al.'s
 // vl_nnarpooltemporal): d = sum_t alpha_t x_t over the raw frames with
@@ -40,8 +43,9 @@
 // (0-based) pools the W frames [i, i + W); the paper gives n - W of them, so
 // the last possible window [n - W, n) is dropped unless
 // include_last_window = true (n - W + 1 windows). The paper gives no value
-// of W; we choose W = 30 frames (1 s at 30 fps, the frame rate of the
-// assembly and gesture videos).
+// of W; we choose W = 30 frames (1 s at 30 fps, the gesture clips' rate; the
+// paper does not state its videos' rate). On the gesture tasks W = 30 beat
+// 10 and 15 (docs/TPDF.md).
 
 #include <string>
 
@@ -69,6 +73,12 @@ enum class ApproximateRankPoolingInput {
   kPreprocessed,  ///< beta_t = 2t-T-1 weights on the rows v_t (steps 1-3)
 };
 
+/// Which Ceres entry point solves the (small, dense) SVR.
+enum class CeresInterface {
+  kTinySolver,  ///< ceres::TinySolver: dense LM without the Problem machinery
+  kSolve,       ///< ceres::Problem + ceres::Solve (LM, DENSE_QR)
+};
+
 struct RankPoolingOptions {
   /// SVR cost C (VideoDarwin's CVAL = 1; Fernando's dynamic-image code uses
   /// 10).
@@ -88,6 +98,10 @@ struct RankPoolingOptions {
   /// Solve in the span of the preprocessed rows (exact; see the header
   /// comment).
   bool solve_in_span = true;
+  /// Ceres entry point (both Levenberg-Marquardt on the same residuals;
+  /// kTinySolver is used for problems of at most 512 unknowns, i.e. always
+  /// with solve_in_span and W <= 512; larger ones use ceres::Solve).
+  CeresInterface ceres_interface = CeresInterface::kTinySolver;
 
   /// Sliding-window length W in frames (the paper gives no number; 1 s at 30
   /// fps).
@@ -97,10 +111,12 @@ struct RankPoolingOptions {
   /// Also pool the last window [n-W, n), giving n-W+1 windows instead of the
   /// paper's n-W.
   bool include_last_window = false;
-  /// Start each window's solve from the previous window's solution
-  /// (sequential over windows; with false, windows run in parallel with
-  /// OpenMP).
+  /// Start each window's solve from the previous window's solution. Windows
+  /// are split into one contiguous block per thread, warm-started within it
+  /// (results agree with cold solves to the solver tolerance).
   bool warm_start = true;
+  /// OpenMP threads over windows (0: as many as OpenMP offers).
+  int num_threads = 0;
 
   /// Ceres convergence: gradient_tolerance (liblinear uses -e 1e-4 relative;
   /// we solve tighter).
