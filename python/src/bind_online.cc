@@ -51,7 +51,8 @@ io::RunLabels LabelsFromObject(const py::object& labels,
 // ones.
 void ApplyOptions(const py::kwargs& kwargs, OnlineRecognizerOptions* o) {
   static const char* kKeys =
-      "hysteresis_frames, min_confidence, next_action_rule, speed_window, "
+      "hysteresis_frames, min_confidence, next_action_rule, visit_fraction, "
+      "speed_window, "
       "fps, num_threads, reference_precision, ds, vmin, vmax, vstep, "
       "rwindow, max_ratio, enhancement_window, window (rank pooling W), "
       "k, min_chain_length, max_obs_step, max_ref_step, solver";
@@ -64,6 +65,8 @@ void ApplyOptions(const py::kwargs& kwargs, OnlineRecognizerOptions* o) {
     } else if (key == "next_action_rule") {
       o->next_action_rule =
           online::NextActionRuleFromString(value.cast<std::string>());
+    } else if (key == "visit_fraction") {
+      o->visit_fraction = value.cast<double>();
     } else if (key == "speed_window") {
       o->speed_window = value.cast<int>();
     } else if (key == "fps") {

@@ -5,11 +5,13 @@
 #include <atomic>
 #include <thread>
 
+#include "artis/io/video_source.h"
 #include "artis/matching/seqslam_search.h"
 #include "artis/online/anticipation.h"
 #include "artis/similarity/contrast_enhancement.h"
 #include "artis/similarity/difference_matrix.h"
 #include "synthetic_runs.h"
+#include "test_util/test_util.h"
 
 namespace artis::online {
 namespace {
@@ -373,6 +375,47 @@ TEST(OnlineRecognizer, RejectsMisuse) {
   EXPECT_EQ(implicit.actions(), fx.names);
   EXPECT_EQ(OnlineMethodFromString("tpdf"), OnlineMethod::kTpdf);
   EXPECT_THROW(OnlineMethodFromString("dtw"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace artis::online
+
+namespace artis::online {
+namespace {
+
+// End to end on the rendered demo task (data/demo, made by artis::synth):
+// the reference video's own frames, through FromReference() (FHDOF features
+// extracted from the video) and Push(frame).
+TEST(OnlineRecognizer, VideoReferenceAgainstItself) {
+  const std::string dir = artis::test::SourcePath("data/demo/kallax/");
+  const auto actions = io::ReadActionList(dir + "actions.txt");
+  const auto labels = io::ReadRunLabels(dir + "run00.csv", actions);
+  auto r = OnlineRecognizer::FromReference(dir + "run00.mp4", labels, actions);
+  EXPECT_EQ(r->reference_frames(), 346);
+  EXPECT_EQ(r->dim(), 2304);
+  auto source = io::VideoSource::Open(dir + "run00.mp4");
+  cv::Mat frame;
+  constexpr int kFrames = 180;
+  io::RunLabels head;  // the labels of the frames pushed
+  for (auto seg : labels.segments) {
+    if (seg.start >= kFrames) break;
+    seg.end = std::min(seg.end, kFrames - 1);
+    head.segments.push_back(seg);
+  }
+  AnticipationEvaluator eval(head);
+  int exact = 0, t = 0;
+  while (t < kFrames && source->Read(&frame)) {
+    const Estimate e = r->Push(frame);
+    EXPECT_EQ(e.frame, t);
+    if (t >= 12) exact += std::abs(e.ref_frame - t) <= 2;
+    eval.Add(e);
+    ++t;
+  }
+  // Idle stretches (no motion: equal descriptors) leave a few frames
+  // ambiguous.
+  EXPECT_GE(exact, 0.9 * (t - 12));
+  EXPECT_GE(eval.Finish().current_accuracy, 0.8) << eval.Finish().Report();
+  EXPECT_EQ(r->Latest().frame, t - 1);
 }
 
 }  // namespace

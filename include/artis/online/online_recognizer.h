@@ -45,8 +45,10 @@
 //  2. hysteresis: the current segment changes only when a new raw segment
 //     has been seen on `hysteresis_frames` consecutive frames whose confidence
 //     is >= min_confidence (frames below min_confidence do not count);
-//  3. the current segment is marked "visited" (visits accumulate over the
-//     run: one bit per reference segment);
+//  3. the current segment is marked "visited" once it has been current on
+//     visit_fraction × its reference length frames in all (visits accumulate
+//     over the run: one bit per reference segment; a short spurious match
+//     does not make a segment done);
 //  4. next action (NextActionRule::kFirstPending, the default; "different
 //     paths" of the paper): the action of the first reference segment, in
 //     reference order, that is not visited and whose action differs from the
@@ -168,6 +170,9 @@ struct OnlineRecognizerOptions {
   /// Frames below this confidence neither change the current action nor
   /// count for hysteresis; Estimate::announced is false for them.
   double min_confidence = 0.0;
+  /// A segment counts as visited (done) once it has been current on this
+  /// fraction of its reference length (observation frames, in all).
+  double visit_fraction = 0.25;
   /// Next-action rule.
   NextActionRule next_action_rule = NextActionRule::kFirstPending;
   /// Frames over which the observed speed is estimated.

@@ -170,6 +170,8 @@ bool OnlineRecognizerOptions::Check(std::string* why) const {
   ARTIS_CHECK_OPTION_GE(hysteresis_frames, 1);
   ARTIS_CHECK_OPTION_GE(min_confidence, 0.0);
   ARTIS_CHECK_OPTION_LE(min_confidence, 1.0);
+  ARTIS_CHECK_OPTION_GE(visit_fraction, 0.0);
+  ARTIS_CHECK_OPTION_LE(visit_fraction, 1.0);
   ARTIS_CHECK_OPTION_GE(speed_window, 2);
   ARTIS_CHECK_OPTION_GT(min_speed, 0.0);
   ARTIS_CHECK_OPTION_GE(max_speed, min_speed);
@@ -231,6 +233,7 @@ struct OnlineRecognizer::Impl {
   int candidate_count = 0;
   int current = -1;
   std::vector<char> visited;
+  std::vector<int> dwell;  // frames each segment has been current
   int visited_frames = 0;  // frames of visited segments (current included)
   std::vector<int> speed_obs, speed_ref;  // ring of speed_window matches
   int speed_count = 0;
@@ -366,6 +369,7 @@ void OnlineRecognizer::Impl::Init(const Descriptors& reference,
     pre2.assign(M + 1, 0.0);
   }
   visited.assign(labels.segments.size(), 0);
+  dwell.assign(labels.segments.size(), 0);
   speed_obs.assign(options.speed_window, 0);
   speed_ref.assign(options.speed_window, 0);
   ResetState();
@@ -376,6 +380,7 @@ void OnlineRecognizer::Impl::ResetState() {
   raw_segment = candidate = current = -1;
   candidate_count = 0;
   std::fill(visited.begin(), visited.end(), 0);
+  std::fill(dwell.begin(), dwell.end(), 0);
   visited_frames = 0;
   speed_count = 0;
   speed = 1.0;
@@ -627,10 +632,6 @@ void OnlineRecognizer::Impl::Update(const Match& match,
         candidate = -1;
         candidate_count = 0;
         speed_count = 0;  // a new segment: the speed restarts
-        if (!visited[current]) {
-          visited[current] = 1;
-          visited_frames += labels.segments[current].length();
-        }
       }
     } else {
       candidate = -1;
@@ -655,6 +656,16 @@ void OnlineRecognizer::Impl::Update(const Match& match,
       }
     }
   }
+  // A segment is visited once it has been current for visit_fraction of its
+  // reference length (a short spurious match does not make it done).
+  if (current >= 0 && !visited[current]) {
+    ++dwell[current];
+    const int len = labels.segments[current].length();
+    if (dwell[current] >= options.visit_fraction * len) {
+      visited[current] = 1;
+      visited_frames += len;
+    }
+  }
   e->segment = current;
   e->speed = speed;
   if (current >= 0) {
@@ -668,7 +679,8 @@ void OnlineRecognizer::Impl::Update(const Match& match,
         match.ref_frame <= seg.end) {
       pos = match.ref_frame;
     }
-    const int done = visited_frames - seg.length() + (pos - seg.start + 1);
+    const int done = visited_frames - (visited[current] ? seg.length() : 0) +
+                     (pos - seg.start + 1);
     e->progress =
         labelled_total > 0
             ? std::clamp(static_cast<double>(done) / labelled_total, 0.0, 1.0)
@@ -872,7 +884,7 @@ BufferSizes OnlineRecognizer::buffer_sizes() const {
       p.warm_fwd.size() + p.warm_rev.size() + p.frame_descriptor.size());
   b.total_floats += p.col_sum.size() + p.col_sq.size() + p.pre1.size() +
                     p.pre2.size() + p.row_stats.size() * 3 + p.visited.size() +
-                    p.speed_obs.size() + p.speed_ref.size();
+                    p.speed_obs.size() + p.speed_ref.size() + p.dwell.size();
   return b;
 }
 
