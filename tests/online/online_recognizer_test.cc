@@ -311,6 +311,17 @@ TEST(OnlineRecognizer, MemoryIsConstant) {
               method == OnlineMethod::kFhdof ? 11u : 1u);
     EXPECT_EQ(r.Latest().frame, 10099);
   }
+  // TPDF: W frame features and the consistency search's few columns.
+  OnlineRecognizerOptions o;
+  o.method = OnlineMethod::kTpdf;
+  o.pooling.window = 10;
+  o.pooling.solver = deep::RankPoolingSolver::kApproximate;
+  OnlineRecognizer r(fx.reference, fx.ref_labels, fx.names, o);
+  for (int t = 0; t < 100; ++t) r.Push(fx.reference.row(t % 420));
+  const BufferSizes warm = r.buffer_sizes();
+  for (int t = 0; t < 10000; ++t) r.Push(fx.reference.row((t * 7) % 420));
+  EXPECT_EQ(warm.total_floats, r.buffer_sizes().total_floats);
+  EXPECT_EQ(r.buffer_sizes().frame_features, 10u);
 }
 
 TEST(OnlineRecognizer, LatestFromAnotherThread) {
