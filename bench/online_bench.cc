@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <opencv2/imgproc.hpp>
 #include <random>
 #include <vector>
@@ -52,7 +53,17 @@ Descriptors Random(int n, int d, unsigned seed) {
   return x;
 }
 
-void Report(const char* what, const std::vector<double>& ms) {
+// CPU time of the calling thread (ms): stable on a shared machine where wall
+// times include waiting for a core.
+double ThreadCpuMs(clockid_t clock = CLOCK_THREAD_CPUTIME_ID) {
+  timespec ts;
+  clock_gettime(clock, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+void Report(const char* what,
+            const std::vector<double>& ms,
+            const std::vector<double>& cpu) {
   double sum = 0.0;
   for (double v : ms) sum += v;
   std::printf(
@@ -64,6 +75,11 @@ void Report(const char* what, const std::vector<double>& ms) {
       sum / ms.size(),
       ms.size(),
       1000.0 * ms.size() / sum);
+  std::printf(
+      "%-58s   CPU time (e2e: all threads): p50 %8.3f ms  p99 %8.3f ms\n",
+      "",
+      Pct(cpu, 0.50),
+      Pct(cpu, 0.99));
 }
 
 }  // namespace
@@ -96,10 +112,15 @@ int main(int argc, char** argv) {
     o.num_threads = c.threads;
     o.reference_precision = c.precision;
     OnlineRecognizer r(reference, labels, {}, o);
-    std::vector<double> ms;
+    std::vector<double> ms, cpu;
     for (int t = 0; t < frames; ++t) {
+      const double c0 = ThreadCpuMs();
       const auto e = r.Push(observation.row(t));
-      if (t >= 20) ms.push_back(e.latency_ms);
+      const double c1 = ThreadCpuMs();
+      if (t >= 20) {
+        ms.push_back(e.latency_ms);
+        cpu.push_back(c1 - c0);
+      }
     }
     char what[128];
     std::snprintf(
@@ -111,7 +132,7 @@ int main(int argc, char** argv) {
         kDim,
         artis::online::ReferencePrecisionToString(c.precision).c_str(),
         c.threads);
-    Report(what, ms);
+    Report(what, ms, cpu);
   }
   {
     constexpr int kCnn = 1280;
@@ -124,14 +145,19 @@ int main(int argc, char** argv) {
     const double build =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
             .count();
-    std::vector<double> ms;
+    std::vector<double> ms, cpu;
     for (Eigen::Index t = 0; t < obs.rows(); ++t) {
+      const double c0 = ThreadCpuMs();
       const auto e = r.Push(obs.row(t));
-      if (t >= o.pooling.window) ms.push_back(e.latency_ms);
+      const double c1 = ThreadCpuMs();
+      if (t >= o.pooling.window) {
+        ms.push_back(e.latency_ms);
+        cpu.push_back(c1 - c0);
+      }
     }
     std::printf("(tpdf: pooling the 4000-frame reference took %.1f s)\n",
                 build);
-    Report("tpdf matching (W = 30, 1280-d CNN-sized), 1 thread", ms);
+    Report("tpdf matching (W = 30, 1280-d CNN-sized), 1 thread", ms, cpu);
   }
   {
     // End to end: FHDOF extraction on 1920x1080 frames + matching.
@@ -146,7 +172,7 @@ int main(int argc, char** argv) {
     cv::Mat base(1080, 1920, CV_8UC3);
     cv::randu(base, cv::Scalar::all(0), cv::Scalar::all(255));
     cv::GaussianBlur(base, base, cv::Size(0, 0), 3.0);
-    std::vector<double> ms;
+    std::vector<double> ms, cpu;
     cv::Mat frame;
     for (int t = 0; t < e2e_frames; ++t) {
       // A moving texture: a shifted crop of a larger pattern.
@@ -157,8 +183,13 @@ int main(int argc, char** argv) {
                      base.size(),
                      cv::INTER_LINEAR,
                      cv::BORDER_REFLECT);
+      const double c0 = ThreadCpuMs(CLOCK_PROCESS_CPUTIME_ID);
       const auto e = r.Push(frame);
-      if (t >= 2) ms.push_back(e.latency_ms);
+      const double c1 = ThreadCpuMs(CLOCK_PROCESS_CPUTIME_ID);
+      if (t >= 2) {
+        ms.push_back(e.latency_ms);
+        cpu.push_back(c1 - c0);
+      }
     }
     char what[128];
     std::snprintf(what,
@@ -166,7 +197,10 @@ int main(int argc, char** argv) {
                   "end to end FHDOF 1920x1080 (%d-d) + matching (f16) vs %d",
                   dim,
                   kRef);
-    Report(what, ms);
+    Report(what, ms, cpu);
+    std::printf("%-58s   (CPU time of all threads: 2-core bound %.1f fps)\n",
+                "",
+                2000.0 / Pct(cpu, 0.50));
   }
   return 0;
 }
