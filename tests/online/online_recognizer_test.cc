@@ -153,6 +153,32 @@ TEST(OnlineRecognizer, SwappedActionsNextFollowsObservedOrder) {
   }
 }
 
+// The paper's drawer: a pair of steps done twice (A B A B C D E against the
+// reference A B C D E). A revisited step is followed by its reference
+// successor.
+TEST(OnlineRecognizer, RepeatedStepsFollowTheReferenceSuccessor) {
+  Fixture fx;
+  RunSpec spec;
+  spec.order = {0, 1, 0, 1, 2, 3, 4};
+  spec.lengths = {80, 100, 80, 100, 70, 90, 80};
+  spec.noise = 0.2f;
+  spec.seed = 13;
+  io::RunLabels obs_labels;
+  const Descriptors obs = MakeRun(fx.models, spec, &obs_labels);
+  OnlineRecognizer r(fx.reference, fx.ref_labels, fx.names);
+  const auto estimates = RunAll(&r, obs);
+  const AnticipationReport rep = Score(obs_labels, estimates, 20);
+  ASSERT_EQ(rep.num_transitions, 6);
+  EXPECT_TRUE(rep.transitions[0].anticipated) << rep.Report();   // A -> B
+  EXPECT_FALSE(rep.transitions[1].anticipated) << rep.Report();  // B -> A
+  EXPECT_EQ(rep.transitions[1].announced_next, "C");
+  EXPECT_TRUE(rep.transitions[2].anticipated) << rep.Report();  // A -> B
+  EXPECT_TRUE(rep.transitions[3].anticipated) << rep.Report();  // B -> C
+  EXPECT_TRUE(rep.transitions[4].anticipated) << rep.Report();  // C -> D
+  EXPECT_TRUE(rep.transitions[5].anticipated) << rep.Report();  // D -> E
+  EXPECT_GE(rep.current_accuracy, 0.9) << rep.Report();
+}
+
 void ExpectSame(const Estimate& a, const Estimate& b) {
   EXPECT_EQ(a.frame, b.frame);
   EXPECT_EQ(a.ref_frame, b.ref_frame);

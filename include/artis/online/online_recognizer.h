@@ -53,11 +53,16 @@
 //     paths" of the paper): the action of the first reference segment, in
 //     reference order, that is not visited and whose action differs from the
 //     current one — the task needs every part, so an action the person
-//     skipped is still pending and comes next; when nothing is pending, the
-//     action of the reference successor of the current segment; none (-1)
-//     after the last. Example: reference A B C D, person does A C B D: on A
-//     next = B, on C next = B (skipped, pending), on B next = D. A person
-//     following the reference gets the reference successor.
+//     skipped is still pending and comes next; when nothing is pending, or
+//     when the current segment is a revisit (it was done before this stint:
+//     the person repeats a part of the task, and a repeated step tends to be
+//     followed by what followed it in the reference), the action of the
+//     reference successor of the current segment; none (-1) after the last.
+//     Example: reference A B C D, person does A C B D: on A next = B, on C
+//     next = B (skipped, pending), on B next = D. The paper's drawer (A B C
+//     D done as A B A B C D): on the second A (a revisit) next = B, on the
+//     second B next = C. A person following the reference gets the
+//     reference successor.
 //     NextActionRule::kReferenceSuccessor always gives the reference
 //     successor (the plain reference order). Failure mode of kFirstPending:
 //     a segment the matcher never recognises stays pending.

@@ -234,6 +234,7 @@ struct OnlineRecognizer::Impl {
   int current = -1;
   std::vector<char> visited;
   std::vector<int> dwell;  // frames each segment has been current
+  bool revisit = false;    // the current segment was done before this stint
   int visited_frames = 0;  // frames of visited segments (current included)
   std::vector<int> speed_obs, speed_ref;  // ring of speed_window matches
   int speed_count = 0;
@@ -381,6 +382,7 @@ void OnlineRecognizer::Impl::ResetState() {
   candidate_count = 0;
   std::fill(visited.begin(), visited.end(), 0);
   std::fill(dwell.begin(), dwell.end(), 0);
+  revisit = false;
   visited_frames = 0;
   speed_count = 0;
   speed = 1.0;
@@ -598,7 +600,7 @@ int OnlineRecognizer::Impl::NextSegmentAction() const {
     return labels.segments.empty() ? -1 : labels.segments[0].action_id;
   }
   const int cur_action = labels.segments[current].action_id;
-  if (options.next_action_rule == NextActionRule::kFirstPending) {
+  if (options.next_action_rule == NextActionRule::kFirstPending && !revisit) {
     for (size_t k = 0; k < labels.segments.size(); ++k) {
       if (!visited[k] && labels.segments[k].action_id != cur_action)
         return labels.segments[k].action_id;
@@ -629,6 +631,7 @@ void OnlineRecognizer::Impl::Update(const Match& match,
       }
       if (candidate_count >= options.hysteresis_frames) {
         current = candidate;
+        revisit = visited[current] != 0;
         candidate = -1;
         candidate_count = 0;
         speed_count = 0;  // a new segment: the speed restarts
