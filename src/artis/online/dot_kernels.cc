@@ -115,6 +115,45 @@ __attribute__((target("avx2,fma,f16c"))) void DotRowsF16Simd(
   }
 }
 
+__attribute__((target("avx2,fma"))) void SadRowsF32Simd(
+    const float* R, int d, const float* x, int r0, int r1, float* y) {
+  const int d8 = d / 8 * 8;
+  const __m256 mask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
+  for (int i = r0; i < r1; ++i) {
+    const float* row = R + static_cast<int64_t>(i) * d;
+    __m256 a0 = _mm256_setzero_ps();
+    int k = 0;
+    for (; k < d8; k += 8) {
+      const __m256 diff =
+          _mm256_sub_ps(_mm256_loadu_ps(row + k), _mm256_loadu_ps(x + k));
+      a0 = _mm256_add_ps(a0, _mm256_and_ps(diff, mask));
+    }
+    float s = HSum(a0);
+    for (; k < d; ++k) s += std::fabs(row[k] - x[k]);
+    y[i] = s;
+  }
+}
+
+__attribute__((target("avx2,fma,f16c"))) void SadRowsF16Simd(
+    const uint16_t* R, int d, const float* x, int r0, int r1, float* y) {
+  const int d8 = d / 8 * 8;
+  const __m256 mask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
+  for (int i = r0; i < r1; ++i) {
+    const uint16_t* row = R + static_cast<int64_t>(i) * d;
+    __m256 a0 = _mm256_setzero_ps();
+    int k = 0;
+    for (; k < d8; k += 8) {
+      const __m256 rv = _mm256_cvtph_ps(
+          _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + k)));
+      a0 = _mm256_add_ps(
+          a0, _mm256_and_ps(_mm256_sub_ps(rv, _mm256_loadu_ps(x + k)), mask));
+    }
+    float s = HSum(a0);
+    for (; k < d; ++k) s += std::fabs(FromHalf(row[k]) - x[k]);
+    y[i] = s;
+  }
+}
+
 }  // namespace
 
 bool HaveSimdKernels() {
@@ -157,6 +196,42 @@ void DotRowsF16(const uint16_t* R,
     const uint16_t* row = R + static_cast<int64_t>(i) * d;
     float s = 0.0f;
     for (int k = 0; k < d; ++k) s += FromHalf(row[k]) * x[k];
+    y[i] = s;
+  }
+}
+
+void SadRowsF32(const float* R,
+                int d,
+                const float* x,
+                int row_begin,
+                int row_end,
+                float* y) {
+  if (HaveSimdKernels()) {
+    SadRowsF32Simd(R, d, x, row_begin, row_end, y);
+    return;
+  }
+  for (int i = row_begin; i < row_end; ++i) {
+    const float* row = R + static_cast<int64_t>(i) * d;
+    float s = 0.0f;
+    for (int k = 0; k < d; ++k) s += std::fabs(row[k] - x[k]);
+    y[i] = s;
+  }
+}
+
+void SadRowsF16(const uint16_t* R,
+                int d,
+                const float* x,
+                int row_begin,
+                int row_end,
+                float* y) {
+  if (HaveSimdKernels()) {
+    SadRowsF16Simd(R, d, x, row_begin, row_end, y);
+    return;
+  }
+  for (int i = row_begin; i < row_end; ++i) {
+    const uint16_t* row = R + static_cast<int64_t>(i) * d;
+    float s = 0.0f;
+    for (int k = 0; k < d; ++k) s += std::fabs(FromHalf(row[k]) - x[k]);
     y[i] = s;
   }
 }

@@ -29,6 +29,20 @@ void DotRowsF16(const uint16_t* R,
                 int row_end,
                 float* y);
 
+/// y[i] = sum_k |R[i * d + k] - x[k]|, rows [row_begin, row_end) (SAD).
+void SadRowsF32(const float* R,
+                int d,
+                const float* x,
+                int row_begin,
+                int row_end,
+                float* y);
+void SadRowsF16(const uint16_t* R,
+                int d,
+                const float* x,
+                int row_begin,
+                int row_end,
+                float* y);
+
 /// Converts n floats to half floats (round to nearest even) and back.
 void FloatToHalf(const float* in, int64_t n, uint16_t* out);
 void HalfToFloat(const uint16_t* in, int64_t n, float* out);

@@ -244,8 +244,11 @@ struct OnlineRecognizer::Impl {
   std::vector<uint16_t> rows_half;
 
   int m() const { return static_cast<int>(rows.rows()); }
-  // y = rows * x (m values), on options.num_threads threads.
-  void RowProducts(const Eigen::Ref<const Eigen::RowVectorXf>& x, float* y);
+  // y = rows * x (m values), or with `sad` y_i = |rows_i - x|_1, on
+  // options.num_threads threads.
+  void RowProducts(const Eigen::Ref<const Eigen::RowVectorXf>& x,
+                   float* y,
+                   bool sad = false);
 
   void Init(const Descriptors& reference,
             const io::RunLabels& ref_labels,
@@ -406,13 +409,17 @@ void OnlineRecognizer::Impl::ResetState() {
 }
 
 void OnlineRecognizer::Impl::RowProducts(
-    const Eigen::Ref<const Eigen::RowVectorXf>& x, float* y) {
+    const Eigen::Ref<const Eigen::RowVectorXf>& x, float* y, bool sad) {
   const int M = m();
   const int D = static_cast<int>(rows.cols());
   const Eigen::RowVectorXf xc = x;  // contiguous
   const bool half = !rows_half.empty();
   auto run = [&](int r0, int r1) {
-    if (half) {
+    if (sad && half) {
+      internal::SadRowsF16(rows_half.data(), D, xc.data(), r0, r1, y);
+    } else if (sad) {
+      internal::SadRowsF32(rows.data(), D, xc.data(), r0, r1, y);
+    } else if (half) {
       internal::DotRowsF16(rows_half.data(), D, xc.data(), r0, r1, y);
     } else {
       internal::DotRowsF32(rows.data(), D, xc.data(), r0, r1, y);
@@ -452,9 +459,8 @@ Match OnlineRecognizer::Impl::MatchDifference(
     RowProducts(x, column.data());
     column = (alpha * column.array() + row_norms.array() + on).max(0.0f);
   } else {
-    const float scale = static_cast<float>(1.0 / z);
-    for (int i = 0; i < M; ++i)
-      column[i] = (rows.row(i) - x).cwiseAbs().sum() * scale;
+    RowProducts(x, column.data(), /*sad=*/true);
+    column *= static_cast<float>(1.0 / z);
   }
   diff_stats.AddValues(column);
   if (t == 0) centre = column.cast<double>().mean();
