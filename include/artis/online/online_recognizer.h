@@ -11,7 +11,8 @@
 // Per pushed frame (constant work and memory, whatever the observation's
 // length; nothing but ring buffers of a few columns is kept):
 //  * method kFhdof (paper III-A): one column of the difference matrix
-//    (similarity::ComputeDifferenceColumn, SSD / d), causal contrast
+//    (SSD / d, the values of similarity::ComputeDifferenceColumn, with the
+//    reference's norms computed once and an AVX2 product), causal contrast
 //    enhancement over the square window of rows i−h..i+h × the last 2h+1
 //    columns (ContrastMode::kSquareCausal, h = window/2), then SeqSLAM's
 //    trailing sequence search over the last ds+1 columns
