@@ -1,5 +1,3 @@
-# Benchmarks: Google Benchmark binaries or bench apps printing figures, all in
-# ${PROJECT_BINARY_DIR}/bin. Run them briefly; they compete with builds.
 find_package(benchmark REQUIRED)
 
 add_executable(fast_hessian_bench fast_hessian_bench.cc)
@@ -8,6 +6,16 @@ target_compile_definitions(fast_hessian_bench PRIVATE ARTIS_SOURCE_DIR="${PROJEC
 set_target_properties(fast_hessian_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 artis_set_warnings(fast_hessian_bench)
 
+add_executable(tpdf_bench tpdf_bench.cc)
+target_link_libraries(tpdf_bench PRIVATE benchmark::benchmark artis::artis)
+set_target_properties(tpdf_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+artis_set_warnings(tpdf_bench)
+
+add_executable(matching_bench matching_bench.cc)
+target_link_libraries(matching_bench PRIVATE benchmark::benchmark artis::artis OpenMP::OpenMP_CXX)
+set_target_properties(matching_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+artis_set_warnings(matching_bench)
+
 # FHDOF extraction fps on 1920x1080 video (a bench app printing figures).
 add_executable(fhdof_bench fhdof_bench.cc)
 target_link_libraries(fhdof_bench PRIVATE artis::artis opencv_imgproc opencv_videoio)
@@ -15,26 +23,16 @@ target_compile_definitions(fhdof_bench PRIVATE ARTIS_SOURCE_DIR="${PROJECT_SOURC
 set_target_properties(fhdof_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 artis_set_warnings(fhdof_bench)
 
-add_executable(matching_bench matching_bench.cc)
-target_link_libraries(matching_bench PRIVATE benchmark::benchmark artis::artis OpenMP::OpenMP_CXX)
-set_target_properties(matching_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-artis_set_warnings(matching_bench)
+# CNN frame features through cv::dnn: a bench app printing fps (skips absent models).
+add_executable(cnn_bench cnn_bench.cc)
+target_link_libraries(cnn_bench PRIVATE artis::artis)
+set_target_properties(cnn_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+artis_set_warnings(cnn_bench)
 
-if(TARGET artis::deep)
-  add_executable(artis_cnn_bench cnn_bench.cc)
-  target_link_libraries(artis_cnn_bench PRIVATE artis::artis)
-  set_target_properties(artis_cnn_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-  artis_set_warnings(artis_cnn_bench)
-endif()
-
+# On-line recognizer latency (a bench app printing figures).
 if(TARGET artis::online)
   add_executable(online_bench online_bench.cc)
   target_link_libraries(online_bench PRIVATE artis::artis opencv_imgproc)
   set_target_properties(online_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   artis_set_warnings(online_bench)
 endif()
-
-add_executable(tpdf_bench tpdf_bench.cc)
-target_link_libraries(tpdf_bench PRIVATE benchmark::benchmark artis::artis)
-set_target_properties(tpdf_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-artis_set_warnings(tpdf_bench)

@@ -1,104 +1,13 @@
-// artis.seqslam_search, artis.seqslam_descriptor, artis.seqslam_baseline:
-// thin wrappers of matching/seqslam_search.h, features/seqslam_descriptor.h and
-// matching/seqslam_baseline.h.
+// Bindings of the matching module.
 #include "artis/features/seqslam_descriptor.h"
+#include "artis/matching/matcher.h"
+#include "artis/matching/matcher_options_json.h"
 #include "artis/matching/seqslam_baseline.h"
 #include "artis/matching/seqslam_search.h"
 #include "artis/matching/temporal_consistency.h"
 #include "bindings.h"
 
 namespace artis::python {
-
-namespace {
-
-MatrixXf ToMatrixF(const py::array& array, const char* name) {
-  if (array.ndim() != 2) {
-    throw std::invalid_argument(std::string(name) +
-                                " must be a 2-D array, got " +
-                                std::to_string(array.ndim()) + " dimensions");
-  }
-  auto f =
-      py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(
-          array);
-  if (!f)
-    throw std::invalid_argument(std::string(name) + " must be a numeric array");
-  const Eigen::Map<const Descriptors> rows(f.data(), f.shape(0), f.shape(1));
-  return rows;
-}
-
-matching::SeqslamSearchOptions SearchOptions(int ds,
-                                             double vmin,
-                                             double vmax,
-                                             double vstep,
-                                             int rwindow,
-                                             bool exclusion_end_inclusive,
-                                             double max_ratio,
-                                             const std::string& placement,
-                                             bool velocity_aware_index) {
-  matching::SeqslamSearchOptions o;
-  o.ds = ds;
-  o.vmin = vmin;
-  o.vmax = vmax;
-  o.vstep = vstep;
-  o.rwindow = rwindow;
-  o.exclusion_end_inclusive = exclusion_end_inclusive;
-  o.max_ratio = max_ratio;
-  o.placement = matching::TrajectoryPlacementFromString(placement);
-  o.velocity_aware_index = velocity_aware_index;
-  return o;
-}
-
-features::SeqslamDescriptorOptions DescriptorOptions(
-    int width,
-    int height,
-    int patch_size,
-    bool round_gray,
-    bool round_output,
-    const std::string& resize,
-    const std::string& gray_weights) {
-  features::SeqslamDescriptorOptions o;
-  o.width = width;
-  o.height = height;
-  o.patch_size = patch_size;
-  o.round_gray = round_gray;
-  o.round_output = round_output;
-  if (resize == "area") {
-    o.resize = features::SeqslamResize::kArea;
-  } else if (resize == "lanczos") {
-    o.resize = features::SeqslamResize::kLanczos;
-  } else {
-    throw std::invalid_argument(
-        "resize must be \"area\" or \"lanczos\", got \"" + resize + "\"");
-  }
-  if (gray_weights == "matlab") {
-    o.gray_weights = features::SeqslamGrayWeights::kMatlab;
-  } else if (gray_weights == "opencv") {
-    o.gray_weights = features::SeqslamGrayWeights::kOpenCv;
-  } else {
-    throw std::invalid_argument(
-        "gray_weights must be \"matlab\" or \"opencv\", got \"" + gray_weights +
-        "\"");
-  }
-  return o;
-}
-
-constexpr const char* kSearchDoc = R"doc(
-
-ds: trajectory length (ds + 1 observation frames; even for "centred").
-vmin, vmax, vstep: velocities searched (OpenSeqSLAM: 0.8, 0.9, ..., 1.2).
-rwindow: the second best lies outside +-rwindow/2 rows of the best;
-exclusion_end_inclusive=False gives the Python ports' [m-5, m+5).
-max_ratio: accept when best/second-best <= max_ratio (1.0 accepts every best
-trajectory; OpenSeqSLAM's demo uses 0.9; inf gives raw argmins).
-placement: "centred" (OpenSeqSLAM, needs ds/2 future frames) or "trailing"
-(causal: the trajectory ends at the current frame).
-velocity_aware_index: centred only, report the trajectory's row at the frame
-instead of OpenSeqSLAM's start + ds/2.
-Returns an (n, 4) float64 array [obs_frame, ref_frame (-1 = none), score,
-ratio]; score/ratio are NaN where the window does not fit.)doc";
-
-}  // namespace
-
 namespace {
 
 // ---- TPDF temporal-consistency search (temporal_consistency.h) -------------
@@ -240,10 +149,95 @@ causal=True, which decides frame j from columns <= j only).)doc");
                              &matching::CausalTemporalConsistency::num_columns);
 }
 
-}  // namespace
+// ---- SeqSLAM-style matching (seqslam_search.h, seqslam_descriptor.h,
+// seqslam_baseline.h) ----
+MatrixXf ToMatrixF(const py::array& array, const char* name) {
+  if (array.ndim() != 2) {
+    throw std::invalid_argument(std::string(name) +
+                                " must be a 2-D array, got " +
+                                std::to_string(array.ndim()) + " dimensions");
+  }
+  auto f =
+      py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(
+          array);
+  if (!f)
+    throw std::invalid_argument(std::string(name) + " must be a numeric array");
+  const Eigen::Map<const Descriptors> rows(f.data(), f.shape(0), f.shape(1));
+  return rows;
+}
 
-void BindMatching(py::module_& m) {
-  BindTemporalConsistency(m);
+matching::SeqslamSearchOptions SearchOptions(int ds,
+                                             double vmin,
+                                             double vmax,
+                                             double vstep,
+                                             int rwindow,
+                                             bool exclusion_end_inclusive,
+                                             double max_ratio,
+                                             const std::string& placement,
+                                             bool velocity_aware_index) {
+  matching::SeqslamSearchOptions o;
+  o.ds = ds;
+  o.vmin = vmin;
+  o.vmax = vmax;
+  o.vstep = vstep;
+  o.rwindow = rwindow;
+  o.exclusion_end_inclusive = exclusion_end_inclusive;
+  o.max_ratio = max_ratio;
+  o.placement = matching::TrajectoryPlacementFromString(placement);
+  o.velocity_aware_index = velocity_aware_index;
+  return o;
+}
+
+features::SeqslamDescriptorOptions DescriptorOptions(
+    int width,
+    int height,
+    int patch_size,
+    bool round_gray,
+    bool round_output,
+    const std::string& resize,
+    const std::string& gray_weights) {
+  features::SeqslamDescriptorOptions o;
+  o.width = width;
+  o.height = height;
+  o.patch_size = patch_size;
+  o.round_gray = round_gray;
+  o.round_output = round_output;
+  if (resize == "area") {
+    o.resize = features::SeqslamResize::kArea;
+  } else if (resize == "lanczos") {
+    o.resize = features::SeqslamResize::kLanczos;
+  } else {
+    throw std::invalid_argument(
+        "resize must be \"area\" or \"lanczos\", got \"" + resize + "\"");
+  }
+  if (gray_weights == "matlab") {
+    o.gray_weights = features::SeqslamGrayWeights::kMatlab;
+  } else if (gray_weights == "opencv") {
+    o.gray_weights = features::SeqslamGrayWeights::kOpenCv;
+  } else {
+    throw std::invalid_argument(
+        "gray_weights must be \"matlab\" or \"opencv\", got \"" + gray_weights +
+        "\"");
+  }
+  return o;
+}
+
+constexpr const char* kSearchDoc = R"doc(
+
+ds: trajectory length (ds + 1 observation frames; even for "centred").
+vmin, vmax, vstep: velocities searched (OpenSeqSLAM: 0.8, 0.9, ..., 1.2).
+rwindow: the second best lies outside +-rwindow/2 rows of the best;
+exclusion_end_inclusive=False gives the Python ports' [m-5, m+5).
+max_ratio: accept when best/second-best <= max_ratio (1.0 accepts every best
+trajectory; OpenSeqSLAM's demo uses 0.9; inf gives raw argmins).
+placement: "centred" (OpenSeqSLAM, needs ds/2 future frames) or "trailing"
+(causal: the trajectory ends at the current frame).
+velocity_aware_index: centred only, report the trajectory's row at the frame
+instead of OpenSeqSLAM's start + ds/2.
+Returns an (n, 4) float64 array [obs_frame, ref_frame (-1 = none), score,
+ratio]; score/ratio are NaN where the window does not fit.)doc";
+
+void BindSeqslam(py::module_& m) {
   m.def(
       "seqslam_search",
       [](const py::array& difference,
@@ -394,6 +388,76 @@ Returns a float32 vector of width * height values (row-major).)doc");
                    "(m, n)).") +
        kSearchDoc)
           .c_str());
+}
+
+}  // namespace
+
+void BindMatcher(py::module_& m) {
+  m.def(
+      "match_sequences",
+      [](const py::array& reference,
+         const py::array& observation,
+         const std::string& method,
+         const std::string& options_json) {
+        matching::MatcherOptions options;
+        options.method = matching::MatchMethodFromString(method);
+        matching::ApplyMatcherOptionsJson(options_json, &options);
+        options.method = matching::MatchMethodFromString(method);
+        const Descriptors ref = ToDescriptors(reference, "reference");
+        const Descriptors obs = ToDescriptors(observation, "observation");
+        matching::MatchResult r;
+        {
+          py::gil_scoped_release release;
+          matching::MatchSequences(ref, obs, options, &r);
+        }
+        py::dict out;
+        out["method"] = method;
+        out["matches"] = MatchesToNumpy(r.matches);
+        out["matrix"] = ToNumpy(r.matrix);
+        out["higher_is_better"] = r.higher_is_better;
+        out["ref_frame_offset"] = r.ref_frame_offset;
+        out["obs_frame_offset"] = r.obs_frame_offset;
+        out["frame_step"] = r.frame_step;
+        out["threshold"] = r.threshold;
+        out["options"] = matching::MatcherOptionsToJson(options);
+        out["report"] = r.Report();
+        return out;
+      },
+      py::arg("reference"),
+      py::arg("observation"),
+      py::arg("method") = "fhdof",
+      py::arg("options_json") = "{}",
+      R"doc(Aligns two descriptor sequences (frames x dims float arrays) with
+the fhdof, seqslam or tpdf matcher (matching/matcher.h). options_json: a
+(partial) nested JSON object of matcher options, e.g.
+'{"fhdof": {"search": {"ds": 20}}}' (see matcher_options()). Returns a dict:
+matches (N, 4) [obs_frame, ref_frame (-1 = none), score, ratio], matrix (the
+enhanced difference or thresholded similarity, reference x observation),
+higher_is_better, frame offsets/step of the matrix, threshold, options, report.)doc");
+  m.def(
+      "matcher_options",
+      [](const std::string& options_json) {
+        matching::MatcherOptions options;
+        matching::ApplyMatcherOptionsJson(options_json, &options);
+        return matching::MatcherOptionsToJson(options);
+      },
+      py::arg("options_json") = "{}",
+      "All matcher options (defaults overlaid with options_json) as nested "
+      "JSON.");
+  m.def(
+      "feature_method_for",
+      [](const std::string& method) {
+        return matching::FeatureMethodFor(
+            matching::MatchMethodFromString(method));
+      },
+      py::arg("method"),
+      "The per-frame feature method a matcher consumes (tpdf -> 'cnn').");
+}
+
+void BindMatching(py::module_& m) {
+  BindTemporalConsistency(m);
+  BindSeqslam(m);
+  BindMatcher(m);
 }
 
 }  // namespace artis::python

@@ -1,5 +1,4 @@
-// artis.difference_matrix, artis.enhance_contrast: thin wrappers of
-// similarity/difference_matrix.h and similarity/contrast_enhancement.h.
+// Bindings of the similarity module.
 #include <pybind11/eigen.h>
 
 #include "artis/similarity/contrast_enhancement.h"
@@ -8,27 +7,6 @@
 #include "bindings.h"
 
 namespace artis::python {
-
-namespace {
-
-// (m, n) float array -> column-major MatrixXf (copy).
-MatrixXf ToMatrix(const py::array& array, const char* name) {
-  if (array.ndim() != 2) {
-    throw std::invalid_argument(std::string(name) +
-                                " must be a 2-D array, got " +
-                                std::to_string(array.ndim()) + " dimensions");
-  }
-  auto f =
-      py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(
-          array);
-  if (!f)
-    throw std::invalid_argument(std::string(name) + " must be a numeric array");
-  const Eigen::Map<const Descriptors> rows(f.data(), f.shape(0), f.shape(1));
-  return rows;
-}
-
-}  // namespace
-
 namespace {
 
 // ---- Cosine similarity and the TPDF threshold (cosine_similarity.h) --------
@@ -86,10 +64,24 @@ sample std unless population_std. Returns (A, thresholded A, thresholds)
 where entries below T are below_threshold_value.)doc");
 }
 
-}  // namespace
+// ---- SeqSLAM-style matching (difference_matrix.h, contrast_enhancement.h)
+// ---- (m, n) float array -> column-major MatrixXf (copy).
+MatrixXf ToMatrix(const py::array& array, const char* name) {
+  if (array.ndim() != 2) {
+    throw std::invalid_argument(std::string(name) +
+                                " must be a 2-D array, got " +
+                                std::to_string(array.ndim()) + " dimensions");
+  }
+  auto f =
+      py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(
+          array);
+  if (!f)
+    throw std::invalid_argument(std::string(name) + " must be a numeric array");
+  const Eigen::Map<const Descriptors> rows(f.data(), f.shape(0), f.shape(1));
+  return rows;
+}
 
-void BindSimilarity(py::module_& m) {
-  BindCosineSimilarity(m);
+void BindDifferenceAndContrast(py::module_& m) {
   m.def(
       "difference_matrix",
       [](const py::array& reference,
@@ -160,6 +152,13 @@ mode: "square" (the paper: (2h+1)^2 window, h = window // 2), "square_causal"
 (OpenSeqSLAM: rows i-h..i+h of column j). Windows are clipped at the edges;
 windows with std <= min_relative_std * std(S) give 0. subtract_min shifts the
 result so that its minimum is 0 (OpenSeqSLAM). Releases the GIL.)doc");
+}
+
+}  // namespace
+
+void BindSimilarity(py::module_& m) {
+  BindCosineSimilarity(m);
+  BindDifferenceAndContrast(m);
 }
 
 }  // namespace artis::python

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "artis/features/seqslam_descriptor.h"
 #include "artis/util/check.h"
 #include "test_util/test_util.h"
 
@@ -155,6 +156,30 @@ TEST(Extractor, RegistryAcceptsLaterModules) {
   const Eigen::RowVectorXf row = e->Push(cv::Mat(4, 4, CV_8UC1, cv::Scalar(7)));
   ASSERT_EQ(row.size(), 1);
   EXPECT_FLOAT_EQ(row[0], 7.0f);
+}
+
+// "seqslam" wraps ComputeSeqslamDescriptor with options from JSON.
+TEST(Extractor, SeqslamMethod) {
+  ExtractorOptions o;
+  o.method = "seqslam";
+  auto e = FrameFeatureExtractor::Create(o);
+  EXPECT_EQ(e->dim(), 64 * 32);
+  EXPECT_EQ(e->grid(), cv::Size(64, 32));
+  cv::Mat frame(96, 160, CV_8UC3);
+  cv::RNG(3).fill(frame, cv::RNG::UNIFORM, 0, 256);
+  Eigen::RowVectorXf expected;
+  ComputeSeqslamDescriptor(frame, SeqslamDescriptorOptions(), &expected);
+  EXPECT_EQ(e->Push(frame), expected);
+  ApplyOptionsJson(
+      R"({"width": 32, "height": 16, "resize": "lanczos", "gray_weights": "opencv"})",
+      &o);
+  auto small = FrameFeatureExtractor::Create(o);
+  EXPECT_EQ(small->dim(), 32 * 16);
+  EXPECT_EQ(nlohmann::json::parse(small->OptionsJson())["resize"], "lanczos");
+  ExtractorOptions bad;
+  bad.method = "seqslam";
+  ApplyOptionsJson(R"({"widht": 3})", &bad);
+  EXPECT_THROW(FrameFeatureExtractor::Create(bad), std::invalid_argument);
 }
 
 TEST(Extractor, StreamingMatchesFrameByFrameThreadedOrNot) {

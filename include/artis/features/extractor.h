@@ -13,8 +13,8 @@
 // Methods are found in a registry of factories by name. Built in: "fhdof"
 // (fhdof.h) and "seqslam" (the SeqSLAM baseline, seqslam_descriptor.h; its
 // options as a flat JSON object in method_options_json: width, height,
-// patch_size, resize, round_gray, round_output). Later modules ("tpdf" CNN
-// frame features in deep, ...) register their factories with
+// patch_size, gray_weights, resize, round_gray, round_output). Later modules
+// ("tpdf" CNN frame features in deep, ...) register their factories with
 // RegisterExtractor(), so that features never depends on them. Registration
 // is an explicit call (e.g. from the deep module's initialisation function),
 // not a static initialiser: static libraries drop unreferenced initialisers.
