@@ -375,6 +375,27 @@ TEST(OnlineRecognizer, LatestFromAnotherThread) {
   EXPECT_GT(reads, 0);
 }
 
+TEST(OnlineRecognizer, SharesTheOfflineMatcherOptions) {
+  matching::MatcherOptions m;
+  m.method = matching::MatchMethod::kSeqslam;
+  m.fhdof.search.ds = 8;
+  m.fhdof.enhancement.window = 6;
+  m.tpdf.pooling.window = 12;
+  m.seqslam.search.vmax = 1.5;
+  const OnlineRecognizerOptions o = OnlineOptionsFromMatcher(m);
+  EXPECT_EQ(o.method, OnlineMethod::kSeqslam);
+  EXPECT_EQ(o.search.ds, 8);
+  EXPECT_EQ(o.enhancement.window, 6);
+  EXPECT_EQ(o.enhancement.mode, similarity::ContrastMode::kSquareCausal);
+  EXPECT_EQ(o.search.placement, matching::TrajectoryPlacement::kTrailing);
+  EXPECT_EQ(o.seqslam.enhancement.mode, similarity::ContrastMode::kReference1d);
+  EXPECT_EQ(o.seqslam.search.placement,
+            matching::TrajectoryPlacement::kTrailing);
+  EXPECT_DOUBLE_EQ(o.seqslam.search.vmax, 1.5);
+  EXPECT_EQ(o.pooling.window, 12);
+  EXPECT_TRUE(o.Check());
+}
+
 TEST(OnlineRecognizer, RejectsMisuse) {
   Fixture fx;
   OnlineRecognizerOptions o;

@@ -95,6 +95,7 @@
 #include "artis/deep/rank_pooling.h"
 #include "artis/features/extractor.h"
 #include "artis/io/labels.h"
+#include "artis/matching/matcher.h"
 #include "artis/matching/seqslam_baseline.h"
 #include "artis/matching/seqslam_search.h"
 #include "artis/matching/temporal_consistency.h"
@@ -203,6 +204,14 @@ struct OnlineRecognizerOptions {
   static matching::SeqslamSearchOptions DefaultSearch();
   static matching::SeqslamBaselineOptions DefaultSeqslam();
 };
+
+/// On-line options that share the off-line matcher's settings
+/// (matching::MatcherOptions: method and every stage), with the causal forms
+/// forced: a kSquare enhancement becomes kSquareCausal, the search placement
+/// kTrailing, and pooled windows stand for their last frame. The action
+/// options keep their defaults.
+OnlineRecognizerOptions OnlineOptionsFromMatcher(
+    const matching::MatcherOptions& matcher);
 
 /// What the recognizer believes after one frame.
 struct Estimate {

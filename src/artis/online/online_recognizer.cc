@@ -180,6 +180,40 @@ bool OnlineRecognizerOptions::Check(std::string* why) const {
   return true;
 }
 
+OnlineRecognizerOptions OnlineOptionsFromMatcher(
+    const matching::MatcherOptions& matcher) {
+  auto causal = [](similarity::ContrastEnhancementOptions e) {
+    if (e.mode == similarity::ContrastMode::kSquare) {
+      e.mode = similarity::ContrastMode::kSquareCausal;
+    }
+    return e;
+  };
+  OnlineRecognizerOptions o;
+  switch (matcher.method) {
+    case matching::MatchMethod::kFhdof:
+      o.method = OnlineMethod::kFhdof;
+      break;
+    case matching::MatchMethod::kSeqslam:
+      o.method = OnlineMethod::kSeqslam;
+      break;
+    case matching::MatchMethod::kTpdf:
+      o.method = OnlineMethod::kTpdf;
+      break;
+  }
+  o.difference = matcher.fhdof.difference;
+  o.enhancement = causal(matcher.fhdof.enhancement);
+  o.search = matcher.fhdof.search;
+  o.search.placement = matching::TrajectoryPlacement::kTrailing;
+  o.seqslam = matcher.seqslam;
+  o.seqslam.enhancement = causal(matcher.seqslam.enhancement);
+  o.seqslam.search.placement = matching::TrajectoryPlacement::kTrailing;
+  o.pooling = matcher.tpdf.pooling;
+  o.pooling.stride = 1;
+  o.similarity = matcher.tpdf.similarity;
+  o.consistency = matcher.tpdf.consistency;
+  return o;
+}
+
 // ---------------------------------------------------------------------------
 
 struct OnlineRecognizer::Impl {
