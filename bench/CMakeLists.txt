@@ -28,3 +28,11 @@ add_executable(cnn_bench cnn_bench.cc)
 target_link_libraries(cnn_bench PRIVATE artis::artis)
 set_target_properties(cnn_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 artis_set_warnings(cnn_bench)
+
+# On-line recognizer latency (a bench app printing figures).
+if(TARGET artis::online)
+  add_executable(online_bench online_bench.cc)
+  target_link_libraries(online_bench PRIVATE artis::artis opencv_imgproc)
+  set_target_properties(online_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  artis_set_warnings(online_bench)
+endif()

@@ -1,4 +1,5 @@
 set(ARTIS_FEATURES_SRCS
+    seqslam_descriptor.cc
     fast_hessian.cc
     keypoint_detector.cc
     feature_histogram.cc
