@@ -9,8 +9,10 @@ namespace artis::features {
 
 /// Which keypoint detector gives the feature density of FHDOF.
 enum class DetectorType {
-  kSurf,  ///< ARTiS's own Fast-Hessian (reproduces OpenCV 4.6 SURF::detect); the paper's choice.
-  kOpenCvSurf,  ///< OpenCV's xfeatures2d SURF (only where built with non-free xfeatures2d).
+  kSurf,  ///< ARTiS's own Fast-Hessian (reproduces OpenCV 4.6 SURF::detect);
+          ///< the paper's choice.
+  kOpenCvSurf,  ///< OpenCV's xfeatures2d SURF (only where built with non-free
+                ///< xfeatures2d).
   kFast,
   kOrb,
   kAgast,
@@ -52,10 +54,12 @@ class KeypointDetector {
   virtual ~KeypointDetector() = default;
   /// Throws std::invalid_argument on bad options, or when kOpenCvSurf is asked
   /// for but this build has no xfeatures2d.
-  static std::unique_ptr<KeypointDetector> Create(const KeypointDetectorOptions& options);
+  static std::unique_ptr<KeypointDetector> Create(
+      const KeypointDetectorOptions& options);
   /// Detects keypoints in an 8-bit image (1, 3 or 4 channels; colour is
   /// converted with cvtColor BGR2GRAY as OpenCV's SURF does).
-  virtual void Detect(const cv::Mat& image, std::vector<cv::KeyPoint>* keypoints) = 0;
+  virtual void Detect(const cv::Mat& image,
+                      std::vector<cv::KeyPoint>* keypoints) = 0;
 };
 
 }  // namespace artis::features
