@@ -53,6 +53,12 @@ int RunEval(int argc, char** argv) {
         ->capture_default_str();
     app.add_option(
         "--cache", o.cache_dir, "Feature cache folder (default OUT/cache)");
+    app.add_flag(
+        "--online",
+        o.online,
+        "Also run each pair through the on-line recognizer and report its "
+        "anticipation metrics (current-action accuracy, next action announced "
+        "before each transition, frames early) in pairs.csv");
     app.add_option("--figures",
                    o.figures,
                    "Match plots per task and method (first N pairs; -1 = all)")

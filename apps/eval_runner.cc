@@ -18,6 +18,8 @@
 #include "artis/features/feature_cache.h"
 #include "artis/io/task_dataset.h"
 #include "artis/matching/matcher_options_json.h"
+#include "artis/online/anticipation.h"
+#include "artis/online/online_recognizer.h"
 #include "artis/util/atomic_file.h"
 #include "artis/util/check.h"
 #include "artis/util/progress.h"
@@ -115,6 +117,8 @@ struct PairRecord {
   int obs_frames = 0;
   double seconds = 0.0;
   Matches matches;
+  /// On-line anticipation metrics (--online); null when not run.
+  json online;
 };
 
 json RecordToJson(const PairRecord& r, const std::string& key) {
@@ -139,6 +143,7 @@ json RecordToJson(const PairRecord& r, const std::string& key) {
           {"ref_frames", r.ref_frames},
           {"obs_frames", r.obs_frames},
           {"seconds", r.seconds},
+          {"online", r.online},
           {"matches", matches}};
 }
 
@@ -164,6 +169,7 @@ bool ReadRecord(const std::string& path,
     r->ref_frames = j.at("ref_frames").get<int>();
     r->obs_frames = j.at("obs_frames").get<int>();
     r->seconds = j.at("seconds").get<double>();
+    r->online = j.value("online", json());
     r->matches.clear();
     for (const auto& m : j.at("matches")) {
       Match match;
@@ -234,6 +240,14 @@ void RenderPairFigure(const std::string& path,
       path,
       vis::RenderMatchPlot(
           by_frame ? matrix : none, r.matches, ref_labels, obs_labels, plot));
+}
+
+// A number of the on-line report as CSV text; empty when not run.
+std::string OnlineField(const json& online, const char* name) {
+  if (!online.is_object() || !online.contains(name) ||
+      !online[name].is_number())
+    return "";
+  return Fmt(online[name].get<double>(), 4);
 }
 
 std::vector<std::pair<int, int>> PairsOf(int runs, PairMode mode) {
@@ -568,11 +582,11 @@ DatasetEvaluationReport EvaluateDataset(
         const std::string png_path = (dir / (stem + ".png")).string();
         const bool want_figure =
             options.figures < 0 || static_cast<int>(p) < options.figures;
-        const std::string key =
-            Hex(Fnv1a(std::to_string(kPairFormat) + "\n" + cache_path[i] +
-                      "\n" + cache_path[j] + "\n" + matcher_key + "\n" +
-                      coverage_key + "\n" + run_key[i] + "\n" + run_key[j] +
-                      "\n" + std::to_string(i == 0) + std::to_string(j == 0)));
+        const std::string key = Hex(Fnv1a(
+            std::to_string(kPairFormat) + "\n" + cache_path[i] + "\n" +
+            cache_path[j] + "\n" + matcher_key + "\n" + coverage_key + "\n" +
+            run_key[i] + "\n" + run_key[j] + "\n" + std::to_string(i == 0) +
+            std::to_string(j == 0) + (options.online ? "\nonline" : "")));
         if (ReadRecord(json_path, key, rec.get())) {
           ++report.pairs_reused;
           if (want_figure && !fs::exists(png_path)) {
@@ -613,6 +627,19 @@ DatasetEvaluationReport EvaluateDataset(
                                              : std::vector<int>();
           rec->frames = eval::EvaluateFrames(
               result.matches, labels[i], labels[j], truth, options.frames);
+          if (options.online) {
+            // The same pair frame by frame, causally, as a robot would see it.
+            online::OnlineRecognizer recognizer(
+                ref,
+                labels[i],
+                task.actions,
+                online::OnlineOptionsFromMatcher(matcher));
+            online::AnticipationEvaluator anticipation(labels[j]);
+            for (Eigen::Index f = 0; f < obs.rows(); ++f) {
+              anticipation.Add(recognizer.Push(obs.row(f)));
+            }
+            rec->online = json::parse(anticipation.Finish().ToJson());
+          }
           if (want_figure) {
             // In frame coordinates (TPDF: pooled windows mapped to frames).
             RenderPairFigure(png_path,
@@ -650,7 +677,8 @@ DatasetEvaluationReport EvaluateDataset(
   csv << "task,method,reference,observation,precision,recall,f1,tp,fp,fn,"
          "best_threshold,best_precision,best_recall,best_f1,frame_precision,"
          "frame_recall,frame_f1,mean_abs_frame_error,matched_frames,"
-         "ref_frames,obs_frames,seconds\n";
+         "ref_frames,obs_frames,seconds,online_current_accuracy,"
+         "online_anticipation_rate,online_mean_frames_early\n";
   for (const auto& r : records) {
     const auto& f = r->coverage.at_fixed;
     const auto& b = r->coverage.best;
@@ -665,7 +693,10 @@ DatasetEvaluationReport EvaluateDataset(
         << (r->frames.has_alignment ? Fmt(r->frames.mean_abs_frame_error, 2)
                                     : "")
         << "," << r->matched_frames << "," << r->ref_frames << ","
-        << r->obs_frames << "," << Fmt(r->seconds, 4) << "\n";
+        << r->obs_frames << "," << Fmt(r->seconds, 4) << ","
+        << OnlineField(r->online, "current_accuracy") << ","
+        << OnlineField(r->online, "anticipation_rate") << ","
+        << OnlineField(r->online, "mean_frames_early") << "\n";
   }
   WriteStringAtomically(fs::path(options.out_dir) / "pairs.csv", csv.str());
 

@@ -77,6 +77,10 @@ struct DatasetEvaluationOptions {
   eval::FrameEvaluationOptions frames;
   /// Progress (pairs done, time left) and extraction progress on stderr.
   bool progress = true;
+  /// Also run every pair through the on-line recognizer (causal, frame by
+  /// frame; online/online_recognizer.h with the matcher's options) and record
+  /// its anticipation metrics (online/anticipation.h) in pairs.csv.
+  bool online = false;
 
   bool Check(std::string* why = nullptr) const;
 };

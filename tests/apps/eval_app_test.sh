@@ -57,6 +57,15 @@ printf '{"fhdof.search.ds": 8, "methods": "fhdof,seqslam", "no-progress": true}\
   > "$work/run4.log" 2>&1 || fail "config run failed: $(cat "$work/run4.log")"
 grep -q "computed 0, reused 4 pairs" "$work/run4.log" || fail "config run: $(cat "$work/run4.log")"
 
+# --online adds the on-line recognizer's anticipation metrics per pair (and
+# recomputes, since the pair results now hold more).
+"$evalapp" "$work/ds" --methods fhdof --out "$work/online" --cache "$out/cache" --no-progress \
+  --online > "$work/run5.log" 2>&1 || fail "online run failed: $(cat "$work/run5.log")"
+head -1 "$work/online/pairs.csv" | grep -q "online_current_accuracy,online_anticipation_rate" \
+  || fail "online columns missing: $(head -1 "$work/online/pairs.csv")"
+awk -F, 'NR > 1 { if ($23 == "" || $23 < 0 || $23 > 1) bad = 1 } END { exit bad }' \
+  "$work/online/pairs.csv" || fail "online accuracy not in [0,1]: $(cat "$work/online/pairs.csv")"
+
 # Bad inputs.
 "$evalapp" "$work/missing" --methods fhdof --out "$work/o2" --no-progress > "$work/bad1.log" 2>&1
 rc=$?
