@@ -1,0 +1,1170 @@
+"""
+ARTiS: one-shot action recognition in task space (C++ core).
+"""
+from __future__ import annotations
+import numpy
+import typing
+__all__: list[str] = ['CausalTemporalConsistency', 'ClassCoverageResult', 'CnnFeatureOptions', 'CoverageArea', 'CoverageCounts', 'CoverageSummary', 'FeatureExtractor', 'FrameEvaluationResult', 'IoError', 'NO_MATCH', 'OnlineRecognizer', 'SyntheticTaskOptions', 'VideoSource', 'VideoSourceOptions', 'approximate_rank_pooling_weights', 'cnn_features', 'cnn_layers', 'cosine_similarity', 'coverage_areas', 'detect_keypoints', 'detect_surf', 'difference_matrix', 'enhance_contrast', 'evaluate_anticipation', 'evaluate_class_coverage', 'evaluate_frames', 'extract_features', 'feature_histogram', 'feature_method_for', 'feature_methods', 'frame_actions', 'generate_task', 'have_opencv_surf', 'library_version', 'list_images', 'load_features', 'load_task', 'match_sequences', 'matcher_options', 'model_dir', 'rank_pool', 'rank_pool_preprocess', 'rank_pool_sequence', 'rank_svr', 'read_actions', 'read_labels', 'render_synthetic_frames', 'resolve_model_path', 'save_features', 'seqslam_baseline', 'seqslam_descriptor', 'seqslam_search', 'summarize_class_coverage', 'synthetic_task_actions', 'synthetic_tasks', 'temporal_consistency_search', 'write_labels']
+class IoError(OSError):
+    pass
+class VideoSourceOptions:
+    """
+    Options of VideoSource (working size, range, stride, gray).
+    """
+    def __init__(self) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> tuple:
+        ...
+    @property
+    def allow_truncated(self) -> bool:
+        """
+        Read what a truncated video holds instead of raising.
+        """
+    @allow_truncated.setter
+    def allow_truncated(self, arg0: bool) -> None:
+        ...
+    @property
+    def end_frame(self) -> int:
+        """
+        One past the last frame; -1 = to the end.
+        """
+    @end_frame.setter
+    def end_frame(self, arg0: int) -> None:
+        ...
+    @property
+    def grayscale(self) -> bool:
+        """
+        Return 8-bit gray frames.
+        """
+    @grayscale.setter
+    def grayscale(self, arg0: bool) -> None:
+        ...
+    @property
+    def height(self) -> int:
+        """
+        Working height; 0 keeps native (or follows the aspect ratio).
+        """
+    @height.setter
+    def height(self, arg0: int) -> None:
+        ...
+    @property
+    def start_frame(self) -> int:
+        """
+        First frame.
+        """
+    @start_frame.setter
+    def start_frame(self, arg0: int) -> None:
+        ...
+    @property
+    def stride(self) -> int:
+        """
+        Return every stride-th frame.
+        """
+    @stride.setter
+    def stride(self, arg0: int) -> None:
+        ...
+    @property
+    def width(self) -> int:
+        """
+        Working width; 0 keeps native (or follows the aspect ratio).
+        """
+    @width.setter
+    def width(self, arg0: int) -> None:
+        ...
+class VideoSource:
+    """
+    Streams frames (numpy uint8, BGR or gray) from a video file, an image folder, a clip list (.txt or a list of paths) or a camera ('cam:N'). Iterate it to get frames one at a time.
+    """
+    def __init__(self, source: typing.Any, width: int = 0, height: int = 0, start_frame: int = 0, end_frame: int = -1, stride: int = 1, grayscale: bool = False, allow_truncated: bool = False) -> None:
+        ...
+    def __iter__(self) -> VideoSource:
+        ...
+    def __len__(self) -> int:
+        ...
+    def __next__(self) -> typing.Any:
+        ...
+    def read(self) -> typing.Any:
+        """
+        Next frame as a numpy array, or None at the end.
+        """
+    @property
+    def description(self) -> str:
+        ...
+    @property
+    def fps(self) -> float:
+        ...
+    @property
+    def frame_count(self) -> int:
+        """
+        Frames this source will return (-1 for cameras).
+        """
+    @property
+    def frame_size(self) -> tuple:
+        ...
+    @property
+    def index(self) -> int:
+        """
+        Source index of the frame last returned.
+        """
+    @property
+    def native_size(self) -> tuple:
+        ...
+class SyntheticTaskOptions:
+    """
+    Options of the synthetic task generator (all fields).
+    """
+    def __init__(self) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, message) of the option checks.
+        """
+    @property
+    def camera_offset(self) -> float:
+        """
+        Largest camera offset (bench units).
+        """
+    @camera_offset.setter
+    def camera_offset(self, arg0: float) -> None:
+        ...
+    @property
+    def codec(self) -> str:
+        """
+        FourCC: mp4v (.mp4) or MJPG (.avi).
+        """
+    @codec.setter
+    def codec(self, arg0: str) -> None:
+        ...
+    @property
+    def duration_jitter(self) -> float:
+        """
+        Per-step duration variation (+-).
+        """
+    @duration_jitter.setter
+    def duration_jitter(self, arg0: float) -> None:
+        ...
+    @property
+    def fps(self) -> float:
+        """
+        Frames per second.
+        """
+    @fps.setter
+    def fps(self, arg0: float) -> None:
+        ...
+    @property
+    def height(self) -> int:
+        """
+        Frame height (even, <= 1080).
+        """
+    @height.setter
+    def height(self, arg0: int) -> None:
+        ...
+    @property
+    def lighting(self) -> float:
+        """
+        Largest lighting change.
+        """
+    @lighting.setter
+    def lighting(self, arg0: float) -> None:
+        ...
+    @property
+    def max_gap_frames(self) -> int:
+        """
+        Longest unlabelled idle gap.
+        """
+    @max_gap_frames.setter
+    def max_gap_frames(self, arg0: int) -> None:
+        ...
+    @property
+    def max_speed(self) -> float:
+        """
+        Fastest person speed factor.
+        """
+    @max_speed.setter
+    def max_speed(self, arg0: float) -> None:
+        ...
+    @property
+    def max_step_frames(self) -> int:
+        """
+        Longest nominal step (frames).
+        """
+    @max_step_frames.setter
+    def max_step_frames(self, arg0: int) -> None:
+        ...
+    @property
+    def min_gap_frames(self) -> int:
+        """
+        Shortest unlabelled idle gap.
+        """
+    @min_gap_frames.setter
+    def min_gap_frames(self, arg0: int) -> None:
+        ...
+    @property
+    def min_speed(self) -> float:
+        """
+        Slowest person speed factor.
+        """
+    @min_speed.setter
+    def min_speed(self, arg0: float) -> None:
+        ...
+    @property
+    def min_step_frames(self) -> int:
+        """
+        Shortest nominal step (frames).
+        """
+    @min_step_frames.setter
+    def min_step_frames(self, arg0: int) -> None:
+        ...
+    @property
+    def noise(self) -> float:
+        """
+        Largest sensor noise std (grey levels).
+        """
+    @noise.setter
+    def noise(self, arg0: float) -> None:
+        ...
+    @property
+    def persons(self) -> int:
+        """
+        Distinct persons; run i by person i % persons.
+        """
+    @persons.setter
+    def persons(self, arg0: int) -> None:
+        ...
+    @property
+    def random_orders(self) -> bool:
+        """
+        Random macro orders for runs > 0.
+        """
+    @random_orders.setter
+    def random_orders(self, arg0: bool) -> None:
+        ...
+    @property
+    def runs(self) -> int:
+        """
+        Number of runs; run00 is the reference.
+        """
+    @runs.setter
+    def runs(self, arg0: int) -> None:
+        ...
+    @property
+    def seed(self) -> int:
+        """
+        Seed of every random choice.
+        """
+    @seed.setter
+    def seed(self, arg0: int) -> None:
+        ...
+    @property
+    def shoulder_offset(self) -> float:
+        """
+        Largest shoulder offset.
+        """
+    @shoulder_offset.setter
+    def shoulder_offset(self, arg0: float) -> None:
+        ...
+    @property
+    def task(self) -> str:
+        """
+        Built-in task name (synthetic_tasks()).
+        """
+    @task.setter
+    def task(self, arg0: str) -> None:
+        ...
+    @property
+    def time_warp(self) -> float:
+        """
+        Largest per-step time warp (< 0.9).
+        """
+    @time_warp.setter
+    def time_warp(self, arg0: float) -> None:
+        ...
+    @property
+    def tremor(self) -> float:
+        """
+        Largest hand tremor (bench units).
+        """
+    @tremor.setter
+    def tremor(self, arg0: float) -> None:
+        ...
+    @property
+    def verify(self) -> bool:
+        """
+        Read written videos back and check frame counts.
+        """
+    @verify.setter
+    def verify(self, arg0: bool) -> None:
+        ...
+    @property
+    def width(self) -> int:
+        """
+        Frame width (even, <= 1920).
+        """
+    @width.setter
+    def width(self, arg0: int) -> None:
+        ...
+class FeatureExtractor:
+    """
+    Streaming per-frame features: push(frame) returns one descriptor (float32, dim) per frame; the first FHDOF frame is all zeros.
+    """
+    def __init__(self, method: str = 'fhdof', **kwargs) -> None:
+        """
+        FeatureExtractor(method='fhdof', **options); options as in extract_features.
+        """
+    def __repr__(self) -> str:
+        ...
+    def push(self, frame: numpy.ndarray) -> numpy.ndarray[numpy.float32]:
+        """
+        Feeds the next frame (uint8 H x W gray or H x W x 3 BGR); returns its descriptor.
+        """
+    def reset(self) -> None:
+        """
+        Starts a new sequence (the next frame is a first frame).
+        """
+    @property
+    def dim(self) -> int:
+        """
+        Descriptor length.
+        """
+    @property
+    def grid(self) -> tuple:
+        """
+        (grid_cols, grid_rows); (0, 0) when not grid-shaped.
+        """
+    @property
+    def method(self) -> str:
+        """
+        Method name.
+        """
+    @property
+    def options(self) -> typing.Any:
+        """
+        All options in effect (dict).
+        """
+class CnnFeatureOptions:
+    """
+    How frames become CNN features through cv::dnn (defaults: the embedded EfficientNet-Lite0, its global-average-pool layer, RGB, (x - 127) / 128, centre crop 224 x 224). Input value = scale * (pixel - mean[c]) / std[c].
+    """
+    @staticmethod
+    def lite0() -> CnnFeatureOptions:
+        """
+        Preset of the embedded Lite0.
+        """
+    @staticmethod
+    def resnet152_caffe(caffemodel: str = 'ResNet-152-model.caffemodel', prototxt: str = 'ResNet-152-deploy.prototxt') -> CnnFeatureOptions:
+        """
+        Preset of the paper's Caffe ResNet-152 (BGR, mean subtraction, pool5).
+        """
+    @staticmethod
+    def resnet152_torchvision(model_path: str = 'resnet152.onnx') -> CnnFeatureOptions:
+        """
+        Preset of ResNet-152 exported from torchvision weights (layer pool5).
+        """
+    def __init__(self) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    @property
+    def backend(self) -> str:
+        """
+        cv::dnn backend: 'opencv', 'default', 'openvino', 'cuda', 'vkcom'.
+        """
+    @backend.setter
+    def backend(self, arg0: str) -> None:
+        ...
+    @property
+    def batch_size(self) -> int:
+        """
+        Frames per forward pass.
+        """
+    @batch_size.setter
+    def batch_size(self, arg0: int) -> None:
+        ...
+    @property
+    def center_crop(self) -> bool:
+        """
+        Resize the shorter side and centre-crop (True) or resize the frame.
+        """
+    @center_crop.setter
+    def center_crop(self, arg0: bool) -> None:
+        ...
+    @property
+    def config_path(self) -> str:
+        """
+        Network description (Caffe .prototxt, TensorFlow .pbtxt, Darknet .cfg).
+        """
+    @config_path.setter
+    def config_path(self, arg0: str) -> None:
+        ...
+    @property
+    def framework(self) -> str:
+        """
+        'onnx', 'caffe', 'tensorflow', 'darknet', 'torch' or '' (from the extension).
+        """
+    @framework.setter
+    def framework(self, arg0: str) -> None:
+        ...
+    @property
+    def input_height(self) -> int:
+        """
+        Network input height (224).
+        """
+    @input_height.setter
+    def input_height(self, arg0: int) -> None:
+        ...
+    @property
+    def input_width(self) -> int:
+        """
+        Network input width (224).
+        """
+    @input_width.setter
+    def input_width(self, arg0: int) -> None:
+        ...
+    @property
+    def mean(self) -> tuple:
+        """
+        Per-channel mean of pixels in [0, 255], network channel order.
+        """
+    @mean.setter
+    def mean(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def model_path(self) -> str:
+        """
+        Model weights: a path or a bare name in the model folder (ARTIS_MODEL_DIR or the build's models/); '' = efficientnet_lite0.onnx.
+        """
+    @model_path.setter
+    def model_path(self, arg0: str) -> None:
+        ...
+    @property
+    def output_layer(self) -> str:
+        """
+        Layer giving the feature; '' = the last global pooling layer ('pool' in Lite0, 'pool5' in ResNet-152).
+        """
+    @output_layer.setter
+    def output_layer(self, arg0: str) -> None:
+        ...
+    @property
+    def scale(self) -> float:
+        """
+        Multiplier after mean subtraction and std division.
+        """
+    @scale.setter
+    def scale(self, arg0: float) -> None:
+        ...
+    @property
+    def std(self) -> tuple:
+        """
+        Per-channel standard deviation, network channel order.
+        """
+    @std.setter
+    def std(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def swap_rb(self) -> bool:
+        """
+        Feed RGB (True: PyTorch/TensorFlow) or BGR (False: Caffe).
+        """
+    @swap_rb.setter
+    def swap_rb(self, arg0: bool) -> None:
+        ...
+    @property
+    def target(self) -> str:
+        """
+        cv::dnn target: 'cpu', 'opencl', 'opencl_fp16', 'cuda', 'cuda_fp16'.
+        """
+    @target.setter
+    def target(self, arg0: str) -> None:
+        ...
+    @property
+    def threads(self) -> int:
+        """
+        cv::setNumThreads (process-wide); 0 leaves it unchanged.
+        """
+    @threads.setter
+    def threads(self, arg0: int) -> None:
+        ...
+class CausalTemporalConsistency:
+    """
+    On-line TPDF temporal-consistency search: add one observation column (m similarities, non-candidates -inf) at a time; each frame is decided from the columns seen so far.
+    """
+    def __init__(self, num_reference: int, max_obs_step: int = 2, min_ref_step: int = 1, max_ref_step: int = 2, min_chain_length: int = 10, node_reward: float = 1.0, min_similarity: float = ...) -> None:
+        ...
+    def add_column(self, column: numpy.ndarray) -> tuple:
+        """
+        Adds the next column; returns (obs_frame, ref_frame or -1, score).
+        """
+    @property
+    def num_columns(self) -> int:
+        ...
+class CoverageCounts:
+    """
+    TP/FP/FN and ratios at one threshold.
+    """
+    def __repr__(self) -> str:
+        ...
+    def as_dict(self) -> dict:
+        ...
+    @property
+    def f1(self) -> float:
+        """
+        2PR / (P + R), 0 if undefined.
+        """
+    @property
+    def fn(self) -> int:
+        """
+        Within-class areas not hit.
+        """
+    @property
+    def fp(self) -> int:
+        """
+        Between-class areas hit.
+        """
+    @property
+    def precision(self) -> float:
+        """
+        TP / (TP + FP), 0 if undefined.
+        """
+    @property
+    def recall(self) -> float:
+        """
+        TP / (TP + FN), 0 if undefined.
+        """
+    @property
+    def threshold(self) -> float:
+        """
+        Hit: coverage > threshold.
+        """
+    @property
+    def tp(self) -> int:
+        """
+        Within-class areas hit.
+        """
+class CoverageArea:
+    """
+    One ground-truth area and its coverage.
+    """
+    def __repr__(self) -> str:
+        ...
+    def as_dict(self) -> dict:
+        ...
+    @property
+    def coverage(self) -> float:
+        """
+        matched_points / min(ref_length, obs_length).
+        """
+    @property
+    def matched_points(self) -> int:
+        """
+        Distinct points inside.
+        """
+    @property
+    def obs_action(self) -> str:
+        """
+        Observation action name.
+        """
+    @property
+    def obs_class(self) -> int:
+        """
+        Observation class id.
+        """
+    @property
+    def obs_length(self) -> int:
+        """
+        Observation frames of the area.
+        """
+    @property
+    def rects(self) -> list:
+        """
+        Rectangles (ref_start, ref_end, obs_start, obs_end), inclusive.
+        """
+    @property
+    def ref_action(self) -> str:
+        """
+        Reference action name.
+        """
+    @property
+    def ref_class(self) -> int:
+        """
+        Reference class id.
+        """
+    @property
+    def ref_length(self) -> int:
+        """
+        Reference frames of the area.
+        """
+    @property
+    def within_class(self) -> bool:
+        """
+        TP candidate (else FP).
+        """
+class ClassCoverageResult:
+    """
+    Result of evaluate_class_coverage.
+    """
+    def __repr__(self) -> str:
+        ...
+    def as_dict(self) -> dict:
+        ...
+    def counts_at(self, threshold: float) -> CoverageCounts:
+        """
+        CoverageCounts at any threshold.
+        """
+    def report(self) -> str:
+        """
+        Human-readable report.
+        """
+    @property
+    def areas(self) -> list[CoverageArea]:
+        """
+        All areas, within-class first.
+        """
+    @property
+    def at_fixed(self) -> CoverageCounts:
+        """
+        At the fixed threshold.
+        """
+    @property
+    def best(self) -> CoverageCounts:
+        """
+        Sweep entry with the highest F1.
+        """
+    @property
+    def class_names(self) -> list[str]:
+        ...
+    @property
+    def classes_only_in_observation(self) -> list[int]:
+        ...
+    @property
+    def classes_only_in_reference(self) -> list[int]:
+        ...
+    @property
+    def f1(self) -> numpy.ndarray[numpy.float64]:
+        """
+        F1 at each sweep threshold (numpy array).
+        """
+    @property
+    def num_between_areas(self) -> int:
+        ...
+    @property
+    def num_duplicates(self) -> int:
+        ...
+    @property
+    def num_in_between_areas(self) -> int:
+        ...
+    @property
+    def num_in_within_areas(self) -> int:
+        ...
+    @property
+    def num_matches(self) -> int:
+        ...
+    @property
+    def num_no_match(self) -> int:
+        ...
+    @property
+    def num_unlabelled(self) -> int:
+        ...
+    @property
+    def num_within_areas(self) -> int:
+        ...
+    @property
+    def precision(self) -> numpy.ndarray[numpy.float64]:
+        """
+        Precision at each sweep threshold (numpy array).
+        """
+    @property
+    def recall(self) -> numpy.ndarray[numpy.float64]:
+        """
+        Recall at each sweep threshold (numpy array).
+        """
+    @property
+    def sweep(self) -> list[CoverageCounts]:
+        """
+        CoverageCounts per sweep threshold.
+        """
+    @property
+    def thresholds(self) -> numpy.ndarray[numpy.float64]:
+        """
+        Sweep thresholds (numpy array).
+        """
+class CoverageSummary:
+    """
+    Micro-average of several class-coverage results.
+    """
+    def __repr__(self) -> str:
+        ...
+    def report(self) -> str:
+        ...
+    @property
+    def at_fixed(self) -> CoverageCounts:
+        ...
+    @property
+    def best(self) -> CoverageCounts:
+        ...
+    @property
+    def f1(self) -> numpy.ndarray[numpy.float64]:
+        """
+        F1 at each sweep threshold (numpy array).
+        """
+    @property
+    def pairs(self) -> int:
+        ...
+    @property
+    def precision(self) -> numpy.ndarray[numpy.float64]:
+        """
+        Precision at each sweep threshold (numpy array).
+        """
+    @property
+    def recall(self) -> numpy.ndarray[numpy.float64]:
+        """
+        Recall at each sweep threshold (numpy array).
+        """
+    @property
+    def sweep(self) -> list[CoverageCounts]:
+        ...
+    @property
+    def thresholds(self) -> numpy.ndarray[numpy.float64]:
+        """
+        Sweep thresholds (numpy array).
+        """
+class FrameEvaluationResult:
+    """
+    Result of evaluate_frames.
+    """
+    def __repr__(self) -> str:
+        ...
+    def as_dict(self) -> dict:
+        ...
+    def report(self) -> str:
+        ...
+    @property
+    def f1(self) -> float:
+        ...
+    @property
+    def frame_tolerance(self) -> int:
+        ...
+    @property
+    def has_alignment(self) -> bool:
+        ...
+    @property
+    def max_abs_frame_error(self) -> int:
+        ...
+    @property
+    def mean_abs_frame_error(self) -> float:
+        ...
+    @property
+    def median_abs_frame_error(self) -> float:
+        ...
+    @property
+    def num_aligned(self) -> int:
+        ...
+    @property
+    def num_correct(self) -> int:
+        ...
+    @property
+    def num_duplicates(self) -> int:
+        ...
+    @property
+    def num_evaluated(self) -> int:
+        ...
+    @property
+    def num_labelled_obs_frames(self) -> int:
+        ...
+    @property
+    def num_matches(self) -> int:
+        ...
+    @property
+    def num_no_match(self) -> int:
+        ...
+    @property
+    def num_recall_frames(self) -> int:
+        ...
+    @property
+    def num_recalled_frames(self) -> int:
+        ...
+    @property
+    def num_unlabelled(self) -> int:
+        ...
+    @property
+    def precision(self) -> float:
+        ...
+    @property
+    def recall(self) -> float:
+        ...
+    @property
+    def within_tolerance(self) -> float:
+        ...
+class OnlineRecognizer:
+    """
+    On-line recognition of the current and next action against a one-shot
+    reference (causal; constant work and memory per frame).
+    
+    OnlineRecognizer(reference_features, ref_labels, actions=[], method="fhdof",
+                     **options)
+    
+    reference_features: (n, d) array of the reference run's frame descriptors,
+      or a path (video, image folder, clip list, or .h5 feature file).
+    ref_labels: a label CSV path or a list of (action, start, end).
+    actions: the task's action list (empty: from the labels).
+    method: "fhdof", "seqslam" or "tpdf".
+    options: hysteresis_frames, min_confidence, next_action_rule
+      ("first_pending" | "reference_successor"), speed_window, fps, num_threads,
+      reference_precision ("float32" | "float16"), ds, vmin, vmax, vstep, rwindow,
+      max_ratio, enhancement_window, window (TPDF W), k, min_chain_length,
+      max_obs_step, max_ref_step, solver ("ceres" | "approximate").
+    """
+    def __init__(self, reference_features: typing.Any, ref_labels: typing.Any, actions: list[str] = [], method: str = 'fhdof', **kwargs) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def latest(self) -> dict:
+        """
+        The last estimate (thread-safe; frame = -1 before the first).
+        """
+    def push(self, frame_or_descriptor: numpy.ndarray) -> dict:
+        """
+        Feed the next frame (uint8 image) or descriptor (1-D); returns the estimate as a dict (frame, ref_frame, score, confidence, announced, action, next_action, progress, speed, frames_to_next, seconds_to_next, latency_ms, ...). Releases the GIL.
+        """
+    def reset(self) -> None:
+        """
+        Start a new observation run (keeps the reference).
+        """
+    @property
+    def actions(self) -> list[str]:
+        ...
+    @property
+    def buffer_floats(self) -> int:
+        ...
+    @property
+    def dim(self) -> int:
+        ...
+    @property
+    def frames(self) -> int:
+        ...
+    @property
+    def reference_frames(self) -> int:
+        ...
+def approximate_rank_pooling_weights(T: int) -> numpy.ndarray[numpy.float64[m, 1]]:
+    """
+    Bilen's alpha_t = 2(T-t+1) - (T+1)(H_T - H_{t-1}), t = 1..T (1 when T = 1).
+    """
+def cnn_features(frames: typing.Any, model: str = '', layer: str = '', options: typing.Any = None, start_frame: int = 0, end_frame: int = -1, stride: int = 1, progress: bool = False, **kwargs) -> numpy.ndarray[numpy.float32]:
+    """
+    CNN features of frames through cv::dnn -> (n, d) float32.
+    
+    frames: a video source (path, image folder, clip list .txt, list of paths, or
+      an artis.VideoSource; start_frame/end_frame/stride apply to paths), or
+      images: an (N, H, W, 3|4) / (N, H, W) uint8 array or a list of uint8 images
+      (BGR, as OpenCV reads them).
+    model: model file or bare name in model_dir() ('' = efficientnet_lite0.onnx).
+    layer: output layer ('' = the global average pool: 'pool' in Lite0, 'pool5'
+      in ResNet-152).
+    options: a CnnFeatureOptions; further keyword arguments set its fields
+      (e.g. batch_size=8, swap_rb=False, mean=(103.06, 115.90, 123.15)).
+    Raises artis.IoError for missing/unreadable models, ValueError for unknown
+    layers (listing existing ones) and bad options. The GIL is released.
+    """
+def cnn_layers(model: str = '', options: typing.Any = None, **kwargs) -> list[str]:
+    """
+    'name (type)' of every layer of a model as cv::dnn names them, to choose `layer`.
+    """
+def cosine_similarity(reference: numpy.ndarray, observation: numpy.ndarray, normalize: bool = True, k: float = 0.5, scope: str = 'global', population_std: bool = False, below_threshold_value: float = ...) -> tuple:
+    """
+    TPDF similarity: A = normalise(R) normalise(O)^T (m x n, rows =
+    reference), threshold T = mean(A) + k std(A) over the whole matrix ("global",
+    the paper), per reference row ("row") or per observation column ("column"),
+    sample std unless population_std. Returns (A, thresholded A, thresholds)
+    where entries below T are below_threshold_value.
+    """
+def coverage_areas(ref_labels: typing.Any, obs_labels: typing.Any, area_mode: str = 'class-union') -> list[CoverageArea]:
+    """
+    The ground-truth areas of two runs (coverage 0), e.g. for plotting.
+    """
+def detect_keypoints(image: numpy.ndarray, detector: str = 'fast', hessian_threshold: float = 100.0, n_octaves: int = 4, n_octave_layers: int = 3, fast_threshold: int = 10, max_keypoints: int = 5000) -> numpy.ndarray[numpy.float64]:
+    """
+    Keypoints of any supported detector as an (N, 6) float64 array
+    [x, y, size, response, octave, class_id].
+    
+    detector: "surf" (ARTiS's own Fast-Hessian), "opencv-surf" (only where built
+    with non-free xfeatures2d), "fast", "orb", "agast", "gftt". SURF uses
+    hessian_threshold / n_octaves / n_octave_layers, FAST and AGAST
+    fast_threshold, ORB and GFTT max_keypoints. Colour input is converted to
+    gray with cvtColor BGR2GRAY first.
+    """
+def detect_surf(image: numpy.ndarray, hessian_threshold: float = 100.0, n_octaves: int = 4, n_octave_layers: int = 3) -> numpy.ndarray[numpy.float64]:
+    """
+    Fast-Hessian (SURF) keypoints, identical to OpenCV 4.6's
+    xfeatures2d SURF::detect.
+    
+    image: uint8 array H x W (gray) or H x W x 3 (BGR) / x 4 (BGRA); colour is
+    converted with cvtColor BGR2GRAY as OpenCV does.
+    Returns an (N, 6) float64 array [x, y, size, response, octave, class_id]
+    sorted like OpenCV (by response, descending); class_id is the sign of the
+    Hessian trace (-1 for bright blobs, +1 for dark ones).
+    Raises ValueError on bad options or images.
+    """
+def difference_matrix(reference: numpy.ndarray, observation: numpy.ndarray, metric: str = 'ssd', normalisation: str = 'dimension', num_threads: int = 0) -> numpy.ndarray[numpy.float32]:
+    """
+    Difference matrix D (m x n float32) between reference (m x d) and
+    observation (n x d) descriptors; rows = reference frames, lower = more similar.
+    
+    metric: "ssd" (the paper's sum of squared differences, via an Eigen GEMM) or
+    "sad" (SeqSLAM). normalisation: D is divided by "dimension" (d, default),
+    "reference_count" (m, OpenSeqSLAM) or "none". Raises ValueError on mismatched
+    descriptor sizes, empty input or NaN/inf. Releases the GIL.
+    """
+def enhance_contrast(difference: numpy.ndarray, mode: str = 'square', window: int = 10, min_relative_std: float = 1e-06, subtract_min: bool = True, num_threads: int = 0) -> numpy.ndarray[numpy.float32]:
+    """
+    Local contrast enhancement (S - mean_W) / std_W (N-1 std) of a
+    difference matrix (m x n).
+    
+    mode: "square" (the paper: (2h+1)^2 window, h = window // 2), "square_causal"
+    (past observation columns only, for on-line use) or "reference_1d"
+    (OpenSeqSLAM: rows i-h..i+h of column j). Windows are clipped at the edges;
+    windows with std <= min_relative_std * std(S) give 0. subtract_min shifts the
+    result so that its minimum is 0 (OpenSeqSLAM). Releases the GIL.
+    """
+def evaluate_anticipation(labels: typing.Any, current_actions: list[str], next_actions: list[str], announced: list[bool] = [], require_announced: bool = False, warmup_frames: int = 0) -> dict:
+    """
+    Anticipation metrics of an on-line run: labels (CSV path or list of
+    (action, start, end)) of the observation; per frame the current and next action
+    names ("" = none). Returns a dict: current_accuracy, num_transitions,
+    num_anticipated, anticipation_rate, mean_frames_early, transitions (frame, from,
+    to, announced_next, anticipated, frames_early), report.
+    """
+def evaluate_class_coverage(matches: numpy.ndarray, ref_labels: typing.Any, obs_labels: typing.Any, thresholds: typing.Any = None, fixed_threshold: float = 0.5, area_mode: str = 'class-union') -> ClassCoverageResult:
+    """
+    Class-coverage evaluation (the paper's): every class pair defines an area of frame pairs; coverage = matched points / min(segment lengths); hit = coverage > threshold; TP = within-class hits, FP = between-class hits, FN = within-class areas not hit.
+    
+    matches: (N, 2..4) array [obs_frame, ref_frame, score, ratio] (ref_frame -1 = no match).
+    Labels are either a 1-D integer array of per-frame action ids (-1 = unlabelled), or a sequence of (action, start, end) or (action, start, end, action_id) tuples with inclusive frame bounds (action: a name or an integer id). Give both runs in the same form.
+    thresholds: sweep thresholds (increasing; default 0, 0.05, ..., 1).
+    area_mode: 'class-union' (default) or 'segment-pairs' for repeated classes.
+    Returns a ClassCoverageResult.
+    """
+def evaluate_frames(matches: numpy.ndarray, ref_labels: typing.Any, obs_labels: typing.Any, true_alignment: typing.Any = None, count_unmatchable_frames: bool = False, frame_tolerance: int = 5) -> FrameEvaluationResult:
+    """
+    Frame-based evaluation: a match is correct when both frames carry the same action; precision over matches with both frames labelled, recall over labelled observation frames (whose action the reference shows, unless count_unmatchable_frames); with true_alignment (per observation frame the true reference frame, -1 = undefined) the absolute frame error.
+    Labels are either a 1-D integer array of per-frame action ids (-1 = unlabelled), or a sequence of (action, start, end) or (action, start, end, action_id) tuples with inclusive frame bounds (action: a name or an integer id). Give both runs in the same form.
+    Returns a FrameEvaluationResult.
+    """
+def extract_features(source: typing.Any, method: str = 'fhdof', **kwargs) -> tuple:
+    """
+    Extracts one descriptor per frame of a video in memory.
+    
+    source: video file, image folder, clip list (.txt), 'cam:N', or a list of
+      clips played back to back.
+    method: 'fhdof' (default) or another registered method (feature_methods()).
+    options (keywords): the method's options, keys as in the 'options' of the
+      returned meta (fhdof: detector, hessian_threshold, grid_cols, grid_rows,
+      working_width, working_height, patch_size, flow, flow_width, winsize,
+      grid_resize, first_frame, ...);
+      source: start_frame, end_frame, stride, allow_truncated; pipeline: threaded,
+      queue_size; progress=True prints progress to stderr; cache_dir=DIR stores
+      and reuses the features as HDF5 there (features/feature_cache.h). An HDF5
+      feature file as source is read as it is (its method must match).
+    Returns (features n x d float32, meta dict as load_features gives).
+    Raises ValueError for bad options, artis.IoError for unreadable sources.
+    """
+def feature_histogram(keypoints: numpy.ndarray, frame_size: tuple[int, int], grid_cols: int = 64, grid_rows: int = 36, working_width: int = 960, working_height: int = 540, patch_size: int = 15, normalize: bool = False) -> numpy.ndarray[numpy.float32]:
+    """
+    Feature histogram (FH): keypoint counts per grid cell.
+    
+    keypoints: (N, >=2) array whose first two columns are x, y (e.g. the output
+    of detect_surf); frame_size: (width, height) of the frame they were found in.
+    A keypoint at (x, y) counts in cell (floor(x * grid_cols / width),
+    floor(y * grid_rows / height)); points outside the frame are ignored.
+    Returns a (grid_rows, grid_cols) float32 array. patch_size > 0 requires
+    working_width == grid_cols * patch_size and working_height ==
+    grid_rows * patch_size (the paper's 960 x 540 / 15 px / 64 x 36 reading);
+    pass patch_size=0 to choose the grid freely.
+    """
+def feature_method_for(method: str) -> str:
+    """
+    The per-frame feature method a matcher consumes (tpdf -> 'cnn').
+    """
+def feature_methods() -> list[str]:
+    """
+    Names of the registered per-frame feature methods.
+    """
+def frame_actions(path: str, actions: list[str], num_frames: int = -1) -> numpy.ndarray[numpy.int32]:
+    """
+    Per-frame action ids (index into actions; -1 = unlabelled) of a label CSV.
+    """
+@typing.overload
+def generate_task(options: SyntheticTaskOptions, out_dir: str, progress: bool = False) -> dict:
+    """
+    generate_task(options: SyntheticTaskOptions, out_dir, progress=False): as below, with every option available.
+    """
+@typing.overload
+def generate_task(task: str = 'kallax', runs: int = 2, size: tuple[int, int] = (320, 180), seed: int = 0, out_dir: str = 'synthetic', fps: float = 30.0, persons: int = 3, min_step_frames: int = 60, max_step_frames: int = 120, min_gap_frames: int = 5, max_gap_frames: int = 20, noise: float = 3.0, codec: str = 'mp4v', progress: bool = False) -> dict:
+    """
+    Renders a synthetic task dataset into <out_dir>/<task>/ (videos, label CSVs, actions.txt, <run>.align.csv ground-truth alignment to run00, synth.json).
+    Returns {'dir', 'actions', 'runs': [{'name', 'video', 'labels_path', 'align_path', 'num_frames', 'macro_order', 'person', 'labels': [(action, start, end)], 'alignment': int array (ref frame per frame, -1 idle)}]}.
+    """
+def have_opencv_surf() -> bool:
+    """
+    True when detector="opencv-surf" is available in this build.
+    """
+def library_version() -> str:
+    """
+    Version of the C++ library.
+    """
+def list_images(folder: str) -> list[str]:
+    """
+    Images of a folder in natural order.
+    """
+def load_features(path: str) -> tuple:
+    """
+    Reads an HDF5 feature file: (features n x d float32, meta dict with method, options (dict), source, frame_count, fps, frame_width, frame_height, grid_cols, grid_rows, artis_version, extra (dict)). Raises artis.IoError naming the file when it is malformed.
+    """
+def load_task(folder: str) -> dict:
+    """
+    Load a task folder (actions.txt + <run>.<video> + <run>.csv) and validate its labels.
+    """
+def match_sequences(reference: numpy.ndarray, observation: numpy.ndarray, method: str = 'fhdof', options_json: str = '{}') -> dict:
+    """
+    Aligns two descriptor sequences (frames x dims float arrays) with
+    the fhdof, seqslam or tpdf matcher (matching/matcher.h). options_json: a
+    (partial) nested JSON object of matcher options, e.g.
+    '{"fhdof": {"search": {"ds": 20}}}' (see matcher_options()). Returns a dict:
+    matches (N, 4) [obs_frame, ref_frame (-1 = none), score, ratio], matrix (the
+    enhanced difference or thresholded similarity, reference x observation),
+    higher_is_better, frame offsets/step of the matrix, threshold, options, report.
+    """
+def matcher_options(options_json: str = '{}') -> str:
+    """
+    All matcher options (defaults overlaid with options_json) as nested JSON.
+    """
+def model_dir() -> str:
+    """
+    Folder bare model names resolve in.
+    """
+def rank_pool(X: numpy.ndarray, C: float = 1.0, epsilon: float = 0.1, nonlinearity: str = 'ssr', reverse: bool = True, solver: str = 'ceres', approximate_input: str = 'raw', solve_in_span: bool = True, tolerance: float = 1e-10, max_iterations: int = 100) -> numpy.ndarray[numpy.float32[m, 1]]:
+    """
+    Temporal rank pooling of one clip X (T x D) into a vector.
+    
+    VideoDarwin (solver="ceres"): time-varying mean, non-linearity ("ssr" signed
+    square root, "none", "tanh", "root_expand"), row L2 normalisation, then the
+    L2-regularised L2-loss epsilon-SVR without bias
+    min_w 1/2 ||w||^2 + C sum_t max(0, |t - w.v_t| - epsilon)^2, solved with Ceres.
+    reverse=True appends the solution on the reversed clip (2D entries).
+    solver="approximate": Bilen's closed form sum_t alpha_t x_t on the raw frames
+    (approximate_input="raw") or beta_t = 2t-T-1 on the preprocessed rows
+    ("preprocessed"). Returns float32 (D or 2D; doubled dims for root_expand).
+    """
+def rank_pool_preprocess(X: numpy.ndarray, nonlinearity: str = 'ssr') -> numpy.ndarray[numpy.float64[m, n]]:
+    """
+    VideoDarwin steps 1-3 on X (T x D): time-varying mean, non-linearity, row L2 normalisation. Returns float64 T x D (T x 2D for root_expand).
+    """
+def rank_pool_sequence(X: numpy.ndarray, window: int = 30, stride: int = 1, include_last_window: bool = False, warm_start: bool = True, C: float = 1.0, epsilon: float = 0.1, nonlinearity: str = 'ssr', reverse: bool = True, solver: str = 'ceres', approximate_input: str = 'raw', solve_in_span: bool = True, tolerance: float = 1e-10, max_iterations: int = 100) -> numpy.ndarray[numpy.float32]:
+    """
+    Sliding-window rank pooling of X (n x D): row i pools frames
+    [i*stride, i*stride + window). With stride 1 this is the paper's
+    p_1 ... p_{n-W} (n - W rows; n - W + 1 with include_last_window). warm_start
+    starts each window from the previous solution (sequential); without it the
+    windows run in parallel. Other arguments as in rank_pool.
+    """
+def rank_svr(V: numpy.ndarray, C: float = 1.0, epsilon: float = 0.1, solve_in_span: bool = True, tolerance: float = 1e-10, max_iterations: int = 100) -> numpy.ndarray[numpy.float64[m, 1]]:
+    """
+    Ceres solve of min_w 1/2||w||^2 + C sum_t max(0, |t - w.v_t| - epsilon)^2 (t = 1..T) on given rows V (T x K). Returns float64 w (K).
+    """
+def read_actions(path: str) -> list[str]:
+    """
+    Read a task's actions.txt.
+    """
+def read_labels(path: str, actions: list[str] = [], num_frames: int = -1) -> list:
+    """
+    Read and validate a label CSV (action,start,end; inclusive). Returns a list of (action, start, end) sorted by start. Raises artis.IoError naming file and line.
+    """
+def render_synthetic_frames(task: str, run: int, frames: list[int], size: tuple[int, int] = (320, 180), seed: int = 0, persons: int = 3, min_step_frames: int = 60, max_step_frames: int = 120, noise: float = 3.0) -> list:
+    """
+    Renders frames of one synthetic run without encoding (BGR uint8 arrays), bit-identical to what generate_task encodes with the same arguments.
+    """
+def resolve_model_path(path: str = '') -> str:
+    """
+    Absolute path of a model file (bare names looked up in model_dir()); raises IoError naming the paths tried.
+    """
+def save_features(path: str, features: numpy.ndarray, meta: dict = {}) -> None:
+    """
+    Writes features (n x d float32/float64) and meta (keys as load_features gives; options/extra as dict or JSON text; frame_count and artis_version are set by the library) to an HDF5 file, atomically.
+    """
+def seqslam_baseline(reference: numpy.ndarray, observation: numpy.ndarray, ds: int = 10, vmin: float = 0.8, vmax: float = 1.2, vstep: float = 0.1, rwindow: int = 10, exclusion_end_inclusive: bool = True, max_ratio: float = 1.0, placement: str = 'centred', velocity_aware_index: bool = False, window: int = 10) -> tuple:
+    """
+    The SeqSLAM baseline on SeqSLAM descriptors (m x d reference, n x d observation): SAD / m, 1-D contrast enhancement along the reference (R = window), centred search. Returns (matches (n, 4), enhanced matrix (m, n)).
+    
+    ds: trajectory length (ds + 1 observation frames; even for "centred").
+    vmin, vmax, vstep: velocities searched (OpenSeqSLAM: 0.8, 0.9, ..., 1.2).
+    rwindow: the second best lies outside +-rwindow/2 rows of the best;
+    exclusion_end_inclusive=False gives the Python ports' [m-5, m+5).
+    max_ratio: accept when best/second-best <= max_ratio (1.0 accepts every best
+    trajectory; OpenSeqSLAM's demo uses 0.9; inf gives raw argmins).
+    placement: "centred" (OpenSeqSLAM, needs ds/2 future frames) or "trailing"
+    (causal: the trajectory ends at the current frame).
+    velocity_aware_index: centred only, report the trajectory's row at the frame
+    instead of OpenSeqSLAM's start + ds/2.
+    Returns an (n, 4) float64 array [obs_frame, ref_frame (-1 = none), score,
+    ratio]; score/ratio are NaN where the window does not fit.
+    """
+def seqslam_descriptor(image: numpy.ndarray, width: int = 64, height: int = 32, patch_size: int = 8, round_gray: bool = True, round_output: bool = True, resize: str = 'area', gray_weights: str = 'matlab') -> numpy.ndarray:
+    """
+    SeqSLAM baseline descriptor of one uint8 image (H x W gray, or
+    H x W x 3 BGR / x 4 BGRA): gray, resized to width x height ("area" or
+    "lanczos", skipped when already that size), every whole patch_size^2 patch
+    -> 127 + round((P - mean)/std) (N-1 std, uint8 saturation, constant patch -> 0).
+    gray_weights: "matlab" (rgb2gray's 0.2989/0.5870/0.1140, default) or "opencv".
+    round_gray=False keeps unrounded double gray (the Python port of the reference
+    file); round_output=False skips rounding.
+    Returns a float32 vector of width * height values (row-major).
+    """
+def seqslam_search(difference: numpy.ndarray, ds: int = 10, vmin: float = 0.8, vmax: float = 1.2, vstep: float = 0.1, rwindow: int = 10, exclusion_end_inclusive: bool = True, max_ratio: float = 1.0, placement: str = 'centred', velocity_aware_index: bool = False, num_threads: int = 0) -> numpy.ndarray[numpy.float64]:
+    """
+    SeqSLAM trajectory search (OpenSeqSLAM doFindMatches semantics) on an enhanced difference matrix (m reference x n observation frames, lower = more similar, >= 0).
+    
+    ds: trajectory length (ds + 1 observation frames; even for "centred").
+    vmin, vmax, vstep: velocities searched (OpenSeqSLAM: 0.8, 0.9, ..., 1.2).
+    rwindow: the second best lies outside +-rwindow/2 rows of the best;
+    exclusion_end_inclusive=False gives the Python ports' [m-5, m+5).
+    max_ratio: accept when best/second-best <= max_ratio (1.0 accepts every best
+    trajectory; OpenSeqSLAM's demo uses 0.9; inf gives raw argmins).
+    placement: "centred" (OpenSeqSLAM, needs ds/2 future frames) or "trailing"
+    (causal: the trajectory ends at the current frame).
+    velocity_aware_index: centred only, report the trajectory's row at the frame
+    instead of OpenSeqSLAM's start + ds/2.
+    Returns an (n, 4) float64 array [obs_frame, ref_frame (-1 = none), score,
+    ratio]; score/ratio are NaN where the window does not fit.
+    """
+def summarize_class_coverage(results: list[ClassCoverageResult]) -> CoverageSummary:
+    """
+    Micro-average (summed TP/FP/FN) over several ClassCoverageResults.
+    """
+def synthetic_task_actions(task: str) -> list[str]:
+    """
+    Action names of a synthetic task in reference order.
+    """
+def synthetic_tasks() -> list[str]:
+    """
+    Names of the built-in synthetic tasks (modelled on the paper's Table I).
+    """
+def temporal_consistency_search(similarity: numpy.ndarray, causal: bool = False, max_obs_step: int = 2, min_ref_step: int = 1, max_ref_step: int = 2, min_chain_length: int = 10, node_reward: float = 1.0, min_similarity: float = ..., fill_gaps: bool = True) -> tuple:
+    """
+    TPDF temporal-consistency search on a thresholded similarity matrix
+    (m x n, rows = reference; non-candidates -inf). Returns (matches, chains):
+    matches is (n, 4) [obs_frame, ref_frame, score, ratio] with ref_frame = -1 for
+    no match; chains a list of (ref_frames, obs_frames, similarity) (empty when
+    causal=True, which decides frame j from columns <= j only).
+    """
+def write_labels(path: str, segments: list[tuple[str, int, int]]) -> None:
+    """
+    Write (action, start, end) segments as a label CSV, atomically.
+    """
+NO_MATCH: int = -1
+__version__: str = '0.1.0'
