@@ -7,6 +7,8 @@ namespace artis::apps {
 void MatcherFlags::Add(CLI::App* app, const std::vector<std::string>& methods) {
   const auto info = matching::DescribeMatcherOptions(options);
   values_.clear();
+  flags_.clear();
+  // Reserved up front: the flags bind to the strings in values_.
   values_.reserve(info.size());
   for (const auto& o : info) {
     const std::string group = o.path.substr(0, o.path.find('.'));
@@ -14,16 +16,10 @@ void MatcherFlags::Add(CLI::App* app, const std::vector<std::string>& methods) {
     if (std::find(methods.begin(), methods.end(), group) == methods.end())
       continue;
     values_.emplace_back(o.path, o.value);
-  }
-  for (auto& [path, value] : values_) {
-    const std::string group = path.substr(0, path.find('.'));
-    CLI::Option* flag =
-        app->add_option("--" + path, value, "")->capture_default_str();
-    for (const auto& o : info) {
-      if (o.path == path) flag->description(o.help);
-    }
-    flag->group("Matcher: " + group);
-    flags_.push_back(flag);
+    flags_.push_back(
+        app->add_option("--" + o.path, values_.back().second, o.help)
+            ->capture_default_str()
+            ->group("Matcher: " + group));
   }
 }
 

@@ -86,10 +86,13 @@ std::string FeatureCachePath(const std::string& source,
                              const FeatureCacheOptions& cache) {
   ARTIS_THROW_CHECK(!cache.cache_dir.empty(),
                     "FeatureCachePath: no cache folder");
-  const auto extractor = FrameFeatureExtractor::Create(options);
+  // Keyed on the requested options, not on a constructed extractor: creating
+  // one can be expensive (the "cnn" method loads its network) and a cache hit
+  // must not pay for it.
   Fnv1a h;
-  h.Add(extractor->method());
-  h.Add(extractor->OptionsJson());
+  h.Add(options.method);
+  h.Add(options.method == "fhdof" ? FhdofOptionsToJson(options.fhdof)
+                                  : options.method_options_json);
   const io::VideoSourceOptions& v = cache.video;
   h.Add(std::to_string(v.width) + "x" + std::to_string(v.height) + ":" +
         std::to_string(v.start_frame) + ":" + std::to_string(v.end_frame) +
@@ -101,7 +104,7 @@ std::string FeatureCachePath(const std::string& source,
   if (stem.empty()) stem = fs::path(source).parent_path().filename().string();
   if (stem.empty()) stem = "source";
   return (fs::path(cache.cache_dir) /
-          (stem + "." + extractor->method() + "." + h.Hex() + ".h5"))
+          (stem + "." + options.method + "." + h.Hex() + ".h5"))
       .string();
 }
 

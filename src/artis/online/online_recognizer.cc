@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 
+#include "artis/features/feature_cache.h"
 #include "artis/io/feature_file.h"
 #include "artis/io/video_source.h"
 #include "artis/util/check.h"
@@ -16,19 +17,6 @@ namespace artis::online {
 namespace {
 
 constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
-
-bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-bool IsFeatureFile(const std::string& path) {
-  std::string lower = path;
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](char c) {
-    return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  });
-  return EndsWith(lower, ".h5") || EndsWith(lower, ".hdf5");
-}
 
 // Running mean / variance (Chan et al.'s merge of Welford accumulators).
 struct RunningStats {
@@ -793,7 +781,7 @@ std::unique_ptr<OnlineRecognizer> OnlineRecognizer::FromReference(
     const OnlineRecognizerOptions& options) {
   ThrowIfInvalid(options, "OnlineRecognizerOptions");
   Descriptors features;
-  if (IsFeatureFile(reference)) {
+  if (features::IsFeatureFile(reference)) {
     features = io::ReadFeatureFile(reference);
   } else {
     auto source = io::VideoSource::Open(reference);
