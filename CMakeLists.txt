@@ -17,6 +17,8 @@ option(ARTIS_BUILD_BENCHMARKS "Build the benchmark apps" ${ARTIS_MASTER_PROJECT}
 option(ARTIS_INSTALL "Generate the install target" ${ARTIS_MASTER_PROJECT})
 option(ARTIS_WERROR "Treat compiler warnings as errors" OFF)
 option(ARTIS_ASAN "Build with AddressSanitizer and UBSan" OFF)
+option(ARTIS_USE_BLAS
+       "Use OpenBLAS (libopenblas-dev) for the difference and similarity GEMMs where found" ON)
 option(ARTIS_USE_XFEATURES2D
        "Use OpenCV's non-free SURF where an OpenCV with xfeatures2d is found" ON)
 
@@ -72,6 +74,36 @@ if(NOT TARGET artis_hdf5)
     install(TARGETS artis_hdf5 EXPORT artisTargets)
   endif()
 endif()
+
+# OpenBLAS for the GEMM-bound stages (similarity/gemm.h). Debian's build picks
+# its kernels for the running CPU, so a portable ARTiS build still gets AVX2 /
+# AVX-512 GEMMs. Wrapped like HDF5 in one exported interface target.
+set(ARTIS_HAVE_OPENBLAS OFF)
+if(ARTIS_USE_BLAS)
+  find_package(PkgConfig QUIET)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(ARTIS_OPENBLAS QUIET openblas)
+  endif()
+  if(ARTIS_OPENBLAS_FOUND)
+    find_path(ARTIS_OPENBLAS_CBLAS_DIR cblas.h
+              HINTS ${ARTIS_OPENBLAS_INCLUDE_DIRS} NO_DEFAULT_PATH)
+  endif()
+  if(ARTIS_OPENBLAS_FOUND AND ARTIS_OPENBLAS_CBLAS_DIR)
+    set(ARTIS_HAVE_OPENBLAS ON)
+  endif()
+endif()
+if(NOT TARGET artis_blas)
+  add_library(artis_blas INTERFACE)
+  if(ARTIS_HAVE_OPENBLAS)
+    target_include_directories(artis_blas SYSTEM INTERFACE ${ARTIS_OPENBLAS_CBLAS_DIR})
+    target_link_libraries(artis_blas INTERFACE ${ARTIS_OPENBLAS_LINK_LIBRARIES})
+    target_compile_definitions(artis_blas INTERFACE ARTIS_HAVE_OPENBLAS=1)
+  endif()
+  if(ARTIS_INSTALL)
+    install(TARGETS artis_blas EXPORT artisTargets)
+  endif()
+endif()
+message(STATUS "ARTiS: OpenBLAS for GEMMs: ${ARTIS_HAVE_OPENBLAS} ${ARTIS_OPENBLAS_VERSION}")
 
 configure_file(include/artis/util/version.h.in
                ${CMAKE_CURRENT_BINARY_DIR}/include/artis/util/version.h @ONLY)

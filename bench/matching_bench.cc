@@ -1,20 +1,24 @@
 // Benchmarks of the matching half of FHDOF and the SeqSLAM baseline:
-//  * the SSD difference matrix (norm identity + Eigen GEMM) in GFLOP/s beside
-//    Eigen's plain sgemm of the same shape (goal: >= 70 % of it);
+//  * the SSD difference matrix (norm identity + GEMM) in GFLOP/s beside
+//    Eigen's plain sgemm of the same shape (goal: >= 70 % of it), and beside
+//    OpenBLAS's sgemm where the build has it; the matrix with each GEMM
+//    backend (similarity/gemm.h: /0 = auto, /1 = eigen);
 //  * the whole FHDOF-sized match, 4000 x 4000 frames of 2304-d descriptors:
 //    difference matrix + square contrast enhancement + centred SeqSLAM search
-//    (goal: < 1 s on 2 cores), and each stage alone;
+//    (goal: < 1 s on 2 cores), with each GEMM backend, and each stage alone;
 //  * the SeqSLAM baseline on Nordland-sized input (3576 x 3576, 2048-d SAD).
 // Run: build/bin/matching_bench [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>
 #include <random>
+#include <string>
 
 #include "artis/matching/seqslam_baseline.h"
 #include "artis/matching/seqslam_search.h"
 #include "artis/similarity/contrast_enhancement.h"
 #include "artis/similarity/difference_matrix.h"
+#include "artis/similarity/gemm.h"
 
 namespace {
 
@@ -47,16 +51,60 @@ void BM_EigenSgemm(benchmark::State& state) {
   SetGflops(state, m, n, d);
 }
 
+void BM_BlasSgemm(benchmark::State& state) {
+  if (!artis::similarity::HasBlas()) {
+    state.SkipWithError("this build has no BLAS (ARTIS_USE_BLAS); skip");
+    return;
+  }
+  const int m = state.range(0), n = state.range(1), d = state.range(2);
+  const Descriptors a = RandomDescriptors(m, d, 1);
+  const Descriptors b = RandomDescriptors(n, d, 2);
+  Eigen::MatrixXf c(m, n);
+  for (auto _ : state) {
+    artis::similarity::MultiplyABt(a.data(),
+                                   m,
+                                   b.data(),
+                                   n,
+                                   d,
+                                   1.0f,
+                                   c.data(),
+                                   m,
+                                   artis::similarity::GemmBackend::kBlas);
+    benchmark::DoNotOptimize(c.data());
+    benchmark::ClobberMemory();
+  }
+  SetGflops(state, m, n, d);
+  state.SetLabel(artis::similarity::BlasInfo());
+}
+
+// range(3): the GEMM backend (0 = auto, 1 = eigen).
+artis::similarity::DifferenceMatrixOptions DifferenceOptions(
+    const benchmark::State& state) {
+  artis::similarity::DifferenceMatrixOptions options;
+  options.gemm = static_cast<artis::similarity::GemmBackend>(state.range(3));
+  return options;
+}
+
+std::string BackendLabel(const artis::similarity::DifferenceMatrixOptions& o,
+                         int m,
+                         int n,
+                         int d) {
+  return "gemm=" + artis::similarity::GemmBackendToString(
+                       artis::similarity::ResolveGemmBackend(o.gemm, m, n, d));
+}
+
 void BM_DifferenceMatrixSsd(benchmark::State& state) {
   const int m = state.range(0), n = state.range(1), d = state.range(2);
   const Descriptors a = RandomDescriptors(m, d, 1);
   const Descriptors b = RandomDescriptors(n, d, 2);
+  const auto options = DifferenceOptions(state);
   MatrixXf c;
   for (auto _ : state) {
-    artis::similarity::ComputeDifferenceMatrix(a, b, {}, &c);
+    artis::similarity::ComputeDifferenceMatrix(a, b, options, &c);
     benchmark::DoNotOptimize(c.data());
   }
   SetGflops(state, m, n, d);
+  state.SetLabel(BackendLabel(options, m, n, d));
 }
 
 void BM_DifferenceMatrixSad(benchmark::State& state) {
@@ -110,14 +158,16 @@ void BM_FhdofMatch(benchmark::State& state) {
   const int m = state.range(0), n = state.range(1), d = state.range(2);
   const Descriptors a = RandomDescriptors(m, d, 1);
   const Descriptors b = RandomDescriptors(n, d, 2);
+  const auto options = DifferenceOptions(state);
   MatrixXf diff, enhanced;
   artis::Matches matches;
   for (auto _ : state) {
-    artis::similarity::ComputeDifferenceMatrix(a, b, {}, &diff);
+    artis::similarity::ComputeDifferenceMatrix(a, b, options, &diff);
     artis::similarity::EnhanceContrast(diff, {}, &enhanced);
     artis::matching::SeqslamSearch(enhanced, {}, &matches);
     benchmark::DoNotOptimize(matches.data());
   }
+  state.SetLabel(BackendLabel(options, m, n, d));
 }
 
 void BM_SeqslamBaseline(benchmark::State& state) {
@@ -135,6 +185,8 @@ constexpr int kSquare =
     static_cast<int>(artis::similarity::ContrastMode::kSquare);
 constexpr int k1d =
     static_cast<int>(artis::similarity::ContrastMode::kReference1d);
+constexpr int kAuto = static_cast<int>(artis::similarity::GemmBackend::kAuto);
+constexpr int kEigen = static_cast<int>(artis::similarity::GemmBackend::kEigen);
 
 BENCHMARK(BM_EigenSgemm)
     ->Args({4000, 4000, 2304})
@@ -142,8 +194,15 @@ BENCHMARK(BM_EigenSgemm)
     ->UseRealTime()
     ->MeasureProcessCPUTime()
     ->Iterations(3);
-BENCHMARK(BM_DifferenceMatrixSsd)
+BENCHMARK(BM_BlasSgemm)
     ->Args({4000, 4000, 2304})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->Iterations(3);
+BENCHMARK(BM_DifferenceMatrixSsd)
+    ->Args({4000, 4000, 2304, kAuto})
+    ->Args({4000, 4000, 2304, kEigen})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime()
@@ -162,7 +221,8 @@ BENCHMARK(BM_SeqslamSearch)
     ->MeasureProcessCPUTime()
     ->Iterations(3);
 BENCHMARK(BM_FhdofMatch)
-    ->Args({4000, 4000, 2304})
+    ->Args({4000, 4000, 2304, kAuto})
+    ->Args({4000, 4000, 2304, kEigen})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime()

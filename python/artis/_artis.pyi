@@ -4,7 +4,7 @@ ARTiS: one-shot action recognition in task space (C++ core).
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['CausalTemporalConsistency', 'ClassCoverageResult', 'CnnFeatureOptions', 'CoverageArea', 'CoverageCounts', 'CoverageSummary', 'FeatureExtractor', 'FrameEvaluationResult', 'IoError', 'NO_MATCH', 'OnlineRecognizer', 'SyntheticTaskOptions', 'VideoSource', 'VideoSourceOptions', 'approximate_rank_pooling_weights', 'cnn_features', 'cnn_layers', 'cosine_similarity', 'coverage_areas', 'detect_keypoints', 'detect_surf', 'difference_matrix', 'enhance_contrast', 'evaluate_anticipation', 'evaluate_class_coverage', 'evaluate_frames', 'extract_features', 'feature_histogram', 'feature_method_for', 'feature_methods', 'frame_actions', 'generate_task', 'have_opencv_surf', 'library_version', 'list_images', 'load_features', 'load_task', 'match_sequences', 'matcher_options', 'model_dir', 'rank_pool', 'rank_pool_preprocess', 'rank_pool_sequence', 'rank_svr', 'read_actions', 'read_labels', 'render_synthetic_frames', 'resolve_model_path', 'save_features', 'seqslam_baseline', 'seqslam_descriptor', 'seqslam_search', 'summarize_class_coverage', 'synthetic_task_actions', 'synthetic_tasks', 'temporal_consistency_search', 'write_labels']
+__all__: list[str] = ['CausalTemporalConsistency', 'ClassCoverageResult', 'CnnFeatureOptions', 'CoverageArea', 'CoverageCounts', 'CoverageSummary', 'FeatureExtractor', 'FrameEvaluationResult', 'IoError', 'NO_MATCH', 'OnlineRecognizer', 'SyntheticTaskOptions', 'VideoSource', 'VideoSourceOptions', 'approximate_rank_pooling_weights', 'blas_info', 'cnn_features', 'cnn_layers', 'cosine_similarity', 'coverage_areas', 'detect_keypoints', 'detect_surf', 'difference_matrix', 'enhance_contrast', 'evaluate_anticipation', 'evaluate_class_coverage', 'evaluate_frames', 'extract_features', 'feature_histogram', 'feature_method_for', 'feature_methods', 'frame_actions', 'generate_task', 'have_opencv_surf', 'library_version', 'list_images', 'load_features', 'load_task', 'match_sequences', 'matcher_options', 'model_dir', 'rank_pool', 'rank_pool_preprocess', 'rank_pool_sequence', 'rank_svr', 'read_actions', 'read_labels', 'render_synthetic_frames', 'resolve_model_path', 'save_features', 'seqslam_baseline', 'seqslam_descriptor', 'seqslam_search', 'summarize_class_coverage', 'synthetic_task_actions', 'synthetic_tasks', 'temporal_consistency_search', 'write_labels']
 class IoError(OSError):
     pass
 class VideoSourceOptions:
@@ -856,6 +856,10 @@ def approximate_rank_pooling_weights(T: int) -> numpy.ndarray[numpy.float64[m, 1
     """
     Bilen's alpha_t = 2(T-t+1) - (T+1)(H_T - H_{t-1}), t = 1..T (1 when T = 1).
     """
+def blas_info() -> str:
+    """
+    The optimised CBLAS this build uses for its GEMMs (e.g. "OpenBLAS 0.3.21 ... SkylakeX"), or "none" (Eigen's GEMM only).
+    """
 def cnn_features(frames: typing.Any, model: str = '', layer: str = '', options: typing.Any = None, start_frame: int = 0, end_frame: int = -1, stride: int = 1, progress: bool = False, **kwargs) -> numpy.ndarray[numpy.float32]:
     """
     CNN features of frames through cv::dnn -> (n, d) float32.
@@ -911,13 +915,14 @@ def detect_surf(image: numpy.ndarray, hessian_threshold: float = 100.0, n_octave
     Hessian trace (-1 for bright blobs, +1 for dark ones).
     Raises ValueError on bad options or images.
     """
-def difference_matrix(reference: numpy.ndarray, observation: numpy.ndarray, metric: str = 'ssd', normalisation: str = 'dimension', num_threads: int = 0) -> numpy.ndarray[numpy.float32]:
+def difference_matrix(reference: numpy.ndarray, observation: numpy.ndarray, metric: str = 'ssd', normalisation: str = 'dimension', num_threads: int = 0, gemm: str = 'auto') -> numpy.ndarray[numpy.float32]:
     """
     Difference matrix D (m x n float32) between reference (m x d) and
     observation (n x d) descriptors; rows = reference frames, lower = more similar.
     
-    metric: "ssd" (the paper's sum of squared differences, via an Eigen GEMM) or
-    "sad" (SeqSLAM). normalisation: D is divided by "dimension" (d, default),
+    metric: "ssd" (the paper's sum of squared differences, via a GEMM) or
+    "sad" (SeqSLAM). gemm: the SSD product's implementation, "auto" (OpenBLAS
+    where the build has it, see artis.blas_info()), "eigen" or "blas". normalisation: D is divided by "dimension" (d, default),
     "reference_count" (m, OpenSeqSLAM) or "none". Raises ValueError on mismatched
     descriptor sizes, empty input or NaN/inf. Releases the GIL.
     """

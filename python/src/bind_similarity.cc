@@ -4,6 +4,7 @@
 #include "artis/similarity/contrast_enhancement.h"
 #include "artis/similarity/cosine_similarity.h"
 #include "artis/similarity/difference_matrix.h"
+#include "artis/similarity/gemm.h"
 #include "bindings.h"
 
 namespace artis::python {
@@ -67,18 +68,24 @@ where entries below T are below_threshold_value.)doc");
 // ---- SeqSLAM-style matching (difference_matrix.h, contrast_enhancement.h)
 // ---- (m, n) float array -> column-major MatrixXf (copy).
 void BindDifferenceAndContrast(py::module_& m) {
+  m.def("blas_info",
+        &similarity::BlasInfo,
+        "The optimised CBLAS this build uses for its GEMMs (e.g. \"OpenBLAS "
+        "0.3.21 ... SkylakeX\"), or \"none\" (Eigen's GEMM only).");
   m.def(
       "difference_matrix",
       [](const py::array& reference,
          const py::array& observation,
          const std::string& metric,
          const std::string& normalisation,
-         int num_threads) {
+         int num_threads,
+         const std::string& gemm) {
         similarity::DifferenceMatrixOptions options;
         options.metric = similarity::DifferenceMetricFromString(metric);
         options.normalisation =
             similarity::DifferenceNormalisationFromString(normalisation);
         options.num_threads = num_threads;
+        options.gemm = similarity::GemmBackendFromString(gemm);
         const Descriptors r = ToDescriptors(reference, "reference");
         const Descriptors o = ToDescriptors(observation, "observation");
         MatrixXf d;
@@ -93,11 +100,13 @@ void BindDifferenceAndContrast(py::module_& m) {
       py::arg("metric") = "ssd",
       py::arg("normalisation") = "dimension",
       py::arg("num_threads") = 0,
+      py::arg("gemm") = "auto",
       R"doc(Difference matrix D (m x n float32) between reference (m x d) and
 observation (n x d) descriptors; rows = reference frames, lower = more similar.
 
-metric: "ssd" (the paper's sum of squared differences, via an Eigen GEMM) or
-"sad" (SeqSLAM). normalisation: D is divided by "dimension" (d, default),
+metric: "ssd" (the paper's sum of squared differences, via a GEMM) or
+"sad" (SeqSLAM). gemm: the SSD product's implementation, "auto" (OpenBLAS
+where the build has it, see artis.blas_info()), "eigen" or "blas". normalisation: D is divided by "dimension" (d, default),
 "reference_count" (m, OpenSeqSLAM) or "none". Raises ValueError on mismatched
 descriptor sizes, empty input or NaN/inf. Releases the GIL.)doc");
 

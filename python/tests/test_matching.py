@@ -40,6 +40,22 @@ def test_difference_matrix_matches_numpy():
     np.testing.assert_allclose(raw, (diff**2).sum(-1), rtol=1e-4, atol=1e-3)
 
 
+@pytest.mark.parametrize("gemm", ["auto", "eigen", "blas"])
+def test_difference_matrix_gemm_backends_agree(gemm):
+    rng = np.random.default_rng(1)
+    r = rng.normal(size=(120, 300)).astype(np.float32)
+    o = rng.normal(size=(90, 300)).astype(np.float32)
+    expected = ((r[:, None, :].astype(np.float64) - o[None, :, :]) ** 2).sum(-1) / 300
+    if gemm == "blas" and artis.blas_info() == "none":
+        with pytest.raises(ValueError, match="no BLAS"):
+            artis.difference_matrix(r, o, gemm=gemm)
+        return
+    np.testing.assert_allclose(artis.difference_matrix(r, o, gemm=gemm), expected,
+                               rtol=1e-4, atol=1e-4)
+    with pytest.raises(ValueError, match="GEMM backend"):
+        artis.difference_matrix(r, o, gemm="mkl")
+
+
 def test_difference_matrix_errors():
     with pytest.raises(ValueError, match="descriptor sizes differ"):
         artis.difference_matrix(np.zeros((3, 4), np.float32), np.zeros((3, 5), np.float32))

@@ -40,6 +40,7 @@ struct Case {
   DifferenceMetric metric;
   DifferenceNormalisation normalisation;
   int block_columns;
+  GemmBackend gemm = GemmBackend::kAuto;
 };
 
 class DifferenceMatrixVsNaive : public ::testing::TestWithParam<Case> {};
@@ -52,7 +53,14 @@ TEST_P(DifferenceMatrixVsNaive, Agrees) {
   options.metric = c.metric;
   options.normalisation = c.normalisation;
   options.block_columns = c.block_columns;
+  options.gemm = c.gemm;
   MatrixXf d;
+  if (c.gemm == GemmBackend::kBlas && !HasBlas() &&
+      c.metric == DifferenceMetric::kSsd) {
+    EXPECT_THROW(ComputeDifferenceMatrix(r, o, options, &d),
+                 std::invalid_argument);
+    GTEST_SKIP() << "this build has no BLAS; checked that asking for it fails";
+  }
   ComputeDifferenceMatrix(r, o, options, &d);
   const double z =
       c.normalisation == DifferenceNormalisation::kDimension        ? 129.0
@@ -71,6 +79,18 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         Case{DifferenceMetric::kSsd, DifferenceNormalisation::kDimension, 512},
         Case{DifferenceMetric::kSsd, DifferenceNormalisation::kNone, 7},
+        Case{DifferenceMetric::kSsd,
+             DifferenceNormalisation::kDimension,
+             512,
+             GemmBackend::kEigen},
+        Case{DifferenceMetric::kSsd,
+             DifferenceNormalisation::kDimension,
+             512,
+             GemmBackend::kBlas},
+        Case{DifferenceMetric::kSsd,
+             DifferenceNormalisation::kNone,
+             7,
+             GemmBackend::kBlas},
         Case{DifferenceMetric::kSsd,
              DifferenceNormalisation::kReferenceCount,
              1},

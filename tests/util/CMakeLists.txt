@@ -1,2 +1,3 @@
 artis_add_test(MODULE util NAME check)
 artis_add_test(MODULE util NAME atomic_file)
+artis_add_test(MODULE util NAME finite)

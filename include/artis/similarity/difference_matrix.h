@@ -19,7 +19,8 @@
 // choice only matters for raw matrices and plots.
 //
 // SSD is computed as ‖r‖² + ‖o‖² − 2 r·o with one float GEMM per block of
-// observation columns (Eigen, multi-threaded with OpenMP); cancellation can
+// observation columns (MultiplyABt in gemm.h: OpenBLAS where the build has
+// it, else Eigen; both multi-threaded); cancellation can
 // give tiny negative values for identical rows, which are clamped to 0. The
 // norms are accumulated in double. SAD is a blocked, vectorised loop.
 // Memory: the output (m x n floats) plus nothing of the inputs' size; a
@@ -27,6 +28,7 @@
 
 #include <string>
 
+#include "artis/similarity/gemm.h"
 #include "artis/util/types.h"
 
 namespace artis::similarity {
@@ -60,8 +62,12 @@ struct DifferenceMatrixOptions {
   /// Observation columns per GEMM / SAD block (bounds the working set; results
   /// do not depend on it).
   int block_columns = 2048;
-  /// Threads (OpenMP); 0 uses OpenMP's default (OMP_NUM_THREADS / all cores).
+  /// Threads (OpenMP; for the SSD GEMM also OpenBLAS's); 0 uses the default
+  /// (OMP_NUM_THREADS / all cores).
   int num_threads = 0;
+  /// Implementation of the SSD GEMM (gemm.h); results agree to float
+  /// rounding. kAuto uses OpenBLAS where the build has it.
+  GemmBackend gemm = GemmBackend::kAuto;
 
   bool Check(std::string* why = nullptr) const;
 };

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "artis/util/check.h"
+#include "artis/util/finite.h"
 
 namespace artis::matching {
 namespace {
@@ -26,10 +27,10 @@ void CheckInputs(const Descriptors& reference, const Descriptors& observation) {
                     "MatchSequences: descriptor sizes differ: reference has "
                         << reference.cols() << " dimensions, observation "
                         << observation.cols());
-  ARTIS_THROW_CHECK(reference.allFinite(),
+  ARTIS_THROW_CHECK(AllFinite(reference),
                     "MatchSequences: the reference descriptors contain NaN "
                     "or infinite values");
-  ARTIS_THROW_CHECK(observation.allFinite(),
+  ARTIS_THROW_CHECK(AllFinite(observation),
                     "MatchSequences: the observation descriptors contain NaN "
                     "or infinite values");
 }

@@ -49,6 +49,10 @@ const EnumNames<similarity::DifferenceNormalisation> kNormalisation = {
     {similarity::DifferenceNormalisation::kDimension, "dimension"},
     {similarity::DifferenceNormalisation::kReferenceCount, "reference_count"},
     {similarity::DifferenceNormalisation::kNone, "none"}};
+const EnumNames<similarity::GemmBackend> kGemm = {
+    {similarity::GemmBackend::kAuto, "auto"},
+    {similarity::GemmBackend::kEigen, "eigen"},
+    {similarity::GemmBackend::kBlas, "blas"}};
 const EnumNames<similarity::ContrastMode> kContrast = {
     {similarity::ContrastMode::kSquare, "square"},
     {similarity::ContrastMode::kSquareCausal, "square_causal"},
@@ -203,6 +207,10 @@ void Visit(Builder b, similarity::DifferenceMatrixOptions* o) {
          "frames, none");
   b("block_columns", &o->block_columns, "observation columns per GEMM block");
   b("num_threads", &o->num_threads, "threads (0 = all)");
+  b.Enum("gemm",
+         &o->gemm,
+         kGemm,
+         "SSD GEMM: OpenBLAS where built with it (auto), eigen, blas");
 }
 
 void Visit(Builder b, similarity::ContrastEnhancementOptions* o) {

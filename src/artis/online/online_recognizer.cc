@@ -11,6 +11,7 @@
 #include "artis/io/feature_file.h"
 #include "artis/io/video_source.h"
 #include "artis/util/check.h"
+#include "artis/util/finite.h"
 #include "dot_kernels.h"
 
 namespace artis::online {
@@ -293,7 +294,7 @@ void OnlineRecognizer::Impl::Init(const Descriptors& reference,
                     "OnlineRecognizer: the reference is empty ("
                         << reference.rows() << " x " << reference.cols()
                         << ")");
-  ARTIS_THROW_CHECK(reference.allFinite(),
+  ARTIS_THROW_CHECK(AllFinite(reference),
                     "OnlineRecognizer: the reference holds NaN or infinity");
   ref_frames = static_cast<int>(reference.rows());
   d = static_cast<int>(reference.cols());
@@ -853,7 +854,7 @@ Estimate OnlineRecognizer::Push(
                       "OnlineRecognizer::Push: descriptor has "
                           << descriptor.size() << " values, the reference has "
                           << impl_->d);
-    ARTIS_THROW_CHECK(descriptor.allFinite(),
+    ARTIS_THROW_CHECK(AllFinite(descriptor),
                       "OnlineRecognizer::Push: descriptor holds NaN or "
                       "infinity");
     float confidence = 0.0f;

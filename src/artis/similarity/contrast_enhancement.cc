@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "artis/util/check.h"
+#include "artis/util/finite.h"
 
 namespace artis::similarity {
 
@@ -184,7 +185,7 @@ void EnhanceContrast(const MatrixXf& difference,
                     "EnhanceContrast: empty matrix ("
                         << difference.rows() << " x " << difference.cols()
                         << ")");
-  ARTIS_THROW_CHECK(difference.allFinite(),
+  ARTIS_THROW_CHECK(AllFinite(difference),
                     "EnhanceContrast: the matrix holds NaN or infinity");
   const int threads =
       options.num_threads > 0 ? options.num_threads : omp_get_max_threads();

@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "artis/similarity/gemm.h"
 #include "artis/util/check.h"
+#include "artis/util/finite.h"
 
 namespace artis::similarity {
 namespace {
@@ -69,10 +71,25 @@ MatrixXf CosineSimilarityMatrix(const Descriptors& reference,
                     "CosineSimilarityMatrix: reference has "
                         << reference.cols() << " dimensions, observation "
                         << observation.cols());
-  ARTIS_THROW_CHECK(reference.allFinite() && observation.allFinite(),
+  ARTIS_THROW_CHECK(AllFinite(reference) && AllFinite(observation),
                     "CosineSimilarityMatrix: features contain NaN or Inf");
-  if (!normalize) return reference * observation.transpose();
-  return NormalizedRows(reference) * NormalizedRows(observation).transpose();
+  MatrixXf out(reference.rows(), observation.rows());
+  const auto product = [&](const Descriptors& r, const Descriptors& o) {
+    MultiplyABt(r.data(),
+                r.rows(),
+                o.data(),
+                o.rows(),
+                r.cols(),
+                1.0f,
+                out.data(),
+                out.rows());
+  };
+  if (normalize) {
+    product(NormalizedRows(reference), NormalizedRows(observation));
+  } else {
+    product(reference, observation);
+  }
+  return out;
 }
 
 void ThresholdSimilarity(const CosineSimilarityOptions& options,

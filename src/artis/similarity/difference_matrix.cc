@@ -7,7 +7,9 @@
 #include <cmath>
 #include <vector>
 
+#include "artis/similarity/gemm.h"
 #include "artis/util/check.h"
+#include "artis/util/finite.h"
 
 namespace artis::similarity {
 
@@ -74,11 +76,10 @@ void CheckInputs(const Descriptors& reference,
                         << reference.cols()
                         << " values per frame, observation has " << d_obs);
   ARTIS_THROW_CHECK(
-      reference.allFinite(),
+      AllFinite(reference),
       "difference matrix: the reference descriptors hold NaN or infinity");
-  const Eigen::Map<const Eigen::ArrayXf> o(obs, n * d_obs);
   ARTIS_THROW_CHECK(
-      o.allFinite(),
+      AllFinite(obs, n * d_obs),
       "difference matrix: the observation descriptors hold NaN or infinity");
 }
 
@@ -106,24 +107,6 @@ std::vector<double> SquaredNorms(const float* rows, Index n, Index d) {
   }
   return out;
 }
-
-// Scoped Eigen thread count (Eigen's GEMM parallelises with OpenMP).
-class EigenThreads {
- public:
-  explicit EigenThreads(int n)
-      : previous_(Eigen::nbThreads()), changed_(n > 0) {
-    if (changed_) Eigen::setNbThreads(n);
-  }
-  ~EigenThreads() {
-    if (changed_) Eigen::setNbThreads(previous_);
-  }
-  EigenThreads(const EigenThreads&) = delete;
-  EigenThreads& operator=(const EigenThreads&) = delete;
-
- private:
-  int previous_;
-  bool changed_;
-};
 
 // Sum of absolute differences of four reference rows against one observation
 // row.
@@ -202,16 +185,23 @@ void Compute(const Descriptors& reference,
   if (options.metric == DifferenceMetric::kSsd) {
     const std::vector<double> rn = SquaredNorms(reference.data(), m, d);
     const std::vector<double> on = SquaredNorms(obs, n, d);
-    EigenThreads scoped(options.num_threads);
     const float alpha = static_cast<float>(-2.0 / divisor);
     const float inv = static_cast<float>(1.0 / divisor);
     std::vector<float> rnf(m);
     for (Index i = 0; i < m; ++i) rnf[i] = static_cast<float>(rn[i] / divisor);
     for (Index j0 = 0; j0 < n; j0 += block) {
       const Index bc = std::min(block, n - j0);
-      Eigen::Map<const Descriptors> o(obs + j0 * d, bc, d);
+      MultiplyABt(reference.data(),
+                  m,
+                  obs + j0 * d,
+                  bc,
+                  d,
+                  alpha,
+                  out + j0 * m,
+                  m,
+                  options.gemm,
+                  options.num_threads);
       Eigen::Map<Eigen::MatrixXf> dst(out + j0 * m, m, bc);
-      dst.noalias() = alpha * (reference * o.transpose());
 #pragma omp parallel for schedule(static) num_threads(threads)
       for (Index jj = 0; jj < bc; ++jj) {
         float* col = dst.col(jj).data();
