@@ -4,6 +4,12 @@
 //   cnn_bench [--frames N] [--threads T] [--batches 1,4,8] [--sizes
 //   224,160]
 //                   [--models lite0,resnet] [--backend opencv]
+//                   [--convolutions opencv,auto,blas]
+//
+// Each model runs with each convolution arithmetic (CnnFeatureOptions::
+// convolution): OpenCV's own, and im2col + OpenBLAS sgemm ("blas"; "auto" =
+// BLAS for the large layers only); "blas layers" is how many convolution
+// layers ran on the BLAS path.
 //
 // Models come from the model folder (ARTIS_MODEL_DIR or the source tree's
 // models/); a model that is absent is skipped with a message. Frames are
@@ -15,9 +21,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -75,6 +83,7 @@ int main(int argc, char** argv) {
   std::vector<int> sizes = {224};
   std::vector<std::string> models = {"lite0", "resnet"};
   std::string backend = "opencv";
+  std::vector<std::string> convolutions = {"opencv", "auto", "blas"};
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     const std::string value = argv[i + 1];
@@ -90,6 +99,8 @@ int main(int argc, char** argv) {
       models = ParseStrings(value);
     } else if (flag == "--backend") {
       backend = value;
+    } else if (flag == "--convolutions") {
+      convolutions = ParseStrings(value);
     } else {
       std::fprintf(stderr, "unknown flag %s\n", flag.c_str());
       return 2;
@@ -105,13 +116,15 @@ int main(int argc, char** argv) {
   // cpu ms/frame: CPU time of all threads per frame. On a shared machine the
   // wall clock is inflated by other processes; threads * 1000 / (cpu ms/frame)
   // estimates the fps with the cores to ourselves (perfect scaling).
-  std::printf("%-8s %5s %5s %10s %8s %14s\n",
+  std::printf("%-8s %-7s %5s %5s %10s %8s %14s %12s\n",
               "model",
+              "conv",
               "size",
               "batch",
               "ms/frame",
               "fps",
-              "cpu ms/frame");
+              "cpu ms/frame",
+              "blas layers");
   for (const std::string& model : models) {
     artis::deep::CnnFeatureOptions base;
     if (model == "resnet") {
@@ -128,33 +141,48 @@ int main(int argc, char** argv) {
       continue;
     }
     for (int size : sizes) {
-      for (int batch : batches) {
-        artis::deep::CnnFeatureOptions o = base;
-        o.input_width = o.input_height = size;
-        o.batch_size = batch;
-        o.threads = threads;
-        o.backend = backend;
-        artis::deep::CnnFeatureExtractor net(o);
-        artis::Descriptors features;
-        // Warm-up: one batch (memory allocation, layer fusion).
-        net.ExtractBatch(
-            std::vector<cv::Mat>(pictures.begin(), pictures.begin() + batch),
-            &features);
-        const double c0 = CpuSeconds();
-        const auto t0 = std::chrono::steady_clock::now();
-        net.ExtractBatch(pictures, &features);
-        const double s =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
-                .count();
-        const double cpu = CpuSeconds() - c0;
-        std::printf("%-8s %5d %5d %10.1f %8.2f %14.1f\n",
-                    model.c_str(),
-                    size,
-                    batch,
-                    1000.0 * s / frames,
-                    frames / s,
-                    1000.0 * cpu / frames);
-        std::fflush(stdout);
+      for (const std::string& conv : convolutions) {
+        for (int batch : batches) {
+          artis::deep::CnnFeatureOptions o = base;
+          o.convolution = conv;
+          o.input_width = o.input_height = size;
+          o.batch_size = batch;
+          o.threads = threads;
+          o.backend = backend;
+          std::unique_ptr<artis::deep::CnnFeatureExtractor> owned;
+          try {
+            owned = std::make_unique<artis::deep::CnnFeatureExtractor>(o);
+          } catch (const std::invalid_argument& e) {
+            std::printf("%-8s %-7s skipped: %s\n",
+                        model.c_str(),
+                        conv.c_str(),
+                        e.what());
+            break;
+          }
+          artis::deep::CnnFeatureExtractor& net = *owned;
+          artis::Descriptors features;
+          // Warm-up: one batch (memory allocation, layer fusion).
+          net.ExtractBatch(
+              std::vector<cv::Mat>(pictures.begin(), pictures.begin() + batch),
+              &features);
+          const double c0 = CpuSeconds();
+          const auto t0 = std::chrono::steady_clock::now();
+          net.ExtractBatch(pictures, &features);
+          const double s = std::chrono::duration<double>(
+                               std::chrono::steady_clock::now() - t0)
+                               .count();
+          const double cpu = CpuSeconds() - c0;
+          std::printf("%-8s %-7s %5d %5d %10.1f %8.2f %14.1f %12d\n",
+                      model.c_str(),
+                      conv.c_str(),
+                      size,
+                      batch,
+                      1000.0 * s / frames,
+                      frames / s,
+                      1000.0 * cpu / frames,
+                      net.blas_convolution_layers());
+          std::fflush(stdout);
+        }
       }
     }
   }

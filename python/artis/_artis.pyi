@@ -405,6 +405,14 @@ class CnnFeatureOptions:
     def config_path(self, arg0: str) -> None:
         ...
     @property
+    def convolution(self) -> str:
+        """
+        Convolution arithmetic: 'auto' (OpenBLAS for layers of >= 50 MFLOP where built with it), 'opencv', 'blas'.
+        """
+    @convolution.setter
+    def convolution(self, arg0: str) -> None:
+        ...
+    @property
     def framework(self) -> str:
         """
         'onnx', 'caffe', 'tensorflow', 'darknet', 'torch' or '' (from the extension).

@@ -43,7 +43,8 @@ std::string Repr(const deep::CnnFeatureOptions& o) {
       << "), swap_rb=" << (o.swap_rb ? "True" : "False")
       << ", center_crop=" << (o.center_crop ? "True" : "False")
       << ", batch_size=" << o.batch_size << ", backend='" << o.backend
-      << "', target='" << o.target << "', threads=" << o.threads << ")";
+      << "', target='" << o.target << "', threads=" << o.threads
+      << ", convolution='" << o.convolution << "')";
   return out.str();
 }
 
@@ -147,6 +148,10 @@ void BindCnnFeatures(py::module_& m) {
       .def_readwrite("threads",
                      &deep::CnnFeatureOptions::threads,
                      "cv::setNumThreads (process-wide); 0 leaves it unchanged.")
+      .def_readwrite("convolution",
+                     &deep::CnnFeatureOptions::convolution,
+                     "Convolution arithmetic: 'auto' (OpenBLAS for layers of "
+                     ">= 50 MFLOP where built with it), 'opencv', 'blas'.")
       .def_static("lite0",
                   &deep::CnnFeatureOptions::Lite0,
                   "Preset of the embedded Lite0.")

@@ -95,6 +95,20 @@ def test_lite0_pool_batched_equals_single_and_distinguishes():
     assert a @ b / (np.linalg.norm(a) * np.linalg.norm(b)) < 0.98
 
 
+def test_convolution_option_gives_the_same_features():
+    model_or_skip("efficientnet_lite0.onnx")
+    imgs = pictures(2, seed=3)
+    reference = artis.cnn_features(imgs, convolution="opencv")
+    try:
+        blas = artis.cnn_features(imgs, convolution="blas")
+    except ValueError as e:  # a build without OpenBLAS says so
+        assert "no OpenBLAS" in str(e)
+        return
+    np.testing.assert_allclose(blas, reference, atol=1e-4 * np.abs(reference).max())
+    with pytest.raises(ValueError, match="convolution"):
+        artis.cnn_features(imgs, convolution="winograd")
+
+
 def test_resnet152_pool5_is_2048d():
     model_or_skip("resnet152_random.onnx")
     f = artis.cnn_features(

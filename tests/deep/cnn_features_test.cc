@@ -255,6 +255,12 @@ TEST(CnnFeatures, BadOptionsNameTheField) {
   o.target = "tpu";
   EXPECT_FALSE(o.Check(&why));
   EXPECT_NE(why.find("tpu"), std::string::npos) << why;
+  o = {};
+  why.clear();
+  o.convolution = "winograd";
+  EXPECT_FALSE(o.Check(&why));
+  EXPECT_NE(why.find("convolution"), std::string::npos) << why;
+  EXPECT_NE(why.find("winograd"), std::string::npos) << why;
   EXPECT_TRUE(CnnFeatureOptions().Check());
   EXPECT_TRUE(CnnFeatureOptions::ResNet152Caffe().Check());
   EXPECT_TRUE(CnnFeatureOptions::ResNet152Torchvision().Check());
@@ -336,6 +342,74 @@ TEST(CnnFeatures, ResNet152RandomPool5Is2048d) {
                 .dim(),
             2048);
 }
+
+// The BLAS convolution (im2col + OpenBLAS sgemm inside cv::dnn) gives OpenCV's
+// features to float rounding, on every layer it covers ("blas") and on the
+// large ones only ("auto"), for both exported networks, batched and not.
+struct ConvolutionCase {
+  const char* model;
+  int blas_layers;      // non-grouped convolutions of the network
+  bool auto_uses_blas;  // whether "auto" takes the BLAS path for most
+};
+
+class CnnConvolutionModes : public ::testing::TestWithParam<ConvolutionCase> {};
+
+TEST_P(CnnConvolutionModes, AgreeWithOpenCvsConvolution) {
+  const ConvolutionCase c = GetParam();
+  ARTIS_REQUIRE_MODEL(path, c.model);
+  CnnFeatureOptions o = std::string(c.model) == "resnet152_random.onnx"
+                            ? CnnFeatureOptions::ResNet152Torchvision(c.model)
+                            : CnnFeatureOptions::Lite0();
+  o.batch_size = 2;
+  const std::vector<cv::Mat> frames = {Picture(11), Picture(12), Picture(13)};
+  o.convolution = "opencv";
+  CnnFeatureExtractor reference(o);
+  EXPECT_EQ(reference.blas_convolution_layers(), 0);
+  Descriptors expected;
+  reference.ExtractBatch(frames, &expected);
+  const float scale = expected.cwiseAbs().maxCoeff();
+  ASSERT_GT(scale, 0.0f);
+  for (const char* mode : {"blas", "auto"}) {
+    o.convolution = mode;
+    if (!CnnFeatureExtractor::HasBlasConvolution()) {
+      if (std::string(mode) == "blas") {
+        EXPECT_NE(Message([&] { CnnFeatureExtractor{o}; }).find("no OpenBLAS"),
+                  std::string::npos);
+      } else {
+        EXPECT_EQ(CnnFeatureExtractor(o).blas_convolution_layers(), 0);
+      }
+      continue;
+    }
+    CnnFeatureExtractor net(o);
+    if (std::string(mode) == "blas") {
+      EXPECT_EQ(net.blas_convolution_layers(), c.blas_layers);
+    } else if (c.auto_uses_blas) {
+      EXPECT_GT(net.blas_convolution_layers(), c.blas_layers * 9 / 10);
+    } else {
+      EXPECT_LT(net.blas_convolution_layers(), c.blas_layers / 10);
+    }
+    Descriptors got;
+    net.ExtractBatch(frames, &got);
+    ASSERT_EQ(got.rows(), 3);
+    ASSERT_EQ(got.cols(), expected.cols());
+    EXPECT_LE((got - expected).cwiseAbs().maxCoeff(), 1e-4f * scale)
+        << c.model << " convolution " << mode;
+    std::vector<float> single(net.dim());
+    net.Extract(frames[2], single.data());
+    for (int j = 0; j < net.dim(); ++j)
+      ASSERT_NEAR(single[j], expected(2, j), 1e-4f * scale) << mode << j;
+  }
+  // The override is scoped to the extractor's construction: a net built
+  // afterwards with "opencv" runs none of its layers on the BLAS path.
+  o.convolution = "opencv";
+  EXPECT_EQ(CnnFeatureExtractor(o).blas_convolution_layers(), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Models,
+    CnnConvolutionModes,
+    ::testing::Values(ConvolutionCase{"efficientnet_lite0.onnx", 33, false},
+                      ConvolutionCase{"resnet152_random.onnx", 155, true}));
 
 TEST(CnnFeatures, Lite0BatchEqualsSingleCalls) {
   ARTIS_REQUIRE_MODEL(path, "efficientnet_lite0.onnx");

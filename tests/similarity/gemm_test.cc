@@ -19,7 +19,9 @@ Descriptors Random(int n, int d, unsigned seed) {
 }
 
 // C = alpha · A · Bᵀ in double, column-major m x n.
-Eigen::MatrixXd Naive(const Descriptors& a, const Descriptors& b, double alpha) {
+Eigen::MatrixXd Naive(const Descriptors& a,
+                      const Descriptors& b,
+                      double alpha) {
   Eigen::MatrixXd c(a.rows(), b.rows());
   for (Eigen::Index i = 0; i < a.rows(); ++i)
     for (Eigen::Index j = 0; j < b.rows(); ++j) {
@@ -41,8 +43,7 @@ TEST_P(GemmBackends, AgreesWithNaiveProductAndKeepsPadding) {
   const Descriptors b = Random(33, 70, 2);
   const Eigen::Index ldc = 50;  // padded leading dimension
   Eigen::MatrixXf c = Eigen::MatrixXf::Constant(ldc, 33, 7.0f);
-  MultiplyABt(
-      a.data(), 45, b.data(), 33, 70, -0.5f, c.data(), ldc, backend, 1);
+  MultiplyABt(a.data(), 45, b.data(), 33, 70, -0.5f, c.data(), ldc, backend, 1);
   const Eigen::MatrixXd expected = Naive(a, b, -0.5);
   EXPECT_LE((c.topRows(45).cast<double>() - expected).cwiseAbs().maxCoeff(),
             1e-4);
@@ -61,9 +62,23 @@ TEST(Gemm, BackendsAgreeOnALargeProduct) {
   const Descriptors a = Random(300, 500, 3);
   const Descriptors b = Random(200, 500, 4);
   Eigen::MatrixXf blas(300, 200), eigen(300, 200);
-  MultiplyABt(a.data(), 300, b.data(), 200, 500, 1.0f, blas.data(), 300,
+  MultiplyABt(a.data(),
+              300,
+              b.data(),
+              200,
+              500,
+              1.0f,
+              blas.data(),
+              300,
               GemmBackend::kBlas);
-  MultiplyABt(a.data(), 300, b.data(), 200, 500, 1.0f, eigen.data(), 300,
+  MultiplyABt(a.data(),
+              300,
+              b.data(),
+              200,
+              500,
+              1.0f,
+              eigen.data(),
+              300,
               GemmBackend::kEigen);
   EXPECT_LE((blas - eigen).cwiseAbs().maxCoeff(), 1e-3f);
   EXPECT_EQ(ResolveGemmBackend(GemmBackend::kAuto, 300, 200, 500),

@@ -32,9 +32,9 @@ TEST(AllFinite, DetectsNanAndInfinityAnywhere) {
 TEST(AllFinite, NonContiguousExpressionsFallBack) {
   MatrixXf m = MatrixXf::Zero(6, 5);
   m(5, 4) = std::numeric_limits<float>::infinity();
-  EXPECT_TRUE(AllFinite(m.topLeftCorner(5, 4)));  // strided block
-  EXPECT_FALSE(AllFinite(m.col(4)));              // contiguous column
-  EXPECT_FALSE(AllFinite(m.row(5)));              // strided row
+  EXPECT_TRUE(AllFinite(m.topLeftCorner(5, 4)));     // strided block
+  EXPECT_FALSE(AllFinite(m.col(4)));                 // contiguous column
+  EXPECT_FALSE(AllFinite(m.row(5)));                 // strided row
   EXPECT_TRUE(AllFinite(Eigen::VectorXd::Zero(3)));  // double: allFinite()
   EXPECT_TRUE(AllFinite(m.data(), 0));
 }

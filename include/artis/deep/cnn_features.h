@@ -90,6 +90,16 @@ struct CnnFeatureOptions {
   /// Threads for OpenCV (cv::setNumThreads, process-wide); 0 leaves OpenCV's
   /// setting unchanged.
   int threads = 0;
+  /// Arithmetic of the convolution layers (backend "opencv", target "cpu"
+  /// only; cv::dnn still runs the network): "opencv" (OpenCV's own
+  /// convolution), "blas" (im2col + OpenBLAS sgemm for every non-grouped 2-D
+  /// convolution; an error in a build without OpenBLAS), "auto" (default:
+  /// "blas" for the layers of ≥ 50 MFLOP per image where the build has
+  /// OpenBLAS, OpenCV's elsewhere, e.g. depthwise layers). The features agree
+  /// to float rounding; on the 2-core development machine "blas" runs
+  /// ResNet-152 about 1.5–2x faster (bench/cnn_bench.cc) and leaves Lite0
+  /// about unchanged ("auto" keeps Lite0's small layers on OpenCV's path).
+  std::string convolution = "auto";
 
   /// Preset for the embedded EfficientNet-Lite0 (= the defaults).
   static CnnFeatureOptions Lite0();
@@ -158,6 +168,11 @@ class CnnFeatureExtractor {
 
   /// Length of one feature vector.
   int dim() const;
+  /// Number of convolution layers that run on the BLAS path (0 with
+  /// convolution = "opencv" or without OpenBLAS).
+  int blas_convolution_layers() const;
+  /// True when this build has OpenBLAS for CnnFeatureOptions::convolution.
+  static bool HasBlasConvolution();
   /// The cv::dnn name of the layer the features come from (resolved when
   /// output_layer is empty or a short ONNX name), e.g. "onnx_node!pool".
   const std::string& output_layer() const;

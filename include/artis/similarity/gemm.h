@@ -19,9 +19,8 @@
 //    large enough to pay for OpenBLAS's threads (2·m·n·d ≥ 10⁷ flops), else
 //    kEigen.
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 namespace artis::similarity {
 

@@ -6,11 +6,10 @@
 // x − x == 0 per value), this test ~4 ms (an exponent-bits test that the
 // compiler vectorises, independent of -ffast-math).
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
-
-#include <Eigen/Core>
 
 namespace artis {
 

@@ -1,8 +1,8 @@
 artis_add_library(NAME deep
-  SRCS cnn_features.cc cnn_frame_features.cc rank_pooling.cc
+  SRCS blas_convolution.cc cnn_features.cc cnn_frame_features.cc rank_pooling.cc
   PUBLIC_LINK artis::util artis::io opencv_core
   PRIVATE_LINK artis::features opencv_imgproc opencv_dnn Ceres::ceres
-               OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+               OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json artis_blas)
 # Bare model names resolve in $ARTIS_MODEL_DIR, else in the source tree's
 # models/ folder (where scripts/export_models.py writes).
 set_property(SOURCE cnn_features.cc APPEND PROPERTY COMPILE_DEFINITIONS

@@ -6,12 +6,14 @@
 #include <filesystem>
 #include <opencv2/dnn.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <sstream>
 #include <utility>
 
 #include "artis/io/video_source.h"
 #include "artis/util/check.h"
 #include "artis/util/progress.h"
+#include "blas_convolution.h"
 
 #ifndef ARTIS_MODEL_DIR_DEFAULT
 #define ARTIS_MODEL_DIR_DEFAULT "models"
@@ -236,6 +238,10 @@ bool CnnFeatureOptions::Check(std::string* why) const {
                      target,
                      "must be one of " + Keys(Targets()));
   ARTIS_CHECK_OPTION_GE(threads, 0);
+  ARTIS_CHECK_OPTION(
+      convolution == "auto" || convolution == "opencv" || convolution == "blas",
+      convolution,
+      "must be \"auto\", \"opencv\" or \"blas\"");
   return true;
 }
 
@@ -350,7 +356,8 @@ struct CnnFeatureExtractor::Impl {
   std::string config_path;
   std::string layer;
   int dim = 0;
-  cv::Mat blob;  // the current network input
+  int blas_layers = 0;  // convolution layers on the BLAS path
+  cv::Mat blob;         // the current network input
 
   void MakeBlob(const std::vector<cv::Mat>& frames, size_t begin, size_t end) {
     blob = MakeInputBlob(options, frames, begin, end);
@@ -389,6 +396,22 @@ CnnFeatureExtractor::CnnFeatureExtractor(const CnnFeatureOptions& options)
   ThrowIfInvalid(options, "CnnFeatureOptions");
   Impl& m = *impl_;
   m.options = options;
+  // The BLAS convolution is registered while the net is loaded and set up
+  // (cv::dnn creates its layer instances then); see blas_convolution.h.
+  internal::ConvolutionMode conv_mode = internal::ConvolutionMode::kOpenCv;
+  if (options.convolution == "blas") {
+    ARTIS_THROW_CHECK(internal::HasBlasConvolution(),
+                      "CnnFeatureOptions.convolution = \"blas\", but this "
+                      "build of ARTiS has no OpenBLAS (use \"auto\" or "
+                      "\"opencv\", or rebuild with libopenblas-dev)");
+    conv_mode = internal::ConvolutionMode::kBlas;
+  } else if (options.convolution == "auto") {
+    conv_mode = internal::ConvolutionMode::kAuto;
+  }
+  if (options.backend != "opencv" || options.target != "cpu")
+    conv_mode = internal::ConvolutionMode::kOpenCv;
+  std::optional<internal::ScopedBlasConvolution> blas_conv;
+  blas_conv.emplace(conv_mode);
   m.net = LoadNet(options, &m.model_path, &m.config_path);
   if (options.threads > 0) cv::setNumThreads(options.threads);
 
@@ -492,6 +515,16 @@ CnnFeatureExtractor::CnnFeatureExtractor(const CnnFeatureOptions& options)
       out.depth() == CV_32F,
       "CnnFeatureExtractor: layer \"" << m.layer << "\" output is not float32");
   m.dim = static_cast<int>(out.total());
+  blas_conv.reset();
+  m.blas_layers = internal::CountBlasConvolutions(m.net);
+}
+
+int CnnFeatureExtractor::blas_convolution_layers() const {
+  return impl_->blas_layers;
+}
+
+bool CnnFeatureExtractor::HasBlasConvolution() {
+  return internal::HasBlasConvolution();
 }
 
 CnnFeatureExtractor::~CnnFeatureExtractor() = default;

@@ -28,7 +28,8 @@ const std::vector<std::string>& Keys() {
                                                  "batch_size",
                                                  "backend",
                                                  "target",
-                                                 "threads"};
+                                                 "threads",
+                                                 "convolution"};
   return kKeys;
 }
 
@@ -137,6 +138,8 @@ void ApplyCnnOptionsJson(const std::string& json, CnnFeatureOptions* options) {
       options->target = Get<std::string>(v, key);
     } else if (key == "threads") {
       options->threads = Get<int>(v, key);
+    } else if (key == "convolution") {
+      options->convolution = Get<std::string>(v, key);
     } else {
       std::string valid;
       for (const auto& k : Keys()) valid += (valid.empty() ? "" : ", ") + k;
@@ -163,6 +166,7 @@ std::string CnnOptionsToJson(const CnnFeatureOptions& o) {
   j["backend"] = o.backend;
   j["target"] = o.target;
   j["threads"] = o.threads;
+  j["convolution"] = o.convolution;
   return j.dump();
 }
 
