@@ -23,7 +23,6 @@ bool HasBlasConvolution() {
 #ifdef ARTIS_HAVE_OPENBLAS
 namespace {
 
-
 // The mode new instances take (set by ScopedBlasConvolution, under the
 // factory's registration).
 ConvolutionMode& CurrentMode() {
@@ -35,6 +34,9 @@ std::mutex& RegistrationMutex() {
   return mutex;
 }
 
+// Output columns below which images of a batch share one GEMM.
+constexpr int kWideColumns = 1024;
+
 class BlasConvolutionLayer : public cv::dnn::Layer {
  public:
   explicit BlasConvolutionLayer(const cv::dnn::LayerParams& params)
@@ -45,8 +47,8 @@ class BlasConvolutionLayer : public cv::dnn::Layer {
     covered_ = group == 1 && opencv_->kernel_size.size() == 2 &&
                opencv_->padMode.empty() && !blobs.empty() &&
                blobs[0].dims == 4 && blobs[0].type() == CV_32F &&
-               (blobs.size() < 2 || blobs[1].total() ==
-                                        static_cast<size_t>(blobs[0].size[0]));
+               (blobs.size() < 2 ||
+                blobs[1].total() == static_cast<size_t>(blobs[0].size[0]));
   }
 
   static cv::Ptr<cv::dnn::Layer> Create(cv::dnn::LayerParams& params) {
@@ -57,11 +59,11 @@ class BlasConvolutionLayer : public cv::dnn::Layer {
     return backend_id == cv::dnn::DNN_BACKEND_OPENCV;
   }
 
-  bool getMemoryShapes(const std::vector<cv::dnn::MatShape>& inputs,
-                       const int required_outputs,
-                       std::vector<cv::dnn::MatShape>& outputs,
-                       std::vector<cv::dnn::MatShape>& internals)
-      const override {
+  bool getMemoryShapes(
+      const std::vector<cv::dnn::MatShape>& inputs,
+      const int required_outputs,
+      std::vector<cv::dnn::MatShape>& outputs,
+      std::vector<cv::dnn::MatShape>& internals) const override {
     return opencv_->getMemoryShapes(
         inputs, required_outputs, outputs, internals);
   }
@@ -137,38 +139,81 @@ class BlasConvolutionLayer : public cv::dnn::Layer {
     const bool direct =
         kh == 1 && kw == 1 && sh == 1 && sw == 1 && pt == 0 && pl == 0;
     const float* bias = blobs.size() > 1 ? blobs[1].ptr<float>() : nullptr;
-    for (int n = 0; n < n_images; ++n) {
-      const float* in = x.ptr<float>(n);
-      float* out = y.ptr<float>(n);
-      const float* col = in;
-      if (!direct) {
-        columns_.resize(static_cast<size_t>(ckk) * hw);
-        Im2Col(in, c_in, h, wd, kh, kw, sh, sw, dh, dw, pt, pl, ho, wo,
-               columns_.data());
+    // Images whose outputs are small (late layers: 14 x 14, 7 x 7) share one
+    // wider GEMM: sgemm is far more efficient with ≥ ~1000 columns.
+    const int group =
+        hw >= kWideColumns
+            ? 1
+            : std::max(1, std::min(n_images, (kWideColumns + hw - 1) / hw));
+    for (int n0 = 0; n0 < n_images; n0 += group) {
+      const int g = std::min(group, n_images - n0);
+      const size_t ld = static_cast<size_t>(g) * hw;
+      const float* col = x.ptr<float>(n0);  // direct, one image
+      float* dst = y.ptr<float>(n0);
+      if (g > 1 || !direct) {
+        columns_.resize(static_cast<size_t>(ckk) * ld);
+        for (int t = 0; t < g; ++t) {
+          const float* in = x.ptr<float>(n0 + t);
+          float* block = columns_.data() + static_cast<size_t>(t) * hw;
+          if (direct) {
+            for (int c = 0; c < c_in; ++c) {
+              std::copy(in + static_cast<size_t>(c) * hw,
+                        in + static_cast<size_t>(c + 1) * hw,
+                        block + c * ld);
+            }
+          } else {
+            Im2Col(in,
+                   c_in,
+                   h,
+                   wd,
+                   kh,
+                   kw,
+                   sh,
+                   sw,
+                   dh,
+                   dw,
+                   pt,
+                   pl,
+                   ho,
+                   wo,
+                   ld,
+                   block);
+          }
+        }
         col = columns_.data();
       }
-      if (bias != nullptr) {
-        for (int k = 0; k < k_out; ++k) {
-          std::fill(out + static_cast<size_t>(k) * hw,
-                    out + static_cast<size_t>(k + 1) * hw,
-                    bias[k]);
-        }
+      if (g > 1) {
+        wide_.resize(static_cast<size_t>(k_out) * ld);
+        dst = wide_.data();
       }
-      // out (K x HW) = W (K x C·kh·kw) · col (C·kh·kw x HW) [+ bias].
+      if (bias != nullptr) {
+        for (int k = 0; k < k_out; ++k)
+          std::fill(dst + k * ld, dst + (k + 1) * ld, bias[k]);
+      }
+      // dst (K x g·HW) = W (K x C·kh·kw) · col (C·kh·kw x g·HW) [+ bias].
       cblas_sgemm(CblasRowMajor,
                   CblasNoTrans,
                   CblasNoTrans,
                   k_out,
-                  hw,
+                  static_cast<blasint>(ld),
                   ckk,
                   1.0f,
                   w.ptr<float>(),
                   ckk,
                   col,
-                  hw,
+                  static_cast<blasint>(ld),
                   bias != nullptr ? 1.0f : 0.0f,
-                  out,
-                  hw);
+                  dst,
+                  static_cast<blasint>(ld));
+      if (g > 1) {
+        for (int t = 0; t < g; ++t) {
+          float* out = y.ptr<float>(n0 + t);
+          for (int k = 0; k < k_out; ++k) {
+            const float* src = dst + k * ld + static_cast<size_t>(t) * hw;
+            std::copy(src, src + hw, out + static_cast<size_t>(k) * hw);
+          }
+        }
+      }
     }
   }
 
@@ -188,8 +233,8 @@ class BlasConvolutionLayer : public cv::dnn::Layer {
                      int pl,
                      int ho,
                      int wo,
+                     size_t ld,
                      float* col) {
-    const size_t hw = static_cast<size_t>(ho) * wo;
     cv::parallel_for_(cv::Range(0, c_in), [&](const cv::Range& range) {
       for (int c = range.start; c < range.end; ++c) {
         const float* plane = in + static_cast<size_t>(c) * h * w;
@@ -197,7 +242,7 @@ class BlasConvolutionLayer : public cv::dnn::Layer {
           for (int b = 0; b < kw; ++b) {
             float* dst = col + (static_cast<size_t>(c) * kh * kw +
                                 static_cast<size_t>(a) * kw + b) *
-                                   hw;
+                                   ld;
             for (int i = 0; i < ho; ++i) {
               const int yy = i * sh - pt + a * dh;
               float* row = dst + static_cast<size_t>(i) * wo;
@@ -227,7 +272,8 @@ class BlasConvolutionLayer : public cv::dnn::Layer {
   bool covered_ = false;
   bool decided_ = false;
   bool use_blas_ = false;
-  std::vector<float> columns_;
+  std::vector<float> columns_;  // im2col / gathered inputs
+  std::vector<float> wide_;     // output of a grouped GEMM
 };
 
 }  // namespace
