@@ -5,6 +5,8 @@
 #include <atomic>
 #include <thread>
 
+#include "artis/features/feature_cache.h"
+#include "artis/io/feature_file.h"
 #include "artis/io/video_source.h"
 #include "artis/matching/seqslam_search.h"
 #include "artis/online/anticipation.h"
@@ -474,6 +476,50 @@ TEST(OnlineRecognizer, VideoReferenceAgainstItself) {
   EXPECT_GE(exact, 0.9 * (t - 12));
   EXPECT_GE(eval.Finish().current_accuracy, 0.8) << eval.Finish().Report();
   EXPECT_EQ(r->Latest().frame, t - 1);
+}
+
+// FromReference() computes the reference like the batch tools
+// (features::LoadOrExtractFeatures): for SeqSLAM, the video and its feature
+// file give the same reference, and a feature file of another method is
+// refused with both methods named.
+TEST(OnlineRecognizer, FromReferenceVideoEqualsItsFeatureFile) {
+  const std::string dir = artis::test::SourcePath("data/demo/kallax/");
+  const auto actions = io::ReadActionList(dir + "actions.txt");
+  const auto labels = io::ReadRunLabels(dir + "run00.csv", actions);
+  OnlineRecognizerOptions options;
+  options.method = OnlineMethod::kSeqslam;
+  auto from_video = OnlineRecognizer::FromReference(
+      dir + "run00.mp4", labels, actions, options);
+  features::ExtractorOptions ext;
+  ext.method = "seqslam";
+  ext.method_options_json =
+      features::SeqslamOptionsToJson(options.seqslam.descriptor);
+  features::FeatureCacheOptions cache;
+  cache.progress = false;
+  io::FeatureFileMeta meta;
+  const Descriptors f =
+      features::LoadOrExtractFeatures(dir + "run00.mp4", ext, cache, &meta);
+  EXPECT_EQ(from_video->reference_frames(), f.rows());
+  EXPECT_EQ(from_video->dim(), f.cols());
+  const std::string path = artis::test::TempDir() + "/run00.seqslam.h5";
+  io::WriteFeatureFile(path, f, meta);
+  auto from_file =
+      OnlineRecognizer::FromReference(path, labels, actions, options);
+  auto source = io::VideoSource::Open(dir + "run01.mp4");
+  cv::Mat frame;
+  for (int t = 0; t < 40 && source->Read(&frame); ++t) {
+    const Estimate a = from_video->Push(frame);
+    const Estimate b = from_file->Push(frame);
+    ASSERT_EQ(a.ref_frame, b.ref_frame) << "frame " << t;
+  }
+  options.method = OnlineMethod::kFhdof;
+  try {
+    OnlineRecognizer::FromReference(path, labels, actions, options);
+    FAIL() << "a seqslam feature file was accepted for fhdof";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("seqslam"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "artis/features/fhdof.h"
+#include "artis/features/seqslam_descriptor.h"
 #include "artis/io/feature_file.h"
 #include "artis/io/video_source.h"
 #include "artis/util/types.h"
@@ -54,6 +55,9 @@ void ApplyOptionsJson(const std::string& json, ExtractorOptions* options);
 
 /// The flat JSON object of all "fhdof" options (what ApplyOptionsJson reads).
 std::string FhdofOptionsToJson(const FhdofOptions& options);
+/// The flat JSON object of the "seqslam" descriptor options (the
+/// method_options_json of ExtractorOptions for method "seqslam").
+std::string SeqslamOptionsToJson(const SeqslamDescriptorOptions& options);
 
 /// A decoded frame after the per-frame work of FrameFeatureExtractor::Prepare.
 struct PreparedFrame {

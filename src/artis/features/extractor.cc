@@ -333,6 +333,10 @@ bool ExtractorOptions::Check(std::string* why) const {
   return true;
 }
 
+std::string SeqslamOptionsToJson(const SeqslamDescriptorOptions& options) {
+  return SeqslamToJson(options).dump();
+}
+
 std::string FhdofOptionsToJson(const FhdofOptions& options) {
   return FhdofToJson(options).dump();
 }

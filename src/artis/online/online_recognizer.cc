@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 
+#include "artis/deep/cnn_frame_features.h"
 #include "artis/features/feature_cache.h"
 #include "artis/io/feature_file.h"
 #include "artis/io/video_source.h"
@@ -781,42 +782,28 @@ std::unique_ptr<OnlineRecognizer> OnlineRecognizer::FromReference(
     const std::vector<std::string>& actions,
     const OnlineRecognizerOptions& options) {
   ThrowIfInvalid(options, "OnlineRecognizerOptions");
-  Descriptors features;
-  if (features::IsFeatureFile(reference)) {
-    features = io::ReadFeatureFile(reference);
-  } else {
-    auto source = io::VideoSource::Open(reference);
-    switch (options.method) {
-      case OnlineMethod::kFhdof: {
-        auto extractor =
-            features::FrameFeatureExtractor::Create(options.extractor);
-        features::ExtractFeatures(source.get(), extractor.get(), &features);
-        break;
-      }
-      case OnlineMethod::kSeqslam: {
-        const int dim =
-            features::SeqslamDescriptorDimension(options.seqslam.descriptor);
-        std::vector<float> values;
-        cv::Mat frame;
-        int n = 0;
-        while (source->Read(&frame)) {
-          values.resize(static_cast<size_t>(n + 1) * dim);
-          features::ComputeSeqslamDescriptor(
-              frame, options.seqslam.descriptor, values.data() + n * dim);
-          ++n;
-        }
-        if (n == 0)
-          throw IoError("OnlineRecognizer: no frame in reference " + reference);
-        features = Eigen::Map<const Descriptors>(values.data(), n, dim);
-        break;
-      }
-      case OnlineMethod::kTpdf: {
-        deep::CnnFeatureExtractor cnn(options.cnn);
-        cnn.ExtractSource(source.get(), &features);
-        break;
-      }
-    }
+  // The reference's features as the batch tools compute them (feature files
+  // are read as they are, after checking their method).
+  features::ExtractorOptions extractor;
+  switch (options.method) {
+    case OnlineMethod::kFhdof:
+      extractor = options.extractor;
+      break;
+    case OnlineMethod::kSeqslam:
+      extractor.method = "seqslam";
+      extractor.method_options_json =
+          features::SeqslamOptionsToJson(options.seqslam.descriptor);
+      break;
+    case OnlineMethod::kTpdf:
+      deep::RegisterCnnFrameFeatures();
+      extractor.method = "cnn";
+      extractor.method_options_json = deep::CnnOptionsToJson(options.cnn);
+      break;
   }
+  features::FeatureCacheOptions cache;
+  cache.progress = false;
+  const Descriptors features =
+      features::LoadOrExtractFeatures(reference, extractor, cache);
   return std::make_unique<OnlineRecognizer>(features, labels, actions, options);
 }
 
