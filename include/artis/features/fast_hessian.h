@@ -49,12 +49,12 @@ struct FastHessianOptions {
 /// Fast-Hessian detector with scratch buffers that are reused between calls:
 /// after the first frame of a given size, Detect() allocates no image-sized
 /// buffer (integral image, its per-octave column-phase copies and the
-/// per-thread det bands are kept; only the output vectors may grow).
+/// per-thread det row rings are kept; only the output vectors may grow).
 /// Work is spread with cv::parallel_for_ (OpenCV's thread pool) over the
 /// integral image rows and over bands of rows per octave, each band
-/// evaluating all filter layers of its rows and then the non-maximum
-/// suppression on them while they are in cache. Not thread-safe: use one
-/// instance per thread.
+/// evaluating all filter layers of its rows one row at a time and running the
+/// non-maximum suppression on each row while its neighbours are in cache.
+/// Not thread-safe: use one instance per thread.
 class FastHessianDetector {
  public:
   /// Throws std::invalid_argument when options.Check() fails.
