@@ -145,16 +145,21 @@ class BlasConvolutionLayer : public cv::dnn::Layer {
         hw >= kWideColumns
             ? 1
             : std::max(1, std::min(n_images, (kWideColumns + hw - 1) / hw));
+    // Scratch shared by every layer run on this thread (cv::dnn runs the
+    // layers of a forward pass one after the other), so that memory does not
+    // grow with the number of layers.
+    thread_local std::vector<float> columns;  // im2col / gathered inputs
+    thread_local std::vector<float> wide;     // output of a grouped GEMM
     for (int n0 = 0; n0 < n_images; n0 += group) {
       const int g = std::min(group, n_images - n0);
       const size_t ld = static_cast<size_t>(g) * hw;
       const float* col = x.ptr<float>(n0);  // direct, one image
       float* dst = y.ptr<float>(n0);
       if (g > 1 || !direct) {
-        columns_.resize(static_cast<size_t>(ckk) * ld);
+        columns.resize(static_cast<size_t>(ckk) * ld);
         for (int t = 0; t < g; ++t) {
           const float* in = x.ptr<float>(n0 + t);
-          float* block = columns_.data() + static_cast<size_t>(t) * hw;
+          float* block = columns.data() + static_cast<size_t>(t) * hw;
           if (direct) {
             for (int c = 0; c < c_in; ++c) {
               std::copy(in + static_cast<size_t>(c) * hw,
@@ -180,11 +185,11 @@ class BlasConvolutionLayer : public cv::dnn::Layer {
                    block);
           }
         }
-        col = columns_.data();
+        col = columns.data();
       }
       if (g > 1) {
-        wide_.resize(static_cast<size_t>(k_out) * ld);
-        dst = wide_.data();
+        wide.resize(static_cast<size_t>(k_out) * ld);
+        dst = wide.data();
       }
       if (bias != nullptr) {
         for (int k = 0; k < k_out; ++k)
@@ -272,8 +277,6 @@ class BlasConvolutionLayer : public cv::dnn::Layer {
   bool covered_ = false;
   bool decided_ = false;
   bool use_blas_ = false;
-  std::vector<float> columns_;  // im2col / gathered inputs
-  std::vector<float> wide_;     // output of a grouped GEMM
 };
 
 }  // namespace
