@@ -17,6 +17,10 @@ option(ARTIS_BUILD_BENCHMARKS "Build the benchmark apps" ${ARTIS_MASTER_PROJECT}
 option(ARTIS_INSTALL "Generate the install target" ${ARTIS_MASTER_PROJECT})
 option(ARTIS_WERROR "Treat compiler warnings as errors" OFF)
 option(ARTIS_ASAN "Build with AddressSanitizer and UBSan" OFF)
+option(ARTIS_TSAN "Build with ThreadSanitizer (uninstrumented TBB / OpenMP regions give false positives)" OFF)
+if(ARTIS_ASAN AND ARTIS_TSAN)
+  message(FATAL_ERROR "ARTIS_ASAN and ARTIS_TSAN cannot be combined")
+endif()
 option(ARTIS_USE_BLAS
        "Use OpenBLAS (libopenblas-dev) for the difference and similarity GEMMs where found" ON)
 option(ARTIS_USE_XFEATURES2D

@@ -54,7 +54,10 @@
 
 #if defined(ARTIS_FH_CLONES)
 // Set by the build (e.g. to test one code path).
-#elif defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+#elif defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__) && \
+    !defined(__SANITIZE_THREAD__)
+// (ThreadSanitizer crashes in the ifunc resolvers that target_clones emits:
+// they run before its run time is set up.)
 #define ARTIS_FH_CLONES \
   __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
