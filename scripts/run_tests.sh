@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Every test: formatting, the C++ suite (ctest), the Python suite (pytest) and a
-# consumer project built against the installed tree. Run after scripts/setup.sh.
+# Every test: formatting, the C++ suite (ctest), the Python suite (pytest), a
+# consumer project built against the installed tree, and the Python package
+# installed with pip. Run after scripts/setup.sh.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
@@ -20,6 +21,9 @@ step "Python tests (pytest)"
 
 step "consumer project against the installed tree"
 bash scripts/test_consumer.sh || status=1
+
+step "pip install ./python into a scratch venv"
+bash scripts/test_pip_install.sh || status=1
 
 if [[ $status -ne 0 ]]; then
   printf '\n\033[31mSOME TESTS FAILED\033[0m\n'

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Installs the Python package the way a user does (`pip install ./python`,
+# scikit-build-core building the C++ core) into a scratch virtual environment
+# and checks the installed `import artis` on known answers: the SURF detector
+# on a drawn blob, and a sequence matched against itself.
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD_DIR="${ARTIS_BUILD_DIR:-$ROOT/build}"
+VENV="$BUILD_DIR/pip-venv"
+if [[ ! -x "$VENV/bin/python" ]]; then
+  /usr/bin/python3 -m venv "$VENV"
+fi
+# ccache makes a repeated install quick; the wheel build is otherwise from
+# scratch.
+LOG="$BUILD_DIR/pip-install.log"
+# First time: with the runtime dependencies; later: rebuild ARTiS only.
+if (cd / && "$VENV/bin/python" -c "import artis") 2>/dev/null; then
+  PIP_ARGS=(--force-reinstall --no-deps)
+else
+  PIP_ARGS=()
+fi
+if ! CMAKE_CXX_COMPILER_LAUNCHER=ccache CMAKE_C_COMPILER_LAUNCHER=ccache \
+  CMAKE_BUILD_PARALLEL_LEVEL="${ARTIS_JOBS:-$(nproc)}" \
+  "$VENV/bin/pip" install -q --disable-pip-version-check "${PIP_ARGS[@]}" \
+  "$ROOT/python" >"$LOG" 2>&1; then
+  cat "$LOG" >&2
+  echo "pip install ./python failed (log: $LOG)" >&2
+  exit 1
+fi
+cd "$BUILD_DIR"  # not the source tree: import the installed package
+"$VENV/bin/python" - <<'PY'
+import numpy as np
+import artis
+
+assert "site-packages" in artis.__file__, artis.__file__
+# A dark disc on a light background: one blob keypoint at its centre.
+img = np.full((200, 200), 220, np.uint8)
+yy, xx = np.mgrid[:200, :200]
+img[(yy - 100) ** 2 + (xx - 90) ** 2 <= 15 ** 2] = 30
+kp = artis.detect_surf(img)
+assert kp.shape[1] == 6 and len(kp) >= 1, kp.shape
+best = kp[np.argmax(kp[:, 3])]
+assert abs(best[0] - 90) < 2 and abs(best[1] - 100) < 2, best
+# A sequence against itself matches on the diagonal.
+rng = np.random.default_rng(0)
+x = np.cumsum(rng.normal(size=(120, 32)), axis=0).astype(np.float32)
+m = artis.match(x, x, method="fhdof")["matches"]  # rows: obs, ref, score, ...
+hit = m[:, 1] >= 0
+assert hit.sum() > 60 and np.all(np.abs(m[hit, 1] - m[hit, 0]) <= 1), m[:12]
+print(f"pip install OK: {artis.__file__} (NumPy {np.__version__}, BLAS: {artis.blas_info()})")
+PY
