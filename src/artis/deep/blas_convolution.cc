@@ -89,7 +89,15 @@ class BlasConvolutionLayer : public cv::dnn::Layer {
   }
 
   bool setActivation(const cv::Ptr<cv::dnn::ActivationLayer>& layer) override {
-    return !use_blas_ && opencv_->setActivation(layer);
+    if (!use_blas_) return opencv_->setActivation(layer);
+    // The BLAS path applies ReLU / ReLU6 to its output (their forwardSlice);
+    // other activations stay separate layers.
+    if (!layer.empty() && (layer->type == "ReLU" || layer->type == "ReLU6")) {
+      activation_ = layer;
+      return true;
+    }
+    activation_.release();
+    return false;
   }
   bool tryFuse(cv::Ptr<cv::dnn::Layer>& top) override {
     return !use_blas_ && opencv_->tryFuse(top);
@@ -219,6 +227,19 @@ class BlasConvolutionLayer : public cv::dnn::Layer {
           }
         }
       }
+      if (!activation_.empty()) {
+        for (int t = 0; t < g; ++t) {
+          float* out = y.ptr<float>(n0 + t);
+          cv::parallel_for_(cv::Range(0, k_out), [&](const cv::Range& r) {
+            activation_->forwardSlice(out + static_cast<size_t>(r.start) * hw,
+                                      out + static_cast<size_t>(r.start) * hw,
+                                      hw,
+                                      static_cast<size_t>(hw),
+                                      r.start,
+                                      r.end);
+          });
+        }
+      }
     }
   }
 
@@ -273,6 +294,7 @@ class BlasConvolutionLayer : public cv::dnn::Layer {
   }
 
   cv::Ptr<cv::dnn::BaseConvolutionLayer> opencv_;
+  cv::Ptr<cv::dnn::ActivationLayer> activation_;  // fused ReLU / ReLU6
   ConvolutionMode mode_;
   bool covered_ = false;
   bool decided_ = false;

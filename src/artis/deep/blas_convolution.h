@@ -18,9 +18,10 @@
 // ConvolutionLayer (it parses the parameters) and falls back to it for what
 // the BLAS path does not cover — grouped/depthwise convolutions, 3-D kernels,
 // "SAME"/"VALID" pad modes — and, in kAuto mode, for layers below
-// kBlasMinMflop per image, where OpenCV's fused activation wins. A layer that
-// runs the BLAS path does not fuse the following activation / batch norm:
-// OpenCV runs those as their own layers. Results agree with OpenCV's to float
+// kBlasMinMflop per image, where OpenCV's own fused kernels win. A layer on
+// the BLAS path fuses a following ReLU / ReLU6 (applied to its output with
+// the activation's forwardSlice); batch norms and other activations stay
+// separate layers. Results agree with OpenCV's to float
 // rounding (tests/deep/cnn_features_test.cc).
 
 #include <opencv2/dnn.hpp>
