@@ -52,7 +52,7 @@ void BM_EigenSgemm(benchmark::State& state) {
 }
 
 void BM_BlasSgemm(benchmark::State& state) {
-  if (!artis::similarity::HasBlas()) {
+  if (!artis::HasBlas()) {
     state.SkipWithError("this build has no BLAS (ARTIS_USE_BLAS); skip");
     return;
   }
@@ -74,7 +74,7 @@ void BM_BlasSgemm(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   SetGflops(state, m, n, d);
-  state.SetLabel(artis::similarity::BlasInfo());
+  state.SetLabel(artis::BlasInfo());
 }
 
 // range(3): the GEMM backend (0 = auto, 1 = eigen).

@@ -69,7 +69,7 @@ where entries below T are below_threshold_value.)doc");
 // ---- (m, n) float array -> column-major MatrixXf (copy).
 void BindDifferenceAndContrast(py::module_& m) {
   m.def("blas_info",
-        &similarity::BlasInfo,
+        &BlasInfo,
         "The optimised CBLAS this build uses for its GEMMs (e.g. \"OpenBLAS "
         "0.3.21 ... SkylakeX\"), or \"none\" (Eigen's GEMM only).");
   m.def(

@@ -12,7 +12,9 @@
 #include <optional>
 
 #include "artis/io/video_source.h"
+#include "artis/util/blas.h"
 #include "artis/util/check.h"
+#include "artis/util/finite.h"
 #include "test_util/test_util.h"
 
 namespace artis::deep {
@@ -47,10 +49,6 @@ cv::Mat Picture(int seed, cv::Size size = {320, 240}) {
         cv::FILLED);
   }
   return img;
-}
-
-bool AllFinite(const float* v, int n) {
-  return std::all_of(v, v + n, [](float x) { return std::isfinite(x); });
 }
 
 std::string Message(const std::function<void()>& f) {
@@ -371,7 +369,7 @@ TEST_P(CnnConvolutionModes, AgreeWithOpenCvsConvolution) {
   ASSERT_GT(scale, 0.0f);
   for (const char* mode : {"blas", "auto"}) {
     o.convolution = mode;
-    if (!CnnFeatureExtractor::HasBlasConvolution()) {
+    if (!HasBlas()) {
       if (std::string(mode) == "blas") {
         EXPECT_NE(Message([&] { CnnFeatureExtractor{o}; }).find("no OpenBLAS"),
                   std::string::npos);

@@ -171,8 +171,6 @@ class CnnFeatureExtractor {
   /// Number of convolution layers that run on the BLAS path (0 with
   /// convolution = "opencv" or without OpenBLAS).
   int blas_convolution_layers() const;
-  /// True when this build has OpenBLAS for CnnFeatureOptions::convolution.
-  static bool HasBlasConvolution();
   /// The cv::dnn name of the layer the features come from (resolved when
   /// output_layer is empty or a short ONNX name), e.g. "onnx_node!pool".
   const std::string& output_layer() const;

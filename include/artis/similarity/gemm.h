@@ -22,6 +22,8 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "artis/util/blas.h"
+
 namespace artis::similarity {
 
 enum class GemmBackend {
@@ -34,13 +36,6 @@ enum class GemmBackend {
 /// valid names otherwise.
 GemmBackend GemmBackendFromString(const std::string& name);
 std::string GemmBackendToString(GemmBackend backend);
-
-/// True when the library was built against an optimised CBLAS.
-bool HasBlas();
-
-/// A one-line description of the CBLAS (e.g. "OpenBLAS 0.3.21 DYNAMIC_ARCH
-/// NO_AFFINITY SkylakeX"), or "none".
-std::string BlasInfo();
 
 /// The backend kAuto resolves to for an m x n x d product.
 GemmBackend ResolveGemmBackend(GemmBackend backend,

@@ -12,14 +12,6 @@
 
 namespace artis::deep::internal {
 
-bool HasBlasConvolution() {
-#ifdef ARTIS_HAVE_OPENBLAS
-  return true;
-#else
-  return false;
-#endif
-}
-
 #ifdef ARTIS_HAVE_OPENBLAS
 namespace {
 

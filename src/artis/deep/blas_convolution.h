@@ -38,9 +38,6 @@ enum class ConvolutionMode {
 /// multiply-add) keep OpenCV's convolution in kAuto mode.
 constexpr double kBlasMinMflop = 50.0;
 
-/// True when the library was built with OpenBLAS.
-bool HasBlasConvolution();
-
 /// While alive, "Convolution" layers instantiated by cv::dnn use the BLAS
 /// layer in `mode` (no effect for kOpenCv or without OpenBLAS). Not
 /// re-entrant across threads: another thread that creates a net meanwhile

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "artis/io/video_source.h"
+#include "artis/util/blas.h"
 #include "artis/util/check.h"
 #include "artis/util/progress.h"
 #include "blas_convolution.h"
@@ -400,7 +401,7 @@ CnnFeatureExtractor::CnnFeatureExtractor(const CnnFeatureOptions& options)
   // (cv::dnn creates its layer instances then); see blas_convolution.h.
   internal::ConvolutionMode conv_mode = internal::ConvolutionMode::kOpenCv;
   if (options.convolution == "blas") {
-    ARTIS_THROW_CHECK(internal::HasBlasConvolution(),
+    ARTIS_THROW_CHECK(HasBlas(),
                       "CnnFeatureOptions.convolution = \"blas\", but this "
                       "build of ARTiS has no OpenBLAS (use \"auto\" or "
                       "\"opencv\", or rebuild with libopenblas-dev)");
@@ -521,10 +522,6 @@ CnnFeatureExtractor::CnnFeatureExtractor(const CnnFeatureOptions& options)
 
 int CnnFeatureExtractor::blas_convolution_layers() const {
   return impl_->blas_layers;
-}
-
-bool CnnFeatureExtractor::HasBlasConvolution() {
-  return internal::HasBlasConvolution();
 }
 
 CnnFeatureExtractor::~CnnFeatureExtractor() = default;

@@ -30,25 +30,6 @@ std::string GemmBackendToString(GemmBackend backend) {
   return "?";
 }
 
-bool HasBlas() {
-#ifdef ARTIS_HAVE_OPENBLAS
-  return true;
-#else
-  return false;
-#endif
-}
-
-std::string BlasInfo() {
-#ifdef ARTIS_HAVE_OPENBLAS
-  std::string info = openblas_get_config();
-  const std::string core = openblas_get_corename();
-  if (info.find(core) == std::string::npos) info += " " + core;
-  return info;
-#else
-  return "none";
-#endif
-}
-
 GemmBackend ResolveGemmBackend(GemmBackend backend,
                                Eigen::Index m,
                                Eigen::Index n,
