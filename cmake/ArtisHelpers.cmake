@@ -6,13 +6,33 @@ function(artis_set_warnings target)
   if(ARTIS_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
+  # Sanitizers (scripts/run_tests.sh builds build-asan and build-tsan; see
+  # docs/TESTING.md). -fno-sanitize-recover=all: the first UBSan report
+  # aborts, so a test cannot pass with one. ARTIS_SANITIZE_TARGETS limits the
+  # instrumentation to the listed targets (the others compile exactly as in
+  # a plain build, so ccache reuses them); executables always link the
+  # runtime.
+  set(instrument ON)
+  if(ARTIS_SANITIZE_TARGETS AND NOT target IN_LIST ARTIS_SANITIZE_TARGETS)
+    set(instrument OFF)
+  endif()
+  get_target_property(type ${target} TYPE)
   if(ARTIS_ASAN)
-    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
-    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+    if(instrument)
+      target_compile_options(${target} PRIVATE -fsanitize=address,undefined
+                             -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    endif()
+    if(type STREQUAL "EXECUTABLE")
+      target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+    endif()
   endif()
   if(ARTIS_TSAN)
-    target_compile_options(${target} PRIVATE -fsanitize=thread -fno-omit-frame-pointer)
-    target_link_options(${target} PRIVATE -fsanitize=thread)
+    if(instrument)
+      target_compile_options(${target} PRIVATE -fsanitize=thread -fno-omit-frame-pointer)
+    endif()
+    if(type STREQUAL "EXECUTABLE")
+      target_link_options(${target} PRIVATE -fsanitize=thread)
+    endif()
   endif()
 endfunction()
 
@@ -42,18 +62,29 @@ function(artis_add_library)
 endfunction()
 
 # artis_add_test(MODULE module NAME concept [SRCS extra.cc] [LINK ...])
-# Builds tests/<module>/<concept>_test.cc and registers it with ctest as
-# <module>/<concept>.
+# Builds tests/<module>/<concept>_test.cc and registers every GoogleTest case
+# in it with ctest as <module>/<concept>.<Suite>.<Case> (gtest_discover_tests
+# lists the cases after linking). One ctest test per case, so that a case that
+# calls GTEST_SKIP() (e.g. real data under ../shared absent) shows as "Skipped"
+# and is counted in ctest's summary instead of hiding inside a passing
+# program; a failing case still fails. `ctest -R <module>/<concept>` selects
+# the whole program as before.
+include(GoogleTest)
 function(artis_add_test)
   cmake_parse_arguments(ARG "" "MODULE;NAME" "SRCS;LINK" ${ARGN})
   set(target test_${ARG_MODULE}_${ARG_NAME})
   add_executable(${target} ${ARG_NAME}_test.cc ${ARG_SRCS})
   target_link_libraries(${target} PRIVATE artis_test_util artis::${ARG_MODULE} ${ARG_LINK})
   artis_set_warnings(${target})
-  add_test(NAME ${ARG_MODULE}/${ARG_NAME} COMMAND ${target})
-  set_tests_properties(${ARG_MODULE}/${ARG_NAME} PROPERTIES
-      ENVIRONMENT "ARTIS_SOURCE_DIR=${PROJECT_SOURCE_DIR};ARTIS_BINARY_DIR=${PROJECT_BINARY_DIR}"
-      LABELS ${ARG_MODULE})
+  # SKIP_REGULAR_EXPRESSION: GoogleTest prints "[  SKIPPED ]" for a skipped
+  # case (CMake >= 3.25 adds it too; set here for 3.22). The long discovery
+  # timeout is for sanitizer builds, whose start-up is slower.
+  gtest_discover_tests(${target}
+      TEST_PREFIX "${ARG_MODULE}/${ARG_NAME}."
+      DISCOVERY_TIMEOUT 120
+      PROPERTIES ENVIRONMENT "ARTIS_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                 LABELS ${ARG_MODULE}
+                 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endfunction()
 
 # artis_add_app(NAME name SRCS ...): an executable in ${CMAKE_BINARY_DIR}/bin.

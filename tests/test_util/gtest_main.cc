@@ -1,11 +1,18 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <opencv2/core.hpp>
 
-// Seeds the C random generator before every test, so that tests that use
-// rand() are repeatable (after COLMAP's util/gtest_main.cc).
+// Seeds the random generators before every test, so that tests that use them
+// are repeatable and independent of the order the cases run in (after
+// COLMAP's util/gtest_main.cc): the C generator (rand()) and OpenCV's default
+// generator cv::theRNG() (cv::randu, cv::randn, cv::RNG& rng = cv::theRNG()).
+// cv::theRNG() is per thread; the main thread's is the one tests use.
 class SeedListener : public ::testing::EmptyTestEventListener {
-  void OnTestStart(const ::testing::TestInfo&) override { std::srand(0); }
+  void OnTestStart(const ::testing::TestInfo&) override {
+    std::srand(0);
+    cv::theRNG() = cv::RNG(0x12345678);
+  }
 };
 
 int main(int argc, char** argv) {

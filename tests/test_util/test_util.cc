@@ -4,7 +4,9 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <random>
+#include <sstream>
 
 namespace artis::test {
 namespace fs = std::filesystem;
@@ -34,6 +36,11 @@ std::string SourcePath(const std::string& relative) {
 }
 
 std::optional<std::string> SharedPath(const std::string& relative) {
+  // ARTIS_NO_SHARED=1 behaves as a clone without ../shared (the sanitizer runs
+  // of scripts/run_tests.sh use it: the real-data cases run in the main build).
+  if (const char* off = std::getenv("ARTIS_NO_SHARED");
+      off && *off && std::string(off) != "0")
+    return std::nullopt;
   const fs::path p = Root().parent_path() / "shared" / relative;
   std::error_code ec;
   if (!fs::exists(p, ec)) return std::nullopt;
@@ -46,6 +53,29 @@ std::string TempDir() {
   const fs::path p = root.path / std::to_string(counter++);
   fs::create_directories(p);
   return p.string();
+}
+
+std::vector<int> ReadAlignment(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<int> out;
+  std::string line;
+  if (!in || !std::getline(in, line) || line.rfind("frame,ref_frame", 0) != 0) {
+    ADD_FAILURE() << path << ": missing or without the header frame,ref_frame";
+    return out;
+  }
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::istringstream row(line);
+    int frame = 0, ref = 0;
+    char comma = 0;
+    if (!(row >> frame >> comma >> ref) || comma != ',' ||
+        frame != static_cast<int>(out.size())) {
+      ADD_FAILURE() << path << ": bad row '" << line << "'";
+      return out;
+    }
+    out.push_back(ref);
+  }
+  return out;
 }
 
 }  // namespace artis::test
