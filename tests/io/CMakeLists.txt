@@ -2,3 +2,4 @@ artis_add_test(MODULE io NAME video_source LINK opencv_imgcodecs opencv_videoio 
 artis_add_test(MODULE io NAME labels)
 artis_add_test(MODULE io NAME task_dataset)
 artis_add_test(MODULE io NAME feature_file LINK artis_hdf5)
+artis_add_test(MODULE io NAME matrix_file LINK artis_hdf5)

@@ -93,6 +93,18 @@ TEST(RunLabels, ErrorsNameFileLineAndField) {
   }
 }
 
+// Found by fuzz_labels (tests/fuzz/corpus/labels/int_max.csv): a frame
+// index of INT_MAX made EndFrame() (end + 1) overflow.
+TEST(RunLabels, FrameIndexWhoseSuccessorOverflowsIsRejected) {
+  ExpectError("action,start,end\nspin legs,2147483646,2147483647\n",
+              {":2:", "'end'", "too large"});
+  ExpectError("action,start,end\nspin legs,2147483647,2147483647\n",
+              {":2:", "'start'", "too large"});
+  const auto ok = ReadRunLabels(
+      Write("action,start,end\nspin legs,2147483645,2147483646\n"));
+  EXPECT_EQ(ok.EndFrame(), 2147483647);
+}
+
 TEST(RunLabels, WithoutActionListIdsFollowFirstAppearance) {
   const RunLabels l =
       ReadRunLabels(Write("action,start,end\nb,0,1\na,2,3\nb,4,5\n"));

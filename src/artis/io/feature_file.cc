@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <new>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -300,6 +302,45 @@ double ReadFloatAttr(hid_t obj, const char* name, const std::string& path) {
   return value;
 }
 
+// Sizes the destination of a 2-D float dataset read, from dimensions a
+// damaged file may hold anything in (found by tests/fuzz: a tiny file with a
+// huge extent gave std::bad_alloc, or a read of gigabytes of fill values):
+// a dataset with no data stored, one whose stored bytes cannot hold its
+// extent (even deflated: deflate's largest ratio is 1032:1), or one that does
+// not fit in memory, is an IoError naming the file. (Debian's HDF5 1.10 says
+// PART_ALLOCATED for complete chunked datasets with a partial edge chunk, so
+// that status is accepted.)
+void AllocateForRead(const std::string& path,
+                     const char* name,
+                     hid_t dset,
+                     const hsize_t dims[2],
+                     Descriptors* out) {
+  const std::string what = std::string("dataset ") + name + " of " +
+                           std::to_string(dims[0]) + " x " +
+                           std::to_string(dims[1]) + " floats";
+  constexpr hsize_t kMax = static_cast<hsize_t>(PTRDIFF_MAX) / sizeof(float);
+  if (dims[1] > 0 && dims[0] > kMax / dims[1])
+    Fail(path, what + " is too large");
+  const hsize_t bytes = dims[0] * dims[1] * sizeof(float);
+  if (bytes > 0) {
+    H5D_space_status_t status = H5D_SPACE_STATUS_ERROR;
+    const hsize_t stored = H5Dget_storage_size(dset);
+    if (H5Dget_space_status(dset, &status) < 0 ||
+        status == H5D_SPACE_STATUS_NOT_ALLOCATED ||
+        status == H5D_SPACE_STATUS_ERROR || bytes / 1100 > stored) {
+      Fail(path,
+           what + " is not (completely) stored in the file (" +
+               std::to_string(stored) + " bytes stored)");
+    }
+  }
+  try {
+    out->resize(static_cast<Eigen::Index>(dims[0]),
+                static_cast<Eigen::Index>(dims[1]));
+  } catch (const std::bad_alloc&) {
+    Fail(path, what + " does not fit in memory");
+  }
+}
+
 void CheckJsonAttr(const std::string& text,
                    const char* name,
                    const std::string& path) {
@@ -373,8 +414,8 @@ Descriptors ReadFeatureFile(const std::string& path, FeatureFileMeta* meta) {
   }
   hsize_t dims[2] = {0, 0};
   H5Sget_simple_extent_dims(space.get(), dims, nullptr);
-  Descriptors features(static_cast<Eigen::Index>(dims[0]),
-                       static_cast<Eigen::Index>(dims[1]));
+  Descriptors features;
+  AllocateForRead(path, "features", dset.get(), dims, &features);
   if (features.size() > 0 && H5Dread(dset.get(),
                                      H5T_NATIVE_FLOAT,
                                      H5S_ALL,
@@ -476,8 +517,8 @@ MatrixXf ReadMatrixFile(const std::string& path, std::string* attributes_json) {
     Fail(path, "dataset matrix is not 2-D");
   hsize_t dims[2] = {0, 0};
   H5Sget_simple_extent_dims(space.get(), dims, nullptr);
-  Descriptors rows(static_cast<Eigen::Index>(dims[0]),
-                   static_cast<Eigen::Index>(dims[1]));
+  Descriptors rows;
+  AllocateForRead(path, "matrix", dset.get(), dims, &rows);
   if (rows.size() > 0 && H5Dread(dset.get(),
                                  H5T_NATIVE_FLOAT,
                                  H5S_ALL,

@@ -66,6 +66,14 @@ int ParseFrame(const std::string& text,
   }
   if (v < 0)
     Fail(path, line, "field '" + field + "' = " + text + " is negative");
+  // One past the last frame (RunLabels::EndFrame, Segment::length) must fit
+  // an int too.
+  if (v >= INT_MAX) {
+    Fail(path,
+         line,
+         "field '" + field + "' = " + text + " is too large (at most " +
+             std::to_string(INT_MAX - 1) + ")");
+  }
   return static_cast<int>(v);
 }
 
