@@ -1,14 +1,18 @@
 #!/usr/bin/env bash
 # Every test: formatting, the C++ suite (ctest), the Python suite (pytest), a
-# consumer project built against the installed tree, and the Python package
-# installed with pip. Run after scripts/setup.sh.
+# consumer project built against the installed tree, the Python package
+# installed with pip, then the C++ suite again under ASan+UBSan (build-asan)
+# and the threaded tests under TSan (build-tsan), and a bounded run of every
+# fuzz target (scripts/run_sanitizers.sh; docs/TESTING.md). Run after
+# scripts/setup.sh. ARTIS_SANITIZERS=0 leaves out the sanitizer and fuzz
+# stages (a quick local run); CI runs everything.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 BUILD_DIR="${ARTIS_BUILD_DIR:-$ROOT/build}"
 JOBS="${ARTIS_JOBS:-$(nproc)}"
 status=0
-step() { printf '\n\033[1m==== %s\033[0m\n' "$*"; }
+step() { printf '\n\033[1m==== %s\033[0m (at %d s)\n' "$*" "$SECONDS"; }
 
 step "clang-format check"
 if bash scripts/format.sh --check; then echo "format OK"; else status=1; fi
@@ -24,6 +28,17 @@ bash scripts/test_consumer.sh || status=1
 
 step "pip install ./python into a scratch venv"
 bash scripts/test_pip_install.sh || status=1
+
+if [[ "${ARTIS_SANITIZERS:-1}" != 0 ]]; then
+  step "C++ tests under ASan+UBSan (build-asan)"
+  bash scripts/run_sanitizers.sh asan || status=1
+
+  step "fuzz targets, bounded runs (build-asan)"
+  bash scripts/run_sanitizers.sh fuzz || status=1
+
+  step "threaded tests under TSan (build-tsan)"
+  bash scripts/run_sanitizers.sh tsan || status=1
+fi
 
 if [[ $status -ne 0 ]]; then
   printf '\n\033[31mSOME TESTS FAILED\033[0m\n'

@@ -21,6 +21,7 @@ APT_PACKAGES=(
   pybind11-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-format ffmpeg
+  clang libclang-rt-14-dev libomp-14-dev
   python3 python3-dev python3-venv
 )
 missing=()

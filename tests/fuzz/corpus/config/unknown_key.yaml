@@ -1,0 +1,1 @@
+nonsense: 3
