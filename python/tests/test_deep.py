@@ -99,14 +99,14 @@ def test_convolution_option_gives_the_same_features():
     model_or_skip("efficientnet_lite0.onnx")
     imgs = pictures(2, seed=3)
     reference = artis.cnn_features(imgs, convolution="opencv")
+    with pytest.raises(ValueError, match="convolution"):
+        artis.cnn_features(imgs, convolution="winograd")
     try:
         blas = artis.cnn_features(imgs, convolution="blas")
     except ValueError as e:  # a build without OpenBLAS says so
         assert "no OpenBLAS" in str(e)
-        return
+        pytest.skip(f"this build has no OpenBLAS, convolution='blas' is refused: {e}")
     np.testing.assert_allclose(blas, reference, atol=1e-4 * np.abs(reference).max())
-    with pytest.raises(ValueError, match="convolution"):
-        artis.cnn_features(imgs, convolution="winograd")
 
 
 def test_resnet152_pool5_is_2048d():

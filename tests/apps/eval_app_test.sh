@@ -2,7 +2,8 @@
 # End-to-end test of artis_eval on a tiny synthetic dataset (2 runs of
 # lack_side at 160x90, methods fhdof and seqslam):
 #   outputs exist, summary.csv has the exact header and one row per method
-#   with 2 pairs (no self-pairs) and ratios in [0, 1]; a rerun reuses every
+#   with 2 pairs (no self-pairs), ratios in [0, 1] and the precision, recall
+#   and F1 measured on this fixture (known answers); a rerun reuses every
 #   pair; a changed matcher option recomputes only that method's pairs, and
 #   the same option from a --config file (dotted key) is the same input;
 #   bad inputs exit non-zero with a clear message.
@@ -37,6 +38,13 @@ echo "$rows" | awk -F, '
   { for (i = 3; i <= 5; ++i) if ($i == "" || $i < 0 || $i > 1) { print "ratio out of [0,1] in " $0; bad = 1 } }
   $2 == "seqslam" && $4 <= 0 { print "seqslam recall 0 on an easy task: " $0; bad = 1 }
   END { exit bad }' || fail "summary.csv values"
+# Known answers on this fixture (measured 2026-12: fhdof P 0.50, R 0.25,
+# F1 0.33; seqslam 1, 1, 1): thresholds just below, so that one class hit
+# fewer (or one more false hit) fails.
+echo "$rows" | awk -F, '
+  $2 == "fhdof" && ($3 < 0.45 || $4 < 0.24 || $5 < 0.30) { print "fhdof below 0.45/0.24/0.30: " $0; bad = 1 }
+  $2 == "seqslam" && ($3 < 0.99 || $4 < 0.99 || $5 < 0.99) { print "seqslam below 0.99: " $0; bad = 1 }
+  END { exit bad }' || fail "summary.csv known values: $rows"
 # pairs.csv: 2 methods x 2 ordered pairs, never a run against itself.
 [ "$(tail -n +2 "$out/pairs.csv" | wc -l)" = 4 ] || fail "pairs.csv rows"
 tail -n +2 "$out/pairs.csv" | awk -F, '$3 == $4 { exit 1 }' || fail "self-pair in pairs.csv"
@@ -63,8 +71,13 @@ grep -q "computed 0, reused 4 pairs" "$work/run4.log" || fail "config run: $(cat
   --online > "$work/run5.log" 2>&1 || fail "online run failed: $(cat "$work/run5.log")"
 head -1 "$work/online/pairs.csv" | grep -q "online_current_accuracy,online_anticipation_rate" \
   || fail "online columns missing: $(head -1 "$work/online/pairs.csv")"
-awk -F, 'NR > 1 { if ($23 == "" || $23 < 0 || $23 > 1) bad = 1 } END { exit bad }' \
-  "$work/online/pairs.csv" || fail "online accuracy not in [0,1]: $(cat "$work/online/pairs.csv")"
+# Known answers (measured 2026-12: current-action accuracy 0.449 and 0.361,
+# anticipation rate 0.556 and 0.667 for the two ordered pairs).
+awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+  { a = $col["online_current_accuracy"]; r = $col["online_anticipation_rate"]
+    if (a == "" || a < 0.33 || a > 1 || r == "" || r < 0.5 || r > 1) { print "bad online metrics: " $0; bad = 1 } }
+  END { exit bad }' \
+  "$work/online/pairs.csv" || fail "online metrics: $(cat "$work/online/pairs.csv")"
 
 # Bad inputs.
 "$evalapp" "$work/missing" --methods fhdof --out "$work/o2" --no-progress > "$work/bad1.log" 2>&1

@@ -35,9 +35,17 @@ if(n LESS 50)
   message(FATAL_ERROR "only ${n} CSV lines")
 endif()
 string(JSON method GET "${last_out}" method)
-string(JSON precision GET "${last_out}" class_coverage fixed precision)
 if(NOT method STREQUAL "seqslam")
   message(FATAL_ERROR "JSON method '${method}'")
+endif()
+# Known answers on this fixture (artis_synth kallax, 2 runs, 160x90, seed 3;
+# measured 2026-12: precision 1.0, recall 5/6 = 0.83, frame precision 0.715): thresholds a little below.
+string(JSON precision GET "${last_out}" class_coverage fixed precision)
+string(JSON recall GET "${last_out}" class_coverage fixed recall)
+string(JSON frame_precision GET "${last_out}" frames precision)
+if(precision LESS 0.95 OR recall LESS 0.8 OR frame_precision LESS 0.65)
+  message(FATAL_ERROR "class coverage precision ${precision} (>= 0.95), recall ${recall} "
+                      "(>= 0.8), frame precision ${frame_precision} (>= 0.65)")
 endif()
 file(GLOB cached ${OUT}/cache/*.h5)
 list(LENGTH cached ncached)
@@ -72,8 +80,10 @@ if(NOT last_err MATCHES "ds")
   message(FATAL_ERROR "bad option not named: ${last_err}")
 endif()
 file(WRITE ${OUT}/bad.csv "action,start,end\nfly,0,3\n")
+# The error comes before any work: the --out file named is never written.
 run(FALSE ${REF} ${OBS} --method seqslam --ref-labels ${OUT}/bad.csv
-    --obs-labels ${DATA}/run01.csv --actions ${DATA}/actions.txt --no-progress)
+    --obs-labels ${DATA}/run01.csv --actions ${DATA}/actions.txt --no-progress
+    --out ${OUT}/never.csv)
 if(NOT last_err MATCHES "bad.csv:2")
   message(FATAL_ERROR "bad label file not named: ${last_err}")
 endif()

@@ -3,9 +3,14 @@ artis_add_test(MODULE synth NAME synthetic_task LINK opencv_imgproc opencv_video
 
 # The thin app: a tiny dataset, and bad options exit with code 2.
 if(TARGET artis_synth_app)
+  find_program(ARTIS_FFPROBE ffprobe)
+  if(NOT ARTIS_FFPROBE)
+    set(ARTIS_FFPROBE "")
+  endif()
   add_test(NAME synth/artis_synth_cli
-           COMMAND artis_synth_app --task lack_side --runs 1 --size 64x36 --min-step-frames 4
-                   --max-step-frames 6 --out ${CMAKE_CURRENT_BINARY_DIR}/cli -q)
+           COMMAND ${CMAKE_COMMAND} -DSYNTH=$<TARGET_FILE:artis_synth_app>
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli -DFFPROBE=${ARTIS_FFPROBE}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/synth_cli_test.cmake)
   add_test(NAME synth/artis_synth_cli_bad_size
            COMMAND artis_synth_app --size 65x36 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bad -q)
   set_tests_properties(synth/artis_synth_cli_bad_size PROPERTIES
