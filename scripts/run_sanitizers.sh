@@ -63,9 +63,12 @@ run_asan() {
   step "C++ tests under ASan+UBSan"
   # OpenMP / OpenBLAS pools: 2 threads keep the threaded paths while bounding
   # the memory of the shadow stacks.
+  # The FHDOF cases of the demo known-answer tests extract SURF features of
+  # two whole videos at the paper's 960x540 (2-3 min each in Release); they
+  # run in the main build only. Their SeqSLAM cases run here.
   ARTIS_NO_SHARED=1 OMP_NUM_THREADS=2 OPENBLAS_NUM_THREADS=2 \
     timed "asan ctest" ctest --test-dir "$ASAN_DIR" --output-on-failure -j "$JOBS" \
-    --timeout 900
+    --timeout 900 -E "${ARTIS_ASAN_EXCLUDE:-demo_known_answer\..*/fhdof}"
 }
 
 run_fuzz() {

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <ostream>
 
 #include "artis/features/feature_cache.h"
 #include "artis/matching/matcher.h"
@@ -59,6 +60,11 @@ struct Expected {
   double max_mae;   // mean absolute error of the matched truth frames
   double min_over_diagonal;  // min_near minus the diagonal's fraction
 };
+
+// Stable ctest names (gtest_discover_tests puts the printed parameter in).
+void PrintTo(const Expected& e, std::ostream* os) {
+  *os << MatchMethodToString(e.method);
+}
 
 class DemoKnownAnswer : public ::testing::TestWithParam<Expected> {};
 

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <ostream>
 
 #include "artis/io/labels.h"
 #include "artis/io/video_source.h"
@@ -29,6 +30,11 @@ struct Expected {
   double min_anticipation;
   double min_over_diagonal;  // min_near minus the diagonal's fraction
 };
+
+// Stable ctest names (gtest_discover_tests puts the printed parameter in).
+void PrintTo(const Expected& e, std::ostream* os) {
+  *os << OnlineMethodToString(e.method);
+}
 
 class DemoKnownAnswer : public ::testing::TestWithParam<Expected> {};
 

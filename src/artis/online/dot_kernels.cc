@@ -1,5 +1,6 @@
 #include "dot_kernels.h"
 
+#include <cpuid.h>
 #include <immintrin.h>
 
 #include <Eigen/Core>
@@ -156,10 +157,16 @@ __attribute__((target("avx2,fma,f16c"))) void SadRowsF16Simd(
 
 }  // namespace
 
+// F16C from CPUID leaf 1 (ECX bit 29): clang 14's __builtin_cpu_supports
+// does not know "f16c" (the sanitizer tree build-asan is built with clang).
+static bool HaveF16c() {
+  unsigned eax = 0, ebx = 0, ecx = 0, edx = 0;
+  return __get_cpuid(1, &eax, &ebx, &ecx, &edx) != 0 && (ecx & bit_F16C) != 0;
+}
+
 bool HaveSimdKernels() {
   static const bool have = __builtin_cpu_supports("avx2") &&
-                           __builtin_cpu_supports("fma") &&
-                           __builtin_cpu_supports("f16c");
+                           __builtin_cpu_supports("fma") && HaveF16c();
   return have;
 }
 
