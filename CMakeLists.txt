@@ -15,6 +15,8 @@ option(ARTIS_BUILD_PYTHON "Build the Python module _artis" ${ARTIS_MASTER_PROJEC
 option(ARTIS_BUILD_APPS "Build the command-line apps" ON)
 option(ARTIS_BUILD_BENCHMARKS "Build the benchmark apps" ${ARTIS_MASTER_PROJECT})
 option(ARTIS_INSTALL "Generate the install target" ${ARTIS_MASTER_PROJECT})
+set(ARTIS_BUILD_ROS AUTO CACHE STRING "Build the ROS 1 node artis_ros: AUTO (when Debian's ROS 1 packages are found), ON or OFF")
+set_property(CACHE ARTIS_BUILD_ROS PROPERTY STRINGS AUTO ON OFF)
 option(ARTIS_WERROR "Treat compiler warnings as errors" OFF)
 option(ARTIS_ASAN "Build with AddressSanitizer and UBSan" OFF)
 option(ARTIS_TSAN "Build with ThreadSanitizer (uninstrumented TBB / OpenMP regions give false positives)" OFF)
@@ -132,6 +134,16 @@ if(ARTIS_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
 
+# The ROS 1 node (ros/CMakeLists.txt) and its test (tests/ros).
+set(ARTIS_HAVE_ROS OFF)
+set(ARTIS_ROS_SKIP_REASON "ARTIS_BUILD_ROS=OFF")
+if(NOT ARTIS_BUILD_ROS STREQUAL "OFF" AND ARTIS_BUILD_APPS)
+  add_subdirectory(ros)
+endif()
+if(ARTIS_BUILD_TESTS)
+  add_subdirectory(tests/ros)
+endif()
+
 # ---- Install / export --------------------------------------------------------
 if(ARTIS_INSTALL)
   include(CMakePackageConfigHelpers)
@@ -149,4 +161,15 @@ if(ARTIS_INSTALL)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/artisConfig.cmake
                 ${CMAKE_CURRENT_BINARY_DIR}/artisConfigVersion.cmake
           DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/artis)
+  # The embedded default models (scripts/export_models.py writes them into
+  # models/), found there by deep::ModelDirs() after the source and build
+  # trees are gone; artis_model_dir.cc registers the tree with programs built
+  # against it (artisConfig.cmake).
+  set(ARTIS_INSTALL_MODELS "efficientnet_lite0.onnx" CACHE STRING
+      "Model files of models/ installed under share/artis/models")
+  foreach(model ${ARTIS_INSTALL_MODELS})
+    install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/models/${model}
+            DESTINATION ${CMAKE_INSTALL_DATADIR}/artis/models OPTIONAL)
+  endforeach()
+  install(FILES cmake/artis_model_dir.cc DESTINATION ${CMAKE_INSTALL_DATADIR}/artis)
 endif()

@@ -38,3 +38,10 @@ foreach(cmd ${present_commands})
 endforeach()
 artis_add_app(NAME artis_cli SRCS artis.cc LINK artis_apps)
 set_target_properties(artis_cli PROPERTIES OUTPUT_NAME artis)
+
+# artis_online --show: a window through OpenCV's highgui, when it is there.
+find_package(OpenCV QUIET COMPONENTS highgui)
+if(TARGET opencv_highgui)
+  target_link_libraries(artis_apps PRIVATE opencv_highgui)
+  set_property(SOURCE online_command.cc APPEND PROPERTY COMPILE_DEFINITIONS ARTIS_HAVE_HIGHGUI=1)
+endif()

@@ -4,12 +4,26 @@
 //
 // Recognises the current and the next action frame by frame against a
 // one-shot reference (online/online_recognizer.h). REFERENCE is a video,
-// image folder, clip list or HDF5 feature file of the reference run. Prints
-// one JSON line per processed frame (frame, ref_frame, score, confidence,
-// action, next_action, progress, frames_to_next, seconds_to_next,
-// latency_ms) on stdout, then one summary line {"summary": ...} (frames,
-// processed, dropped, fps, latency p50/p99, and with --obs-labels the
-// anticipation metrics of online/anticipation.h).
+// image folder, clip list or HDF5 feature file of the reference run.
+//
+// Streaming contract (docs/ONLINE.md, docs/online.schema.json): stdout
+// carries one JSON object per line, written and flushed as a whole, each
+// with "type": "estimate" (one per processed frame), then one "summary"
+// (frames, processed, dropped, fps, latency p50/p99, and with --obs-labels
+// the anticipation metrics of online/anticipation.h), or an "error" line
+// before a non-zero exit. SIGINT / SIGTERM stop the run after the current
+// frame: the summary follows (with "interrupted") and the exit code is 0.
+// A closed stdout (a reader that has seen enough) ends the run quietly
+// (exit 0, nothing on stderr).
+//
+// Stamps: a video's frame k is stamped k / fps (its position), a camera's
+// frame with the time it was read (seconds since the start); latency_ms is
+// the time from the frame being read (released, in real time) to its
+// estimate.
+//
+// --overlay out.mp4 writes the live overlay (online/overlay.h) of every
+// processed frame (MPEG-4 Part 2 in mp4, at the source's fps); --show shows
+// it in a window (needs a display).
 //
 // --realtime replays a video at its own frame rate: a reader thread releases
 // frame k at k / fps seconds and keeps only the newest unprocessed frame, so
@@ -30,12 +44,22 @@
 #include <thread>
 #include <vector>
 
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <opencv2/videoio.hpp>
+
 #include "app_util.h"
 #include "artis/io/labels.h"
 #include "artis/io/video_source.h"
 #include "artis/online/anticipation.h"
 #include "artis/online/online_recognizer.h"
+#include "artis/online/overlay.h"
+#include "artis/util/check.h"
 #include "commands.h"
+#ifdef ARTIS_HAVE_HIGHGUI
+#include <opencv2/highgui.hpp>
+#endif
 
 namespace artis::apps {
 namespace {
@@ -60,6 +84,40 @@ double Percentile(std::vector<double> v, double p) {
   return v[k];
 }
 
+// The signal that asked the run to stop (0: none).
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void OnStopSignal(int signal) { g_stop_signal = signal; }
+
+void InstallSignalHandlers() {
+  struct sigaction action {};
+  action.sa_handler = OnStopSignal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART;  // writes in progress complete
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  // A closed stdout shows as EPIPE from the write instead of killing us.
+  std::signal(SIGPIPE, SIG_IGN);
+}
+
+// Writes whole JSON lines to stdout, flushed one by one; false once stdout
+// is closed (then everything after is dropped quietly).
+class LineWriter {
+ public:
+  bool Write(const nlohmann::json& j) {
+    if (closed_) return false;
+    const std::string line = j.dump() + '\n';
+    if (std::fwrite(line.data(), 1, line.size(), stdout) != line.size() ||
+        std::fflush(stdout) != 0) {
+      closed_ = true;
+    }
+    return !closed_;
+  }
+  bool closed() const { return closed_; }
+
+ private:
+  bool closed_ = false;
+};
+
 // The newest frame not yet processed (single slot; an unprocessed frame is
 // replaced, and counted as dropped, when a newer one arrives).
 struct Mailbox {
@@ -67,6 +125,8 @@ struct Mailbox {
   std::condition_variable ready;
   cv::Mat frame;
   int index = -1;
+  double stamp = 0.0;
+  std::chrono::steady_clock::time_point released;
   bool full = false;
   bool done = false;
   int dropped = 0;
@@ -76,14 +136,17 @@ struct Mailbox {
 }  // namespace
 
 int RunOnline(int argc, char** argv) {
+  LineWriter out;
   return RunGuarded("artis_online", [&]() -> int {
     CLI::App app{"On-line recognition of the current and next action",
                  "artis_online"};
     std::string reference, ref_labels_path, actions_path, source_spec,
-        obs_labels_path, method = "fhdof", next_rule = "first_pending";
-    bool realtime = false, quiet = false;
+        obs_labels_path, method = "fhdof", next_rule = "first_pending",
+        overlay_path, ref_video;
+    bool realtime = false, quiet = false, show = false;
     double fps = 0.0;
     online::OnlineRecognizerOptions options;
+    online::OverlayOptions overlay_options;
     app.add_option("REFERENCE",
                    reference,
                    "Reference run: video, image folder, clip list or HDF5 "
@@ -123,12 +186,29 @@ int RunOnline(int argc, char** argv) {
     app.add_option("--threads", options.num_threads, "Threads per frame")
         ->capture_default_str();
     app.add_flag("--quiet", quiet, "Only print the summary");
+    app.add_option("--overlay",
+                   overlay_path,
+                   "Write the live overlay video (mp4) of the processed "
+                   "frames");
+    app.add_flag("--show", show, "Show the live overlay in a window");
+    app.add_option("--ref-video",
+                   ref_video,
+                   "Reference video for the overlay (default: REFERENCE "
+                   "unless it is a feature file)");
+    app.add_option("--overlay-height",
+                   overlay_options.panel_height,
+                   "Overlay panel height (pixels)")
+        ->capture_default_str();
     AddConfigFileOption(&app);
     CLI11_PARSE(app, argc, argv);
-
+    InstallSignalHandlers();
+    std::filesystem::path overlay_tmp;
+    try {
     options.method = online::OnlineMethodFromString(method);
     options.seqslam.search.ds = options.search.ds;
     options.next_action_rule = online::NextActionRuleFromString(next_rule);
+    ThrowIfInvalid(overlay_options, "--overlay-height");
+    const bool camera = IsCamera(source_spec);
     std::vector<std::string> actions;
     if (!actions_path.empty()) actions = io::ReadActionList(actions_path);
     const io::RunLabels ref_labels =
@@ -140,6 +220,70 @@ int RunOnline(int argc, char** argv) {
     auto recognizer = online::OnlineRecognizer::FromReference(
         reference, ref_labels, actions, options);
 
+    // The overlay: renderer, reference frames by index, writer / window.
+    std::optional<online::OverlayRenderer> renderer;
+    std::optional<online::ReferenceFrames> ref_frames;
+    cv::VideoWriter writer;
+    if (show) {
+#ifdef ARTIS_HAVE_HIGHGUI
+      const char* display = std::getenv("DISPLAY");
+      const char* wayland = std::getenv("WAYLAND_DISPLAY");
+      ARTIS_THROW_CHECK((display && *display) || (wayland && *wayland),
+                        "--show: no display (DISPLAY is not set)");
+#else
+      throw std::invalid_argument(
+          "--show: this build has no OpenCV highgui (window support)");
+#endif
+    }
+    if (!overlay_path.empty() || show) {
+      renderer.emplace(recognizer->actions(),
+                       recognizer->reference_labels(),
+                       recognizer->reference_frames(),
+                       overlay_options);
+      if (ref_video.empty()) {
+        const std::string ext =
+            std::filesystem::path(reference).extension().string();
+        if (ext != ".h5" && ext != ".hdf5") ref_video = reference;
+      }
+      if (!ref_video.empty()) ref_frames.emplace(ref_video);
+    }
+    auto draw = [&](const cv::Mat& frame, const online::Estimate& e) {
+      if (!renderer) return;
+      const cv::Mat ref =
+          ref_frames ? ref_frames->Get(e.ref_frame) : cv::Mat();
+      const cv::Mat picture = renderer->Render(frame, ref, e);
+      if (!overlay_path.empty()) {
+        if (!writer.isOpened()) {
+          // Written beside the target and renamed at the end, so a partial
+          // video never appears under its name.
+          const std::filesystem::path target(overlay_path);
+          overlay_tmp = target.parent_path() /
+                        ("." + target.filename().string() + ".tmp.mp4");
+          // H.264 where OpenCV's FFmpeg has an encoder for it, else
+          // MPEG-4 Part 2; both in mp4, both play in common players.
+          for (const int fourcc : {cv::VideoWriter::fourcc('a', 'v', 'c', '1'),
+                                   cv::VideoWriter::fourcc('m', 'p', '4', 'v')}) {
+            if (writer.open(overlay_tmp.string(),
+                            cv::CAP_FFMPEG,
+                            fourcc,
+                            options.fps,
+                            picture.size())) {
+              break;
+            }
+          }
+          ARTIS_THROW_CHECK(writer.isOpened(),
+                            "--overlay: cannot write " << overlay_path);
+        }
+        writer.write(picture);
+      }
+#ifdef ARTIS_HAVE_HIGHGUI
+      if (show) {
+        cv::imshow("artis_online", picture);
+        if (cv::waitKey(1) == 27) g_stop_signal = SIGINT;  // Esc stops
+      }
+#endif
+    };
+
     std::optional<online::AnticipationEvaluator> evaluator;
     if (!obs_labels_path.empty()) {
       evaluator.emplace(io::ReadRunLabels(obs_labels_path, actions));
@@ -147,47 +291,73 @@ int RunOnline(int argc, char** argv) {
 
     std::vector<double> latencies;
     int processed = 0;
-    auto emit = [&](int frame, const online::Estimate& e) {
-      latencies.push_back(e.latency_ms);
+    auto emit = [&](int frame,
+                    const online::Estimate& e,
+                    std::chrono::steady_clock::time_point read_at) {
+      const double latency =
+          std::chrono::duration<double, std::milli>(
+              std::chrono::steady_clock::now() - read_at)
+              .count();
+      latencies.push_back(latency);
       ++processed;
       if (evaluator) {
         evaluator->Add(frame, e.action, e.next_action, e.announced);
       }
       if (quiet) return;
       nlohmann::json j;
+      j["type"] = "estimate";
       j["frame"] = frame;
+      j["stamp"] = Number(e.stamp);
       j["ref_frame"] = e.ref_frame;
       j["score"] = Number(e.score);
       j["confidence"] = Number(e.confidence);
       j["announced"] = e.announced;
       j["action"] = e.action;
+      j["action_id"] = e.action_id;
       j["next_action"] = e.next_action;
+      j["next_action_id"] = e.next_action_id;
       j["progress"] = Number(e.progress);
+      j["speed"] = Number(e.speed);
       j["frames_to_next"] = Number(e.frames_to_next);
       j["seconds_to_next"] = Number(e.seconds_to_next);
-      j["latency_ms"] = Number(e.latency_ms);
-      std::cout << j.dump() << '\n';
+      j["action_probabilities"] = e.action_probabilities;
+      j["latency_ms"] = Number(latency);
+      j["compute_ms"] = Number(e.latency_ms);
+      out.Write(j);
     };
+    auto stopping = [&] { return g_stop_signal != 0 || out.closed(); };
 
     const auto start = std::chrono::steady_clock::now();
+    const double source_fps = source->fps() > 0.0 ? source->fps() : 0.0;
+    auto stamp_of = [&](int index) {
+      if (camera || source_fps <= 0.0) {
+        return std::chrono::duration<double>(
+                   std::chrono::steady_clock::now() - start)
+            .count();
+      }
+      return index / source_fps;
+    };
     int frames = 0, dropped = 0;
-    if (!realtime && !IsCamera(source_spec)) {
+    if (!realtime && !camera) {
       cv::Mat frame;
-      while (source->Read(&frame)) {
-        emit(frames, recognizer->Push(frame));
+      while (!stopping() && source->Read(&frame)) {
+        const auto read_at = std::chrono::steady_clock::now();
+        const online::Estimate e =
+            recognizer->Push(frame, stamp_of(source->index()));
+        emit(frames, e, read_at);
+        draw(frame, e);
         ++frames;
       }
     } else {
       Mailbox box;
-      const double period = source->fps() > 0.0 && !IsCamera(source_spec)
-                                ? 1.0 / source->fps()
-                                : 0.0;
+      const double period =
+          source_fps > 0.0 && !camera ? 1.0 / source_fps : 0.0;
       std::thread reader([&] {
         try {
           cv::Mat frame;
           int k = 0;
           const auto t0 = std::chrono::steady_clock::now();
-          while (source->Read(&frame)) {
+          while (g_stop_signal == 0 && source->Read(&frame)) {
             if (period > 0.0) {
               std::this_thread::sleep_until(
                   t0 + std::chrono::duration_cast<
@@ -196,9 +366,12 @@ int RunOnline(int argc, char** argv) {
             }
             {
               std::lock_guard<std::mutex> lock(box.mutex);
+              if (box.done) break;  // the consumer stopped
               if (box.full) ++box.dropped;
               frame.copyTo(box.frame);
               box.index = k;
+              box.stamp = stamp_of(source->index());
+              box.released = std::chrono::steady_clock::now();
               box.full = true;
             }
             box.ready.notify_one();
@@ -215,15 +388,27 @@ int RunOnline(int argc, char** argv) {
       cv::Mat frame;
       while (true) {
         int index = -1;
+        double stamp = 0.0;
+        std::chrono::steady_clock::time_point released;
         {
           std::unique_lock<std::mutex> lock(box.mutex);
-          box.ready.wait(lock, [&] { return box.full || box.done; });
-          if (!box.full) break;
+          // Woken by a frame, the end, or every 50 ms to see a signal.
+          while (!box.full && !box.done && !stopping()) {
+            box.ready.wait_for(lock, std::chrono::milliseconds(50));
+          }
+          if (!box.full || stopping()) {
+            box.done = true;
+            break;
+          }
           cv::swap(frame, box.frame);
           index = box.index;
+          stamp = box.stamp;
+          released = box.released;
           box.full = false;
         }
-        emit(index, recognizer->Push(frame));
+        const online::Estimate e = recognizer->Push(frame, stamp);
+        emit(index, e, released);
+        draw(frame, e);
         frames = index + 1;
       }
       reader.join();
@@ -233,8 +418,14 @@ int RunOnline(int argc, char** argv) {
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
             .count();
+    if (writer.isOpened()) {
+      writer.release();
+      std::filesystem::rename(overlay_tmp, overlay_path);
+    }
+    if (out.closed()) return 0;  // the reader went away: end quietly
 
     nlohmann::json summary;
+    summary["type"] = "summary";
     summary["frames"] = frames;
     summary["processed"] = processed;
     summary["dropped"] = dropped;
@@ -244,13 +435,27 @@ int RunOnline(int argc, char** argv) {
     summary["latency_p99_ms"] = Number(Percentile(latencies, 0.99));
     summary["method"] = method;
     summary["realtime"] = realtime;
+    if (g_stop_signal != 0) {
+      summary["interrupted"] = g_stop_signal == SIGTERM ? "SIGTERM" : "SIGINT";
+    } else {
+      summary["interrupted"] = nullptr;
+    }
+    summary["actions"] = recognizer->actions();
     if (evaluator) {
       const online::AnticipationReport report = evaluator->Finish();
       summary["anticipation"] = nlohmann::json::parse(report.ToJson());
       std::cerr << report.Report();
     }
-    std::cout << nlohmann::json{{"summary", summary}}.dump() << std::endl;
+    out.Write(summary);
     return 0;
+    } catch (const std::exception& e) {
+      out.Write({{"type", "error"}, {"message", e.what()}});
+      if (!overlay_tmp.empty()) {
+        std::error_code ignored;
+        std::filesystem::remove(overlay_tmp, ignored);
+      }
+      throw;
+    }
   });
 }
 

@@ -24,3 +24,8 @@ for method in fhdof tpdf; do
     --out "$OUT/matches_$method.csv" --plot "$OUT/matches_$method.png" --cache "$OUT/cache"
   echo "[demo] $method: wrote $OUT/matches_$method.csv and $OUT/matches_$method.png" >&2
 done
+# The live overlay of an on-line run of the pair (README "On a robot").
+ACTIONS="$DEMO/actions.txt"
+"$BIN/artis_online" "$REF" --ref-labels "${REF%.mp4}.csv" --actions "$ACTIONS" \
+  --source "$OBS" --method fhdof --overlay "$OUT/overlay.mp4" >"$OUT/online.jsonl"
+echo "[demo] online: wrote $OUT/online.jsonl and the overlay video $OUT/overlay.mp4" >&2

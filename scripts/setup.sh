@@ -22,6 +22,14 @@ APT_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-format ffmpeg
   python3 python3-dev python3-venv
+  # ROS 1 (Debian's own packages) for the node artis_ros and its test
+  # (ros/CMakeLists.txt, tests/ros): roscpp, image_transport, cv_bridge, the
+  # message generators (genmsg/gencpp/genpy, no catkin needed), roscore,
+  # rospy/rosbag and Debian's python3-opencv for the test's bag.
+  libroscpp-dev libimage-transport-dev libcv-bridge-dev libsensor-msgs-dev
+  libstd-msgs-dev ros-std-msgs python3-genmsg python3-gencpp python3-genpy
+  python3-roslaunch python3-rosmaster rosout python3-rospy python3-rosbag
+  python3-sensor-msgs python3-std-msgs python3-opencv python3-numpy
 )
 missing=()
 for p in "${APT_PACKAGES[@]}"; do

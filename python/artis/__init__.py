@@ -7,5 +7,5 @@ pure-Python helpers (plotting, dataset utilities).
 from ._artis import *  # noqa: F401,F403
 from ._artis import __version__  # noqa: F401
 from .plots import plot_matches, plot_pr_curve, plot_similarity  # noqa: F401
-from .online import recognize_online  # noqa: F401,E402
+from .online import recognize_online, render_overlay  # noqa: F401,E402
 from .matching import match  # noqa: F401,E402

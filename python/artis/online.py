@@ -29,3 +29,20 @@ def recognize_online(
     frames = VideoSource(source) if isinstance(source, str) else source
     for item in frames:
         yield recognizer.push(np.asarray(item))
+
+
+def render_overlay(frame, reference_frame, estimate: dict, renderer) -> np.ndarray:
+    """Draw the live overlay of one estimate (the picture of ``artis_online
+    --overlay`` and the ROS node's ``~overlay``).
+
+    ``renderer``: an :class:`artis.OverlayRenderer` (it keeps the strip of
+    recent matches; make one per run with ``artis.OverlayRenderer(recognizer)``)
+    or an :class:`artis.OnlineRecognizer` (a fresh renderer: no history).
+    ``frame``: the camera frame (uint8); ``reference_frame``: the matched
+    reference frame or None; ``estimate``: a ``push()`` dict. Returns uint8 BGR.
+    """
+    from ._artis import OverlayRenderer
+
+    if isinstance(renderer, OnlineRecognizer):
+        renderer = OverlayRenderer(renderer)
+    return renderer.render(np.asarray(frame), reference_frame, estimate)

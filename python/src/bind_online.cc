@@ -1,10 +1,14 @@
 // artis.OnlineRecognizer, artis.evaluate_anticipation: thin wrappers of
 // online/online_recognizer.h and online/anticipation.h.
 #include <cmath>
+#include <limits>
+#include <optional>
+#include <type_traits>
 
 #include "artis/io/labels.h"
 #include "artis/online/anticipation.h"
 #include "artis/online/online_recognizer.h"
+#include "artis/online/overlay.h"
 #include "bindings.h"
 
 namespace artis::python {
@@ -31,7 +35,38 @@ py::dict EstimateToDict(const Estimate& e) {
   d["frames_to_next"] = e.frames_to_next;
   d["seconds_to_next"] = e.seconds_to_next;
   d["latency_ms"] = e.latency_ms;
+  d["stamp"] = e.stamp;
+  d["action_probabilities"] = e.action_probabilities;
   return d;
+}
+
+// The fields the overlay draws, from an estimate dict (missing keys keep
+// their defaults).
+Estimate EstimateFromDict(const py::dict& d) {
+  Estimate e;
+  auto get = [&](const char* key, auto* value) {
+    if (d.contains(key) && !d[key].is_none()) {
+      *value = d[key].cast<std::remove_pointer_t<decltype(value)>>();
+    }
+  };
+  get("frame", &e.frame);
+  get("ref_frame", &e.ref_frame);
+  get("score", &e.score);
+  get("confidence", &e.confidence);
+  get("announced", &e.announced);
+  get("action", &e.action);
+  get("action_id", &e.action_id);
+  get("segment", &e.segment);
+  get("next_action", &e.next_action);
+  get("next_action_id", &e.next_action_id);
+  get("progress", &e.progress);
+  get("speed", &e.speed);
+  get("frames_to_next", &e.frames_to_next);
+  get("seconds_to_next", &e.seconds_to_next);
+  get("latency_ms", &e.latency_ms);
+  get("stamp", &e.stamp);
+  get("action_probabilities", &e.action_probabilities);
+  return e;
 }
 
 io::RunLabels LabelsFromObject(const py::object& labels,
@@ -196,12 +231,16 @@ options: hysteresis_frames, min_confidence, next_action_rule
            py::arg("method") = "fhdof")
       .def(
           "push",
-          [](OnlineRecognizer& r, const py::array& x) {
+          [](OnlineRecognizer& r,
+             const py::array& x,
+             const std::optional<double>& stamp) {
             Estimate e;
+            const double t =
+                stamp ? *stamp : std::numeric_limits<double>::quiet_NaN();
             if (x.dtype().is(py::dtype::of<uint8_t>()) && x.ndim() >= 2) {
               const cv::Mat frame = ImageView(x, "frame");
               py::gil_scoped_release release;
-              e = r.Push(frame);
+              e = r.Push(frame, t);
             } else {
               auto f = py::array_t<float,
                                    py::array::c_style |
@@ -214,15 +253,18 @@ options: hysteresis_frames, min_confidence, next_action_rule
               const Eigen::Map<const Eigen::RowVectorXf> d(f.data(),
                                                            f.shape(0));
               py::gil_scoped_release release;
-              e = r.Push(d);
+              e = r.Push(d, t);
             }
             return EstimateToDict(e);
           },
           py::arg("frame_or_descriptor"),
-          "Feed the next frame (uint8 image) or descriptor (1-D); returns the "
-          "estimate as a dict (frame, ref_frame, score, confidence, "
+          py::arg("stamp") = py::none(),
+          "Feed the next frame (uint8 image) or descriptor (1-D), with its "
+          "capture time in seconds (stamp; None: frames / fps); returns the "
+          "estimate as a dict (frame, stamp, ref_frame, score, confidence, "
           "announced, action, next_action, progress, speed, frames_to_next, "
-          "seconds_to_next, latency_ms, ...). Releases the GIL.")
+          "seconds_to_next, action_probabilities, latency_ms, ...). Releases "
+          "the GIL.")
       .def(
           "latest",
           [](const OnlineRecognizer& r) { return EstimateToDict(r.Latest()); },
@@ -246,6 +288,52 @@ options: hysteresis_frames, min_confidence, next_action_rule
                ", dim=" + std::to_string(r.dim()) +
                ", frames=" + std::to_string(r.frames()) + ")";
       });
+
+  py::class_<online::OverlayRenderer>(m, "OverlayRenderer", R"doc(
+The live overlay (include/artis/online/overlay.h), the same picture as
+artis_online --overlay and the ROS node's ~overlay: the camera frame beside the
+matched reference frame, current / next action, progress, time to next and a
+strip of the recent matches. Built from an OnlineRecognizer (its actions,
+reference labels and length); keeps the last `history` estimates.)doc")
+      .def(py::init([](const OnlineRecognizer& r,
+                       int panel_height,
+                       int history,
+                       int strip_height) {
+             online::OverlayOptions o;
+             o.panel_height = panel_height;
+             o.history = history;
+             o.strip_height = strip_height;
+             return std::make_unique<online::OverlayRenderer>(
+                 r.actions(), r.reference_labels(), r.reference_frames(), o);
+           }),
+           py::arg("recognizer"),
+           py::arg("panel_height") = 240,
+           py::arg("history") = 150,
+           py::arg("strip_height") = 90)
+      .def(
+          "render",
+          [](online::OverlayRenderer& o,
+             const py::array& frame,
+             const std::optional<py::array>& reference_frame,
+             const py::dict& estimate) {
+            const cv::Mat f = ImageView(frame, "frame");
+            const cv::Mat r =
+                reference_frame ? ImageView(*reference_frame, "reference_frame")
+                                : cv::Mat();
+            const Estimate e = EstimateFromDict(estimate);
+            cv::Mat picture;
+            {
+              py::gil_scoped_release release;
+              picture = o.Render(f, r, e);
+            }
+            return MatToNumpy(picture);
+          },
+          py::arg("frame"),
+          py::arg("reference_frame"),
+          py::arg("estimate"),
+          "Add `estimate` (a push() dict) to the history and draw the "
+          "overlay (uint8 BGR, H x W x 3). reference_frame may be None.")
+      .def("reset", &online::OverlayRenderer::Reset);
 
   m.def(
       "evaluate_anticipation",

@@ -522,5 +522,89 @@ TEST(OnlineRecognizer, FromReferenceVideoEqualsItsFeatureFile) {
   }
 }
 
+// Time stamps: dropping every other frame (the camera delivers half its
+// frames, stamped with their capture times) leaves the speed and the time to
+// the next action where the full-rate run has them. The sequence search's
+// velocities are per pushed frame, so the half-rate run doubles them.
+TEST(OnlineRecognizer, StampsKeepSpeedWhenFramesAreDropped) {
+  Fixture fx;
+  RunSpec spec;
+  spec.order = {0, 1, 2, 3, 4};
+  spec.lengths = {64, 80, 56, 72, 64};  // 0.8 x the reference: speed 1.25
+  spec.noise = 0.1f;
+  spec.seed = 5;
+  io::RunLabels obs_labels;
+  const Descriptors obs = MakeRun(fx.models, spec, &obs_labels);
+  const double fps = 30.0;
+  OnlineRecognizerOptions full_options;
+  full_options.fps = fps;
+  full_options.search.vmin = 0.8;
+  full_options.search.vmax = 1.6;
+  OnlineRecognizer full(fx.reference, fx.ref_labels, fx.names, full_options);
+  OnlineRecognizerOptions half_options = full_options;
+  half_options.search.vmin = 1.6;
+  half_options.search.vmax = 3.2;
+  half_options.search.vstep = 0.2;
+  OnlineRecognizer half(fx.reference, fx.ref_labels, fx.names, half_options);
+  std::vector<Estimate> a(obs.rows()), b(obs.rows());
+  for (Eigen::Index t = 0; t < obs.rows(); ++t) {
+    a[t] = full.Push(obs.row(t), t / fps);
+    EXPECT_DOUBLE_EQ(a[t].stamp, t / fps);
+    if (t % 2 == 0) b[t] = half.Push(obs.row(t), t / fps);
+  }
+  // Compared once both runs' speed rests on a few matches of the current
+  // segment (the speed restarts at each new segment: its first 2-3 matches
+  // give a rough slope in either run): from 12 frames after the later of
+  // the two runs' segment changes.
+  int compared = 0, speed_ok = 0, seconds_ok = 0;
+  double speed_sum = 0.0;
+  Eigen::Index since_a = 0, since_b = 0;
+  for (Eigen::Index t = 2; t < obs.rows(); t += 2) {
+    if (a[t].segment != a[t - 2].segment) since_a = t;
+    if (b[t].segment != b[t - 2].segment) since_b = t;
+    if (t < 60 || t - std::max(since_a, since_b) < 12) continue;
+    if (a[t].action.empty() || a[t].action != b[t].action) continue;
+    if (!std::isfinite(a[t].seconds_to_next) || a[t].seconds_to_next < 0.5)
+      continue;
+    ++compared;
+    speed_sum += a[t].speed;
+    speed_ok += std::abs(b[t].speed - a[t].speed) <= 0.1 * a[t].speed;
+    seconds_ok += std::abs(b[t].seconds_to_next - a[t].seconds_to_next) <=
+                  0.1 * a[t].seconds_to_next;
+  }
+  ASSERT_GE(compared, 60);
+  // The observed speed is the run's (1.25 reference frames per frame).
+  EXPECT_NEAR(speed_sum / compared, 1.25, 0.1);
+  EXPECT_GE(speed_ok, 0.9 * compared) << speed_ok << " / " << compared;
+  EXPECT_GE(seconds_ok, 0.9 * compared) << seconds_ok << " / " << compared;
+  std::printf(
+      "half rate: speed within 10%% on %d / %d frames, seconds_to_next"
+      " on %d / %d\n",
+      speed_ok,
+      compared,
+      seconds_ok,
+      compared);
+}
+
+// Without stamps the recognizer stamps frame k with k / fps: the same
+// estimates as explicit stamps; stamps must not go back in time.
+TEST(OnlineRecognizer, DefaultStampsAreFrameOverFps) {
+  Fixture fx;
+  OnlineRecognizer a(fx.reference, fx.ref_labels, fx.names);
+  OnlineRecognizer b(fx.reference, fx.ref_labels, fx.names);
+  for (Eigen::Index t = 0; t < 200; ++t) {
+    const Estimate x = a.Push(fx.reference.row(t));
+    const Estimate y = b.Push(fx.reference.row(t), t / 30.0);
+    ASSERT_EQ(x.ref_frame, y.ref_frame);
+    ASSERT_NEAR(x.speed, y.speed, 1e-9);
+    ASSERT_NEAR(x.stamp, t / 30.0, 1e-12);
+    ASSERT_EQ(x.action_probabilities.size(), fx.names.size());
+    if (x.action_id >= 0) {
+      EXPECT_EQ(x.action_probabilities[x.action_id], 1.0);
+    }
+  }
+  EXPECT_THROW(b.Push(fx.reference.row(200), 1.0), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace artis::online

@@ -120,15 +120,29 @@ struct CnnFeatureOptions {
   bool Check(std::string* why = nullptr) const;
 };
 
-/// The folder bare model names are looked up in: $ARTIS_MODEL_DIR if set and
-/// non-empty, else the source tree's models/ folder this library was built
-/// from (where scripts/export_models.py writes).
+/// The folders bare model names are looked up in, in order:
+///  1. $ARTIS_MODEL_DIR if set and non-empty;
+///  2. folders registered with RegisterModelDir() — an installed tree's
+///     artisConfig.cmake compiles a registration of its share/artis/models
+///     into every program that links artis::artis, so a controller built
+///     against an installed (or copied) tree finds that tree's models;
+///  3. share/artis/models beside the running program (<exe>/../share/...: the
+///     installed apps);
+///  4. the install prefix the library was configured with
+///     (CMAKE_INSTALL_FULL_DATADIR/artis/models);
+///  5. the source tree's models/ folder this library was built from (where
+///     scripts/export_models.py writes).
+std::vector<std::string> ModelDirs();
+/// The first existing folder of ModelDirs() (the first listed if none
+/// exists).
 std::string ModelDir();
+/// Adds `dir` to ModelDirs() (step 2); returns true. Thread-safe.
+bool RegisterModelDir(const std::string& dir);
 
 /// Resolves a model file name: an existing path is returned as is; a missing
-/// relative path is looked up in ModelDir(); empty gives the embedded default
-/// "efficientnet_lite0.onnx" in ModelDir(). Throws artis::IoError naming the
-/// paths tried when nothing exists.
+/// relative path is looked up in each of ModelDirs(); empty gives the
+/// embedded default "efficientnet_lite0.onnx". Throws artis::IoError naming
+/// the paths tried when nothing exists.
 std::string ResolveModelPath(const std::string& path);
 
 /// Frame features from one layer of a CNN. Loads the network once; frames are

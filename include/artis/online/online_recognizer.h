@@ -75,6 +75,14 @@
 //     slope of the matched reference frame over the last `speed_window`
 //     frames within the current segment, clamped to [min_speed, max_speed];
 //     1 until known), in frames and in seconds (÷ fps).
+// Time stamps: Push(frame, stamp) / Push(descriptor, stamp) take the capture
+// time in seconds. The slope is then taken over time — reference frames per
+// second of the observation, ÷ fps to express it per nominal observation
+// frame — so a dropped frame or an irregular camera rate does not change
+// speed, frames_to_next or seconds_to_next. Without a stamp (Push(frame)),
+// the stamp is frames pushed / fps (the old behaviour). Note: the sequence
+// search's velocities (search.vmin..vmax) are reference frames per *pushed*
+// frame; a camera that delivers every other frame needs them doubled.
 // Confidence in [0, 1]: FHDOF/SeqSLAM 1 − the uniqueness ratio (best /
 // second-best trajectory score; 0 = ambiguous); TPDF the margin of the
 // matched similarity above the threshold, (s − T) / (1 − T).
@@ -85,6 +93,7 @@
 // copy of the last estimate under a separate mutex held only for the copy, so
 // a reader never waits for a frame's computation.
 
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <opencv2/core.hpp>
@@ -245,6 +254,13 @@ struct Estimate {
   double seconds_to_next = std::numeric_limits<double>::quiet_NaN();
   /// Wall-clock time of Push() (feature extraction included for frames).
   double latency_ms = 0.0;
+  /// Capture time of the frame (seconds; the stamp given to Push, else
+  /// frames pushed / fps, NaN when fps = 0).
+  double stamp = std::numeric_limits<double>::quiet_NaN();
+  /// Per action (index as in actions()): the probability of being the
+  /// current action. The matchers here give one-hot vectors at action_id
+  /// (all zeros before the first action).
+  std::vector<double> action_probabilities;
 };
 
 /// Sizes of the internal buffers (for tests: they stay constant).
@@ -287,6 +303,11 @@ class OnlineRecognizer {
   Estimate Push(const cv::Mat& frame);
   /// Feeds the next frame's descriptor (d values).
   Estimate Push(const Eigen::Ref<const Eigen::RowVectorXf>& descriptor);
+  /// The same with the frame's capture time in seconds (monotone; NaN: as
+  /// without a stamp). Speed and time to next come from the stamps.
+  Estimate Push(const cv::Mat& frame, double stamp);
+  Estimate Push(const Eigen::Ref<const Eigen::RowVectorXf>& descriptor,
+                double stamp);
   /// The last estimate (frame = -1 before the first push). Thread-safe.
   Estimate Latest() const;
   /// Starts a new observation run (keeps the reference).

@@ -7,3 +7,7 @@ artis_add_library(NAME deep
 # models/ folder (where scripts/export_models.py writes).
 set_property(SOURCE cnn_features.cc APPEND PROPERTY COMPILE_DEFINITIONS
              ARTIS_MODEL_DIR_DEFAULT="${PROJECT_SOURCE_DIR}/models")
+# After the environment and the installed trees (cnn_features.h, ModelDirs):
+# the prefix this build installs to.
+set_property(SOURCE cnn_features.cc APPEND PROPERTY COMPILE_DEFINITIONS
+             ARTIS_MODEL_DIR_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/artis/models")

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <opencv2/dnn.hpp>
 #include <opencv2/imgproc.hpp>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <utility>
@@ -246,10 +247,54 @@ bool CnnFeatureOptions::Check(std::string* why) const {
   return true;
 }
 
-std::string ModelDir() {
+namespace {
+std::mutex& ModelDirMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+std::vector<std::string>& RegisteredModelDirs() {
+  static std::vector<std::string> dirs;
+  return dirs;
+}
+}  // namespace
+
+bool RegisterModelDir(const std::string& dir) {
+  std::lock_guard<std::mutex> lock(ModelDirMutex());
+  auto& dirs = RegisteredModelDirs();
+  if (std::find(dirs.begin(), dirs.end(), dir) == dirs.end())
+    dirs.push_back(dir);
+  return true;
+}
+
+std::vector<std::string> ModelDirs() {
+  std::vector<std::string> dirs;
   const char* env = std::getenv("ARTIS_MODEL_DIR");
-  if (env != nullptr && *env != '\0') return env;
-  return ARTIS_MODEL_DIR_DEFAULT;
+  if (env != nullptr && *env != '\0') dirs.push_back(env);
+  {
+    std::lock_guard<std::mutex> lock(ModelDirMutex());
+    for (const auto& d : RegisteredModelDirs()) dirs.push_back(d);
+  }
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    dirs.push_back(
+        (exe.parent_path().parent_path() / "share" / "artis" / "models")
+            .string());
+  }
+#ifdef ARTIS_MODEL_DIR_INSTALLED
+  dirs.push_back(ARTIS_MODEL_DIR_INSTALLED);
+#endif
+  dirs.push_back(ARTIS_MODEL_DIR_DEFAULT);
+  return dirs;
+}
+
+std::string ModelDir() {
+  const std::vector<std::string> dirs = ModelDirs();
+  for (const auto& d : dirs) {
+    std::error_code ec;
+    if (fs::is_directory(d, ec)) return d;
+  }
+  return dirs.front();
 }
 
 std::string ResolveModelPath(const std::string& path) {
@@ -261,16 +306,19 @@ std::string ResolveModelPath(const std::string& path) {
   }
   const fs::path p(name);
   if (p.is_relative()) {
-    const fs::path candidate = fs::path(ModelDir()) / p;
-    if (fs::exists(candidate)) return fs::absolute(candidate).string();
-    tried.push_back(candidate.string());
+    for (const auto& dir : ModelDirs()) {
+      const fs::path candidate = fs::path(dir) / p;
+      if (fs::exists(candidate)) return fs::absolute(candidate).string();
+      tried.push_back(candidate.string());
+    }
   }
   std::string hint = path.empty() || path == kDefaultModel
                          ? "; run scripts/export_models.py to create it"
                          : "";
   throw IoError("model file \"" + name + "\" not found (tried: " + Join(tried) +
-                "; model folder from ARTIS_MODEL_DIR or the build: " +
-                ModelDir() + ")" + hint);
+                "; model folders: ARTIS_MODEL_DIR, the installed tree's "
+                "share/artis/models, the build's models/)" +
+                hint);
 }
 
 namespace {

@@ -261,8 +261,16 @@ struct OnlineRecognizer::Impl {
   bool revisit = false;    // the current segment was done before this stint
   int visited_frames = 0;  // frames of visited segments (current included)
   std::vector<int> speed_obs, speed_ref;  // ring of speed_window matches
+  std::vector<double> speed_time;         // their time (s, or frames)
   int speed_count = 0;
   double speed = 1.0;
+  // Time of the frame being pushed (seconds; frames / fps without a stamp,
+  // the frame index when fps = 0) and the last given stamp.
+  double time = 0.0;
+  double last_stamp = -std::numeric_limits<double>::infinity();
+  // Sets `time` for the next frame from `stamp` (NaN: none); returns the
+  // stamp to report.
+  double BeginFrame(double stamp);
 
   // Half-float copy of `rows` (reference_precision = kFloat16).
   std::vector<uint16_t> rows_half;
@@ -400,6 +408,7 @@ void OnlineRecognizer::Impl::Init(const Descriptors& reference,
   dwell.assign(labels.segments.size(), 0);
   speed_obs.assign(options.speed_window, 0);
   speed_ref.assign(options.speed_window, 0);
+  speed_time.assign(options.speed_window, 0.0);
   ResetState();
 }
 
@@ -413,6 +422,7 @@ void OnlineRecognizer::Impl::ResetState() {
   visited_frames = 0;
   speed_count = 0;
   speed = 1.0;
+  last_stamp = -std::numeric_limits<double>::infinity();
   diff_stats = RunningStats();
   enh_min = std::numeric_limits<float>::infinity();
   centre = 0.0;
@@ -677,11 +687,16 @@ void OnlineRecognizer::Impl::Update(const Match& match,
       const int slot = speed_count % W;
       speed_obs[slot] = match.obs_frame;
       speed_ref[slot] = match.ref_frame;
+      speed_time[slot] = time;
       ++speed_count;
       const int n = std::min(speed_count, W);
       if (n >= 2) {
         const int oldest = (speed_count - n) % W;
-        const double dobs = speed_obs[slot] - speed_obs[oldest];
+        // Observation frames elapsed, from the time stamps (in nominal
+        // frames of 1 / fps), so dropped frames do not count.
+        const double dobs =
+            (speed_time[slot] - speed_time[oldest]) *
+            (options.fps > 0.0 ? options.fps : 1.0);
         const double dref = speed_ref[slot] - speed_ref[oldest];
         if (dobs > 0.0) {
           speed = std::clamp(dref / dobs, options.min_speed, options.max_speed);
@@ -701,6 +716,10 @@ void OnlineRecognizer::Impl::Update(const Match& match,
   }
   e->segment = current;
   e->speed = speed;
+  e->action_probabilities.assign(actions.size(), 0.0);
+  if (current >= 0) {
+    e->action_probabilities[labels.segments[current].action_id] = 1.0;
+  }
   if (current >= 0) {
     const auto& seg = labels.segments[current];
     e->action_id = seg.action_id;
@@ -807,11 +826,39 @@ std::unique_ptr<OnlineRecognizer> OnlineRecognizer::FromReference(
   return std::make_unique<OnlineRecognizer>(features, labels, actions, options);
 }
 
+double OnlineRecognizer::Impl::BeginFrame(double stamp) {
+  if (std::isfinite(stamp)) {
+    ARTIS_THROW_CHECK(stamp >= last_stamp,
+                      "OnlineRecognizer::Push: stamp "
+                          << stamp << " s is before the previous stamp "
+                          << last_stamp << " s");
+    last_stamp = stamp;
+    time = stamp;
+    return stamp;
+  }
+  if (options.fps > 0.0) {
+    time = frames / options.fps;
+    return time;
+  }
+  time = frames;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 Estimate OnlineRecognizer::Push(const cv::Mat& frame) {
+  return Push(frame, std::numeric_limits<double>::quiet_NaN());
+}
+
+Estimate OnlineRecognizer::Push(
+    const Eigen::Ref<const Eigen::RowVectorXf>& descriptor) {
+  return Push(descriptor, std::numeric_limits<double>::quiet_NaN());
+}
+
+Estimate OnlineRecognizer::Push(const cv::Mat& frame, double stamp) {
   const auto start = std::chrono::steady_clock::now();
   Estimate e;
   {
     std::lock_guard<std::mutex> lock(push_mutex_);
+    e.stamp = impl_->BeginFrame(stamp);
     impl_->ExtractFrame(frame);
     const Eigen::RowVectorXf descriptor = impl_->frame_descriptor;
     float confidence = 0.0f;
@@ -832,11 +879,12 @@ Estimate OnlineRecognizer::Push(const cv::Mat& frame) {
 }
 
 Estimate OnlineRecognizer::Push(
-    const Eigen::Ref<const Eigen::RowVectorXf>& descriptor) {
+    const Eigen::Ref<const Eigen::RowVectorXf>& descriptor, double stamp) {
   const auto start = std::chrono::steady_clock::now();
   Estimate e;
   {
     std::lock_guard<std::mutex> lock(push_mutex_);
+    e.stamp = impl_->BeginFrame(stamp);
     ARTIS_THROW_CHECK(descriptor.size() == impl_->d,
                       "OnlineRecognizer::Push: descriptor has "
                           << descriptor.size() << " values, the reference has "
@@ -903,7 +951,8 @@ BufferSizes OnlineRecognizer::buffer_sizes() const {
       p.warm_fwd.size() + p.warm_rev.size() + p.frame_descriptor.size());
   b.total_floats += p.col_sum.size() + p.col_sq.size() + p.pre1.size() +
                     p.pre2.size() + p.row_stats.size() * 3 + p.visited.size() +
-                    p.speed_obs.size() + p.speed_ref.size() + p.dwell.size();
+                    p.speed_obs.size() + p.speed_ref.size() + p.speed_time.size() +
+                    p.dwell.size();
   return b;
 }
 

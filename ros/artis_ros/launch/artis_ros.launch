@@ -1,0 +1,26 @@
+<!-- artis_ros on a camera topic.
+     roslaunch artis_ros.launch reference:=/data/ref.h5 ref_labels:=/data/ref.csv
+                                actions:=/data/actions.txt image:=/camera/image_raw -->
+<launch>
+  <arg name="reference"/>
+  <arg name="ref_labels"/>
+  <arg name="actions" default=""/>
+  <arg name="image" default="/camera/image_raw"/>
+  <arg name="method" default="fhdof"/>
+  <arg name="fps" default="30"/>
+  <arg name="ref_video" default=""/>
+  <arg name="queue_size" default="1"/>
+  <node pkg="artis_ros" type="artis_ros" name="artis" output="screen">
+    <remap from="image" to="$(arg image)"/>
+    <param name="reference" value="$(arg reference)"/>
+    <param name="ref_labels" value="$(arg ref_labels)"/>
+    <param name="actions" value="$(arg actions)"/>
+    <param name="method" value="$(arg method)"/>
+    <param name="fps" value="$(arg fps)"/>
+    <param name="ref_video" value="$(arg ref_video)"/>
+    <param name="queue_size" value="$(arg queue_size)"/>
+    <param name="hysteresis" value="5"/>
+    <param name="min_confidence" value="0.0"/>
+    <param name="next_rule" value="first_pending"/>
+  </node>
+</launch>
