@@ -204,6 +204,17 @@ int RunOnline(int argc, char** argv) {
     InstallSignalHandlers();
     std::filesystem::path overlay_tmp;
     try {
+    if (show) {
+#ifdef ARTIS_HAVE_HIGHGUI
+      const char* display = std::getenv("DISPLAY");
+      const char* wayland = std::getenv("WAYLAND_DISPLAY");
+      ARTIS_THROW_CHECK((display && *display) || (wayland && *wayland),
+                        "--show: no display (DISPLAY is not set)");
+#else
+      throw std::invalid_argument(
+          "--show: this build has no OpenCV highgui (window support)");
+#endif
+    }
     options.method = online::OnlineMethodFromString(method);
     options.seqslam.search.ds = options.search.ds;
     options.next_action_rule = online::NextActionRuleFromString(next_rule);
@@ -224,17 +235,6 @@ int RunOnline(int argc, char** argv) {
     std::optional<online::OverlayRenderer> renderer;
     std::optional<online::ReferenceFrames> ref_frames;
     cv::VideoWriter writer;
-    if (show) {
-#ifdef ARTIS_HAVE_HIGHGUI
-      const char* display = std::getenv("DISPLAY");
-      const char* wayland = std::getenv("WAYLAND_DISPLAY");
-      ARTIS_THROW_CHECK((display && *display) || (wayland && *wayland),
-                        "--show: no display (DISPLAY is not set)");
-#else
-      throw std::invalid_argument(
-          "--show: this build has no OpenCV highgui (window support)");
-#endif
-    }
     if (!overlay_path.empty() || show) {
       renderer.emplace(recognizer->actions(),
                        recognizer->reference_labels(),

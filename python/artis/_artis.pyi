@@ -4,7 +4,7 @@ ARTiS: one-shot action recognition in task space (C++ core).
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['CausalTemporalConsistency', 'ClassCoverageResult', 'CnnFeatureOptions', 'CoverageArea', 'CoverageCounts', 'CoverageSummary', 'FeatureExtractor', 'FrameEvaluationResult', 'IoError', 'NO_MATCH', 'OnlineRecognizer', 'SyntheticTaskOptions', 'VideoSource', 'VideoSourceOptions', 'approximate_rank_pooling_weights', 'blas_info', 'cnn_features', 'cnn_layers', 'cosine_similarity', 'coverage_areas', 'detect_keypoints', 'detect_surf', 'difference_matrix', 'enhance_contrast', 'evaluate_anticipation', 'evaluate_class_coverage', 'evaluate_frames', 'extract_features', 'feature_histogram', 'feature_method_for', 'feature_methods', 'frame_actions', 'generate_task', 'have_opencv_surf', 'library_version', 'list_images', 'load_features', 'load_task', 'match_sequences', 'matcher_options', 'model_dir', 'rank_pool', 'rank_pool_preprocess', 'rank_pool_sequence', 'rank_svr', 'read_actions', 'read_labels', 'render_synthetic_frames', 'resolve_model_path', 'save_features', 'seqslam_baseline', 'seqslam_descriptor', 'seqslam_search', 'summarize_class_coverage', 'synthetic_task_actions', 'synthetic_tasks', 'temporal_consistency_search', 'write_labels']
+__all__: list[str] = ['CausalTemporalConsistency', 'ClassCoverageResult', 'CnnFeatureOptions', 'CoverageArea', 'CoverageCounts', 'CoverageSummary', 'FeatureExtractor', 'FrameEvaluationResult', 'IoError', 'NO_MATCH', 'OnlineRecognizer', 'OverlayRenderer', 'SyntheticTaskOptions', 'VideoSource', 'VideoSourceOptions', 'approximate_rank_pooling_weights', 'blas_info', 'cnn_features', 'cnn_layers', 'cosine_similarity', 'coverage_areas', 'detect_keypoints', 'detect_surf', 'difference_matrix', 'enhance_contrast', 'evaluate_anticipation', 'evaluate_class_coverage', 'evaluate_frames', 'extract_features', 'feature_histogram', 'feature_method_for', 'feature_methods', 'frame_actions', 'generate_task', 'have_opencv_surf', 'library_version', 'list_images', 'load_features', 'load_task', 'match_sequences', 'matcher_options', 'model_dir', 'rank_pool', 'rank_pool_preprocess', 'rank_pool_sequence', 'rank_svr', 'read_actions', 'read_labels', 'render_synthetic_frames', 'resolve_model_path', 'save_features', 'seqslam_baseline', 'seqslam_descriptor', 'seqslam_search', 'summarize_class_coverage', 'synthetic_task_actions', 'synthetic_tasks', 'temporal_consistency_search', 'write_labels']
 class IoError(OSError):
     pass
 class VideoSourceOptions:
@@ -837,9 +837,9 @@ class OnlineRecognizer:
         """
         The last estimate (thread-safe; frame = -1 before the first).
         """
-    def push(self, frame_or_descriptor: numpy.ndarray) -> dict:
+    def push(self, frame_or_descriptor: numpy.ndarray, stamp: float | None = None) -> dict:
         """
-        Feed the next frame (uint8 image) or descriptor (1-D); returns the estimate as a dict (frame, ref_frame, score, confidence, announced, action, next_action, progress, speed, frames_to_next, seconds_to_next, latency_ms, ...). Releases the GIL.
+        Feed the next frame (uint8 image) or descriptor (1-D), with its capture time in seconds (stamp; None: frames / fps); returns the estimate as a dict (frame, stamp, ref_frame, score, confidence, announced, action, next_action, progress, speed, frames_to_next, seconds_to_next, action_probabilities, latency_ms, ...). Releases the GIL.
         """
     def reset(self) -> None:
         """
@@ -859,6 +859,22 @@ class OnlineRecognizer:
         ...
     @property
     def reference_frames(self) -> int:
+        ...
+class OverlayRenderer:
+    """
+    The live overlay (include/artis/online/overlay.h), the same picture as
+    artis_online --overlay and the ROS node's ~overlay: the camera frame beside the
+    matched reference frame, current / next action, progress, time to next and a
+    strip of the recent matches. Built from an OnlineRecognizer (its actions,
+    reference labels and length); keeps the last `history` estimates.
+    """
+    def __init__(self, recognizer: OnlineRecognizer, panel_height: int = 240, history: int = 150, strip_height: int = 90) -> None:
+        ...
+    def render(self, frame: numpy.ndarray, reference_frame: numpy.ndarray | None, estimate: dict) -> numpy.ndarray:
+        """
+        Add `estimate` (a push() dict) to the history and draw the overlay (uint8 BGR, H x W x 3). reference_frame may be None.
+        """
+    def reset(self) -> None:
         ...
 def approximate_rank_pooling_weights(T: int) -> numpy.ndarray[numpy.float64[m, 1]]:
     """

@@ -121,3 +121,45 @@ def test_frames_through_fhdof_extractor():
     assert out[-1]["frame"] == 59
     assert out[-1]["latency_ms"] > 0.0
     assert sum(e["ref_frame"] >= 0 for e in out) >= 40
+
+
+def test_stamps_keep_speed_when_frames_are_dropped(reference):
+    # A run at 1.25x the reference's speed; the half-rate recognizer gets
+    # every other descriptor with its capture time (and doubled search
+    # velocities, which are per pushed frame).
+    ref, labels = reference
+    obs, _ = make_run([0, 1, 2, 3, 4], [64, 80, 56, 72, 64], seed=5)
+    full = artis.OnlineRecognizer(ref, labels, list("ABCDE"), vmin=0.8, vmax=1.6)
+    half = artis.OnlineRecognizer(ref, labels, list("ABCDE"), vmin=1.6, vmax=3.2, vstep=0.2)
+    a = [full.push(x, stamp=t / 30.0) for t, x in enumerate(obs)]
+    b = {t: half.push(obs[t], t / 30.0) for t in range(0, len(obs), 2)}
+    assert a[100]["stamp"] == pytest.approx(100 / 30.0)
+    # Mid-segment frames (segment B = obs frames 64..143).
+    for t in (100, 110, 120):
+        assert a[t]["action"] == b[t]["action"] == "B"
+        assert b[t]["speed"] == pytest.approx(a[t]["speed"], rel=0.1)
+        assert b[t]["seconds_to_next"] == pytest.approx(a[t]["seconds_to_next"], rel=0.1)
+    assert a[110]["speed"] == pytest.approx(1.25, rel=0.1)
+    assert a[110]["action_probabilities"] == [0.0, 1.0, 0.0, 0.0, 0.0]
+    with pytest.raises(ValueError, match="stamp"):
+        half.push(obs[0], 0.0)  # back in time
+
+
+def test_render_overlay(reference):
+    ref, labels = reference
+    r = artis.OnlineRecognizer(ref, labels, list("ABCDE"))
+    renderer = artis.OverlayRenderer(r, panel_height=120, history=50)
+    frame = np.full((90, 160, 3), 200, np.uint8)
+    first = None
+    for t in range(60):
+        e = r.push(ref[t])
+        picture = artis.render_overlay(frame, None if t % 2 else frame, e, renderer)
+        first = picture if first is None else first
+    # Two 120-high panels of the 16:9 frame side by side, text and strip below.
+    assert picture.dtype == np.uint8 and picture.shape[1] == 2 * 213
+    assert picture.shape[0] > 120 and picture.shape[2] == 3
+    # The camera panel shows the frame; the strip has drawn matches since.
+    assert (picture[60, 100] == 200).all()
+    assert (picture[140:] != first[140:]).any()
+    one_shot = artis.render_overlay(frame, frame, e, r)  # default 240 high
+    assert one_shot.shape[1] == 2 * 427

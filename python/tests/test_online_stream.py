@@ -133,3 +133,31 @@ def test_closed_stdout_ends_quietly(app):
     assert run.stderr == ""
     (first,) = validate(run.stdout.splitlines())
     assert first["type"] == "estimate" and first["frame"] == 0
+
+
+def test_overlay_video_plays(app, tmp_path):
+    import shutil
+
+    if shutil.which("ffprobe") is None:
+        pytest.skip("ffprobe (Debian package ffmpeg) is absent")
+    out = tmp_path / "overlay.mp4"
+    run = subprocess.run(demo_args(app, "--overlay", str(out), "--quiet"), capture_output=True,
+                         text=True, check=True)
+    assert json.loads(run.stdout.splitlines()[-1])["processed"] == 334
+    probe = subprocess.run(["ffprobe", "-v", "error", "-select_streams", "v:0", "-count_frames",
+                            "-show_entries", "stream=codec_name,width,height,nb_read_frames",
+                            "-of", "json", str(out)], capture_output=True, text=True, check=True)
+    (stream,) = json.loads(probe.stdout)["streams"]
+    assert stream["codec_name"] in ("h264", "mpeg4")
+    assert int(stream["nb_read_frames"]) == 334
+    # Camera and reference panels of the 16:9 frames side by side, 240 high.
+    assert stream["width"] == 2 * 427 and stream["height"] > 240
+    assert not list(tmp_path.glob(".*tmp*")), "temporary file left"
+
+
+def test_show_without_display_is_an_error_line(app):
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    run = subprocess.run(demo_args(app, "--show"), capture_output=True, text=True, env=env)
+    assert run.returncode != 0
+    (error,) = validate(run.stdout.splitlines())
+    assert "--show" in error["message"]
