@@ -22,8 +22,8 @@
 // estimate.
 //
 // --overlay out.mp4 writes the live overlay (online/overlay.h) of every
-// processed frame (MPEG-4 Part 2 in mp4, at the source's fps); --show shows
-// it in a window (needs a display).
+// processed frame (H.264, else MPEG-4 Part 2, in mp4 at the source's fps);
+// --show shows it in a window (needs a display).
 //
 // --realtime replays a video at its own frame rate: a reader thread releases
 // frame k at k / fps seconds and keeps only the newest unprocessed frame, so
@@ -35,19 +35,18 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <opencv2/videoio.hpp>
 #include <optional>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <csignal>
-#include <cstdlib>
-#include <filesystem>
-#include <opencv2/videoio.hpp>
 
 #include "app_util.h"
 #include "artis/io/labels.h"
@@ -137,12 +136,13 @@ struct Mailbox {
 
 int RunOnline(int argc, char** argv) {
   LineWriter out;
-  return RunGuarded("artis_online", [&]() -> int {
+  std::filesystem::path overlay_tmp;  // removed when the run fails
+  auto body = [&]() -> int {
     CLI::App app{"On-line recognition of the current and next action",
                  "artis_online"};
     std::string reference, ref_labels_path, actions_path, source_spec,
         obs_labels_path, method = "fhdof", next_rule = "first_pending",
-        overlay_path, ref_video;
+                         overlay_path, ref_video;
     bool realtime = false, quiet = false, show = false;
     double fps = 0.0;
     online::OnlineRecognizerOptions options;
@@ -202,8 +202,6 @@ int RunOnline(int argc, char** argv) {
     AddConfigFileOption(&app);
     CLI11_PARSE(app, argc, argv);
     InstallSignalHandlers();
-    std::filesystem::path overlay_tmp;
-    try {
     if (show) {
 #ifdef ARTIS_HAVE_HIGHGUI
       const char* display = std::getenv("DISPLAY");
@@ -249,8 +247,7 @@ int RunOnline(int argc, char** argv) {
     }
     auto draw = [&](const cv::Mat& frame, const online::Estimate& e) {
       if (!renderer) return;
-      const cv::Mat ref =
-          ref_frames ? ref_frames->Get(e.ref_frame) : cv::Mat();
+      const cv::Mat ref = ref_frames ? ref_frames->Get(e.ref_frame) : cv::Mat();
       const cv::Mat picture = renderer->Render(frame, ref, e);
       if (!overlay_path.empty()) {
         if (!writer.isOpened()) {
@@ -261,8 +258,9 @@ int RunOnline(int argc, char** argv) {
                         ("." + target.filename().string() + ".tmp.mp4");
           // H.264 where OpenCV's FFmpeg has an encoder for it, else
           // MPEG-4 Part 2; both in mp4, both play in common players.
-          for (const int fourcc : {cv::VideoWriter::fourcc('a', 'v', 'c', '1'),
-                                   cv::VideoWriter::fourcc('m', 'p', '4', 'v')}) {
+          for (const int fourcc :
+               {cv::VideoWriter::fourcc('a', 'v', 'c', '1'),
+                cv::VideoWriter::fourcc('m', 'p', '4', 'v')}) {
             if (writer.open(overlay_tmp.string(),
                             cv::CAP_FFMPEG,
                             fourcc,
@@ -294,10 +292,9 @@ int RunOnline(int argc, char** argv) {
     auto emit = [&](int frame,
                     const online::Estimate& e,
                     std::chrono::steady_clock::time_point read_at) {
-      const double latency =
-          std::chrono::duration<double, std::milli>(
-              std::chrono::steady_clock::now() - read_at)
-              .count();
+      const double latency = std::chrono::duration<double, std::milli>(
+                                 std::chrono::steady_clock::now() - read_at)
+                                 .count();
       latencies.push_back(latency);
       ++processed;
       if (evaluator) {
@@ -331,8 +328,8 @@ int RunOnline(int argc, char** argv) {
     const double source_fps = source->fps() > 0.0 ? source->fps() : 0.0;
     auto stamp_of = [&](int index) {
       if (camera || source_fps <= 0.0) {
-        return std::chrono::duration<double>(
-                   std::chrono::steady_clock::now() - start)
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                             start)
             .count();
       }
       return index / source_fps;
@@ -448,6 +445,10 @@ int RunOnline(int argc, char** argv) {
     }
     out.Write(summary);
     return 0;
+  };
+  return RunGuarded("artis_online", [&]() -> int {
+    try {
+      return body();
     } catch (const std::exception& e) {
       out.Write({{"type", "error"}, {"message", e.what()}});
       if (!overlay_tmp.empty()) {

@@ -10,5 +10,5 @@ if(TARGET artis_online_app)
                    --source ${PROJECT_SOURCE_DIR}/data/demo/kallax/run00.mp4 --method seqslam
                    --obs-labels ${PROJECT_SOURCE_DIR}/data/demo/kallax/run00.csv)
   set_tests_properties(online/artis_online_app PROPERTIES LABELS online
-      PASS_REGULAR_EXPRESSION "\"summary\":{\"anticipation\":{\"anticipation_rate\":1.0.*\"dropped\":0.*\"frames\":346")
+      PASS_REGULAR_EXPRESSION "\"anticipation\":{\"anticipation_rate\":1.0.*\"dropped\":0.*\"frames\":346.*\"type\":\"summary\"")
 endif()

@@ -694,9 +694,8 @@ void OnlineRecognizer::Impl::Update(const Match& match,
         const int oldest = (speed_count - n) % W;
         // Observation frames elapsed, from the time stamps (in nominal
         // frames of 1 / fps), so dropped frames do not count.
-        const double dobs =
-            (speed_time[slot] - speed_time[oldest]) *
-            (options.fps > 0.0 ? options.fps : 1.0);
+        const double dobs = (speed_time[slot] - speed_time[oldest]) *
+                            (options.fps > 0.0 ? options.fps : 1.0);
         const double dref = speed_ref[slot] - speed_ref[oldest];
         if (dobs > 0.0) {
           speed = std::clamp(dref / dobs, options.min_speed, options.max_speed);
@@ -951,8 +950,8 @@ BufferSizes OnlineRecognizer::buffer_sizes() const {
       p.warm_fwd.size() + p.warm_rev.size() + p.frame_descriptor.size());
   b.total_floats += p.col_sum.size() + p.col_sq.size() + p.pre1.size() +
                     p.pre2.size() + p.row_stats.size() * 3 + p.visited.size() +
-                    p.speed_obs.size() + p.speed_ref.size() + p.speed_time.size() +
-                    p.dwell.size();
+                    p.speed_obs.size() + p.speed_ref.size() +
+                    p.speed_time.size() + p.dwell.size();
   return b;
 }
 
