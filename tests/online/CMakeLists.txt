@@ -1,5 +1,6 @@
 artis_add_test(MODULE online NAME online_recognizer LINK artis::similarity artis::matching Threads::Threads)
 artis_add_test(MODULE online NAME anticipation)
+artis_add_test(MODULE online NAME overlay LINK artis::vis)
 
 # The app end to end on the demo task: JSON lines and a summary with metrics.
 if(TARGET artis_online_app)
@@ -10,6 +11,6 @@ if(TARGET artis_online_app)
                    --source ${PROJECT_SOURCE_DIR}/data/demo/kallax/run00.mp4 --method seqslam
                    --obs-labels ${PROJECT_SOURCE_DIR}/data/demo/kallax/run00.csv)
   set_tests_properties(online/artis_online_app PROPERTIES LABELS online
-      PASS_REGULAR_EXPRESSION "\"summary\":{\"anticipation\":{\"anticipation_rate\":1.0.*\"dropped\":0.*\"frames\":346")
+      PASS_REGULAR_EXPRESSION "\"anticipation\":{\"anticipation_rate\":1.0.*\"dropped\":0.*\"frames\":346.*\"type\":\"summary\"")
 endif()
 artis_add_test(MODULE online NAME demo_known_answer)
