@@ -24,7 +24,7 @@ if command -v ccache >/dev/null; then
   LAUNCHER=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 fi
 COMMON=(
-  -G Ninja -DARTIS_BUILD_PYTHON=OFF -DARTIS_BUILD_BENCHMARKS=OFF -DARTIS_INSTALL=OFF
+  -G Ninja -DARTIS_BUILD_PYTHON=OFF -DARTIS_BUILD_BENCHMARKS=OFF -DARTIS_INSTALL=OFF -DARTIS_BUILD_ROS=OFF
   "${LAUNCHER[@]}"
 )
 SYMBOLIZER="$(command -v llvm-symbolizer || ls /usr/lib/llvm-*/bin/llvm-symbolizer 2>/dev/null | tail -1 || true)"
