@@ -125,7 +125,7 @@ run_tsan() {
   # suppressions (tests/sanitizers/tsan.supp) cover the uninstrumented
   # OpenMP / OpenBLAS / TBB runtimes only; see the comments there.
   TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$SUPP/tsan.supp" \
-    ARTIS_NO_SHARED=1 OMP_NUM_THREADS=2 OPENBLAS_NUM_THREADS=2 \
+    ARTIS_NO_SHARED=1 OMP_NUM_THREADS=2 OPENBLAS_NUM_THREADS=2 ARTIS_CV_THREADS=1 \
     timed "tsan ctest" ctest --test-dir "$TSAN_DIR" --output-on-failure -j "$JOBS" \
     --timeout 900 -R '^(online/online_recognizer|features/extractor|util/atomic_file)\.'
 }

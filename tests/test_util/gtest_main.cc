@@ -17,6 +17,10 @@ class SeedListener : public ::testing::EmptyTestEventListener {
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
+  // ARTIS_CV_THREADS=N: cv::setNumThreads(N) (the TSan run uses 1: OpenCV's
+  // TBB pool is not instrumented, see tests/sanitizers/tsan.supp).
+  if (const char* n = std::getenv("ARTIS_CV_THREADS"); n && *n)
+    cv::setNumThreads(std::atoi(n));
   ::testing::UnitTest::GetInstance()->listeners().Append(new SeedListener);
   return RUN_ALL_TESTS();
 }
