@@ -59,7 +59,10 @@ class JsonYamlConfig : public CLI::Config {
         j[name] = opt->get_default_str();
       }
     }
-    return j.dump(2) + "\n";
+    // Values may hold any bytes (a YAML config is not checked for UTF-8);
+    // replace invalid UTF-8 instead of throwing (found by fuzz_config).
+    return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) +
+           "\n";
   }
 
   std::vector<CLI::ConfigItem> from_config(std::istream& input) const override {

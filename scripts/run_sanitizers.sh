@@ -127,7 +127,11 @@ run_tsan() {
   TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$SUPP/tsan.supp" \
     ARTIS_NO_SHARED=1 OMP_NUM_THREADS=2 OPENBLAS_NUM_THREADS=2 ARTIS_CV_THREADS=1 \
     timed "tsan ctest" ctest --test-dir "$TSAN_DIR" --output-on-failure -j "$JOBS" \
-    --timeout 900 -R '^(online/online_recognizer|features/extractor|util/atomic_file)\.'
+    --timeout 900 -R '^(online/online_recognizer|features/extractor|util/atomic_file)\.' \
+    -E 'VideoReferenceAgainstItself'
+  # (VideoReferenceAgainstItself: FHDOF of 526 frames at 960x540 on one
+  # thread, > 8 min under TSan; its threads are those of FromReference-
+  # VideoEqualsItsFeatureFile and the extractor tests, which run.)
 }
 
 case "${1:-}" in

@@ -88,5 +88,16 @@ TEST(MatcherOptionsJson, DescribeAndSetFromText) {
   EXPECT_THROW(SetMatcherOption("nope", "1", &o), std::invalid_argument);
 }
 
+// Found by fuzz_matcher_options_json (corpus/number_overflow.json): a number
+// too large for a double escaped as nlohmann's out_of_range.
+TEST(MatcherOptionsJson, NumberOverflowIsInvalidArgument) {
+  MatcherOptions o;
+  EXPECT_THROW(ApplyMatcherOptionsJson("7777e777777", &o),
+               std::invalid_argument);
+  EXPECT_THROW(
+      ApplyMatcherOptionsJson(R"({"fhdof": {"search": {"ds": 1e999}}})", &o),
+      std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace artis::matching

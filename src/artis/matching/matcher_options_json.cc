@@ -391,7 +391,8 @@ void ApplyMatcherOptionsJson(const std::string& text, MatcherOptions* options) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, out_of_range (406:
+                                        // number overflow; found by fuzzing)
     throw std::invalid_argument(
         std::string("Matcher options are not valid JSON: ") + e.what());
   }
@@ -427,7 +428,7 @@ void SetMatcherOption(const std::string& path,
   try {
     v = json::parse(value);
     if (v.is_object() || v.is_array() || v.is_null()) v = json(value);
-  } catch (const json::parse_error&) {
+  } catch (const json::exception&) {  // incl. number overflow
     v = json(value);
   }
   leaf->second.set(v, path);

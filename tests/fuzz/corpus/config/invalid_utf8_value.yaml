@@ -1,0 +1,1 @@
+methods: 'fhœ•f,seq--am'
