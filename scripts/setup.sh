@@ -59,6 +59,11 @@ fi
 if [[ -f scripts/export_models.py ]]; then
   "$VENV/bin/python" scripts/export_models.py --out "$ROOT/models"
 fi
+# MediaPipe's palm detector and hand-landmark models (.tflite from the PyPI
+# wheel mediapipe==0.10.14, never installed) converted to ONNX; see docs/MODELS.md.
+if [[ -f scripts/export_hand_models.py ]]; then
+  "$VENV/bin/python" scripts/export_hand_models.py --out "$ROOT/models"
+fi
 
 # ---- 4. Configure and build -----------------------------------------------------------
 CMAKE_ARGS=(
