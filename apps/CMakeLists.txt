@@ -1,7 +1,7 @@
 # Thin command-line apps. Each command lives in <cmd>_command.cc as
 # `int Run<Cmd>(int argc, char** argv)` (flags -> Options -> library call);
 # artis_<cmd> is a two-line main around it, and `artis <cmd> ...` dispatches.
-set(ARTIS_COMMANDS synth features match eval online)
+set(ARTIS_COMMANDS synth features match eval online hands)
 set(command_sources app_util.cc feature_flags.cc matcher_flags.cc)
 set(command_defs "")
 set(present_commands "")

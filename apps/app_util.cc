@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "artis/deep/cnn_frame_features.h"
+#include "artis/hands/hand_pose_features.h"
 #include "artis/util/check.h"
 #include "artis/util/string.h"
 
@@ -115,6 +116,8 @@ int RunGuarded(const std::string& app_name, const std::function<int()>& body) {
   try {
     // The "cnn" frame features live in the deep module, above features.
     deep::RegisterCnnFrameFeatures();
+    // The "hands" frame features (MediaPipe Hands) live in the hands module.
+    hands::RegisterHandFrameFeatures();
     return body();
   } catch (const CLI::ParseError& e) {
     // Only reached when a command rethrows parse errors; normally CLI11_PARSE

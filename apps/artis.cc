@@ -37,6 +37,9 @@ const Command kCommands[] = {
      artis::apps::RunOnline,
      "on-line recognition of the current/next action"},
 #endif
+#ifdef ARTIS_COMMAND_HANDS
+    {"hands", artis::apps::RunHands, "track hands (21 landmarks) in a video"},
+#endif
 };
 
 void PrintUsage() {

@@ -8,5 +8,6 @@ int RunFeatures(int argc, char** argv);
 int RunMatch(int argc, char** argv);
 int RunEval(int argc, char** argv);
 int RunOnline(int argc, char** argv);
+int RunHands(int argc, char** argv);
 
 }  // namespace artis::apps

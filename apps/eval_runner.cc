@@ -16,6 +16,7 @@
 
 #include "artis/deep/cnn_frame_features.h"
 #include "artis/features/feature_cache.h"
+#include "artis/hands/hand_pose_features.h"
 #include "artis/io/task_dataset.h"
 #include "artis/matching/matcher_options_json.h"
 #include "artis/online/anticipation.h"
@@ -488,6 +489,7 @@ DatasetEvaluationReport EvaluateDataset(
     ext.method = matching::FeatureMethodFor(matching::MatchMethodFromString(m));
     ext.fhdof = options.fhdof;
     if (ext.method == "cnn") deep::RegisterCnnFrameFeatures();
+    if (ext.method == "hands") hands::RegisterHandFrameFeatures();
     const auto it = options.feature_options_json.find(ext.method);
     if (it != options.feature_options_json.end())
       features::ApplyOptionsJson(it->second, &ext);

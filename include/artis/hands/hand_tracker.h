@@ -1,0 +1,153 @@
+#pragma once
+
+// MediaPipe Hands (0.10.14's legacy hand_landmark_tracking_cpu graph) through
+// OpenCV's cv::dnn: palm detection (only when fewer than max_num_hands are
+// tracked), the rotated hand crop from the palm (wrist -> middle-finger MCP,
+// scale 2.6, shift_y -0.5), 21 landmarks + presence + handedness on a
+// 224 x 224 crop, and the next frame's crop from this frame's landmarks
+// (scale 2.0, shift_y -0.1). Models from scripts/export_hand_models.py.
+//
+//   HandTracker tracker(options);
+//   std::vector<Hand> hands = tracker.Track(frame);   // per video frame
+//
+// Landmarks are returned in image pixels.
+
+#include <array>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "artis/hands/palm_decoding.h"
+
+namespace artis::hands {
+
+/// MediaPipe's NormalizedRect: centre and size as fractions of the image
+/// width / height, rotation in radians (clockwise in image coordinates).
+struct NormalizedRect {
+  float x_center = 0, y_center = 0, width = 0, height = 0, rotation = 0;
+};
+
+/// One tracked hand in one frame.
+struct Hand {
+  /// The crop the landmarks were computed on (pixels; angle in degrees, as
+  /// cv::RotatedRect).
+  cv::RotatedRect crop;
+  /// The same crop as MediaPipe's NormalizedRect.
+  NormalizedRect rect;
+  /// 21 landmarks (MediaPipe's order: 0 wrist, 1-4 thumb, 5-8 index, 9-12
+  /// middle, 13-16 ring, 17-20 pinky): x, y in image pixels; z relative to
+  /// the wrist in the same pixel scale (MediaPipe's z times the image width).
+  std::array<cv::Point3f, 21> landmarks;
+  /// Hand presence (sigmoid) of the landmark model.
+  float presence = 0;
+  /// Model handedness score: MediaPipe's probability of its label "Left",
+  /// which assumes a mirrored (selfie) image, i.e. the probability that this
+  /// is the person's RIGHT hand in an unmirrored camera image.
+  float handedness = 0;
+  /// handedness > 0.5 (person's right hand, unmirrored image).
+  bool right = false;
+  /// The crop came from a palm detection in this frame (not from tracking).
+  bool from_detection = false;
+  /// Palm score of the detection the track started from.
+  float palm_score = 0;
+  /// Track identity: kept while the hand is tracked from frame to frame.
+  int track_id = -1;
+};
+
+struct HandTrackerOptions {
+  /// ONNX models; bare names are looked up in deep::ModelDir()
+  /// ($ARTIS_MODEL_DIR, else the source tree's models/).
+  std::string palm_model = "palm_detection_full.onnx";
+  /// The lite landmark model is the default: twice as fast as
+  /// hand_landmark_full.onnx (docs/HANDS.md), as MediaPipe's model_complexity 0.
+  std::string landmark_model = "hand_landmark_lite.onnx";
+  /// MediaPipe Hands defaults.
+  int max_num_hands = 2;
+  float min_detection_confidence = 0.5f;
+  /// Landmark presence below this drops the track (MediaPipe's legacy
+  /// min_tracking_confidence).
+  float min_tracking_confidence = 0.5f;
+  /// true: palm detection on every frame (MediaPipe's static_image_mode).
+  bool static_image_mode = false;
+  /// Palm NMS (IoU) and the association of palm crops with tracked crops.
+  float nms_threshold = 0.3f;
+  float association_iou = 0.5f;
+  /// Palm box -> hand crop (palm_detection_detection_to_roi.pbtxt).
+  float palm_scale = 2.6f;
+  float palm_shift_y = -0.5f;
+  /// Landmarks -> next frame's crop (hand_landmark_landmarks_to_roi.pbtxt).
+  float landmark_scale = 2.0f;
+  float landmark_shift_y = -0.1f;
+  /// cv::setNumThreads before each forward (0 = leave OpenCV's setting).
+  int threads = 0;
+
+  bool Check(std::string* why = nullptr) const;
+};
+
+/// Resolves a model name like deep::ResolveModelPath (throws IoError naming
+/// the paths tried and scripts/export_hand_models.py).
+std::string ResolveHandModelPath(const std::string& name);
+
+class HandTracker {
+ public:
+  explicit HandTracker(const HandTrackerOptions& options = {});
+  ~HandTracker();
+  HandTracker(const HandTracker&) = delete;
+  HandTracker& operator=(const HandTracker&) = delete;
+
+  /// Feeds the next frame of a video (8-bit BGR or gray); returns the hands
+  /// found in it (at most max_num_hands).
+  std::vector<Hand> Track(const cv::Mat& frame);
+  /// Forgets the tracks (next Track() runs palm detection).
+  void Reset();
+
+  /// The palm detector alone on one image (8-bit BGR or gray): detections
+  /// after weighted NMS, in normalised image coordinates (letterbox
+  /// removed). `input` (optional) receives the 1x3x192x192 tensor.
+  std::vector<PalmDetection> DetectPalms(const cv::Mat& frame,
+                                         cv::Mat* input = nullptr);
+  /// The landmark model alone on the crop `rect` of `frame`. `input`
+  /// (optional) receives the 1x3x224x224 tensor, `raw` (optional) the 63
+  /// raw landmark outputs (crop pixels).
+  Hand Landmarks(const cv::Mat& frame,
+                 const NormalizedRect& rect,
+                 cv::Mat* input = nullptr,
+                 std::vector<float>* raw = nullptr);
+
+  /// Palm detection -> hand crop (MediaPipe's palm_detection_detection_to_roi).
+  NormalizedRect PalmToRect(const PalmDetection& palm, cv::Size image) const;
+  /// Landmarks -> next crop (MediaPipe's hand_landmark_landmarks_to_roi).
+  NormalizedRect LandmarksToRect(const Hand& hand, cv::Size image) const;
+
+  /// Frames on which the palm detector ran since construction / Reset().
+  int palm_runs() const { return palm_runs_; }
+  const HandTrackerOptions& options() const { return options_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  HandTrackerOptions options_;
+  int palm_runs_ = 0;
+};
+
+/// MediaPipe's ImageToTensor on the CPU: the rotated rect (pixels) of an
+/// 8-bit RGB image warped to width x height (warpPerspective, bilinear, on the
+/// 8-bit pixels), then scaled to [0, 1], as a 1x3xHxW float blob.
+/// `border_zero`: BORDER_CONSTANT 0, else BORDER_REPLICATE.
+cv::Mat RectToTensor(const cv::Mat& rgb,
+                     const cv::RotatedRect& rect,
+                     int width,
+                     int height,
+                     bool border_zero);
+
+/// NormalizedRect -> pixel cv::RotatedRect (angle in degrees).
+cv::RotatedRect ToRotatedRect(const NormalizedRect& rect, cv::Size image);
+
+/// MediaPipe's RectTransformationCalculator (shift, square_long, scale).
+NormalizedRect TransformRect(const NormalizedRect& rect,
+                             cv::Size image,
+                             float scale,
+                             float shift_y);
+
+}  // namespace artis::hands
