@@ -36,6 +36,10 @@ int RunHands(int argc, char** argv) {
     app.add_option("--sheet", sheet_out, "Write a contact sheet PNG here");
     app.add_option("--sheet-frames", sheet_frames, "Frames on the sheet")
         ->capture_default_str();
+    std::vector<int> sheet_at;
+    app.add_option("--sheet-at",
+                   sheet_at,
+                   "Frame indices on the sheet (instead of evenly spaced)");
     app.add_option("--sheet-cols", sheet_cols, "Columns of the sheet")
         ->capture_default_str();
     app.add_option("--sheet-width",
@@ -65,8 +69,8 @@ int RunHands(int argc, char** argv) {
     auto source = io::VideoSource::Open(source_spec);
     int total = source->frame_count();
     if (max_frames > 0) total = total < 0 ? max_frames : std::min(total, max_frames);
-    std::vector<int> picks;
-    for (int i = 0; i < sheet_frames && total > 0; ++i) {
+    std::vector<int> picks = sheet_at;
+    for (int i = 0; sheet_at.empty() && i < sheet_frames && total > 0; ++i) {
       picks.push_back(static_cast<int>((i + 0.5) * total / sheet_frames));
     }
     nlohmann::json frames = nlohmann::json::array();

@@ -36,3 +36,11 @@ if(TARGET artis::online)
   set_target_properties(online_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   artis_set_warnings(online_bench)
 endif()
+
+# MediaPipe Hands through cv::dnn: model forwards and two tracked hands at
+# 640 x 480 on 2 OpenCV threads (skips absent models / data).
+add_executable(hands_bench hands_bench.cc)
+target_link_libraries(hands_bench PRIVATE benchmark::benchmark artis::artis opencv_dnn opencv_imgproc)
+target_compile_definitions(hands_bench PRIVATE ARTIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(hands_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+artis_set_warnings(hands_bench)

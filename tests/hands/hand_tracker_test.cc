@@ -271,6 +271,14 @@ TEST(HandTracker, FindsTheHandInARealClip) {
     ++index;
   }
   ASSERT_EQ(at38.size(), 1u);
+  // TrackVideo gives the same hands frame by frame.
+  io::VideoSourceOptions range;
+  range.end_frame = 39;
+  auto again = io::VideoSource::Open(box, range);
+  const auto all = TrackVideo(again.get(), options);
+  ASSERT_EQ(all.size(), 39u);
+  ASSERT_EQ(all[38].size(), 1u);
+  EXPECT_EQ(all[38][0].landmarks[5].x, at38[0].landmarks[5].x);
   const Hand& h = at38[0];
   EXPECT_GT(h.presence, 0.5f);
   // Wrist near the top-left, fingers to the right (hand-read from the frame).

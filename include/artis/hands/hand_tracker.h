@@ -13,12 +13,14 @@
 // Landmarks are returned in image pixels.
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
 #include "artis/hands/palm_decoding.h"
+#include "artis/io/video_source.h"
 
 namespace artis::hands {
 
@@ -130,6 +132,14 @@ class HandTracker {
   HandTrackerOptions options_;
   int palm_runs_ = 0;
 };
+
+/// Every frame's hands of a whole video (streamed; only the hands are kept):
+/// result[i] = HandTracker::Track of frame i. `progress` (optional) is called
+/// with the frames done.
+std::vector<std::vector<Hand>> TrackVideo(
+    io::VideoSource* source,
+    const HandTrackerOptions& options = {},
+    const std::function<void(int)>& progress = {});
 
 /// MediaPipe's ImageToTensor on the CPU: the rotated rect (pixels) of an
 /// 8-bit RGB image warped to width x height (warpPerspective, bilinear, on the

@@ -411,4 +411,19 @@ std::vector<Hand> HandTracker::Track(const cv::Mat& frame) {
   return hands;
 }
 
+std::vector<std::vector<Hand>> TrackVideo(
+    io::VideoSource* source,
+    const HandTrackerOptions& options,
+    const std::function<void(int)>& progress) {
+  ARTIS_THROW_CHECK(source != nullptr, "TrackVideo: source is null");
+  HandTracker tracker(options);
+  std::vector<std::vector<Hand>> out;
+  cv::Mat frame;
+  while (source->Read(&frame)) {
+    out.push_back(tracker.Track(frame));
+    if (progress) progress(static_cast<int>(out.size()));
+  }
+  return out;
+}
+
 }  // namespace artis::hands
