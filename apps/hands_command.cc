@@ -54,8 +54,8 @@ int RunHands(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--min-tracking", options.min_tracking_confidence)
         ->capture_default_str();
-    app.add_flag("--static", options.static_image_mode,
-                 "Palm detection on every frame");
+    app.add_flag(
+        "--static", options.static_image_mode, "Palm detection on every frame");
     app.add_option("--threads", options.threads)->capture_default_str();
     AddConfigFileOption(&app);
     try {
@@ -68,7 +68,8 @@ int RunHands(int argc, char** argv) {
     hands::HandTracker tracker(options);
     auto source = io::VideoSource::Open(source_spec);
     int total = source->frame_count();
-    if (max_frames > 0) total = total < 0 ? max_frames : std::min(total, max_frames);
+    if (max_frames > 0)
+      total = total < 0 ? max_frames : std::min(total, max_frames);
     std::vector<int> picks = sheet_at;
     for (int i = 0; sheet_at.empty() && i < sheet_frames && total > 0; ++i) {
       picks.push_back(static_cast<int>((i + 0.5) * total / sheet_frames));
@@ -92,8 +93,11 @@ int RunHands(int argc, char** argv) {
                        {"presence", h.presence},
                        {"from_detection", h.from_detection},
                        {"crop",
-                        {h.crop.center.x, h.crop.center.y, h.crop.size.width,
-                         h.crop.size.height, h.crop.angle}},
+                        {h.crop.center.x,
+                         h.crop.center.y,
+                         h.crop.size.width,
+                         h.crop.size.height,
+                         h.crop.angle}},
                        {"landmarks", lm}});
         }
         frames.push_back(f);
@@ -104,16 +108,23 @@ int RunHands(int argc, char** argv) {
         if (tile.channels() == 1) cv::cvtColor(tile, tile, cv::COLOR_GRAY2BGR);
         const double scale = std::max(1.0, tile.cols / 480.0);
         hands::DrawHands(found, &tile, scale);
-        cv::putText(tile, "frame " + std::to_string(n), cv::Point(6, 18),
-                    cv::FONT_HERSHEY_SIMPLEX, 0.5 * scale,
-                    cv::Scalar(255, 255, 255), std::max(1, (int)scale),
+        cv::putText(tile,
+                    "frame " + std::to_string(n),
+                    cv::Point(6, 18),
+                    cv::FONT_HERSHEY_SIMPLEX,
+                    0.5 * scale,
+                    cv::Scalar(255, 255, 255),
+                    std::max(1, (int)scale),
                     cv::LINE_AA);
         if (sheet_width > 0) {
-          cv::resize(tile, tile,
-                     cv::Size(static_cast<int>(sheet_width),
-                              static_cast<int>(sheet_width * tile.rows /
-                                               tile.cols)),
-                     0, 0, cv::INTER_AREA);
+          cv::resize(
+              tile,
+              tile,
+              cv::Size(static_cast<int>(sheet_width),
+                       static_cast<int>(sheet_width * tile.rows / tile.cols)),
+              0,
+              0,
+              cv::INTER_AREA);
         }
         tiles.push_back(tile);
       }
@@ -122,7 +133,9 @@ int RunHands(int argc, char** argv) {
     std::fprintf(stderr,
                  "artis_hands: %d frames, %d with hands, %.2f hands a frame, "
                  "palm detection on %d frames\n",
-                 n, with_hands, n > 0 ? 1.0 * hand_count / n : 0.0,
+                 n,
+                 with_hands,
+                 n > 0 ? 1.0 * hand_count / n : 0.0,
                  tracker.palm_runs());
     if (!json_out.empty()) {
       std::ofstream out(json_out);
@@ -135,20 +148,22 @@ int RunHands(int argc, char** argv) {
           << "\n";
     }
     if (!sheet_out.empty() && !tiles.empty()) {
-      const int cols = std::min<int>(sheet_cols, static_cast<int>(tiles.size()));
+      const int cols =
+          std::min<int>(sheet_cols, static_cast<int>(tiles.size()));
       const int rows = (static_cast<int>(tiles.size()) + cols - 1) / cols;
       const cv::Size ts = tiles[0].size();
-      cv::Mat sheet(rows * ts.height, cols * ts.width, CV_8UC3,
-                    cv::Scalar::all(0));
+      cv::Mat sheet(
+          rows * ts.height, cols * ts.width, CV_8UC3, cv::Scalar::all(0));
       for (size_t i = 0; i < tiles.size(); ++i) {
         cv::Mat t = tiles[i];
         if (t.size() != ts) cv::resize(t, t, ts);
         t.copyTo(sheet(cv::Rect(static_cast<int>(i % cols) * ts.width,
                                 static_cast<int>(i / cols) * ts.height,
-                                ts.width, ts.height)));
+                                ts.width,
+                                ts.height)));
       }
-      ARTIS_THROW_CHECK(cv::imwrite(sheet_out, sheet), "cannot write "
-                                                           << sheet_out);
+      ARTIS_THROW_CHECK(cv::imwrite(sheet_out, sheet),
+                        "cannot write " << sheet_out);
     }
     return 0;
   });

@@ -63,9 +63,10 @@ const cv::Mat& TwoHandFrame() {
 
 // Args: model index.
 void BM_Forward(benchmark::State& state) {
-  static const char* kModels[] = {
-      "palm_detection_full.onnx", "palm_detection_lite.onnx",
-      "hand_landmark_full.onnx", "hand_landmark_lite.onnx"};
+  static const char* kModels[] = {"palm_detection_full.onnx",
+                                  "palm_detection_lite.onnx",
+                                  "hand_landmark_full.onnx",
+                                  "hand_landmark_lite.onnx"};
   const std::string model = kModels[state.range(0)];
   state.SetLabel(model);
   if (!Have(model)) {
@@ -95,8 +96,9 @@ void BM_TrackTwoHands(benchmark::State& state) {
   options.landmark_model = state.range(0) == 0 ? "hand_landmark_lite.onnx"
                                                : "hand_landmark_full.onnx";
   options.static_image_mode = state.range(1) == 1;
-  state.SetLabel(options.landmark_model +
-                 (options.static_image_mode ? " palm every frame" : " tracked"));
+  state.SetLabel(options.landmark_model + (options.static_image_mode
+                                               ? " palm every frame"
+                                               : " tracked"));
   if (!Have(options.palm_model) || !Have(options.landmark_model)) {
     state.SkipWithError("hand models absent");
     return;
@@ -156,7 +158,8 @@ BENCHMARK(BM_HandsFeatures)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; ++i) {
-    if (std::strcmp(argv[i], "--threads") == 0) g_threads = std::atoi(argv[i + 1]);
+    if (std::strcmp(argv[i], "--threads") == 0)
+      g_threads = std::atoi(argv[i + 1]);
   }
   cv::setNumThreads(g_threads);
   std::printf("hands_bench: OpenCV threads %d\n", cv::getNumThreads());

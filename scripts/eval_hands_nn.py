@@ -13,7 +13,8 @@ right; mean over pairs.
   scripts/eval_hands_nn.py DATASET --out OUT [--methods hands,seqslam,cnn]
 
 Features are extracted with build/bin/artis_features --method M (cached in
-OUT/<method>/<run>.h5).
+OUT/<method>/<run>.h5), or read from --precomputed DIR/<run>.<method>.h5
+where that file exists (feature files of artis_features).
 """
 
 import argparse
@@ -65,6 +66,7 @@ def main():
     ap.add_argument("dataset", type=Path)
     ap.add_argument("--out", type=Path, required=True)
     ap.add_argument("--methods", default="hands,seqslam,cnn")
+    ap.add_argument("--precomputed", type=Path, help="folder of <run>.<method>.h5 feature files")
     args = ap.parse_args()
     runs = sorted(p.with_suffix("") for p in args.dataset.glob("run_*.mp4"))
     methods = args.methods.split(",")
@@ -72,7 +74,11 @@ def main():
     for m in methods:
         for r in runs:
             h5 = args.out / m / (r.name + ".h5")
-            extract(r.with_suffix(".mp4"), m, h5)
+            pre = args.precomputed / f"{r.name}.{m}.h5" if args.precomputed else None
+            if pre is not None and pre.exists():
+                h5 = pre
+            else:
+                extract(r.with_suffix(".mp4"), m, h5)
             feats[(m, r.name)] = load(h5)
     labs = {r.name: labels(r.with_suffix(".csv"), len(feats[(methods[0], r.name)])) for r in runs}
     acc = {m: [] for m in methods + ["linear", "random"]}

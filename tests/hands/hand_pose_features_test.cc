@@ -27,7 +27,9 @@ std::array<cv::Point3f, 21> RandomHand(unsigned seed) {
 }
 
 std::array<cv::Point3f, 21> Similar(const std::array<cv::Point3f, 21>& l,
-                                    float angle, float scale, cv::Point2f t) {
+                                    float angle,
+                                    float scale,
+                                    cv::Point2f t) {
   std::array<cv::Point3f, 21> out;
   const float c = std::cos(angle), s = std::sin(angle);
   for (int i = 0; i < 21; ++i) {
@@ -38,7 +40,8 @@ std::array<cv::Point3f, 21> Similar(const std::array<cv::Point3f, 21>& l,
   return out;
 }
 
-Hand MakeHand(const std::array<cv::Point3f, 21>& l, bool right,
+Hand MakeHand(const std::array<cv::Point3f, 21>& l,
+              bool right,
               float handedness) {
   Hand h;
   h.landmarks = l;
@@ -126,7 +129,8 @@ TEST(HandPose, DescriptorNoHandVelocityAndPair) {
   std::array<cv::Point3f, 21> a = l, b = l;
   for (auto& p : b) p += cv::Point3f(30, 40, 0);
   desc.Reset();
-  desc.Push({MakeHand(b, true, 0.9f), MakeHand(a, false, 0.1f)}, {100, 80},
+  desc.Push({MakeHand(b, true, 0.9f), MakeHand(a, false, 0.1f)},
+            {100, 80},
             out.data());
   const float* pair = out.data() + 2 * kSlotDim;
   EXPECT_EQ(out[0], 1.0f);
@@ -185,7 +189,8 @@ TEST(HandFeatures, RegisteredMethodOnAClip) {
   auto source = io::VideoSource::Open(box);
   cv::Mat frame;
   Eigen::RowVectorXf d;
-  for (int i = 0; i <= 38 && source->Read(&frame); ++i) d = extractor->Push(frame);
+  for (int i = 0; i <= 38 && source->Read(&frame); ++i)
+    d = extractor->Push(frame);
   EXPECT_EQ(d[0] + d[kSlotDim], 1.0f);
   EXPECT_EQ(d[2 * kSlotDim], 0.0f);
 }

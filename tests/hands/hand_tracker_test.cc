@@ -31,9 +31,9 @@ bool ModelsPresent(const HandTrackerOptions& o) {
   }
 }
 
-#define REQUIRE_MODELS(options)                                            \
-  if (!ModelsPresent(options))                                             \
-  GTEST_SKIP() << "hand models absent in " << deep::ModelDir()             \
+#define REQUIRE_MODELS(options)                                \
+  if (!ModelsPresent(options))                                 \
+  GTEST_SKIP() << "hand models absent in " << deep::ModelDir() \
                << "; run scripts/export_hand_models.py"
 
 // Reads frame `index` (0-based) of a video.
@@ -66,11 +66,11 @@ TEST(PalmDecoding, BoxesKeypointsAndScore) {
   anchors[0] = {0.25f, 0.5f, 1, 1};
   anchors[1] = {0.75f, 0.5f, 1, 1};
   std::vector<float> reg(2 * 18, 0.0f);
-  reg[0] = 19.2f;   // x offset 0.1
-  reg[1] = -9.6f;   // y offset -0.05
-  reg[2] = 38.4f;   // w 0.2
-  reg[3] = 57.6f;   // h 0.3
-  reg[4] = 9.6f;    // keypoint 0 x offset 0.05
+  reg[0] = 19.2f;                         // x offset 0.1
+  reg[1] = -9.6f;                         // y offset -0.05
+  reg[2] = 38.4f;                         // w 0.2
+  reg[3] = 57.6f;                         // h 0.3
+  reg[4] = 9.6f;                          // keypoint 0 x offset 0.05
   const float logits[2] = {2.0f, -3.0f};  // sigmoid 0.881, 0.047
   const auto d = DecodePalmDetections(reg.data(), logits, anchors, {});
   ASSERT_EQ(d.size(), 1u);
@@ -166,8 +166,8 @@ TEST(HandTracker, MatchesTheTfliteOriginals) {
     HandTrackerOptions options;
     options.landmark_model = landmark_model + ".onnx";
     REQUIRE_MODELS(options);
-    const fs::path tflite =
-        fs::path(deep::ModelDir()) / "hand_tflite" / (landmark_model + ".tflite");
+    const fs::path tflite = fs::path(deep::ModelDir()) / "hand_tflite" /
+                            (landmark_model + ".tflite");
     if (!fs::exists(tflite)) GTEST_SKIP() << tflite << " absent";
     std::string python = test::SourcePath(".venv/bin/python");
     if (const char* env = std::getenv("ARTIS_PYTHON")) python = env;
@@ -193,15 +193,15 @@ TEST(HandTracker, MatchesTheTfliteOriginals) {
       {
         // Letterbox of 640 x 480 in 192 x 192: 1/8 top and bottom.
         std::ofstream meta(dir + "/palm_" + std::to_string(k) + ".txt");
-        const float v = (1.0f - static_cast<float>(frame.rows) / frame.cols) / 2;
+        const float v =
+            (1.0f - static_cast<float>(frame.rows) / frame.cols) / 2;
         meta << "palm_detection_full 0 " << v << " 0 " << v << "\n";
       }
       // Crop from the palm, then the tracked crop from its landmarks.
       NormalizedRect rect = tracker.PalmToRect(c.palms[0], frame.size());
       for (int step = 0; step < 2; ++step) {
         Hand hand = tracker.Landmarks(frame, rect, &input);
-        const std::string name =
-            dir + "/lm_" + std::to_string(2 * k + step);
+        const std::string name = dir + "/lm_" + std::to_string(2 * k + step);
         WriteBlob(name + ".bin", input);
         std::ofstream meta(name + ".txt");
         meta.precision(9);

@@ -15,7 +15,8 @@ const std::vector<std::pair<int, int>>& HandConnections();
 
 /// Draws `hands` onto the 8-bit BGR `image` (in place). Right hands green,
 /// left hands orange; `scale` multiplies line widths and text size.
-void DrawHands(const std::vector<Hand>& hands, cv::Mat* image,
+void DrawHands(const std::vector<Hand>& hands,
+               cv::Mat* image,
                double scale = 1.0);
 
 }  // namespace artis::hands

@@ -5,8 +5,8 @@
 //
 // Two slots, left and right (from handedness; when both hands claim the same
 // side, the less sure one takes the other slot). Per slot (kSlotDim = 64):
-//   [0]      present (1) or no hand (0); every other value of an empty slot is 0
-//   [1, 41)  landmarks 1..20, x and y, normalised: wrist at the origin, the
+//   [0]      present (1) or no hand (0); every other value of an empty slot is
+//   0 [1, 41)  landmarks 1..20, x and y, normalised: wrist at the origin, the
 //            wrist -> middle-finger MCP (landmark 9) vector rotated onto -y
 //            (up) and scaled to length 1
 //   [41, 56) 15 joint angles in radians (0 = straight): per finger (thumb,

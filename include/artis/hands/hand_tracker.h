@@ -62,7 +62,8 @@ struct HandTrackerOptions {
   /// ($ARTIS_MODEL_DIR, else the source tree's models/).
   std::string palm_model = "palm_detection_full.onnx";
   /// The lite landmark model is the default: twice as fast as
-  /// hand_landmark_full.onnx (docs/HANDS.md), as MediaPipe's model_complexity 0.
+  /// hand_landmark_full.onnx (docs/HANDS.md), as MediaPipe's model_complexity
+  /// 0.
   std::string landmark_model = "hand_landmark_lite.onnx";
   /// MediaPipe Hands defaults.
   int max_num_hands = 2;

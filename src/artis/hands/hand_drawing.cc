@@ -25,25 +25,39 @@ void DrawHands(const std::vector<Hand>& hands, cv::Mat* image, double scale) {
     cv::Point2f corners[4];
     hand.crop.points(corners);
     for (int i = 0; i < 4; ++i) {
-      cv::line(*image, corners[i], corners[(i + 1) % 4],
-               cv::Scalar(200, 200, 200), 1, cv::LINE_AA);
+      cv::line(*image,
+               corners[i],
+               corners[(i + 1) % 4],
+               cv::Scalar(200, 200, 200),
+               1,
+               cv::LINE_AA);
     }
     for (const auto& [a, b] : HandConnections()) {
       cv::line(*image,
                cv::Point2f(hand.landmarks[a].x, hand.landmarks[a].y),
-               cv::Point2f(hand.landmarks[b].x, hand.landmarks[b].y), colour,
-               thick, cv::LINE_AA);
+               cv::Point2f(hand.landmarks[b].x, hand.landmarks[b].y),
+               colour,
+               thick,
+               cv::LINE_AA);
     }
     for (const auto& p : hand.landmarks) {
-      cv::circle(*image, cv::Point2f(p.x, p.y), thick + 1,
-                 cv::Scalar(0, 0, 255), cv::FILLED, cv::LINE_AA);
+      cv::circle(*image,
+                 cv::Point2f(p.x, p.y),
+                 thick + 1,
+                 cv::Scalar(0, 0, 255),
+                 cv::FILLED,
+                 cv::LINE_AA);
     }
     char label[32];
-    std::snprintf(label, sizeof(label), "%s %.2f", hand.right ? "R" : "L",
-                  hand.presence);
-    cv::putText(*image, label,
+    std::snprintf(
+        label, sizeof(label), "%s %.2f", hand.right ? "R" : "L", hand.presence);
+    cv::putText(*image,
+                label,
                 cv::Point2f(hand.landmarks[0].x + 4, hand.landmarks[0].y + 4),
-                cv::FONT_HERSHEY_SIMPLEX, 0.4 * scale, colour, thick,
+                cv::FONT_HERSHEY_SIMPLEX,
+                0.4 * scale,
+                colour,
+                thick,
                 cv::LINE_AA);
   }
 }

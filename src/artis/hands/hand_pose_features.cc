@@ -185,13 +185,14 @@ void HandPoseDescriptor::Push(const std::vector<Hand>& hands,
 
 void ApplyHandOptionsJson(const std::string& json,
                           HandFeatureOptions* options) {
-  ARTIS_THROW_CHECK(options != nullptr, "ApplyHandOptionsJson: options is null");
+  ARTIS_THROW_CHECK(options != nullptr,
+                    "ApplyHandOptionsJson: options is null");
   Json j;
   try {
     j = Json::parse(json.empty() ? "{}" : json);
   } catch (const Json::exception& e) {
-    throw std::invalid_argument("hands options: malformed JSON " + json +
-                                ": " + e.what());
+    throw std::invalid_argument("hands options: malformed JSON " + json + ": " +
+                                e.what());
   }
   ARTIS_THROW_CHECK(j.is_object(),
                     "hands options: expected a JSON object, got " << json);

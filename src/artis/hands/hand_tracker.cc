@@ -50,8 +50,8 @@ cv::Mat ToRgb(const cv::Mat& frame) {
   } else if (frame.channels() == 4) {
     cv::cvtColor(frame, rgb, cv::COLOR_BGRA2RGB);
   } else {
-    ARTIS_THROW_CHECK(false, "HandTracker: frame has " << frame.channels()
-                                                       << " channels");
+    ARTIS_THROW_CHECK(
+        false, "HandTracker: frame has " << frame.channels() << " channels");
   }
   return rgb;
 }
@@ -81,8 +81,8 @@ cv::dnn::Net LoadNet(const std::string& path) {
 
 bool HandTrackerOptions::Check(std::string* why) const {
   ARTIS_CHECK_OPTION(!palm_model.empty(), palm_model, "must not be empty");
-  ARTIS_CHECK_OPTION(!landmark_model.empty(), landmark_model,
-                     "must not be empty");
+  ARTIS_CHECK_OPTION(
+      !landmark_model.empty(), landmark_model, "must not be empty");
   ARTIS_CHECK_OPTION_GE(max_num_hands, 1);
   ARTIS_CHECK_OPTION_GE(min_detection_confidence, 0.0f);
   ARTIS_CHECK_OPTION_LE(min_detection_confidence, 1.0f);
@@ -162,9 +162,13 @@ cv::Mat RectToTensor(const cv::Mat& rgb,
   const float w = static_cast<float>(width), h = static_cast<float>(height);
   float dst_corners[8] = {0.0f, h, 0.0f, 0.0f, w, 0.0f, w, h};
   const cv::Mat dst_points(4, 2, CV_32F, dst_corners);
-  const cv::Mat projection = cv::getPerspectiveTransform(src_points, dst_points);
+  const cv::Mat projection =
+      cv::getPerspectiveTransform(src_points, dst_points);
   cv::Mat warped;
-  cv::warpPerspective(rgb, warped, projection, cv::Size(width, height),
+  cv::warpPerspective(rgb,
+                      warped,
+                      projection,
+                      cv::Size(width, height),
                       cv::INTER_LINEAR,
                       border_zero ? cv::BORDER_CONSTANT : cv::BORDER_REPLICATE,
                       cv::Scalar::all(0));
@@ -207,23 +211,24 @@ std::vector<PalmDetection> HandTracker::DetectPalms(const cv::Mat& frame,
                                                     cv::Mat* input) {
   if (options_.threads > 0) cv::setNumThreads(options_.threads);
   const cv::Mat rgb = ToRgb(frame);
-  cv::RotatedRect roi(cv::Point2f(rgb.cols / 2.0f, rgb.rows / 2.0f),
-                      cv::Size2f(static_cast<float>(rgb.cols),
-                                 static_cast<float>(rgb.rows)),
-                      0.0f);
+  cv::RotatedRect roi(
+      cv::Point2f(rgb.cols / 2.0f, rgb.rows / 2.0f),
+      cv::Size2f(static_cast<float>(rgb.cols), static_cast<float>(rgb.rows)),
+      0.0f);
   const std::array<float, 4> pad = PadRoi(kPalmInput, kPalmInput, &roi);
   cv::Mat blob = RectToTensor(rgb, roi, kPalmInput, kPalmInput, true);
   impl_->palm.setInput(blob);
   std::vector<cv::Mat> outs;
-  impl_->palm.forward(outs, std::vector<cv::String>{"regressors",
-                                                    "classificators"});
+  impl_->palm.forward(outs,
+                      std::vector<cv::String>{"regressors", "classificators"});
   ARTIS_THROW_CHECK(
       outs.size() == 2 && outs[0].total() == impl_->anchors.size() * 18 &&
           outs[1].total() == impl_->anchors.size(),
       "HandTracker: the palm model's outputs are not 2016 x 18 and 2016");
-  std::vector<PalmDetection> dets =
-      DecodePalmDetections(outs[0].ptr<float>(), outs[1].ptr<float>(),
-                           impl_->anchors, impl_->decoding);
+  std::vector<PalmDetection> dets = DecodePalmDetections(outs[0].ptr<float>(),
+                                                         outs[1].ptr<float>(),
+                                                         impl_->anchors,
+                                                         impl_->decoding);
   dets = WeightedNonMaxSuppression(std::move(dets),
                                    impl_->decoding.min_suppression_threshold);
   // Letterbox removal.
@@ -306,8 +311,8 @@ NormalizedRect HandTracker::LandmarksToRect(const Hand& hand,
   r.width = (max_x - min_x) / iw;
   r.height = (max_y - min_y) / ih;
   r.rotation = rotation;
-  return TransformRect(r, image, options_.landmark_scale,
-                       options_.landmark_shift_y);
+  return TransformRect(
+      r, image, options_.landmark_scale, options_.landmark_shift_y);
 }
 
 Hand HandTracker::Landmarks(const cv::Mat& frame,
@@ -324,8 +329,9 @@ Hand HandTracker::Landmarks(const cv::Mat& frame,
   std::vector<cv::Mat> outs;
   impl_->landmark.forward(
       outs, std::vector<cv::String>{"landmarks", "presence", "handedness"});
-  ARTIS_THROW_CHECK(outs.size() == 3 && outs[0].total() == 63,
-                    "HandTracker: the landmark model's outputs are not 63, 1, 1");
+  ARTIS_THROW_CHECK(
+      outs.size() == 3 && outs[0].total() == 63,
+      "HandTracker: the landmark model's outputs are not 63, 1, 1");
   Hand hand;
   hand.rect = rect;
   hand.crop = ToRotatedRect(rect, image);
@@ -345,8 +351,8 @@ Hand HandTracker::Landmarks(const cv::Mat& frame,
     const float px = (c * x - s * y) * rect.width + rect.x_center;
     const float py = (s * x + c * y) * rect.height + rect.y_center;
     const float pz = nz * rect.width;
-    hand.landmarks[i] = cv::Point3f(px * image.width, py * image.height,
-                                    pz * image.width);
+    hand.landmarks[i] =
+        cv::Point3f(px * image.width, py * image.height, pz * image.width);
   }
   if (input != nullptr) *input = blob;
   return hand;
@@ -376,7 +382,8 @@ std::vector<Hand> HandTracker::Track(const cv::Mat& frame) {
     // AssociationNormRectCalculator: a tracked crop replaces every palm crop
     // it overlaps with IoU > association_iou.
     for (const Impl::Track& tracked : impl_->tracks) {
-      rects.erase(std::remove_if(rects.begin(), rects.end(),
+      rects.erase(std::remove_if(rects.begin(),
+                                 rects.end(),
                                  [&](const Impl::Track& r) {
                                    return RectIou(r.rect, tracked.rect) >
                                           options_.association_iou;
@@ -386,8 +393,9 @@ std::vector<Hand> HandTracker::Track(const cv::Mat& frame) {
     }
   }
   // Tracked crops first, then new palms, at most max_num_hands.
-  std::stable_partition(rects.begin(), rects.end(),
-                        [](const Impl::Track& r) { return r.id >= 0; });
+  std::stable_partition(rects.begin(), rects.end(), [](const Impl::Track& r) {
+    return r.id >= 0;
+  });
   if (static_cast<int>(rects.size()) > options_.max_num_hands) {
     rects.resize(options_.max_num_hands);
   }

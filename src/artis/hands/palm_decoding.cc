@@ -50,8 +50,8 @@ std::vector<Anchor> GenerateSsdAnchors(const SsdAnchorOptions& options) {
       ++last_same_stride_layer;
     }
     const int stride = options.strides[layer_id];
-    const int fm_h = static_cast<int>(
-        std::ceil(1.0 * options.input_size_height / stride));
+    const int fm_h =
+        static_cast<int>(std::ceil(1.0 * options.input_size_height / stride));
     const int fm_w =
         static_cast<int>(std::ceil(1.0 * options.input_size_width / stride));
     for (int y = 0; y < fm_h; ++y) {
@@ -80,8 +80,8 @@ std::vector<PalmDetection> DecodePalmDetections(
   std::vector<PalmDetection> out;
   for (size_t i = 0; i < anchors.size(); ++i) {
     float logit = logits[i];
-    logit = std::clamp(logit, -options.score_clipping_thresh,
-                       options.score_clipping_thresh);
+    logit = std::clamp(
+        logit, -options.score_clipping_thresh, options.score_clipping_thresh);
     const float score = 1.0f / (1.0f + std::exp(-logit));
     if (score < options.min_score_thresh) continue;
     const float* raw = regressors + i * options.num_coords;
@@ -149,7 +149,8 @@ std::vector<PalmDetection> WeightedNonMaxSuppression(
         y0 += c.ymin * c.score;
         x1 += (c.xmin + c.width) * c.score;
         y1 += (c.ymin + c.height) * c.score;
-        for (size_t k = 0; k < kp.size(); ++k) kp[k] += c.keypoints[k] * c.score;
+        for (size_t k = 0; k < kp.size(); ++k)
+          kp[k] += c.keypoints[k] * c.score;
       }
       weighted.xmin = static_cast<float>(x0 / total);
       weighted.ymin = static_cast<float>(y0 / total);
