@@ -94,6 +94,11 @@ def main():
             acc["linear"].append(float(np.mean(rl[idx] == ol)))
             acc["random"].append(float(sum(np.mean(rl == a) * np.mean(ol == a) for a in set(ol))))
     n = len(acc["linear"])
+    if "hands" in methods:
+        rates = [float(np.mean((feats[("hands", r.name)][:, 0] + feats[("hands", r.name)][:, 64]) > 0)) for r in runs]
+        two = [float(np.mean(feats[("hands", r.name)][:, 128] > 0)) for r in runs]
+        print(f"frames with >= 1 hand: mean {np.mean(rates):.3f} (runs {min(rates):.2f}-{max(rates):.2f}); "
+              f"with 2 hands: mean {np.mean(two):.3f}")
     print(f"{args.dataset.name}: {len(runs)} runs, {n} ordered pairs; frame accuracy, mean (std) over pairs")
     for k, v in acc.items():
         label = f"nearest neighbour, {k} features" if k in methods else {"linear": "linear time warp", "random": "random reference frame (expected)"}[k]

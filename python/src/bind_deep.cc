@@ -7,6 +7,7 @@
 #include "artis/deep/cnn_features.h"
 #include "artis/deep/cnn_frame_features.h"
 #include "artis/deep/rank_pooling.h"
+#include "artis/hands/hand_pose_features.h"
 #include "artis/io/video_source.h"
 #include "bindings.h"
 
@@ -526,6 +527,8 @@ windows run in parallel. Other arguments as in rank_pool.)doc");
 void BindDeep(py::module_& m) {
   // extract_features(..., method="cnn") and FeatureExtractor("cnn").
   deep::RegisterCnnFrameFeatures();
+  // extract_features(..., method="hands") and FeatureExtractor("hands").
+  hands::RegisterHandFrameFeatures();
   BindCnnFeatures(m);
   BindRankPooling(m);
 }

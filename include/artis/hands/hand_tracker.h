@@ -60,10 +60,11 @@ struct Hand {
 struct HandTrackerOptions {
   /// ONNX models; bare names are looked up in deep::ModelDir()
   /// ($ARTIS_MODEL_DIR, else the source tree's models/).
+  /// MediaPipe's default (model_complexity 1) palm detector.
   std::string palm_model = "palm_detection_full.onnx";
-  /// The lite landmark model is the default: twice as fast as
-  /// hand_landmark_full.onnx (docs/HANDS.md), as MediaPipe's model_complexity
-  /// 0.
+  /// Departure from MediaPipe's default hand_landmark_full.onnx: the lite
+  /// model (its model_complexity 0) costs 0.6x the full one's time, which
+  /// two tracked hands need to reach 15 fps (docs/HANDS.md, hands_bench).
   std::string landmark_model = "hand_landmark_lite.onnx";
   /// MediaPipe Hands defaults.
   int max_num_hands = 2;
