@@ -26,3 +26,13 @@ add_executable(test_apps_eval_runner eval_runner_test.cc)
 target_link_libraries(test_apps_eval_runner PRIVATE artis_test_util artis_apps)
 artis_set_warnings(test_apps_eval_runner)
 add_test(NAME apps/eval_runner COMMAND test_apps_eval_runner)
+
+# artis_hands (MediaPipe Hands) on video-samples/cup.mp4; skips without the
+# shared data or the hand models.
+if(TARGET artis_hands_app)
+  add_test(NAME apps/hands_app
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hands_app_test.sh
+                   $<TARGET_FILE:artis_hands_app> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/hands_app_work)
+  set_tests_properties(apps/hands_app PROPERTIES SKIP_RETURN_CODE 77)
+endif()
