@@ -165,7 +165,9 @@ if(ARTIS_INSTALL)
   # models/), found there by deep::ModelDirs() after the source and build
   # trees are gone; artis_model_dir.cc registers the tree with programs built
   # against it (artisConfig.cmake).
-  set(ARTIS_INSTALL_MODELS "efficientnet_lite0.onnx" CACHE STRING
+  # The hand models (scripts/export_hand_models.py) are installed too: the
+  # defaults of hands::HandTrackerOptions.
+  set(ARTIS_INSTALL_MODELS "efficientnet_lite0.onnx;palm_detection_full.onnx;hand_landmark_lite.onnx" CACHE STRING
       "Model files of models/ installed under share/artis/models")
   foreach(model ${ARTIS_INSTALL_MODELS})
     install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/models/${model}

@@ -68,7 +68,9 @@ def main():
     ap.add_argument("--methods", default="hands,seqslam,cnn")
     ap.add_argument("--precomputed", type=Path, help="folder of <run>.<method>.h5 feature files")
     args = ap.parse_args()
-    runs = sorted(p.with_suffix("") for p in args.dataset.glob("run_*.mp4"))
+    # Runs: <run>.csv labels beside a video <run>.mp4 or a clip list <run>.txt.
+    runs = sorted(p.with_suffix("") for p in args.dataset.glob("*.csv"))
+    source = {r.name: next(r.with_suffix(e) for e in (".mp4", ".avi", ".txt") if r.with_suffix(e).exists()) for r in runs}
     methods = args.methods.split(",")
     feats = {}
     for m in methods:
@@ -78,20 +80,30 @@ def main():
             if pre is not None and pre.exists():
                 h5 = pre
             else:
-                extract(r.with_suffix(".mp4"), m, h5)
+                extract(source[r.name], m, h5)
             feats[(m, r.name)] = load(h5)
     labs = {r.name: labels(r.with_suffix(".csv"), len(feats[(methods[0], r.name)])) for r in runs}
     acc = {m: [] for m in methods + ["linear", "random"]}
+    # The same, on the observed frames where the hand tracker found a hand.
+    sub = {m: [] for m in methods + ["linear"]}
     for ref in runs:
         for obs in runs:
             if ref == obs:
                 continue
             rl, ol = labs[ref.name], labs[obs.name]
+            mask = None
+            if "hands" in methods:
+                h = feats[("hands", obs.name)]
+                mask = (h[:, 0] + h[:, 64]) > 0
             for m in methods:
                 pred = nn_labels(feats[(m, ref.name)], feats[(m, obs.name)], rl)
                 acc[m].append(float(np.mean(pred == ol)))
+                if mask is not None and mask.any():
+                    sub[m].append(float(np.mean(pred[mask] == ol[mask])))
             idx = np.round(np.arange(len(ol)) * (len(rl) - 1) / max(len(ol) - 1, 1)).astype(int)
             acc["linear"].append(float(np.mean(rl[idx] == ol)))
+            if mask is not None and mask.any():
+                sub["linear"].append(float(np.mean(rl[idx][mask] == ol[mask])))
             acc["random"].append(float(sum(np.mean(rl == a) * np.mean(ol == a) for a in set(ol))))
     n = len(acc["linear"])
     if "hands" in methods:
@@ -103,6 +115,11 @@ def main():
     for k, v in acc.items():
         label = f"nearest neighbour, {k} features" if k in methods else {"linear": "linear time warp", "random": "random reference frame (expected)"}[k]
         print(f"| {label} | {np.mean(v):.3f} ({np.std(v):.3f}) |")
+    if "hands" in methods:
+        print("only the observed frames with a hand found:")
+        for k, v in sub.items():
+            label = f"nearest neighbour, {k} features" if k in methods else "linear time warp"
+            print(f"| {label} | {np.mean(v):.3f} ({np.std(v):.3f}) |")
     with open(args.out / "nn_accuracy.csv", "w") as f:
         f.write("method,mean,std,pairs\n")
         for k, v in acc.items():

@@ -58,8 +58,9 @@ struct Hand {
 };
 
 struct HandTrackerOptions {
-  /// ONNX models; bare names are looked up in deep::ModelDir()
-  /// ($ARTIS_MODEL_DIR, else the source tree's models/).
+  /// ONNX models; bare names are looked up in deep::ModelDirs()
+  /// ($ARTIS_MODEL_DIR, an installed tree's share/artis/models, the source
+  /// tree's models/).
   /// MediaPipe's default (model_complexity 1) palm detector.
   std::string palm_model = "palm_detection_full.onnx";
   /// Departure from MediaPipe's default hand_landmark_full.onnx: the lite
@@ -89,8 +90,9 @@ struct HandTrackerOptions {
   bool Check(std::string* why = nullptr) const;
 };
 
-/// Resolves a model name like deep::ResolveModelPath (throws IoError naming
-/// the paths tried and scripts/export_hand_models.py).
+/// Resolves a model name with deep::ResolveModelPath (an existing path, else
+/// each of deep::ModelDirs()); throws IoError naming the paths tried and
+/// scripts/export_hand_models.py.
 std::string ResolveHandModelPath(const std::string& name);
 
 class HandTracker {

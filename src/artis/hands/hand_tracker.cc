@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <opencv2/dnn.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -12,7 +11,6 @@
 namespace artis::hands {
 namespace {
 
-namespace fs = std::filesystem;
 constexpr float kPi = 3.14159265358979323846f;
 constexpr int kPalmInput = 192;
 constexpr int kLandmarkInput = 224;
@@ -99,19 +97,14 @@ bool HandTrackerOptions::Check(std::string* why) const {
 }
 
 std::string ResolveHandModelPath(const std::string& name) {
-  std::vector<std::string> tried;
-  if (fs::exists(name)) return fs::absolute(name).string();
-  tried.push_back(name);
-  const fs::path p(name);
-  if (p.is_relative()) {
-    const fs::path candidate = fs::path(deep::ModelDir()) / p;
-    if (fs::exists(candidate)) return fs::absolute(candidate).string();
-    tried.push_back(candidate.string());
+  ARTIS_THROW_CHECK(!name.empty(), "ResolveHandModelPath: empty model name");
+  try {
+    return deep::ResolveModelPath(name);
+  } catch (const IoError& e) {
+    throw IoError(std::string(e.what()) +
+                  "; run scripts/export_hand_models.py to create the hand "
+                  "models");
   }
-  std::string list;
-  for (const auto& t : tried) list += (list.empty() ? "" : ", ") + t;
-  throw IoError("hand model \"" + name + "\" not found (tried: " + list +
-                "); run scripts/export_hand_models.py to create it");
 }
 
 cv::RotatedRect ToRotatedRect(const NormalizedRect& rect, cv::Size image) {
