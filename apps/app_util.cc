@@ -1,12 +1,15 @@
 #include "app_util.h"
 
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
 #include "artis/deep/cnn_frame_features.h"
+#include "artis/io/video_source.h"
 #include "artis/util/check.h"
 #include "artis/util/string.h"
 
@@ -124,12 +127,121 @@ int RunGuarded(const std::string& app_name, const std::function<int()>& body) {
   } catch (const IoError& e) {
     std::fprintf(stderr, "%s: error: %s\n", app_name.c_str(), e.what());
     return 3;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::fprintf(stderr, "%s: error: %s\n", app_name.c_str(), e.what());
+    return 3;
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "%s: error: %s\n", app_name.c_str(), e.what());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: error: %s\n", app_name.c_str(), e.what());
     return 1;
+  }
+}
+
+namespace {
+namespace fs = std::filesystem;
+
+bool IsTxt(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".txt";
+}
+
+// `input` and, for a clip list, every clip it names (recursively, bounded
+// like VideoSource::Open); unreadable lists are left for the reader to
+// report.
+void AddInputFiles(const std::string& input,
+                   int depth,
+                   std::vector<std::string>* files) {
+  files->push_back(input);
+  std::error_code ec;
+  if (depth >= io::kMaxClipListDepth || !fs::is_regular_file(input, ec) ||
+      !IsTxt(input)) {
+    return;
+  }
+  std::vector<std::string> clips;
+  try {
+    clips = io::ReadClipList(input);
+  } catch (const std::exception&) {
+    return;
+  }
+  for (const auto& c : clips) AddInputFiles(c, depth + 1, files);
+}
+
+bool SameFile(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  if (fs::exists(a, ec) && fs::exists(b, ec)) {
+    const bool same = fs::equivalent(a, b, ec);
+    return !ec && same;
+  }
+  const fs::path ca = fs::weakly_canonical(a, ec);
+  if (ec) return false;
+  const fs::path cb = fs::weakly_canonical(b, ec);
+  return !ec && ca == cb;
+}
+
+}  // namespace
+
+void RefuseOutputsOverInputs(const std::vector<OutputPath>& outputs,
+                             const std::vector<std::string>& inputs) {
+  std::vector<std::string> files;
+  for (const auto& in : inputs) {
+    if (!in.empty()) AddInputFiles(in, 0, &files);
+  }
+  for (size_t i = 0; i < outputs.size(); ++i) {
+    const OutputPath& out = outputs[i];
+    if (out.path.empty()) continue;
+    for (const auto& in : files) {
+      if (SameFile(out.path, in)) {
+        throw std::invalid_argument(
+            out.flag + " " + out.path + " is the input " + in +
+            " (same file): refusing to overwrite an input");
+      }
+    }
+    for (size_t j = 0; j < i; ++j) {
+      if (!outputs[j].path.empty() && SameFile(out.path, outputs[j].path)) {
+        throw std::invalid_argument(out.flag + " " + out.path + " and " +
+                                    outputs[j].flag + " " + outputs[j].path +
+                                    " name the same file");
+      }
+    }
+  }
+}
+
+void RefuseOutputInside(const std::string& flag,
+                        const std::string& out,
+                        const std::string& dir,
+                        const std::string& what) {
+  std::error_code ec;
+  const fs::path o = fs::weakly_canonical(fs::absolute(out, ec), ec);
+  const fs::path d = fs::weakly_canonical(fs::absolute(dir, ec), ec);
+  if (ec || d.empty()) return;
+  // Is d a prefix of o, component by component?
+  auto oi = o.begin();
+  for (auto di = d.begin(); di != d.end(); ++di, ++oi) {
+    if (di->empty()) continue;  // trailing separator
+    if (oi == o.end() || *oi != *di) return;
+  }
+  throw std::invalid_argument(flag + " " + out + " lies inside " + what + " " +
+                              dir +
+                              ": its files would be read back as input; "
+                              "choose a folder outside it");
+}
+
+void CheckFolderCreatable(const std::string& flag, const std::string& dir) {
+  std::error_code ec;
+  fs::path p = fs::absolute(dir, ec);
+  while (!p.empty()) {
+    if (fs::exists(p, ec)) {
+      if (!fs::is_directory(p, ec)) {
+        throw IoError(flag + " " + dir + ": cannot create the folder, " +
+                      p.string() + " is a file");
+      }
+      return;
+    }
+    if (p == p.parent_path()) return;
+    p = p.parent_path();
   }
 }
 

@@ -4,6 +4,8 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace artis::apps {
 
@@ -16,5 +18,32 @@ int RunGuarded(const std::string& app_name, const std::function<int()>& body);
 /// file (.yaml/.yml) whose keys are long option names (without "--"); values
 /// from the file apply where the flag is not given on the command line.
 void AddConfigFileOption(CLI::App* app);
+
+/// An output of an app: the flag that names it and the path.
+struct OutputPath {
+  std::string flag;
+  std::string path;
+};
+
+/// Refuses, before any work, outputs that would overwrite an input or each
+/// other: throws std::invalid_argument (exit 2) naming the flag and both
+/// paths when an output is the same file as an input (std::filesystem::
+/// equivalent: same inode, so symlinks, hard links and relative spellings are
+/// caught), as a clip that an input clip list (.txt) names, or as another
+/// output (same resolved path). Empty paths are skipped.
+void RefuseOutputsOverInputs(const std::vector<OutputPath>& outputs,
+                             const std::vector<std::string>& inputs);
+
+/// Throws std::invalid_argument when `out` is `dir` or lies inside it (after
+/// resolving symlinks and relative paths): `what` names the folder, e.g.
+/// "the dataset".
+void RefuseOutputInside(const std::string& flag,
+                        const std::string& out,
+                        const std::string& dir,
+                        const std::string& what);
+
+/// Throws IoError (exit 3) when folder `dir` cannot be created because a part
+/// of its path is an existing file.
+void CheckFolderCreatable(const std::string& flag, const std::string& dir);
 
 }  // namespace artis::apps

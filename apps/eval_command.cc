@@ -115,6 +115,10 @@ int RunEval(int argc, char** argv) {
       return app.exit(e) == 0 ? 0 : 2;
     }
 
+    RefuseOutputInside("--out", o.out_dir, o.dataset, "the dataset");
+    CheckFolderCreatable("--out", o.out_dir);
+    if (!o.cache_dir.empty()) CheckFolderCreatable("--cache", o.cache_dir);
+
     o.methods.clear();
     std::string item;
     for (size_t b = 0; b <= methods.size();) {

@@ -47,35 +47,52 @@ int RunFeatures(int argc, char** argv) {
       return app.exit(e) == 0 ? 0 : 2;
     }
     flags.Apply();
+    RefuseOutputsOverInputs({{"--out", out}}, sources);
 
     auto extractor = features::FrameFeatureExtractor::Create(flags.options);
     auto source = sources.size() == 1
                       ? io::VideoSource::Open(sources[0], flags.source)
                       : io::VideoSource::Open(sources, flags.source);
+    if (source->frame_count() == 0) {
+      const int all =
+          (sources.size() == 1 ? io::VideoSource::Open(sources[0])
+                               : io::VideoSource::Open(sources))
+              ->frame_count();
+      throw std::invalid_argument(
+          "no frames to extract: --start-frame " +
+          std::to_string(flags.source.start_frame) + " / --end-frame " +
+          std::to_string(flags.source.end_frame) + " select none of the " +
+          std::to_string(all) + " frames of " + source->description());
+    }
     Progress progress("artis_features " + flags.options.method,
                       std::max(source->frame_count(), 0),
                       !no_progress);
-    Descriptors descriptors;
+    // Descriptors are streamed to the file one chunk at a time (memory flat
+    // in the number of frames) and published atomically at the end.
+    io::FeatureFileWriter writer(out, extractor->dim());
     features::ExtractTimings timings;
     features::ExtractFeatures(
         source.get(),
         extractor.get(),
-        &descriptors,
+        [&](const float* row) { writer.Append(row); },
         [&](int done, int) { progress.Update(done); },
         flags.pipeline,
         &timings);
     progress.Finish();
-    io::WriteFeatureFile(
-        out,
-        descriptors,
-        features::MakeFeatureFileMeta(*source, *extractor, descriptors.rows()));
+    if (writer.rows() == 0) {
+      throw std::invalid_argument("no frames read from " +
+                                  source->description() +
+                                  " (nothing written to " + out + ")");
+    }
+    writer.Commit(features::MakeFeatureFileMeta(
+        *source, *extractor, static_cast<int>(writer.rows())));
     if (!no_progress) {
       std::fprintf(stderr,
                    "artis_features: %d frames x %d dims -> %s (%.1f fps; "
                    "decode %.1f ms, "
                    "prepare %.1f ms, features %.1f ms a frame)\n",
-                   static_cast<int>(descriptors.rows()),
-                   static_cast<int>(descriptors.cols()),
+                   static_cast<int>(writer.rows()),
+                   writer.dim(),
                    out.c_str(),
                    timings.frames / std::max(timings.total_s, 1e-9),
                    1e3 * timings.decode_s / std::max(timings.frames, 1),

@@ -123,6 +123,10 @@ int RunMatch(int argc, char** argv) {
     if (ref_labels_path.empty() != obs_labels_path.empty()) {
       throw std::invalid_argument("--ref-labels and --obs-labels go together");
     }
+    RefuseOutputsOverInputs(
+        {{"--out", out}, {"--matrix", matrix_path}, {"--plot", plot_path}},
+        {reference, observation, ref_labels_path, obs_labels_path,
+         actions_path});
     features.Apply();
     matcher.Apply();
     matcher.options.method = matching::MatchMethodFromString(method);

@@ -119,12 +119,17 @@ int RunOnline(int argc, char** argv) {
     app.add_option(
            "--window", options.pooling.window, "Rank-pooling window W (tpdf)")
         ->capture_default_str();
-    app.add_option("--fps", fps, "Observation fps (0: the source's)");
+    app.add_option("--fps", fps, "Observation fps (0: the source's)")
+        ->check(CLI::NonNegativeNumber);
     app.add_option("--threads", options.num_threads, "Threads per frame")
         ->capture_default_str();
     app.add_flag("--quiet", quiet, "Only print the summary");
     AddConfigFileOption(&app);
-    CLI11_PARSE(app, argc, argv);
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      return app.exit(e) == 0 ? 0 : 2;  // README: 2 = bad options
+    }
 
     options.method = online::OnlineMethodFromString(method);
     options.seqslam.search.ds = options.search.ds;

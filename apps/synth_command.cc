@@ -1,4 +1,5 @@
 // artis_synth: render synthetic assembly-task videos with exact ground truth.
+#include <cctype>
 #include <cstdio>
 #include <string>
 
@@ -60,7 +61,11 @@ int RunSynth(int argc, char** argv) {
                "List the tasks, their actions and macro orders");
   app.add_flag("-q,--quiet", quiet, "No progress output");
   AddConfigFileOption(&app);
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // README: 2 = bad options
+  }
 
   return RunGuarded("artis_synth", [&]() {
     if (list_tasks) {
@@ -85,14 +90,24 @@ int RunSynth(int argc, char** argv) {
       const auto x = size.find_first_of("xX");
       ARTIS_THROW_CHECK(x != std::string::npos,
                         "--size must be WxH, got \"" << size << "\"");
-      try {
-        o.width = std::stoi(size.substr(0, x));
-        o.height = std::stoi(size.substr(x + 1));
-      } catch (const std::exception&) {
-        throw std::invalid_argument("--size must be WxH with integers, got \"" +
-                                    size + "\"");
-      }
+      // Whole-string integers: "320x180abc" or "320x" are errors.
+      auto whole_int = [&](const std::string& text, int* value) {
+        size_t used = 0;
+        try {
+          *value = std::stoi(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (text.empty() || used != text.size() ||
+            !std::isdigit(static_cast<unsigned char>(text[0]))) {
+          throw std::invalid_argument(
+              "--size must be WxH with integers, got \"" + size + "\"");
+        }
+      };
+      whole_int(size.substr(0, x), &o.width);
+      whole_int(size.substr(x + 1), &o.height);
     }
+    CheckFolderCreatable("--out", out_dir);
     const synth::SyntheticDataset ds =
         synth::GenerateTaskDataset(o, out_dir, !quiet);
     std::printf("%s", ds.Report().c_str());

@@ -106,6 +106,11 @@ class FrameFeatureExtractor {
   /// Post-processing once a whole sequence is extracted (batch only), e.g.
   /// FHDOF's first-frame rule kCopySecond. Default: nothing.
   virtual void Finalize(Descriptors* /*descriptors*/) const {}
+  /// How many leading rows Finalize() reads and changes: the streaming
+  /// ExtractFeatures holds back only these (0 = Finalize does nothing; -1 =
+  /// it needs the whole sequence, which streaming then holds in memory). An
+  /// extractor that overrides Finalize() overrides this too.
+  virtual int FinalizeRows() const { return 0; }
 
  private:
   PreparedFrame push_prepared_;
@@ -154,6 +159,20 @@ void ExtractFeatures(io::VideoSource* source,
                      const ExtractProgress& progress = {},
                      const PipelineOptions& pipeline = {},
                      ExtractTimings* timings = nullptr);
+
+/// Receives one descriptor row (dim() values, valid during the call).
+using RowSink = std::function<void(const float* row)>;
+
+/// Streaming form: passes every row to `sink` in frame order as soon as it is
+/// computed (after Finalize() for the extractor's FinalizeRows() leading
+/// rows), so memory stays flat in the number of frames. Returns the number of
+/// rows. Same errors and threading as above.
+int ExtractFeatures(io::VideoSource* source,
+                    FrameFeatureExtractor* extractor,
+                    const RowSink& sink,
+                    const ExtractProgress& progress = {},
+                    const PipelineOptions& pipeline = {},
+                    ExtractTimings* timings = nullptr);
 
 /// The feature-file metadata of an extraction: method, options JSON, grid of
 /// `extractor`; source spec, fps and frame size of `source`; `frames` rows.

@@ -17,12 +17,16 @@
 //     artis_version  string   library version that wrote the file
 //     extra          string   free-form JSON object
 //
-// Strings are variable-length UTF-8 (h5py reads them as str). Files are
-// written atomically (temporary file + rename): a failed write never leaves a
-// partial file under the target name. Every failure, including a malformed
+// /features is extendible along the frames (max shape (unlimited, d)) and
+// chunked 256 frames x d, so that FeatureFileWriter can stream it: memory
+// stays flat in the number of frames. Strings are variable-length UTF-8 (h5py
+// reads them as str). Files are written atomically (temporary file + rename):
+// a failed or interrupted write never leaves a partial file under the target
+// name. Every failure, including a malformed
 // file on reading, throws artis::IoError naming the file.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "artis/util/types.h"
@@ -60,6 +64,40 @@ struct FeatureFileMeta {
 void WriteFeatureFile(const std::string& path,
                       const Descriptors& features,
                       const FeatureFileMeta& meta);
+
+/// Streams descriptors into a feature file: rows are buffered one chunk at a
+/// time (256 frames by default) and appended to the extendible dataset of a
+/// temporary file beside `path` (".NAME.tmp.PID.N", removed on SIGINT/SIGTERM
+/// and by the destructor); Commit() writes the attributes and renames the
+/// file onto `path`. Without Commit() (an exception, a stop) nothing appears
+/// under `path`. Memory: one chunk, whatever the number of rows.
+class FeatureFileWriter {
+ public:
+  /// Creates the temporary file. Throws IoError naming `path` when the folder
+  /// is missing or the file cannot be created.
+  FeatureFileWriter(const std::string& path, int dim, int chunk_rows = 256);
+  ~FeatureFileWriter();
+  FeatureFileWriter(const FeatureFileWriter&) = delete;
+  FeatureFileWriter& operator=(const FeatureFileWriter&) = delete;
+
+  /// Appends one row of dim() values. Throws std::invalid_argument naming the
+  /// row and column of a NaN/Inf value, IoError when writing fails.
+  void Append(const float* row);
+  /// Replaces row `row` (< rows()), e.g. a first-frame rule applied at the
+  /// end.
+  void Rewrite(int64_t row, const float* values);
+  /// Writes `meta` (frame_count = rows()) and publishes the file under
+  /// `path`. Throws std::invalid_argument when options_json/extra_json are
+  /// not JSON objects, IoError when writing or renaming fails.
+  void Commit(const FeatureFileMeta& meta);
+
+  int64_t rows() const;
+  int dim() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// Reads a feature file; `meta` may be null. Throws IoError naming `path` when
 /// it is missing, not HDF5, truncated, or when the dataset "features" is

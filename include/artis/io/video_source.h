@@ -104,6 +104,17 @@ class VideoSource {
   cv::Mat converted_;
 };
 
+/// Deepest nesting of clip lists (a list naming lists naming lists ...).
+constexpr int kMaxClipListDepth = 16;
+
+/// The clips a clip list (.txt) names, one per line, relative paths resolved
+/// against the list's folder; blank lines and lines starting with '#' are
+/// skipped. Throws IoError naming the list (and line) when it cannot be read,
+/// is a directory, names a missing file or no clip. VideoSource::Open of a
+/// list that names itself, directly or through other lists, or of lists
+/// nested deeper than kMaxClipListDepth throws IoError naming the cycle.
+std::vector<std::string> ReadClipList(const std::string& path);
+
 /// Natural ("human") ordering of file names: digit runs compare as numbers.
 bool NaturalLess(const std::string& a, const std::string& b);
 

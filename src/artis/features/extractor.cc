@@ -211,6 +211,10 @@ class FhdofFrameExtractor : public FrameFeatureExtractor {
 
   void Reset() override { impl_.Reset(); }
 
+  int FinalizeRows() const override {
+    return impl_.options().first_frame == FirstFrameRule::kCopySecond ? 2 : 0;
+  }
+
   void Finalize(Descriptors* d) const override {
     if (impl_.options().first_frame == FirstFrameRule::kCopySecond &&
         d->rows() >= 2) {
@@ -493,31 +497,31 @@ class SlotQueue {
 
 }  // namespace
 
-void ExtractFeatures(io::VideoSource* source,
-                     FrameFeatureExtractor* extractor,
-                     Descriptors* out,
-                     const ExtractProgress& progress,
-                     const PipelineOptions& pipeline,
-                     ExtractTimings* timings) {
+namespace {
+
+// The decode/feature loop of both ExtractFeatures forms: every row goes to
+// `emit` as soon as it is computed; Finalize() is the caller's.
+int ExtractRows(io::VideoSource* source,
+                FrameFeatureExtractor* extractor,
+                const std::function<void(const float* row)>& emit,
+                const ExtractProgress& progress,
+                const PipelineOptions& pipeline,
+                ExtractTimings* timings) {
   ARTIS_THROW_CHECK(source != nullptr, "ExtractFeatures: source is null");
   ARTIS_THROW_CHECK(extractor != nullptr, "ExtractFeatures: extractor is null");
-  ARTIS_THROW_CHECK(out != nullptr, "ExtractFeatures: out is null");
   ThrowIfInvalid(pipeline, "PipelineOptions");
   const auto t_start = Clock::now();
   ExtractTimings t;
   const int dim = extractor->dim();
   const int total = source->frame_count();
-  std::vector<float> rows;
-  if (total > 0)
-    rows.reserve(static_cast<size_t>(total) * static_cast<size_t>(dim));
+  std::vector<float> row(static_cast<size_t>(std::max(dim, 1)));
   extractor->Reset();
   int done = 0;
   auto append_row = [&](const PreparedFrame& prepared) {
-    rows.resize(rows.size() + static_cast<size_t>(dim));
     const auto t0 = Clock::now();
-    extractor->PushPrepared(
-        prepared, rows.data() + rows.size() - static_cast<size_t>(dim));
+    extractor->PushPrepared(prepared, row.data());
     t.features_s += SecondsSince(t0);
+    emit(row.data());
     ++done;
     if (progress) progress(done, total);
   };
@@ -580,13 +584,85 @@ void ExtractFeatures(io::VideoSource* source,
     t.prepare_s = prepare_s;
   }
 
+  t.frames = done;
+  t.total_s = SecondsSince(t_start);
+  if (timings != nullptr) *timings = t;
+  return done;
+}
+
+}  // namespace
+
+void ExtractFeatures(io::VideoSource* source,
+                     FrameFeatureExtractor* extractor,
+                     Descriptors* out,
+                     const ExtractProgress& progress,
+                     const PipelineOptions& pipeline,
+                     ExtractTimings* timings) {
+  ARTIS_THROW_CHECK(out != nullptr, "ExtractFeatures: out is null");
+  ARTIS_THROW_CHECK(extractor != nullptr, "ExtractFeatures: extractor is null");
+  ARTIS_THROW_CHECK(source != nullptr, "ExtractFeatures: source is null");
+  const int dim = extractor->dim();
+  const int total = source->frame_count();
+  std::vector<float> rows;
+  if (total > 0)
+    rows.reserve(static_cast<size_t>(total) * static_cast<size_t>(dim));
+  const int done = ExtractRows(
+      source,
+      extractor,
+      [&](const float* row) { rows.insert(rows.end(), row, row + dim); },
+      progress,
+      pipeline,
+      timings);
   out->resize(done, dim);
   if (!rows.empty())
     std::memcpy(out->data(), rows.data(), rows.size() * sizeof(float));
   extractor->Finalize(out);
-  t.frames = done;
-  t.total_s = SecondsSince(t_start);
-  if (timings != nullptr) *timings = t;
+}
+
+int ExtractFeatures(io::VideoSource* source,
+                    FrameFeatureExtractor* extractor,
+                    const RowSink& sink,
+                    const ExtractProgress& progress,
+                    const PipelineOptions& pipeline,
+                    ExtractTimings* timings) {
+  ARTIS_THROW_CHECK(extractor != nullptr, "ExtractFeatures: extractor is null");
+  ARTIS_THROW_CHECK(sink != nullptr, "ExtractFeatures: sink is empty");
+  const int dim = extractor->dim();
+  // The leading rows Finalize() may change are held back until they are all
+  // there (or the source ends), finalized, then passed on.
+  const int head_rows = extractor->FinalizeRows();
+  Descriptors head(0, dim);
+  std::vector<float> held;
+  bool head_done = head_rows == 0;
+  auto release_head = [&] {
+    const Eigen::Index n =
+        static_cast<Eigen::Index>(held.size() / std::max<size_t>(dim, 1));
+    head.resize(n, dim);
+    if (!held.empty())
+      std::memcpy(head.data(), held.data(), held.size() * sizeof(float));
+    extractor->Finalize(&head);
+    for (Eigen::Index r = 0; r < head.rows(); ++r) sink(head.row(r).data());
+    held.clear();
+    head_done = true;
+  };
+  int held_count = 0;
+  const int done = ExtractRows(
+      source,
+      extractor,
+      [&](const float* row) {
+        if (head_done) {
+          sink(row);
+          return;
+        }
+        held.insert(held.end(), row, row + dim);
+        ++held_count;
+        if (head_rows > 0 && held_count >= head_rows) release_head();
+      },
+      progress,
+      pipeline,
+      timings);
+  if (!head_done) release_head();
+  return done;
 }
 
 io::FeatureFileMeta MakeFeatureFileMeta(const io::VideoSource& source,

@@ -46,17 +46,32 @@ std::string Lower(std::string s) {
 
 // Absolute path, size and modification time of a file or of every image of a
 // folder (or every clip of a list).
-void AddFileIdentity(const fs::path& p, Fnv1a* h) {
+// `lists` holds the clip lists being hashed (a list naming itself is an
+// error, not an endless recursion).
+void AddFileIdentity(const fs::path& p,
+                     Fnv1a* h,
+                     std::vector<std::string>* lists) {
   std::error_code ec;
   const fs::path abs = fs::absolute(p, ec);
   h->Add(abs.string());
   if (fs::is_directory(p, ec)) {
-    for (const auto& img : io::ListImages(p.string())) AddFileIdentity(img, h);
+    for (const auto& img : io::ListImages(p.string()))
+      AddFileIdentity(img, h, lists);
     return;
   }
   h->Add(std::to_string(fs::file_size(p, ec)));
   h->Add(std::to_string(fs::last_write_time(p, ec).time_since_epoch().count()));
   if (Lower(p.extension().string()) == ".txt") {
+    const std::string key = fs::weakly_canonical(p, ec).string();
+    if (std::find(lists->begin(), lists->end(), key) != lists->end()) {
+      throw IoError("Clip list " + p.string() + " names itself (cycle via " +
+                    lists->front() + ")");
+    }
+    if (static_cast<int>(lists->size()) >= io::kMaxClipListDepth) {
+      throw IoError("Clip list " + p.string() + ": clip lists nested deeper than " +
+                    std::to_string(io::kMaxClipListDepth) + " levels");
+    }
+    lists->push_back(key);
     std::ifstream in(p);
     std::string line;
     while (std::getline(in, line)) {
@@ -65,8 +80,9 @@ void AddFileIdentity(const fs::path& p, Fnv1a* h) {
       if (line.empty() || line[0] == '#') continue;
       fs::path clip(line);
       if (clip.is_relative()) clip = p.parent_path() / clip;
-      AddFileIdentity(clip, h);
+      AddFileIdentity(clip, h, lists);
     }
+    lists->pop_back();
   }
 }
 
@@ -99,7 +115,8 @@ std::string FeatureCachePath(const std::string& source,
         ":" + std::to_string(v.stride) + ":" + std::to_string(v.grayscale) +
         ":" + std::to_string(v.allow_truncated));
   h.Add(Version());
-  AddFileIdentity(source, &h);
+  std::vector<std::string> lists;
+  AddFileIdentity(source, &h, &lists);
   std::string stem = fs::path(source).stem().string();
   if (stem.empty()) stem = fs::path(source).parent_path().filename().string();
   if (stem.empty()) stem = "source";

@@ -150,55 +150,15 @@ void WriteScalarAttr(hid_t obj,
   }
 }
 
-void WriteHdf5(const std::string& tmp,
-               const std::string& path,
-               const Descriptors& features,
-               const FeatureFileMeta& meta) {
-  Hid file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
-           H5Fclose);
-  if (!file.valid()) Fail(path, "cannot create the file");
-  const hsize_t dims[2] = {static_cast<hsize_t>(features.rows()),
-                           static_cast<hsize_t>(features.cols())};
-  Hid space(H5Screate_simple(2, dims, nullptr), H5Sclose);
-  Hid dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-  if (!space.valid() || !dcpl.valid())
-    Fail(path, "cannot create the dataspace");
-  if (features.rows() > 0 && features.cols() > 0) {
-    const hsize_t chunk[2] = {std::min<hsize_t>(dims[0], 256), dims[1]};
-    if (H5Pset_chunk(dcpl.get(), 2, chunk) < 0)
-      Fail(path, "cannot set chunking");
-    if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0 &&
-        H5Pset_deflate(dcpl.get(), 4) < 0) {
-      Fail(path, "cannot set compression");
-    }
-  }
-  Hid dset(H5Dcreate2(file.get(),
-                      kDataset,
-                      H5T_IEEE_F32LE,
-                      space.get(),
-                      H5P_DEFAULT,
-                      dcpl.get(),
-                      H5P_DEFAULT),
-           H5Dclose);
-  if (!dset.valid()) Fail(path, "cannot create dataset features");
-  if (features.size() > 0 && H5Dwrite(dset.get(),
-                                      H5T_NATIVE_FLOAT,
-                                      H5S_ALL,
-                                      H5S_ALL,
-                                      H5P_DEFAULT,
-                                      features.data()) < 0) {
-    Fail(path, "cannot write dataset features");
-  }
-  const hid_t d = dset.get();
+void WriteMetaAttributes(hid_t d,
+                         const FeatureFileMeta& meta,
+                         int64_t rows,
+                         const std::string& path) {
   WriteStringAttr(d, "method", meta.method, path);
   WriteStringAttr(d, "options", meta.options_json, path);
   WriteStringAttr(d, "source", meta.source, path);
-  WriteScalarAttr<int64_t>(d,
-                           "frame_count",
-                           H5T_STD_I64LE,
-                           H5T_NATIVE_INT64,
-                           static_cast<int64_t>(features.rows()),
-                           path);
+  WriteScalarAttr<int64_t>(
+      d, "frame_count", H5T_STD_I64LE, H5T_NATIVE_INT64, rows, path);
   WriteScalarAttr<double>(
       d, "fps", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, meta.fps, path);
   WriteScalarAttr<int64_t>(d,
@@ -219,9 +179,6 @@ void WriteHdf5(const std::string& tmp,
       d, "grid_rows", H5T_STD_I64LE, H5T_NATIVE_INT64, meta.grid_rows, path);
   WriteStringAttr(d, "artis_version", Version(), path);
   WriteStringAttr(d, "extra", meta.extra_json, path);
-  if (!dset.Close() || !dcpl.Close() || !space.Close())
-    Fail(path, "cannot close the dataset");
-  if (!file.Close()) Fail(path, "cannot close (flush) the file");
 }
 
 // Reading.
@@ -313,32 +270,229 @@ void CheckJsonAttr(const std::string& text,
 
 }  // namespace
 
+// ---- FeatureFileWriter
+struct FeatureFileWriter::Impl {
+  std::string path;
+  int dim = 0;
+  int chunk_rows = 0;
+  ScopedTemporaryFile tmp;
+  Hid file;
+  Hid dset;
+  std::vector<float> buffer;  // rows not yet written, row-major
+  int64_t buffered = 0;
+  int64_t written = 0;
+  bool committed = false;
+
+  Impl(const std::string& p, int d, int chunk)
+      : path(p), dim(d), chunk_rows(chunk), tmp(TemporaryPathFor(p)) {}
+
+  void Flush() {
+    if (buffered == 0 || dim == 0) {
+      written += buffered;
+      buffered = 0;
+      return;
+    }
+    const hsize_t new_dims[2] = {static_cast<hsize_t>(written + buffered),
+                                 static_cast<hsize_t>(dim)};
+    if (H5Dset_extent(dset.get(), new_dims) < 0)
+      Fail(path, "cannot extend dataset features");
+    Hid space(H5Dget_space(dset.get()), H5Sclose);
+    const hsize_t start[2] = {static_cast<hsize_t>(written), 0};
+    const hsize_t count[2] = {static_cast<hsize_t>(buffered),
+                              static_cast<hsize_t>(dim)};
+    Hid mem(H5Screate_simple(2, count, nullptr), H5Sclose);
+    if (!space.valid() || !mem.valid() ||
+        H5Sselect_hyperslab(
+            space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr) < 0 ||
+        H5Dwrite(dset.get(),
+                 H5T_NATIVE_FLOAT,
+                 mem.get(),
+                 space.get(),
+                 H5P_DEFAULT,
+                 buffer.data()) < 0) {
+      Fail(path, "cannot write dataset features");
+    }
+    written += buffered;
+    buffered = 0;
+  }
+
+  void WriteRow(int64_t row, const float* values) {
+    Hid space(H5Dget_space(dset.get()), H5Sclose);
+    const hsize_t start[2] = {static_cast<hsize_t>(row), 0};
+    const hsize_t count[2] = {1, static_cast<hsize_t>(dim)};
+    Hid mem(H5Screate_simple(2, count, nullptr), H5Sclose);
+    if (!space.valid() || !mem.valid() ||
+        H5Sselect_hyperslab(
+            space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr) < 0 ||
+        H5Dwrite(dset.get(),
+                 H5T_NATIVE_FLOAT,
+                 mem.get(),
+                 space.get(),
+                 H5P_DEFAULT,
+                 values) < 0) {
+      Fail(path, "cannot rewrite row " + std::to_string(row) + " of features");
+    }
+  }
+};
+
+namespace {
+
+void CheckFiniteRow(const std::string& path,
+                    const float* values,
+                    int dim,
+                    int64_t row) {
+  for (int c = 0; c < dim; ++c) {
+    if (!std::isfinite(values[c])) {
+      throw std::invalid_argument(
+          path + ": features hold a non-finite value at row " +
+          std::to_string(row) + ", column " + std::to_string(c));
+    }
+  }
+}
+
+}  // namespace
+
+FeatureFileWriter::FeatureFileWriter(const std::string& path,
+                                     int dim,
+                                     int chunk_rows) {
+  ARTIS_THROW_CHECK(dim >= 0, "FeatureFileWriter: dim = " << dim);
+  ARTIS_THROW_CHECK(chunk_rows > 0,
+                    "FeatureFileWriter: chunk_rows = " << chunk_rows);
+  SilenceHdf5 silence;
+  const std::filesystem::path target(path);
+  RemoveStaleTemporaryFiles(target.has_parent_path() ? target.parent_path()
+                                                     : ".");
+  impl_ = std::make_unique<Impl>(path, dim, chunk_rows);
+  Impl& w = *impl_;
+  w.file = Hid(H5Fcreate(w.tmp.path().c_str(),
+                         H5F_ACC_TRUNC,
+                         H5P_DEFAULT,
+                         H5P_DEFAULT),
+               H5Fclose);
+  if (!w.file.valid()) Fail(path, "cannot create the file");
+  if (dim == 0) return;  // created at Commit(): a chunk cannot be 0 wide
+  const hsize_t dims[2] = {0, static_cast<hsize_t>(dim)};
+  const hsize_t max_dims[2] = {H5S_UNLIMITED, static_cast<hsize_t>(dim)};
+  Hid space(H5Screate_simple(2, dims, max_dims), H5Sclose);
+  Hid dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  if (!space.valid() || !dcpl.valid())
+    Fail(path, "cannot create the dataspace");
+  const hsize_t chunk[2] = {static_cast<hsize_t>(chunk_rows),
+                            static_cast<hsize_t>(dim)};
+  if (H5Pset_chunk(dcpl.get(), 2, chunk) < 0) Fail(path, "cannot set chunking");
+  if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0 &&
+      H5Pset_deflate(dcpl.get(), 4) < 0) {
+    Fail(path, "cannot set compression");
+  }
+  w.dset = Hid(H5Dcreate2(w.file.get(),
+                          kDataset,
+                          H5T_IEEE_F32LE,
+                          space.get(),
+                          H5P_DEFAULT,
+                          dcpl.get(),
+                          H5P_DEFAULT),
+               H5Dclose);
+  if (!w.dset.valid()) Fail(path, "cannot create dataset features");
+  w.buffer.resize(static_cast<size_t>(chunk_rows) * static_cast<size_t>(dim));
+}
+
+FeatureFileWriter::~FeatureFileWriter() {
+  if (impl_ != nullptr) {
+    SilenceHdf5 silence;
+    impl_->dset.Close();
+    impl_->file.Close();
+    H5Eclear2(H5E_DEFAULT);
+  }  // ~ScopedTemporaryFile removes the temporary unless committed
+}
+
+int64_t FeatureFileWriter::rows() const {
+  return impl_->written + impl_->buffered;
+}
+
+int FeatureFileWriter::dim() const { return impl_->dim; }
+
+void FeatureFileWriter::Append(const float* row) {
+  Impl& w = *impl_;
+  ARTIS_THROW_CHECK(!w.committed, w.path << ": Append after Commit");
+  CheckFiniteRow(w.path, row, w.dim, rows());
+  if (w.dim > 0) {
+    std::copy(row,
+              row + w.dim,
+              w.buffer.begin() + static_cast<std::ptrdiff_t>(w.buffered * w.dim));
+  }
+  ++w.buffered;
+  if (w.buffered == w.chunk_rows) {
+    SilenceHdf5 silence;
+    w.Flush();
+  }
+}
+
+void FeatureFileWriter::Rewrite(int64_t row, const float* values) {
+  Impl& w = *impl_;
+  ARTIS_THROW_CHECK(!w.committed, w.path << ": Rewrite after Commit");
+  ARTIS_THROW_CHECK(row >= 0 && row < rows(),
+                    w.path << ": Rewrite of row " << row << " of " << rows());
+  CheckFiniteRow(w.path, values, w.dim, row);
+  if (w.dim == 0) return;
+  if (row >= w.written) {
+    std::copy(values,
+              values + w.dim,
+              w.buffer.begin() +
+                  static_cast<std::ptrdiff_t>((row - w.written) * w.dim));
+    return;
+  }
+  SilenceHdf5 silence;
+  w.WriteRow(row, values);
+}
+
+void FeatureFileWriter::Commit(const FeatureFileMeta& meta) {
+  CheckJsonObject(meta.options_json, "options_json");
+  CheckJsonObject(meta.extra_json, "extra_json");
+  Impl& w = *impl_;
+  ARTIS_THROW_CHECK(!w.committed, w.path << ": Commit called twice");
+  SilenceHdf5 silence;
+  if (w.dim == 0) {
+    w.written += w.buffered;
+    w.buffered = 0;
+    const hsize_t dims[2] = {static_cast<hsize_t>(w.written), 0};
+    Hid space(H5Screate_simple(2, dims, nullptr), H5Sclose);
+    if (!space.valid()) Fail(w.path, "cannot create the dataspace");
+    w.dset = Hid(H5Dcreate2(w.file.get(),
+                            kDataset,
+                            H5T_IEEE_F32LE,
+                            space.get(),
+                            H5P_DEFAULT,
+                            H5P_DEFAULT,
+                            H5P_DEFAULT),
+                 H5Dclose);
+    if (!w.dset.valid()) Fail(w.path, "cannot create dataset features");
+  } else {
+    w.Flush();
+  }
+  WriteMetaAttributes(w.dset.get(), meta, w.written, w.path);
+  if (!w.dset.Close()) Fail(w.path, "cannot close the dataset");
+  if (!w.file.Close()) Fail(w.path, "cannot close (flush) the file");
+  std::error_code ec;
+  std::filesystem::rename(w.tmp.path(), w.path, ec);
+  if (ec) {
+    throw IoError("Cannot write " + w.path + ": rename failed: " +
+                  ec.message());
+  }
+  w.tmp.Release();
+  w.committed = true;
+}
+
 void WriteFeatureFile(const std::string& path,
                       const Descriptors& features,
                       const FeatureFileMeta& meta) {
   CheckJsonObject(meta.options_json, "options_json");
   CheckJsonObject(meta.extra_json, "extra_json");
-  SilenceHdf5 silence;
-  WriteFileAtomically(path, [&](const std::filesystem::path& tmp) {
-    // Validated while the temporary file exists, so that a failure here also
-    // exercises the no-partial-file guarantee.
-    const Eigen::Index bad = [&] {
-      for (Eigen::Index i = 0; i < features.size(); ++i) {
-        if (!std::isfinite(features.data()[i])) return i;
-      }
-      return Eigen::Index{-1};
-    }();
-    WriteHdf5(tmp.string(),
-              path,
-              features.topRows(bad < 0 ? features.rows() : 0),
-              meta);
-    if (bad >= 0) {
-      throw std::invalid_argument(
-          path + ": features hold a non-finite value at row " +
-          std::to_string(bad / features.cols()) + ", column " +
-          std::to_string(bad % features.cols()));
-    }
-  });
+  const int chunk = static_cast<int>(
+      std::clamp<Eigen::Index>(features.rows(), 1, 256));
+  FeatureFileWriter writer(path, static_cast<int>(features.cols()), chunk);
+  for (Eigen::Index r = 0; r < features.rows(); ++r)
+    writer.Append(features.row(r).data());
+  writer.Commit(meta);
 }
 
 Descriptors ReadFeatureFile(const std::string& path, FeatureFileMeta* meta) {

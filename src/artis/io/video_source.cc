@@ -314,7 +314,12 @@ class ConcatSource : public VideoSource {
   cv::Mat resized_;
 };
 
+}  // namespace
+
 std::vector<std::string> ReadClipList(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+    throw IoError("Clip list " + path + " is a directory");
   std::ifstream in(path);
   if (!in) throw IoError("Cannot read clip list " + path);
   std::vector<std::string> clips;
@@ -337,6 +342,42 @@ std::vector<std::string> ReadClipList(const std::string& path) {
   if (clips.empty()) throw IoError("Clip list " + path + " names no clips");
   return clips;
 }
+
+namespace {
+
+// The clip lists being opened on this thread, outermost first: a list that
+// names itself, directly or through other lists, would recurse until the
+// stack overflows.
+thread_local std::vector<std::string> t_open_lists;
+
+class OpenListGuard {
+ public:
+  explicit OpenListGuard(const std::string& spec) {
+    std::error_code ec;
+    fs::path canonical = fs::weakly_canonical(spec, ec);
+    const std::string key = ec ? fs::absolute(spec).string() : canonical.string();
+    for (const auto& open : t_open_lists) {
+      if (open == key) {
+        std::string chain;
+        bool in_cycle = false;
+        for (const auto& o : t_open_lists) {
+          in_cycle = in_cycle || o == key;
+          if (in_cycle) chain += o + " -> ";
+        }
+        throw IoError("Clip list " + spec + " names itself (cycle: " + chain +
+                      key + ")");
+      }
+    }
+    if (static_cast<int>(t_open_lists.size()) >= kMaxClipListDepth) {
+      throw IoError("Clip list " + spec + ": clip lists nested deeper than " +
+                    std::to_string(kMaxClipListDepth) + " levels");
+    }
+    t_open_lists.push_back(key);
+  }
+  ~OpenListGuard() { t_open_lists.pop_back(); }
+  OpenListGuard(const OpenListGuard&) = delete;
+  OpenListGuard& operator=(const OpenListGuard&) = delete;
+};
 
 }  // namespace
 
@@ -462,6 +503,7 @@ std::unique_ptr<VideoSource> VideoSource::Open(
         std::make_unique<ImageFolderSource>(spec, options));
   }
   if (Lower(fs::path(spec).extension().string()) == ".txt") {
+    OpenListGuard guard(spec);
     return VideoSourceFactory::Finish(
         std::make_unique<ConcatSource>(ReadClipList(spec), options));
   }
