@@ -1,5 +1,6 @@
 #include "app_util.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
@@ -7,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "artis/deep/cnn_frame_features.h"
 #include "artis/io/video_source.h"
@@ -45,9 +47,32 @@ void Flatten(const nlohmann::json& j,
   }
 }
 
+// Levenshtein distance (for "did you mean").
+size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1,
+                         row[j - 1] + 1,
+                         diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
 // CLI11 config reader for JSON objects and flat YAML ("key: value") files.
+// Unknown keys are errors naming the file, the key and the nearest valid key
+// (--matcher-json rejects unknown keys too); syntax errors name the file and
+// line.
 class JsonYamlConfig : public CLI::Config {
  public:
+  explicit JsonYamlConfig(const CLI::App* app) : app_(app) {}
+
   std::string to_config(const CLI::App* app,
                         bool default_also,
                         bool,
@@ -70,19 +95,23 @@ class JsonYamlConfig : public CLI::Config {
     ss << input.rdbuf();
     const std::string text = ss.str();
     std::vector<CLI::ConfigItem> items;
+    const std::string file = ConfigFileName();
     const std::string first = Trim(text).substr(0, 1);
-    if (first == "{") {
+    if (first == "{" || first == "[") {
       nlohmann::json j;
       try {
         j = nlohmann::json::parse(text);
       } catch (const nlohmann::json::parse_error& e) {
-        throw CLI::ConversionError("config file is not valid JSON: " +
+        throw CLI::ConversionError("config file " + file +
+                                   " is not valid JSON: " +
                                    std::string(e.what()));
       }
       if (!j.is_object()) {
-        throw CLI::ConversionError("config file must hold a JSON object");
+        throw CLI::ConversionError("config file " + file +
+                                   " must hold a JSON object");
       }
       Flatten(j, "", &items);
+      for (const auto& item : items) CheckKnown(file, item.name, "");
       return items;
     }
     std::istringstream lines(text);
@@ -94,7 +123,8 @@ class JsonYamlConfig : public CLI::Config {
       if (t.empty() || t == "---") continue;
       const auto colon = t.find(':');
       if (colon == std::string::npos) {
-        throw CLI::ConversionError("config line " + std::to_string(lineno) +
+        throw CLI::ConversionError("config file " + file + " line " +
+                                   std::to_string(lineno) +
                                    ": expected 'key: value', got '" + t + "'");
       }
       CLI::ConfigItem item;
@@ -106,10 +136,42 @@ class JsonYamlConfig : public CLI::Config {
         value = value.substr(1, value.size() - 2);
       }
       item.inputs.push_back(value);
+      CheckKnown(file, item.name, " line " + std::to_string(lineno));
       items.push_back(item);
     }
     return items;
   }
+
+ private:
+  std::string ConfigFileName() const {
+    const CLI::Option* opt = app_->get_config_ptr();
+    if (opt == nullptr || opt->count() == 0) return "(config)";
+    return opt->results().back();
+  }
+
+  // Throws when `key` is no long option name of the app.
+  void CheckKnown(const std::string& file,
+                  const std::string& key,
+                  const std::string& where) const {
+    if (app_->get_option_no_throw("--" + key) != nullptr) return;
+    std::string best;
+    size_t best_distance = std::string::npos;
+    for (const CLI::Option* opt : app_->get_options()) {
+      for (const auto& name : opt->get_lnames()) {
+        if (name == "config" || name == "help") continue;
+        const size_t d = EditDistance(key, name);
+        if (d < best_distance) {
+          best_distance = d;
+          best = name;
+        }
+      }
+    }
+    throw CLI::ConversionError(
+        "config file " + file + where + ": unknown key '" + key + "'" +
+        (best.empty() ? "" : " (did you mean '" + best + "'?)"));
+  }
+
+  const CLI::App* app_;
 };
 
 }  // namespace
@@ -246,7 +308,7 @@ void CheckFolderCreatable(const std::string& flag, const std::string& dir) {
 }
 
 void AddConfigFileOption(CLI::App* app) {
-  app->config_formatter(std::make_shared<JsonYamlConfig>());
+  app->config_formatter(std::make_shared<JsonYamlConfig>(app));
   app->set_config(
       "--config",
       "",

@@ -566,6 +566,8 @@ DatasetEvaluationReport EvaluateDataset(
                             features::LoadOrExtractFeatures(
                                 task.runs[i].video, ext, cache))
                    .first;
+          // Labels past the end of the run are an error, as in artis_match.
+          task.LoadLabels(i, static_cast<int>(it->second.rows()));
         }
         return it->second;
       };

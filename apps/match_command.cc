@@ -157,6 +157,35 @@ int RunMatch(int argc, char** argv) {
           obs_labels_path, actions, static_cast<int>(obs.rows()));
     }
 
+    // Runs shorter than the sequence window cannot match a single frame:
+    // say so instead of writing an empty CSV.
+    {
+      const auto& mo = matcher.options;
+      int window = 0;
+      std::string flag;
+      if (mo.method == matching::MatchMethod::kFhdof) {
+        window = mo.fhdof.search.ds + 1;
+        flag = "--fhdof.search.ds " + std::to_string(mo.fhdof.search.ds);
+      } else if (mo.method == matching::MatchMethod::kSeqslam) {
+        window = mo.seqslam.search.ds + 1;
+        flag = "--seqslam.search.ds " + std::to_string(mo.seqslam.search.ds);
+      } else {
+        window = mo.tpdf.pooling.window;
+        flag = "--tpdf.pooling.window " + std::to_string(window);
+      }
+      for (const auto& [name, rows] :
+           {std::pair<std::string, Eigen::Index>{"reference", ref.rows()},
+            std::pair<std::string, Eigen::Index>{"observation", obs.rows()}}) {
+        if (rows < window) {
+          throw std::invalid_argument(
+              "the " + name + " has " + std::to_string(rows) +
+              " frames, fewer than the sequence window of " +
+              std::to_string(window) + " frames (" + flag +
+              "): no frame can be matched");
+        }
+      }
+    }
+
     matching::MatchResult result;
     matching::MatchSequences(ref, obs, matcher.options, &result);
     if (!no_progress)

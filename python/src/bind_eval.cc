@@ -95,15 +95,16 @@ io::RunLabels LabelsFromPython(const py::object& obj, const char* name) {
     const auto t = item.cast<py::sequence>();
     io::Segment s;
     const py::object action = t[0];
+    const std::string at = std::string(name) + "[" + std::to_string(i) + "]";
     if (py::isinstance<py::str>(action)) {
       s.action = action.cast<std::string>();
     } else {
-      s.action_id = action.cast<int>();
+      s.action_id = CastArg<int>(action, at + " action");
       s.action = std::to_string(s.action_id);
     }
-    s.start = t[1].cast<int>();
-    s.end = t[2].cast<int>();
-    if (py::len(t) == 4) s.action_id = t[3].cast<int>();
+    s.start = CastArg<int>(t[1], at + " start");
+    s.end = CastArg<int>(t[2], at + " end");
+    if (py::len(t) == 4) s.action_id = CastArg<int>(t[3], at + " action_id");
     labels.segments.push_back(s);
   }
   return labels;

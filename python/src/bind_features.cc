@@ -220,7 +220,7 @@ features::ExtractorOptions OptionsFromKwargs(const std::string& method,
 template <typename T>
 T Pop(py::dict* d, const char* key, T fallback) {
   if (!d->contains(key)) return fallback;
-  T value = (*d)[key].cast<T>();
+  T value = CastArg<T>((*d)[key], std::string("option '") + key + "'");
   PyDict_DelItemString(d->ptr(), key);
   return value;
 }

@@ -1,3 +1,4 @@
+#include <cmath>
 #include "artis/util/version.h"
 #include "bindings.h"
 
@@ -120,9 +121,23 @@ Matches MatchesFromNumpy(const py::array& array, const char* name) {
   }
   Matches out(a.shape(0));
   auto r = a.unchecked<2>();
+  // Frame indices must be whole numbers in int range: a NaN or 1e20 cast to
+  // int is undefined (it read back as -2147483648).
+  auto index = [&](py::ssize_t i, int col) {
+    const double v = r(i, col);
+    if (!std::isfinite(v) || v != std::floor(v) || v < -2147483648.0 ||
+        v > 2147483647.0) {
+      throw py::value_error(std::string(name) + "[" + std::to_string(i) +
+                            ", " + std::to_string(col) + "] (" +
+                            (col == 0 ? "obs_frame" : "ref_frame") +
+                            ") must be a whole frame index, got " +
+                            py::str(py::float_(v)).cast<std::string>());
+    }
+    return static_cast<int>(v);
+  };
   for (py::ssize_t i = 0; i < a.shape(0); ++i) {
-    out[i].obs_frame = static_cast<int>(r(i, 0));
-    out[i].ref_frame = static_cast<int>(r(i, 1));
+    out[i].obs_frame = index(i, 0);
+    out[i].ref_frame = index(i, 1);
     if (a.shape(1) > 2) out[i].score = static_cast<float>(r(i, 2));
     if (a.shape(1) > 3) out[i].ratio = static_cast<float>(r(i, 3));
   }

@@ -46,4 +46,20 @@ py::array_t<double> MatchesToNumpy(const Matches& matches);
 /// (N, 2..4) array -> Matches.
 Matches MatchesFromNumpy(const py::array& array, const char* name);
 
+/// `value` cast to T; a value of the wrong type raises TypeError naming
+/// `what` and the value (instead of pybind11's "Unable to cast Python
+/// instance to C++ type").
+template <typename T>
+T CastArg(const py::handle& value, const std::string& what) {
+  try {
+    return value.cast<T>();
+  } catch (const py::cast_error&) {
+    throw py::type_error(what + " has the wrong type: got " +
+                         py::repr(value).cast<std::string>() + " (" +
+                         py::str(py::type::handle_of(value).attr("__name__"))
+                             .cast<std::string>() +
+                         ")");
+  }
+}
+
 }  // namespace artis::python

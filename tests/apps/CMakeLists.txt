@@ -26,3 +26,28 @@ add_executable(test_apps_eval_runner eval_runner_test.cc)
 target_link_libraries(test_apps_eval_runner PRIVATE artis_test_util artis_apps)
 artis_set_warnings(test_apps_eval_runner)
 add_test(NAME apps/eval_runner COMMAND test_apps_eval_runner)
+
+# Regressions of the bad-input probe (issue 14): one ctest per case of
+# robustness_test.sh (exit codes, messages, no overwritten input, no partial
+# or temporary file). See docs/RELIABILITY.md.
+foreach(case clip_list_cycle out_is_input_features out_is_input_match
+             eval_out_paths config_errors bad_option_values parse_errors_exit_2
+             start_frame_past_end labels_directory short_observation
+             eval_labels_past_end interrupted_features)
+  add_test(NAME apps/robust/${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/robustness_test.sh ${case}
+                   $<TARGET_FILE_DIR:artis_features_app>
+                   ${CMAKE_CURRENT_BINARY_DIR}/robust_work)
+endforeach()
+
+# Long run (issue 14, item 4): 100 000 frames through artis_features with RSS
+# sampled, killed midway and rerun (see long_run_test.sh).
+set(long_run_python "")
+if(Python_EXECUTABLE)
+  set(long_run_python ${Python_EXECUTABLE})
+endif()
+add_test(NAME apps/long_run
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/long_run_test.sh
+                 $<TARGET_FILE_DIR:artis_features_app>
+                 ${CMAKE_CURRENT_BINARY_DIR}/long_run_work 100000 ${long_run_python})
+set_tests_properties(apps/long_run PROPERTIES TIMEOUT 600)

@@ -336,5 +336,90 @@ TEST(FeatureFile, TruncatedFileIsRejected) {
   }
 }
 
+// FeatureFileWriter streams rows chunk by chunk into the same format.
+TEST(FeatureFileWriter, StreamsRowsAndReadsBackLikeWriteFeatureFile) {
+  const std::string dir = test::TempDir();
+  const Descriptors x = Sample(1000, 6);
+  {
+    FeatureFileWriter w(dir + "/s.h5", 6, /*chunk_rows=*/64);
+    for (int r = 0; r < x.rows(); ++r) w.Append(x.row(r).data());
+    EXPECT_EQ(w.rows(), 1000);
+    // Nothing under the target name until Commit().
+    EXPECT_FALSE(fs::exists(dir + "/s.h5"));
+    w.Commit(SampleMeta());
+  }
+  FeatureFileMeta m;
+  const Descriptors y = ReadFeatureFile(dir + "/s.h5", &m);
+  EXPECT_EQ(y, x);
+  EXPECT_EQ(m.frame_count, 1000);
+  EXPECT_EQ(m.method, "fhdof");
+  // Only the published file is left.
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    (void)e;
+    ++files;
+  }
+  EXPECT_EQ(files, 1);
+}
+
+TEST(FeatureFileWriter, RewriteChangesFlushedAndBufferedRows) {
+  const std::string dir = test::TempDir();
+  Descriptors x = Sample(10, 3);
+  FeatureFileWriter w(dir + "/r.h5", 3, /*chunk_rows=*/4);
+  for (int r = 0; r < x.rows(); ++r) w.Append(x.row(r).data());
+  const float row[3] = {9.0f, 8.0f, 7.0f};
+  w.Rewrite(0, row);  // flushed chunk
+  w.Rewrite(9, row);  // still buffered
+  w.Commit(SampleMeta());
+  x.row(0) << 9.0f, 8.0f, 7.0f;
+  x.row(9) << 9.0f, 8.0f, 7.0f;
+  EXPECT_EQ(ReadFeatureFile(dir + "/r.h5"), x);
+}
+
+TEST(FeatureFileWriter, WithoutCommitNothingIsLeft) {
+  const std::string dir = test::TempDir();
+  const Descriptors x = Sample(300, 4);
+  {
+    FeatureFileWriter w(dir + "/gone.h5", 4, 16);
+    for (int r = 0; r < x.rows(); ++r) w.Append(x.row(r).data());
+  }  // destroyed (exception, stop) before Commit
+  EXPECT_TRUE(fs::is_empty(dir));
+  Descriptors bad = Sample(40, 4);
+  bad(33, 2) = std::numeric_limits<float>::quiet_NaN();
+  try {
+    FeatureFileWriter w(dir + "/nan.h5", 4, 16);
+    for (int r = 0; r < bad.rows(); ++r) w.Append(bad.row(r).data());
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("row 33, column 2"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(fs::is_empty(dir));
+  EXPECT_THROW(FeatureFileWriter(dir + "/no/such/folder/x.h5", 4), IoError);
+}
+
+TEST(FeatureFileWriter, DatasetIsExtendibleAndChunked) {
+  const std::string dir = test::TempDir();
+  WriteFeatureFile(dir + "/c.h5", Sample(700, 5), SampleMeta());
+  const hid_t f = H5Fopen((dir + "/c.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const hid_t d = H5Dopen2(f, "features", H5P_DEFAULT);
+  const hid_t space = H5Dget_space(d);
+  hsize_t dims[2], max_dims[2];
+  H5Sget_simple_extent_dims(space, dims, max_dims);
+  EXPECT_EQ(dims[0], 700u);
+  EXPECT_EQ(max_dims[0], H5S_UNLIMITED);
+  EXPECT_EQ(max_dims[1], 5u);
+  const hid_t dcpl = H5Dget_create_plist(d);
+  hsize_t chunk[2] = {0, 0};
+  EXPECT_EQ(H5Pget_chunk(dcpl, 2, chunk), 2);
+  EXPECT_EQ(chunk[0], 256u);
+  H5Pclose(dcpl);
+  H5Sclose(space);
+  H5Dclose(d);
+  H5Fclose(f);
+}
+
 }  // namespace
 }  // namespace artis::io

@@ -172,6 +172,48 @@ TEST(VideoSource, ClipListPlaysBackToBack) {
   }
 }
 
+// Regression (issue 14): a list naming itself recursed until the stack
+// overflowed (SIGSEGV).
+TEST(VideoSource, ClipListCyclesAreIoErrorsNamingTheList) {
+  const std::string dir = test::TempDir();
+  WriteVideo(dir + "/a.mp4", 3);
+  std::ofstream(dir + "/self.txt") << "a.mp4\nself.txt\n";
+  std::ofstream(dir + "/one.txt") << "a.mp4\ntwo.txt\n";
+  std::ofstream(dir + "/two.txt") << "./one.txt\n";
+  for (const std::string list : {"self.txt", "one.txt", "two.txt"}) {
+    try {
+      VideoSource::Open(dir + "/" + list);
+      FAIL() << list;
+    } catch (const IoError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("names itself"), std::string::npos) << what;
+      EXPECT_NE(what.find(list), std::string::npos) << what;
+    }
+  }
+  // Deep but acyclic nesting up to the limit is fine; one more level is not.
+  std::ofstream(dir + "/l0.txt") << "a.mp4\n";
+  for (int k = 1; k <= kMaxClipListDepth; ++k) {
+    std::ofstream(dir + "/l" + std::to_string(k) + ".txt")
+        << "l" << (k - 1) << ".txt\n";
+  }
+  EXPECT_EQ(
+      VideoSource::Open(dir + "/l" + std::to_string(kMaxClipListDepth - 1) +
+                        ".txt")
+          ->frame_count(),
+      3);
+  try {
+    VideoSource::Open(dir + "/l" + std::to_string(kMaxClipListDepth) + ".txt");
+    FAIL();
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("nested deeper"), std::string::npos)
+        << e.what();
+  }
+  // The same clip twice (not a cycle) stays allowed.
+  std::ofstream(dir + "/twice.txt") << "one_clip.txt\none_clip.txt\n";
+  std::ofstream(dir + "/one_clip.txt") << "a.mp4\n";
+  EXPECT_EQ(VideoSource::Open(dir + "/twice.txt")->frame_count(), 6);
+}
+
 void ExpectIoErrorNaming(const std::string& spec,
                          const std::string& must_contain) {
   try {

@@ -138,6 +138,23 @@ TEST(SeqslamSearch, TooShortReferenceAndNanCells) {
   for (int n = 5; n < 25; ++n) EXPECT_EQ(matches[n].ref_frame, n + 20) << n;
 }
 
+// Regression (issue 14): an all-NaN matrix returned "matches".
+TEST(SeqslamSearch, AllNanMatrixThrows) {
+  const MatrixXf nan = MatrixXf::Constant(
+      30, 30, std::numeric_limits<float>::quiet_NaN());
+  Matches m;
+  try {
+    SeqslamSearch(nan, SeqslamSearchOptions{}, &m);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("only NaN"), std::string::npos)
+        << e.what();
+  }
+  MatrixXf some = MatrixXf::Constant(30, 30, 1.0f);
+  some(3, 4) = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_NO_THROW(SeqslamSearch(some, SeqslamSearchOptions{}, &m));
+}
+
 TEST(SeqslamSearch, OptionsAreValidated) {
   auto fails = [](SeqslamSearchOptions o, const char* field) {
     std::string why;

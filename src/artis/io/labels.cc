@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <climits>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -95,6 +96,9 @@ int RunLabels::EndFrame() const {
 }
 
 std::vector<std::string> ReadActionList(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw IoError("Action list " + path + " is a directory, not a file");
   std::ifstream in(path);
   if (!in) throw IoError("Cannot read action list " + path);
   std::vector<std::string> actions;
@@ -116,6 +120,9 @@ std::vector<std::string> ReadActionList(const std::string& path) {
 RunLabels ReadRunLabels(const std::string& path,
                         const std::vector<std::string>& actions,
                         int num_frames) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw IoError("Labels " + path + " is a directory, not a label file");
   std::ifstream in(path);
   if (!in) throw IoError("Cannot read labels " + path);
   RunLabels labels;

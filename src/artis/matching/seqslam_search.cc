@@ -165,6 +165,12 @@ void SeqslamSearch(const MatrixXf& difference,
   ThrowIfInvalid(options, "SeqslamSearchOptions");
   ARTIS_THROW_CHECK(matches != nullptr, "SeqslamSearch: null output");
   CheckMatrix(difference);
+  // An all-NaN matrix (e.g. features of a blank video) has no minimum: every
+  // "match" would be noise. (Not checked per frame in SeqslamSearchFrame.)
+  ARTIS_THROW_CHECK(!difference.array().isNaN().all(),
+                    "SeqslamSearch: the difference matrix ("
+                        << difference.rows() << " x " << difference.cols()
+                        << ") holds only NaN values");
   const Index m = difference.rows();
   const Index n = difference.cols();
   const Plan plan = MakePlan(options, m);
