@@ -125,8 +125,15 @@ int RunMatch(int argc, char** argv) {
     }
     RefuseOutputsOverInputs(
         {{"--out", out}, {"--matrix", matrix_path}, {"--plot", plot_path}},
-        {reference, observation, ref_labels_path, obs_labels_path,
-         actions_path});
+        {reference,
+         observation,
+         ref_labels_path,
+         obs_labels_path,
+         actions_path,
+         ref_labels_path.empty()
+             ? std::string()
+             : (fs::path(ref_labels_path).parent_path() / "actions.txt")
+                   .string()});
     features.Apply();
     matcher.Apply();
     matcher.options.method = matching::MatchMethodFromString(method);

@@ -127,7 +127,7 @@ case_bad_option_values() {
   run 2 "--size must be WxH" "$bin/artis_synth" --size 320x --out s -q
   run 2 "--size must be WxH" "$bin/artis_synth" --size x180 --out s -q
   run 2 "fps" "$bin/artis_synth" --fps -5 --out s -q
-  run 2 "--fps" "$bin/artis_online" ref.mp4 obs.mp4 --fps -5
+  run 2 "--fps" "$bin/artis_online" ref.mp4 --ref-labels r.csv --source obs.mp4 --fps -5
   [ ! -e s ] || fail "synth wrote output"
 }
 
@@ -173,8 +173,7 @@ case_short_observation() {
 case_eval_labels_past_end() {
   synth_task
   # Labels 10000 frames past the end of run01 (artis_match rejects these too).
-  printf 'action,start,end\n%s,9990,10000\n' "$(head -1 ds/kallax/actions.txt)" \
-    >> ds/kallax/run01.csv
+  printf '%s,9990,10000\n' "$(grep -v '^#' ds/kallax/actions.txt | head -1)" >> ds/kallax/run01.csv
   run 3 "is past the last frame" "$bin/artis_eval" ds --methods seqslam --out res --no-progress
 }
 
@@ -197,7 +196,10 @@ case_interrupted_features() {
   # ... SIGTERM and SIGINT remove their own, and the next run sweeps the stale one.
   local sig
   for sig in TERM INT; do
-    "$bin/artis_features" long.txt --method seqslam --out out/f.h5 --no-progress \
+    # (A background job of a non-interactive shell starts with SIGINT ignored,
+    # and an ignored signal stays ignored: restore the default, as a terminal
+    # would have it.)
+    env --default-signal=INT "$bin/artis_features" long.txt --method seqslam --out out/f.h5 --no-progress \
       > /dev/null 2>&1 &
     pid=$!
     for _ in $(seq 100); do
