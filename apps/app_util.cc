@@ -56,9 +56,8 @@ size_t EditDistance(const std::string& a, const std::string& b) {
     row[0] = i;
     for (size_t j = 1; j <= b.size(); ++j) {
       const size_t up = row[j];
-      row[j] = std::min({row[j] + 1,
-                         row[j - 1] + 1,
-                         diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      row[j] = std::min(
+          {row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
       diag = up;
     }
   }
@@ -102,9 +101,9 @@ class JsonYamlConfig : public CLI::Config {
       try {
         j = nlohmann::json::parse(text);
       } catch (const nlohmann::json::parse_error& e) {
-        throw CLI::ConversionError("config file " + file +
-                                   " is not valid JSON: " +
-                                   std::string(e.what()));
+        throw CLI::ConversionError(
+            "config file " + file +
+            " is not valid JSON: " + std::string(e.what()));
       }
       if (!j.is_object()) {
         throw CLI::ConversionError("config file " + file +
@@ -206,7 +205,8 @@ namespace fs = std::filesystem;
 
 bool IsTxt(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (char& c : ext)
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return ext == ".txt";
 }
 

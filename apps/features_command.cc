@@ -54,10 +54,9 @@ int RunFeatures(int argc, char** argv) {
                       ? io::VideoSource::Open(sources[0], flags.source)
                       : io::VideoSource::Open(sources, flags.source);
     if (source->frame_count() == 0) {
-      const int all =
-          (sources.size() == 1 ? io::VideoSource::Open(sources[0])
-                               : io::VideoSource::Open(sources))
-              ->frame_count();
+      const int all = (sources.size() == 1 ? io::VideoSource::Open(sources[0])
+                                           : io::VideoSource::Open(sources))
+                          ->frame_count();
       throw std::invalid_argument(
           "no frames to extract: --start-frame " +
           std::to_string(flags.source.start_frame) + " / --end-frame " +

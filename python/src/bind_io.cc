@@ -277,16 +277,21 @@ io::FeatureFileMeta FeatureMetaFromDict(const py::dict& d) {
     }
   }
   io::FeatureFileMeta m;
-  if (d.contains("method")) m.method = CastArg<std::string>(d["method"], "meta['method']");
+  if (d.contains("method"))
+    m.method = CastArg<std::string>(d["method"], "meta['method']");
   if (d.contains("options")) m.options_json = ToJsonText(d["options"]);
-  if (d.contains("source")) m.source = CastArg<std::string>(d["source"], "meta['source']");
+  if (d.contains("source"))
+    m.source = CastArg<std::string>(d["source"], "meta['source']");
   if (d.contains("fps")) m.fps = CastArg<double>(d["fps"], "meta['fps']");
   if (d.contains("frame_width"))
     m.frame_width = CastArg<int64_t>(d["frame_width"], "meta['frame_width']");
   if (d.contains("frame_height"))
-    m.frame_height = CastArg<int64_t>(d["frame_height"], "meta['frame_height']");
-  if (d.contains("grid_cols")) m.grid_cols = CastArg<int64_t>(d["grid_cols"], "meta['grid_cols']");
-  if (d.contains("grid_rows")) m.grid_rows = CastArg<int64_t>(d["grid_rows"], "meta['grid_rows']");
+    m.frame_height =
+        CastArg<int64_t>(d["frame_height"], "meta['frame_height']");
+  if (d.contains("grid_cols"))
+    m.grid_cols = CastArg<int64_t>(d["grid_cols"], "meta['grid_cols']");
+  if (d.contains("grid_rows"))
+    m.grid_rows = CastArg<int64_t>(d["grid_rows"], "meta['grid_rows']");
   if (d.contains("extra")) m.extra_json = ToJsonText(d["extra"]);
   // frame_count and artis_version are written from the data and the library.
   return m;

@@ -1,4 +1,5 @@
 #include <cmath>
+
 #include "artis/util/version.h"
 #include "bindings.h"
 
@@ -127,8 +128,8 @@ Matches MatchesFromNumpy(const py::array& array, const char* name) {
     const double v = r(i, col);
     if (!std::isfinite(v) || v != std::floor(v) || v < -2147483648.0 ||
         v > 2147483647.0) {
-      throw py::value_error(std::string(name) + "[" + std::to_string(i) +
-                            ", " + std::to_string(col) + "] (" +
+      throw py::value_error(std::string(name) + "[" + std::to_string(i) + ", " +
+                            std::to_string(col) + "] (" +
                             (col == 0 ? "obs_frame" : "ref_frame") +
                             ") must be a whole frame index, got " +
                             py::str(py::float_(v)).cast<std::string>());

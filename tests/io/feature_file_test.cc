@@ -391,8 +391,7 @@ TEST(FeatureFileWriter, WithoutCommitNothingIsLeft) {
     for (int r = 0; r < bad.rows(); ++r) w.Append(bad.row(r).data());
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("row 33, column 2"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("row 33, column 2"), std::string::npos)
         << e.what();
   }
   EXPECT_TRUE(fs::is_empty(dir));

@@ -196,11 +196,10 @@ TEST(VideoSource, ClipListCyclesAreIoErrorsNamingTheList) {
     std::ofstream(dir + "/l" + std::to_string(k) + ".txt")
         << "l" << (k - 1) << ".txt\n";
   }
-  EXPECT_EQ(
-      VideoSource::Open(dir + "/l" + std::to_string(kMaxClipListDepth - 1) +
-                        ".txt")
-          ->frame_count(),
-      3);
+  EXPECT_EQ(VideoSource::Open(dir + "/l" +
+                              std::to_string(kMaxClipListDepth - 1) + ".txt")
+                ->frame_count(),
+            3);
   try {
     VideoSource::Open(dir + "/l" + std::to_string(kMaxClipListDepth) + ".txt");
     FAIL();

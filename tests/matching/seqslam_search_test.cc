@@ -140,8 +140,8 @@ TEST(SeqslamSearch, TooShortReferenceAndNanCells) {
 
 // Regression (issue 14): an all-NaN matrix returned "matches".
 TEST(SeqslamSearch, AllNanMatrixThrows) {
-  const MatrixXf nan = MatrixXf::Constant(
-      30, 30, std::numeric_limits<float>::quiet_NaN());
+  const MatrixXf nan =
+      MatrixXf::Constant(30, 30, std::numeric_limits<float>::quiet_NaN());
   Matches m;
   try {
     SeqslamSearch(nan, SeqslamSearchOptions{}, &m);

@@ -1,7 +1,6 @@
 #include "artis/util/atomic_file.h"
 
 #include <gtest/gtest.h>
-
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -91,7 +90,8 @@ TEST(AtomicFile, SweepRemovesTemporariesOfDeadProcessesOnly) {
 
 TEST(AtomicFile, WriteSweepsStaleTemporariesOfTheTargetFolder) {
   const fs::path dir = test::TempDir();
-  const fs::path stale = dir / (".a.txt.tmp." + std::to_string(DeadPid()) + ".3");
+  const fs::path stale =
+      dir / (".a.txt.tmp." + std::to_string(DeadPid()) + ".3");
   Touch(stale);
   WriteStringAtomically(dir / "a.txt", "ok");
   EXPECT_FALSE(fs::exists(stale));

@@ -68,7 +68,8 @@ void AddFileIdentity(const fs::path& p,
                     lists->front() + ")");
     }
     if (static_cast<int>(lists->size()) >= io::kMaxClipListDepth) {
-      throw IoError("Clip list " + p.string() + ": clip lists nested deeper than " +
+      throw IoError("Clip list " + p.string() +
+                    ": clip lists nested deeper than " +
                     std::to_string(io::kMaxClipListDepth) + " levels");
     }
     lists->push_back(key);

@@ -364,11 +364,9 @@ FeatureFileWriter::FeatureFileWriter(const std::string& path,
                                                      : ".");
   impl_ = std::make_unique<Impl>(path, dim, chunk_rows);
   Impl& w = *impl_;
-  w.file = Hid(H5Fcreate(w.tmp.path().c_str(),
-                         H5F_ACC_TRUNC,
-                         H5P_DEFAULT,
-                         H5P_DEFAULT),
-               H5Fclose);
+  w.file = Hid(
+      H5Fcreate(w.tmp.path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+      H5Fclose);
   if (!w.file.valid()) Fail(path, "cannot create the file");
   if (dim == 0) return;  // created at Commit(): a chunk cannot be 0 wide
   const hsize_t dims[2] = {0, static_cast<hsize_t>(dim)};
@@ -416,9 +414,10 @@ void FeatureFileWriter::Append(const float* row) {
   ARTIS_THROW_CHECK(!w.committed, w.path << ": Append after Commit");
   CheckFiniteRow(w.path, row, w.dim, rows());
   if (w.dim > 0) {
-    std::copy(row,
-              row + w.dim,
-              w.buffer.begin() + static_cast<std::ptrdiff_t>(w.buffered * w.dim));
+    std::copy(
+        row,
+        row + w.dim,
+        w.buffer.begin() + static_cast<std::ptrdiff_t>(w.buffered * w.dim));
   }
   ++w.buffered;
   if (w.buffered == w.chunk_rows) {
@@ -475,8 +474,8 @@ void FeatureFileWriter::Commit(const FeatureFileMeta& meta) {
   std::error_code ec;
   std::filesystem::rename(w.tmp.path(), w.path, ec);
   if (ec) {
-    throw IoError("Cannot write " + w.path + ": rename failed: " +
-                  ec.message());
+    throw IoError("Cannot write " + w.path +
+                  ": rename failed: " + ec.message());
   }
   w.tmp.Release();
   w.committed = true;
@@ -487,8 +486,8 @@ void WriteFeatureFile(const std::string& path,
                       const FeatureFileMeta& meta) {
   CheckJsonObject(meta.options_json, "options_json");
   CheckJsonObject(meta.extra_json, "extra_json");
-  const int chunk = static_cast<int>(
-      std::clamp<Eigen::Index>(features.rows(), 1, 256));
+  const int chunk =
+      static_cast<int>(std::clamp<Eigen::Index>(features.rows(), 1, 256));
   FeatureFileWriter writer(path, static_cast<int>(features.cols()), chunk);
   for (Eigen::Index r = 0; r < features.rows(); ++r)
     writer.Append(features.row(r).data());

@@ -355,7 +355,8 @@ class OpenListGuard {
   explicit OpenListGuard(const std::string& spec) {
     std::error_code ec;
     fs::path canonical = fs::weakly_canonical(spec, ec);
-    const std::string key = ec ? fs::absolute(spec).string() : canonical.string();
+    const std::string key =
+        ec ? fs::absolute(spec).string() : canonical.string();
     for (const auto& open : t_open_lists) {
       if (open == key) {
         std::string chain;

@@ -93,8 +93,7 @@ long TemporaryFilePid(const std::string& name) {
   if (tmp == std::string::npos || tmp == 0) return -1;
   const std::string rest = name.substr(tmp + 5);
   const size_t dot = rest.find('.');
-  if (dot == std::string::npos || dot == 0 || dot + 1 >= rest.size())
-    return -1;
+  if (dot == std::string::npos || dot == 0 || dot + 1 >= rest.size()) return -1;
   for (size_t i = 0; i < rest.size(); ++i) {
     if (i != dot && (rest[i] < '0' || rest[i] > '9')) return -1;
   }
@@ -110,9 +109,9 @@ fs::path TemporaryPathFor(const fs::path& path) {
       path.has_parent_path() ? path.parent_path() : fs::path(".");
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) {
-    throw IoError("Cannot write " + path.string() + ": folder " + dir.string() +
-                  (fs::exists(dir, ec) ? " is not a folder"
-                                       : " does not exist"));
+    throw IoError(
+        "Cannot write " + path.string() + ": folder " + dir.string() +
+        (fs::exists(dir, ec) ? " is not a folder" : " does not exist"));
   }
   return dir / ("." + path.filename().string() + ".tmp." +
                 std::to_string(::getpid()) + "." + std::to_string(counter++));
