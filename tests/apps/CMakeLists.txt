@@ -33,7 +33,8 @@ add_test(NAME apps/eval_runner COMMAND test_apps_eval_runner)
 foreach(case clip_list_cycle out_is_input_features out_is_input_match
              eval_out_paths config_errors bad_option_values parse_errors_exit_2
              start_frame_past_end labels_directory short_observation
-             eval_labels_past_end interrupted_features)
+             eval_labels_past_end interrupted_features
+             interrupted_synth)
   add_test(NAME apps/robust/${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/robustness_test.sh ${case}
                    $<TARGET_FILE_DIR:artis_features_app>

@@ -215,5 +215,30 @@ case_interrupted_features() {
   done
 }
 
+case_interrupted_synth() {
+  # artis_synth writes its videos as .NAME.tmp.PID.N.mp4 (FFmpeg needs the
+  # extension): SIGTERM removes them; after SIGKILL the next run sweeps them.
+  local pid sig
+  for sig in KILL TERM; do
+    "$bin/artis_synth" --task kallax --runs 3 --size 640x360 -q --out s > /dev/null 2>&1 &
+    pid=$!
+    for _ in $(seq 200); do
+      [ -n "$(find s -name ".run00.mp4.tmp.$pid.*" -size +10k 2> /dev/null)" ] && break
+      sleep 0.1
+    done
+    kill -$sig $pid
+    wait $pid
+    local rc=$?
+    [ $rc -ge 128 ] || fail "SIG$sig: exit $rc, want 128 + signal"
+    [ ! -e s/kallax/run00.mp4 ] || fail "SIG$sig: partial video under the target name"
+  done
+  # The SIGKILL leftover was swept by the second run, whose own was removed.
+  no_tmp s/kallax
+  "$bin/artis_synth" --task kallax --runs 2 --size 64x36 -q --out s > /dev/null 2>&1 ||
+    fail "rerun"
+  [ -s s/kallax/run01.mp4 ] || fail "rerun wrote no video"
+  no_tmp s/kallax
+}
+
 case_"$case_name" || fail "case failed"
 echo "ok [$case_name]"

@@ -78,14 +78,16 @@ TEST(AtomicFile, SweepRemovesTemporariesOfDeadProcessesOnly) {
   Touch(dir / (".mine.h5.tmp." + self + ".0"));  // in flight: kept
   Touch(dir / (".live.h5.tmp.1.0"));             // pid 1 lives: kept
   Touch(dir / ("out.h5.tmp." + dead + ".0"));    // not hidden: not ours
-  Touch(dir / (".x.tmp." + dead + ".0.bak"));    // other pattern: kept
-  EXPECT_EQ(RemoveStaleTemporaryFiles(dir, true), 2);
+  Touch(dir / (".x.tmp." + dead + ".0.mp4"));    // writer's extension: ours
+  Touch(dir / (".x.tmp." + dead + ".0.b.ak"));   // other pattern: kept
+  EXPECT_EQ(RemoveStaleTemporaryFiles(dir, true), 3);
+  EXPECT_FALSE(fs::exists(dir / (".x.tmp." + dead + ".0.mp4")));
   EXPECT_FALSE(fs::exists(dir / (".out.h5.tmp." + dead + ".0")));
   EXPECT_FALSE(fs::exists(dir / (".labels.csv.tmp." + dead + ".12")));
   EXPECT_TRUE(fs::exists(dir / (".mine.h5.tmp." + self + ".0")));
   EXPECT_TRUE(fs::exists(dir / ".live.h5.tmp.1.0"));
   EXPECT_TRUE(fs::exists(dir / ("out.h5.tmp." + dead + ".0")));
-  EXPECT_TRUE(fs::exists(dir / (".x.tmp." + dead + ".0.bak")));
+  EXPECT_TRUE(fs::exists(dir / (".x.tmp." + dead + ".0.b.ak")));
 }
 
 TEST(AtomicFile, WriteSweepsStaleTemporariesOfTheTargetFolder) {

@@ -1412,6 +1412,8 @@ SyntheticDataset GenerateTaskDataset(const SyntheticTaskOptions& options,
       // FFmpeg picks the container from the extension: write tmp + ext, then
       // move it onto `tmp` (which WriteFileAtomically renames onto the target).
       const fs::path tmp_video = tmp.string() + ext;
+      // Removed on SIGINT/SIGTERM too (and by the stale sweep after a kill).
+      ScopedTemporaryFile video_guard(tmp_video);
       try {
         cv::VideoWriter writer(tmp_video.string(),
                                cv::CAP_FFMPEG,

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -11,6 +12,7 @@
 #include <set>
 #include <sstream>
 #include <system_error>
+#include <vector>
 
 #include "artis/util/check.h"
 
@@ -86,19 +88,36 @@ void ReleaseSlot(int slot) {
   g_used[slot] = 0;
 }
 
-// PID of a temporary-file name ".NAME.tmp.PID.N", or -1.
+// PID of a temporary-file name ".NAME.tmp.PID.N" or ".NAME.tmp.PID.N.EXT"
+// (EXT: a short alphanumeric extension some writers need, e.g. FFmpeg's
+// container choice), or -1.
 long TemporaryFilePid(const std::string& name) {
   if (name.size() < 8 || name[0] != '.') return -1;
   const size_t tmp = name.rfind(".tmp.");
   if (tmp == std::string::npos || tmp == 0) return -1;
-  const std::string rest = name.substr(tmp + 5);
-  const size_t dot = rest.find('.');
-  if (dot == std::string::npos || dot == 0 || dot + 1 >= rest.size()) return -1;
-  for (size_t i = 0; i < rest.size(); ++i) {
-    if (i != dot && (rest[i] < '0' || rest[i] > '9')) return -1;
+  std::vector<std::string> parts;
+  std::string rest = name.substr(tmp + 5);
+  for (size_t b = 0;;) {
+    const size_t e = rest.find('.', b);
+    parts.push_back(rest.substr(b, e == std::string::npos ? e : e - b));
+    if (e == std::string::npos) break;
+    b = e + 1;
   }
-  if (dot > 9) return -1;
-  return std::stol(rest.substr(0, dot));
+  if (parts.size() < 2 || parts.size() > 3) return -1;
+  auto digits = [](const std::string& t, size_t max_len) {
+    if (t.empty() || t.size() > max_len) return false;
+    for (char c : t)
+      if (c < '0' || c > '9') return false;
+    return true;
+  };
+  if (!digits(parts[0], 9) || !digits(parts[1], 12)) return -1;
+  if (parts.size() == 3) {
+    const std::string& ext = parts[2];
+    if (ext.empty() || ext.size() > 8) return -1;
+    for (char c : ext)
+      if (!std::isalnum(static_cast<unsigned char>(c))) return -1;
+  }
+  return std::stol(parts[0]);
 }
 
 }  // namespace
