@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
   if (argc < 2 || std::strcmp(argv[1], "-h") == 0 ||
       std::strcmp(argv[1], "--help") == 0) {
     PrintUsage();
-    return argc < 2 ? 1 : 0;
+    return argc < 2 ? 2 : 0;  // README: 2 = bad options
   }
   if (std::strcmp(argv[1], "--version") == 0) {
     std::printf("%s\n", artis::Version());
@@ -64,5 +64,5 @@ int main(int argc, char** argv) {
   }
   std::fprintf(stderr, "artis: unknown command '%s'\n", argv[1]);
   PrintUsage();
-  return 1;
+  return 2;
 }

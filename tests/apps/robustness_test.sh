@@ -139,6 +139,8 @@ case_parse_errors_exit_2() {
   run 2 "" "$bin/artis_features"  # required SOURCE missing
   run 2 "" "$bin/artis_match" a.mp4  # OBSERVATION missing
   run 2 "" "$bin/artis" synth --no-such-flag
+  run 2 "unknown command 'nosuch'" "$bin/artis" nosuch
+  run 2 "" "$bin/artis"
   run 0 "" "$bin/artis_features" --help
 }
 
