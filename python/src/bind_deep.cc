@@ -23,7 +23,8 @@ cv::Scalar ScalarFromObject(const py::object& value, const char* name) {
   if (py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value)) {
     return cv::Scalar::all(value.cast<double>());
   }
-  const auto v = value.cast<std::vector<double>>();
+  const auto v = CastArg<std::vector<double>>(
+      value, std::string(name) + " (a number or 3 numbers)");
   if (v.size() != 3) {
     throw std::invalid_argument(std::string(name) +
                                 " must be a number or 3 numbers, got " +
@@ -55,7 +56,9 @@ deep::CnnFeatureOptions MakeOptions(const py::object& options,
                                     const std::string& layer,
                                     const py::kwargs& kwargs) {
   deep::CnnFeatureOptions o;
-  if (!options.is_none()) o = options.cast<deep::CnnFeatureOptions>();
+  if (!options.is_none())
+    o = CastArg<deep::CnnFeatureOptions>(options,
+                                         "options (a CnnFeatureOptions)");
   if (!model.empty()) o.model_path = model;
   if (!layer.empty()) o.output_layer = layer;
   py::object obj = py::cast(o);
@@ -226,8 +229,10 @@ void BindCnnFeatures(py::module_& m) {
           vo.end_frame = end_frame;
           vo.stride = stride;
           if (py::isinstance<py::list>(frames)) {
-            owned = io::VideoSource::Open(
-                frames.cast<std::vector<std::string>>(), vo);
+            owned =
+                io::VideoSource::Open(CastArg<std::vector<std::string>>(
+                                          frames, "frames (a list of paths)"),
+                                      vo);
           } else {
             owned =
                 io::VideoSource::Open(py::str(frames).cast<std::string>(), vo);

@@ -92,8 +92,10 @@ void BindIo(py::module_& m) {
                return io::VideoSource::Open(py::str(spec).cast<std::string>(),
                                             o);
              }
-             return io::VideoSource::Open(spec.cast<std::vector<std::string>>(),
-                                          o);
+             return io::VideoSource::Open(
+                 CastArg<std::vector<std::string>>(
+                     spec, "source (a path or a list of paths)"),
+                 o);
            }),
            py::arg("source"),
            py::arg("width") = 0,

@@ -58,6 +58,13 @@ def test_wrong_types_name_the_argument(tmp_path):
     assert not (tmp_path / "f.h5").exists()
 
 
+def test_video_source_of_a_wrong_type_names_the_argument(tmp_path):
+    with pytest.raises(TypeError, match=r"source \(a path or a list of paths\) has the wrong type: got 5 \(int\)"):
+        artis.VideoSource(5)
+    with pytest.raises(TypeError, match=r"source \(a path or a list of paths\)"):
+        artis.VideoSource([str(tmp_path), 3])
+
+
 def test_feature_files_are_extendible_and_read_by_h5py(tmp_path):
     x = np.arange(600 * 7, dtype=np.float32).reshape(600, 7)
     artis.save_features(str(tmp_path / "f.h5"), x, {"method": "seqslam"})
