@@ -6,8 +6,11 @@
 // Evaluates matchers on a dataset (one folder per task) as the paper does:
 // features once per run (cached HDF5), every pair of runs of a task matched,
 // class-coverage and frame-based metrics per pair (DIR/pairs.csv), the
-// Table II analogue (DIR/summary.csv, DIR/summary.md), P/R curves and
-// Fig. 3-style match plots. A rerun reuses cached features and finished pairs.
+// Table II analogue (DIR/summary.csv, DIR/summary.md), step accuracy,
+// next-step announcements, per-class scores (DIR/classes.csv), P/R curves and
+// Fig. 3-style match plots, always beside the two trivial baselines (linear
+// time warp, random alignment). A rerun reuses cached features and finished
+// pairs.
 // See eval_runner.h for the files and rules.
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -76,6 +79,18 @@ int RunEval(int argc, char** argv) {
     app.add_option("--frame-tolerance",
                    o.frames.frame_tolerance,
                    "Frames within which an aligned match counts as close")
+        ->capture_default_str()
+        ->group("Evaluation");
+    app.add_option("--random-seeds",
+                   o.random_baseline.seeds,
+                   "Seeds the random-alignment baseline is averaged over "
+                   "(counts summed; seeds 1..N)")
+        ->capture_default_str()
+        ->group("Evaluation");
+    app.add_option("--high-confidence",
+                   o.calibration.high_confidence,
+                   "On-line calibration: the share of frames reported with "
+                   "at least this confidence, and how many of them are right")
         ->capture_default_str()
         ->group("Evaluation");
     app.add_option(
@@ -179,13 +194,18 @@ int RunEval(int argc, char** argv) {
         report.pairs_reused,
         o.out_dir.c_str());
     for (const auto& s : report.summaries) {
-      std::printf("  %-16s %-8s P %.3f  R %.3f  F1 %.3f  (%d pairs)\n",
-                  s.task.c_str(),
-                  s.method.c_str(),
-                  s.coverage.at_fixed.precision,
-                  s.coverage.at_fixed.recall,
-                  s.coverage.at_fixed.f1,
-                  s.coverage.pairs);
+      std::printf(
+          "  %-16s %-8s P %.3f  R %.3f  F1 %.3f  (%d pairs)  frame F1 %.3f  "
+          "step accuracy %.3f  next announced %.3f\n",
+          s.task.c_str(),
+          s.method.c_str(),
+          s.coverage.at_fixed.precision,
+          s.coverage.at_fixed.recall,
+          s.coverage.at_fixed.f1,
+          s.coverage.pairs,
+          s.frame_f1,
+          s.steps.accuracy,
+          s.next_announced_rate);
     }
     return 0;
   });

@@ -18,6 +18,7 @@
 #include "artis/features/feature_cache.h"
 #include "artis/io/task_dataset.h"
 #include "artis/matching/matcher_options_json.h"
+#include "artis/online/action_tracker.h"
 #include "artis/online/anticipation.h"
 #include "artis/online/online_recognizer.h"
 #include "artis/util/atomic_file.h"
@@ -32,7 +33,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 // Bump when the per-pair JSON or the way results are computed changes.
-constexpr int kPairFormat = 1;
+constexpr int kPairFormat = 2;
 
 uint64_t Fnv1a(const std::string& text, uint64_t h = 1469598103934665603ull) {
   for (unsigned char c : text) {
@@ -117,9 +118,113 @@ struct PairRecord {
   int obs_frames = 0;
   double seconds = 0.0;
   Matches matches;
-  /// On-line anticipation metrics (--online); null when not run.
+  /// On-line anticipation metrics (--online); null when not run. Holds
+  /// "calibration" (CalibrationToJson) too.
   json online;
+  /// The random baseline's seed (baselines are not stored).
+  bool has_seed = false;
+  uint64_t seed = 0;
+  /// Step accuracy and per-class scores of the matches.
+  eval::StepAccuracyResult steps;
+  /// The matches through the action tracker (counts only).
+  online::AnticipationReport tracked;
 };
+
+json StepsToJson(const eval::StepAccuracyResult& r) {
+  json classes = json::array();
+  for (const auto& c : r.classes) {
+    classes.push_back({c.cls,
+                       c.action,
+                       c.in_reference,
+                       c.in_observation,
+                       c.support,
+                       c.predicted,
+                       c.correct,
+                       c.has_coverage,
+                       c.has_coverage ? c.coverage : 0.0,
+                       c.coverage_hit});
+  }
+  return {{"labelled", r.labelled_frames},
+          {"matched", r.matched_frames},
+          {"unmatched", r.unmatched_frames},
+          {"correct", r.correct_frames},
+          {"classes", classes}};
+}
+
+eval::StepAccuracyResult StepsFromJson(const json& j) {
+  eval::StepAccuracyResult r;
+  r.labelled_frames = j.at("labelled").get<int>();
+  r.matched_frames = j.at("matched").get<int>();
+  r.unmatched_frames = j.at("unmatched").get<int>();
+  r.correct_frames = j.at("correct").get<int>();
+  r.accuracy = r.labelled_frames > 0
+                   ? static_cast<double>(r.correct_frames) / r.labelled_frames
+                   : 0.0;
+  for (const auto& c : j.at("classes")) {
+    eval::ClassStepScore s;
+    s.cls = c.at(0).get<int>();
+    s.action = c.at(1).get<std::string>();
+    s.in_reference = c.at(2).get<bool>();
+    s.in_observation = c.at(3).get<bool>();
+    s.support = c.at(4).get<int>();
+    s.predicted = c.at(5).get<int>();
+    s.correct = c.at(6).get<int>();
+    s.has_coverage = c.at(7).get<bool>();
+    if (s.has_coverage) s.coverage = c.at(8).get<double>();
+    s.coverage_hit = c.at(9).get<bool>();
+    s.UpdateRatios();
+    r.classes.push_back(s);
+  }
+  return r;
+}
+
+json TrackedToJson(const online::AnticipationReport& r) {
+  return {{"labelled", r.labelled_frames},
+          {"correct", r.correct_frames},
+          {"transitions", r.num_transitions},
+          {"anticipated", r.num_anticipated}};
+}
+
+online::AnticipationReport TrackedFromJson(const json& j) {
+  online::AnticipationReport r;
+  r.labelled_frames = j.at("labelled").get<int>();
+  r.correct_frames = j.at("correct").get<int>();
+  r.num_transitions = j.at("transitions").get<int>();
+  r.num_anticipated = j.at("anticipated").get<int>();
+  return r;
+}
+
+json CalibrationToJson(const eval::CalibrationResult& r) {
+  json bins = json::array();
+  for (const auto& b : r.bins)
+    bins.push_back({b.lower, b.upper, b.frames, b.right, b.confidence_sum});
+  return {{"high_confidence", r.high_confidence},
+          {"frames", r.frames},
+          {"right", r.right},
+          {"high_frames", r.high_frames},
+          {"high_right", r.high_right},
+          {"bins", bins}};
+}
+
+eval::CalibrationResult CalibrationFromJson(const json& j) {
+  eval::CalibrationResult r;
+  r.high_confidence = j.at("high_confidence").get<double>();
+  r.frames = j.at("frames").get<int>();
+  r.right = j.at("right").get<int>();
+  r.high_frames = j.at("high_frames").get<int>();
+  r.high_right = j.at("high_right").get<int>();
+  for (const auto& b : j.at("bins")) {
+    eval::CalibrationBin bin;
+    bin.lower = b.at(0).get<double>();
+    bin.upper = b.at(1).get<double>();
+    bin.frames = b.at(2).get<int>();
+    bin.right = b.at(3).get<int>();
+    bin.confidence_sum = b.at(4).get<double>();
+    r.bins.push_back(bin);
+  }
+  r.UpdateRatios();
+  return r;
+}
 
 json RecordToJson(const PairRecord& r, const std::string& key) {
   json sweep = json::array();
@@ -144,6 +249,8 @@ json RecordToJson(const PairRecord& r, const std::string& key) {
           {"obs_frames", r.obs_frames},
           {"seconds", r.seconds},
           {"online", r.online},
+          {"steps", StepsToJson(r.steps)},
+          {"tracked", TrackedToJson(r.tracked)},
           {"matches", matches}};
 }
 
@@ -170,6 +277,8 @@ bool ReadRecord(const std::string& path,
     r->obs_frames = j.at("obs_frames").get<int>();
     r->seconds = j.at("seconds").get<double>();
     r->online = j.value("online", json());
+    r->steps = StepsFromJson(j.at("steps"));
+    r->tracked = TrackedFromJson(j.at("tracked"));
     r->matches.clear();
     for (const auto& m : j.at("matches")) {
       Match match;
@@ -181,6 +290,37 @@ bool ReadRecord(const std::string& path,
   } catch (const std::exception&) {
     return false;  // Damaged or foreign file: recompute.
   }
+}
+
+// Scores one pair's matches by every metric: the one code path of methods
+// and baselines alike. rec->ref_frames and rec->obs_frames must be set.
+void ScoreMatches(const Matches& matches,
+                  const io::RunLabels& ref_labels,
+                  const io::RunLabels& obs_labels,
+                  const std::vector<std::string>& actions,
+                  const std::vector<int>& truth,
+                  const DatasetEvaluationOptions& options,
+                  PairRecord* rec) {
+  const eval::ClassCoverageResult coverage = eval::EvaluateClassCoverage(
+      matches, ref_labels, obs_labels, options.coverage);
+  rec->coverage.sweep = coverage.sweep;
+  rec->coverage.at_fixed = coverage.at_fixed;
+  rec->coverage.best = coverage.best;
+  rec->frames = eval::EvaluateFrames(
+      matches, ref_labels, obs_labels, truth, options.frames);
+  rec->steps = eval::EvaluateStepAccuracy(matches, ref_labels, obs_labels);
+  eval::AddClassCoverage(
+      coverage, options.coverage.fixed_threshold, &rec->steps);
+  // The on-line recognizer's action tracker on the same matches (default
+  // action options, every match announced).
+  const std::vector<online::Estimate> estimates = online::TrackMatches(
+      matches, rec->obs_frames, ref_labels, actions, rec->ref_frames);
+  std::vector<std::string> current(estimates.size()), next(estimates.size());
+  for (size_t f = 0; f < estimates.size(); ++f) {
+    current[f] = estimates[f].action;
+    next[f] = estimates[f].next_action;
+  }
+  rec->tracked = online::EvaluateAnticipation(obs_labels, current, next);
 }
 
 std::string Fmt(double v, int digits = 3) {
@@ -286,6 +426,56 @@ MethodSummary Summarize(const std::string& task,
     seconds += r->seconds;
   }
   s.coverage = eval::SummarizeClassCoverage(results);
+  // The random baseline has one record per seed and pair: count pairs.
+  {
+    std::vector<std::pair<std::string, std::string>> distinct;
+    for (const PairRecord* r : records)
+      distinct.emplace_back(r->reference, r->observation);
+    std::sort(distinct.begin(), distinct.end());
+    s.coverage.pairs = static_cast<int>(
+        std::unique(distinct.begin(), distinct.end()) - distinct.begin());
+  }
+  // Steps, the action tracker, the on-line run, per class.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<eval::StepAccuracyResult> steps;
+  int64_t tracked_labelled = 0, tracked_correct = 0;
+  int64_t online_labelled = 0, online_correct = 0, online_transitions = 0,
+          online_anticipated = 0;
+  for (const PairRecord* r : records) {
+    steps.push_back(r->steps);
+    s.steps.labelled_frames += r->steps.labelled_frames;
+    s.steps.matched_frames += r->steps.matched_frames;
+    s.steps.unmatched_frames += r->steps.unmatched_frames;
+    s.steps.correct_frames += r->steps.correct_frames;
+    tracked_labelled += r->tracked.labelled_frames;
+    tracked_correct += r->tracked.correct_frames;
+    s.transitions += r->tracked.num_transitions;
+    s.anticipated += r->tracked.num_anticipated;
+    if (r->online.is_object()) {
+      s.has_online = true;
+      online_labelled += r->online.value("labelled_frames", 0);
+      online_correct += r->online.value("correct_frames", 0);
+      online_transitions += r->online.value("num_transitions", 0);
+      online_anticipated += r->online.value("num_anticipated", 0);
+      if (r->online.contains("calibration"))
+        s.online_calibration.Add(
+            CalibrationFromJson(r->online.at("calibration")));
+    }
+  }
+  s.steps.accuracy =
+      s.steps.labelled_frames > 0
+          ? double(s.steps.correct_frames) / s.steps.labelled_frames
+          : nan;
+  s.tracked_accuracy =
+      tracked_labelled > 0 ? double(tracked_correct) / tracked_labelled : nan;
+  s.next_announced_rate =
+      s.transitions > 0 ? double(s.anticipated) / s.transitions : nan;
+  s.online_current_accuracy =
+      online_labelled > 0 ? double(online_correct) / online_labelled : nan;
+  s.online_next_announced_rate =
+      online_transitions > 0 ? double(online_anticipated) / online_transitions
+                             : nan;
+  s.classes = eval::PoolClassScores(steps);
   s.frame_precision = evaluated > 0 ? double(correct) / evaluated : 0.0;
   s.frame_recall = recall_frames > 0 ? double(recalled) / recall_frames : 0.0;
   const double pr = s.frame_precision + s.frame_recall;
@@ -322,7 +512,12 @@ std::string SummaryMarkdown(const std::vector<MethodSummary>& summaries,
   };
   md << "# artis_eval summary\n\n"
      << "Pairs: " << PairModeToString(options.pairs)
-     << "; class-coverage counts pooled over pairs (micro-average).\n\n";
+     << "; class-coverage counts pooled over pairs (micro-average). Beside "
+        "the methods, the two trivial baselines: linear (the diagonal, "
+        "linear time warp) and random (uniform random reference frame per "
+        "observation frame; counts summed over "
+     << options.random_baseline.seeds << " seeds from "
+     << options.random_baseline.first_seed << ").\n\n";
   md << "## Class coverage at the fixed threshold "
      << Fmt(options.coverage.fixed_threshold, 2) << " (Table II analogue)\n\n";
   header("task (pairs)");
@@ -375,6 +570,116 @@ std::string SummaryMarkdown(const std::vector<MethodSummary>& summaries,
          << " | " << Fmt(s->mean_seconds, 3) << " |\n";
     }
   }
+  bool any_online = false;
+  for (const auto& s : summaries) any_online = any_online || s.has_online;
+  md << "\n## Steps (pooled over pairs)\n\n"
+        "Step accuracy: labelled observation frames whose matched reference "
+        "frame carries their action (unmatched = wrong). Tracked: the "
+        "matches through the on-line recognizer's action tracker "
+        "(hysteresis); next announced: observation transitions a -> b whose "
+        "next action on the frame before b starts was b.";
+  if (any_online) {
+    md << " On-line: the same pair run causally through the on-line "
+          "recognizer (--online); conf >= "
+       << Fmt(options.calibration.high_confidence, 2)
+       << ": share of labelled frames reported with that confidence and the "
+          "fraction of them whose current action is right; ECE: expected "
+          "calibration error.";
+  }
+  md << "\n\n| task | method | step accuracy | tracked accuracy | next "
+        "announced (transitions) |";
+  if (any_online) {
+    md << " on-line current accuracy | on-line next announced | conf >= "
+       << Fmt(options.calibration.high_confidence, 2)
+       << " share | right among them | ECE |";
+  }
+  md << "\n|---|---|---:|---:|---:|"
+     << (any_online ? "---:|---:|---:|---:|---:|" : "") << "\n";
+  for (const auto& t : tasks) {
+    for (const auto& m : methods) {
+      const auto* s = find(t, m);
+      if (!s) continue;
+      md << "| " << t << " | " << m << " | " << Fmt(s->steps.accuracy) << " | "
+         << Fmt(s->tracked_accuracy) << " | " << Fmt(s->next_announced_rate)
+         << " (" << s->transitions << ") |";
+      if (any_online) {
+        if (s->has_online) {
+          const auto& c = s->online_calibration;
+          md << " " << Fmt(s->online_current_accuracy) << " | "
+             << Fmt(s->online_next_announced_rate) << " | " << Fmt(c.high_share)
+             << " | " << (c.high_frames > 0 ? Fmt(c.high_accuracy) : "n/a")
+             << " | " << Fmt(c.expected_calibration_error) << " |";
+        } else {
+          md << " – | – | – | – | – |";
+        }
+      }
+      md << "\n";
+    }
+  }
+  md << "\n## Per class (pooled over pairs): frame accuracy / F1 / "
+        "within-class areas hit at the fixed threshold\n";
+  for (const auto& t : tasks) {
+    std::vector<std::string> actions;
+    for (const auto& m : methods) {
+      if (const auto* s = find(t, m)) {
+        for (const auto& c : s->classes)
+          if (std::find(actions.begin(), actions.end(), c.action) ==
+              actions.end())
+            actions.push_back(c.action);
+      }
+    }
+    md << "\n### " << t << "\n\n| action |";
+    for (const auto& m : methods) md << " " << m << " |";
+    md << "\n|---|";
+    for (size_t i = 0; i < methods.size(); ++i) md << "---:|";
+    md << "\n";
+    for (const auto& a : actions) {
+      md << "| " << a << " |";
+      for (const auto& m : methods) {
+        const auto* s = find(t, m);
+        const eval::PooledClassScore* c = nullptr;
+        if (s) {
+          for (const auto& x : s->classes)
+            if (x.action == a) c = &x;
+        }
+        if (!c) {
+          md << " |";
+          continue;
+        }
+        md << " " << Fmt(c->accuracy, 2) << " / " << Fmt(c->f1, 2) << " / "
+           << c->coverage_hits << " of " << c->coverage_areas << " |";
+      }
+      md << "\n";
+    }
+  }
+  if (any_online) {
+    md << "\n## Reliability of the on-line confidence (pooled; frames, "
+          "fraction whose current action is right)\n\n| task | method |";
+    const size_t bins = static_cast<size_t>(options.calibration.bins);
+    for (size_t k = 0; k < bins; ++k) {
+      md << " [" << Fmt(double(k) / bins, 1) << ", "
+         << Fmt(double(k + 1) / bins, 1) << ") |";
+    }
+    md << "\n|---|---|";
+    for (size_t k = 0; k < bins; ++k) md << "---:|";
+    md << "\n";
+    for (const auto& t : tasks) {
+      for (const auto& m : methods) {
+        const auto* s = find(t, m);
+        if (!s || !s->has_online || s->online_calibration.bins.size() != bins)
+          continue;
+        md << "| " << t << " | " << m << " |";
+        for (const auto& b : s->online_calibration.bins) {
+          if (b.frames == 0) {
+            md << " – |";
+          } else {
+            md << " " << b.frames << ": " << Fmt(b.accuracy, 2) << " |";
+          }
+        }
+        md << "\n";
+      }
+    }
+  }
   return md.str();
 }
 
@@ -404,6 +709,12 @@ bool DatasetEvaluationOptions::Check(std::string* why) const {
   }
   ARTIS_CHECK_OPTION_GE(figures, -1);
   std::string sub;
+  if (!random_baseline.Check(&sub)) {
+    ARTIS_CHECK_OPTION(false, sub, "(random baseline options)");
+  }
+  if (!calibration.Check(&sub)) {
+    ARTIS_CHECK_OPTION(false, sub, "(calibration options)");
+  }
   if (!matcher.Check(&sub)) {
     ARTIS_CHECK_OPTION(false, sub, "(matcher options)");
   }
@@ -545,6 +856,7 @@ DatasetEvaluationReport EvaluateDataset(
           return !a.empty();
         });
     std::vector<vis::PrCurve> curves;
+    std::vector<const PairRecord*> first_method_records;
     for (size_t mi = 0; mi < options.methods.size(); ++mi) {
       const std::string& method = options.methods[mi];
       const features::ExtractorOptions& ext = extractors.at(method);
@@ -611,12 +923,6 @@ DatasetEvaluationReport EvaluateDataset(
           rec->matched_frames = result.NumMatched();
           rec->ref_frames = static_cast<int>(ref.rows());
           rec->obs_frames = static_cast<int>(obs.rows());
-          const eval::ClassCoverageResult coverage =
-              eval::EvaluateClassCoverage(
-                  result.matches, labels[i], labels[j], options.coverage);
-          rec->coverage.sweep = coverage.sweep;
-          rec->coverage.at_fixed = coverage.at_fixed;
-          rec->coverage.best = coverage.best;
           const std::vector<int> truth = has_alignment
                                              ? ComposeAlignment(align[i],
                                                                 i == 0,
@@ -625,8 +931,13 @@ DatasetEvaluationReport EvaluateDataset(
                                                                 rec->ref_frames,
                                                                 rec->obs_frames)
                                              : std::vector<int>();
-          rec->frames = eval::EvaluateFrames(
-              result.matches, labels[i], labels[j], truth, options.frames);
+          ScoreMatches(result.matches,
+                       labels[i],
+                       labels[j],
+                       task.actions,
+                       truth,
+                       options,
+                       rec.get());
           if (options.online) {
             // The same pair frame by frame, causally, as a robot would see it.
             online::OnlineRecognizer recognizer(
@@ -635,10 +946,20 @@ DatasetEvaluationReport EvaluateDataset(
                 task.actions,
                 online::OnlineOptionsFromMatcher(matcher));
             online::AnticipationEvaluator anticipation(labels[j]);
+            std::vector<double> confidence;
+            std::vector<std::string> current;
             for (Eigen::Index f = 0; f < obs.rows(); ++f) {
-              anticipation.Add(recognizer.Push(obs.row(f)));
+              const online::Estimate e = recognizer.Push(obs.row(f));
+              anticipation.Add(e);
+              confidence.push_back(e.confidence);
+              current.push_back(e.action);
             }
             rec->online = json::parse(anticipation.Finish().ToJson());
+            rec->online["calibration"] =
+                CalibrationToJson(eval::EvaluateCalibration(
+                    confidence,
+                    eval::ActionCorrectness(current, labels[j]),
+                    options.calibration));
           }
           if (want_figure) {
             // In frame coordinates (TPDF: pooled windows mapped to frames).
@@ -662,6 +983,58 @@ DatasetEvaluationReport EvaluateDataset(
       curves.push_back(vis::PrCurveFromSweep(
           method, summary.coverage.sweep, summary.coverage.at_fixed));
       report.summaries.push_back(std::move(summary));
+      if (mi == 0) first_method_records = method_records;
+    }
+    // The trivial baselines on the same pairs (run lengths from the first
+    // method's features), scored by the same code as the methods.
+    for (const char* baseline :
+         {eval::kLinearBaselineName, eval::kRandomBaselineName}) {
+      const bool random = std::string(baseline) == eval::kRandomBaselineName;
+      const std::vector<uint64_t> seeds =
+          random ? options.random_baseline.Seeds() : std::vector<uint64_t>{0};
+      std::vector<const PairRecord*> baseline_records;
+      for (size_t p = 0; p < pairs.size(); ++p) {
+        const auto [i, j] = pairs[p];
+        const PairRecord& like = *first_method_records[p];
+        for (const uint64_t seed : seeds) {
+          auto rec = std::make_unique<PairRecord>();
+          rec->task = task.name;
+          rec->method = baseline;
+          rec->reference = like.reference;
+          rec->observation = like.observation;
+          rec->ref_frames = like.ref_frames;
+          rec->obs_frames = like.obs_frames;
+          rec->has_seed = random;
+          rec->seed = seed;
+          rec->matches = random ? eval::RandomMatches(
+                                      rec->ref_frames, rec->obs_frames, seed)
+                                : eval::LinearTimeWarpMatches(rec->ref_frames,
+                                                              rec->obs_frames);
+          rec->matched_frames = rec->obs_frames;
+          const std::vector<int> truth = has_alignment
+                                             ? ComposeAlignment(align[i],
+                                                                i == 0,
+                                                                align[j],
+                                                                j == 0,
+                                                                rec->ref_frames,
+                                                                rec->obs_frames)
+                                             : std::vector<int>();
+          ScoreMatches(rec->matches,
+                       labels[i],
+                       labels[j],
+                       task.actions,
+                       truth,
+                       options,
+                       rec.get());
+          baseline_records.push_back(rec.get());
+          records.push_back(std::move(rec));
+        }
+      }
+      MethodSummary summary = Summarize(task.name, baseline, baseline_records);
+      summary.baseline = true;
+      curves.push_back(vis::PrCurveFromSweep(
+          baseline, summary.coverage.sweep, summary.coverage.at_fixed));
+      report.summaries.push_back(std::move(summary));
     }
     vis::PrPlotOptions pr;
     pr.title = task.name + ": class coverage P/R (" +
@@ -678,7 +1051,9 @@ DatasetEvaluationReport EvaluateDataset(
          "best_threshold,best_precision,best_recall,best_f1,frame_precision,"
          "frame_recall,frame_f1,mean_abs_frame_error,matched_frames,"
          "ref_frames,obs_frames,seconds,online_current_accuracy,"
-         "online_anticipation_rate,online_mean_frames_early\n";
+         "online_anticipation_rate,online_mean_frames_early,seed,"
+         "step_accuracy,tracked_accuracy,next_announced_rate,transitions,"
+         "online_high_conf_share,online_high_conf_accuracy\n";
   for (const auto& r : records) {
     const auto& f = r->coverage.at_fixed;
     const auto& b = r->coverage.best;
@@ -696,23 +1071,80 @@ DatasetEvaluationReport EvaluateDataset(
         << r->obs_frames << "," << Fmt(r->seconds, 4) << ","
         << OnlineField(r->online, "current_accuracy") << ","
         << OnlineField(r->online, "anticipation_rate") << ","
-        << OnlineField(r->online, "mean_frames_early") << "\n";
+        << OnlineField(r->online, "mean_frames_early") << ","
+        << (r->has_seed ? std::to_string(r->seed) : "") << ","
+        << Fmt(r->steps.accuracy, 4) << ","
+        << Fmt(r->tracked.labelled_frames > 0
+                   ? double(r->tracked.correct_frames) /
+                         r->tracked.labelled_frames
+                   : std::numeric_limits<double>::quiet_NaN(),
+               4)
+        << ","
+        << Fmt(r->tracked.num_transitions > 0
+                   ? double(r->tracked.num_anticipated) /
+                         r->tracked.num_transitions
+                   : std::numeric_limits<double>::quiet_NaN(),
+               4)
+        << "," << r->tracked.num_transitions << ",";
+    if (r->online.is_object() && r->online.contains("calibration")) {
+      const eval::CalibrationResult c =
+          CalibrationFromJson(r->online.at("calibration"));
+      csv << Fmt(c.high_share, 4) << "," << Fmt(c.high_accuracy, 4);
+    } else {
+      csv << ",";
+    }
+    csv << "\n";
   }
   WriteStringAtomically(fs::path(options.out_dir) / "pairs.csv", csv.str());
 
   // summary.csv and summary.md
   std::ostringstream sum;
-  sum << "task,method,precision,recall,f1,pairs\n";
+  sum << "task,method,precision,recall,f1,pairs,baseline,frame_precision,"
+         "frame_recall,frame_f1,step_accuracy,tracked_accuracy,"
+         "next_announced_rate,transitions,online_current_accuracy,"
+         "online_next_announced_rate,online_high_conf_share,"
+         "online_high_conf_accuracy,online_ece\n";
   for (const auto& s : report.summaries) {
     sum << CsvField(s.task) << "," << CsvField(s.method) << ","
         << Fmt(s.coverage.at_fixed.precision, 4) << ","
         << Fmt(s.coverage.at_fixed.recall, 4) << ","
-        << Fmt(s.coverage.at_fixed.f1, 4) << "," << s.coverage.pairs << "\n";
+        << Fmt(s.coverage.at_fixed.f1, 4) << "," << s.coverage.pairs << ","
+        << (s.baseline ? 1 : 0) << "," << Fmt(s.frame_precision, 4) << ","
+        << Fmt(s.frame_recall, 4) << "," << Fmt(s.frame_f1, 4) << ","
+        << Fmt(s.steps.accuracy, 4) << "," << Fmt(s.tracked_accuracy, 4) << ","
+        << Fmt(s.next_announced_rate, 4) << "," << s.transitions << ",";
+    if (s.has_online) {
+      const auto& c = s.online_calibration;
+      sum << Fmt(s.online_current_accuracy, 4) << ","
+          << Fmt(s.online_next_announced_rate, 4) << "," << Fmt(c.high_share, 4)
+          << "," << Fmt(c.high_accuracy, 4) << ","
+          << Fmt(c.expected_calibration_error, 4);
+    } else {
+      sum << ",,,,";
+    }
+    sum << "\n";
   }
   WriteStringAtomically(fs::path(options.out_dir) / "summary.csv", sum.str());
-  WriteStringAtomically(
-      fs::path(options.out_dir) / "summary.md",
-      SummaryMarkdown(report.summaries, options.methods, options));
+  // classes.csv
+  std::ostringstream cls;
+  cls << "task,method,action,pairs,support,predicted,correct,accuracy,"
+         "precision,f1,coverage_areas,coverage_hits,mean_coverage\n";
+  for (const auto& s : report.summaries) {
+    for (const auto& c : s.classes) {
+      cls << CsvField(s.task) << "," << CsvField(s.method) << ","
+          << CsvField(c.action) << "," << c.pairs << "," << c.support << ","
+          << c.predicted << "," << c.correct << "," << Fmt(c.accuracy, 4) << ","
+          << Fmt(c.precision, 4) << "," << Fmt(c.f1, 4) << ","
+          << c.coverage_areas << "," << c.coverage_hits << ","
+          << Fmt(c.mean_coverage, 4) << "\n";
+    }
+  }
+  WriteStringAtomically(fs::path(options.out_dir) / "classes.csv", cls.str());
+  std::vector<std::string> columns = options.methods;
+  columns.push_back(eval::kLinearBaselineName);
+  columns.push_back(eval::kRandomBaselineName);
+  WriteStringAtomically(fs::path(options.out_dir) / "summary.md",
+                        SummaryMarkdown(report.summaries, columns, options));
   return report;
 }
 

@@ -6,11 +6,25 @@
 // evaluate each pair by class coverage and frame by frame (eval/), and write
 //
 //   OUT/pairs.csv                      one row per (task, method, ref, obs)
+//                                      (the random baseline: one per seed)
 //   OUT/summary.csv                    task,method,precision,recall,f1,pairs
 //                                      (pooled TP/FP/FN at the fixed
-//                                      threshold, SummarizeClassCoverage)
+//                                      threshold, SummarizeClassCoverage),
+//                                      then the frame, step, next-step and
+//                                      on-line columns (see docs/EVALUATION.md)
+//   OUT/classes.csv                    per task, method and action: the
+//                                      per-class scores (step_accuracy.h)
 //   OUT/summary.md                     the same as Markdown tables (fixed and
-//                                      best threshold, frame-based metrics)
+//                                      best threshold, frame-based metrics,
+//                                      steps, per class, calibration)
+//
+// Every task's tables hold the two trivial baselines of eval/baselines.h
+// beside the methods, as methods "linear" (the diagonal) and "random" (counts
+// summed over RandomBaselineOptions::seeds seeds), scored by the same code
+// as the methods' matches (ScoreMatches in eval_runner.cc). Off-line matches
+// (methods and baselines) also go through the on-line recognizer's action
+// tracker (online::TrackMatches) for the current action after hysteresis and
+// the next-step announcements.
 //   OUT/<task>/pr_curves.png           P/R curves of all methods
 //   OUT/<task>/<method>/<ref>__<obs>.json  per-pair result (idempotence)
 //   OUT/<task>/<method>/<ref>__<obs>.png   Fig. 3 / Fig. 4 style match plot
@@ -29,8 +43,11 @@
 #include <string>
 #include <vector>
 
+#include "artis/eval/baselines.h"
+#include "artis/eval/calibration.h"
 #include "artis/eval/class_coverage.h"
 #include "artis/eval/frame_evaluation.h"
+#include "artis/eval/step_accuracy.h"
 #include "artis/features/extractor.h"
 #include "artis/io/video_source.h"
 #include "artis/matching/matcher.h"
@@ -75,6 +92,10 @@ struct DatasetEvaluationOptions {
   eval::ClassCoverageOptions coverage;
   /// Frame-based evaluation.
   eval::FrameEvaluationOptions frames;
+  /// The random baseline's seeds (5 seeds from 1).
+  eval::RandomBaselineOptions random_baseline;
+  /// Calibration of the on-line confidence (>= 0.9, 10 bins).
+  eval::CalibrationOptions calibration;
   /// Progress (pairs done, time left) and extraction progress on stderr.
   bool progress = true;
   /// Also run every pair through the on-line recognizer (causal, frame by
@@ -99,6 +120,25 @@ struct MethodSummary {
   bool has_alignment = false;
   /// Mean matcher time per pair (seconds).
   double mean_seconds = 0.0;
+  /// A trivial baseline (eval/baselines.h), not a matcher.
+  bool baseline = false;
+  /// Per-frame step accuracy of the matches (pooled counts; step_accuracy.h).
+  eval::StepAccuracyResult steps;
+  /// The matches through the action tracker (online::TrackMatches): current
+  /// action accuracy after hysteresis, and next step announced on the frame
+  /// before each observation transition (pooled counts; NaN without any).
+  double tracked_accuracy = 0.0;
+  int transitions = 0;
+  int anticipated = 0;
+  double next_announced_rate = 0.0;
+  /// --online: the on-line recognizer's current-step accuracy, next-step
+  /// rate and confidence calibration (pooled); has_online false otherwise.
+  bool has_online = false;
+  double online_current_accuracy = 0.0;
+  double online_next_announced_rate = 0.0;
+  eval::CalibrationResult online_calibration;
+  /// Per-class scores pooled over the pairs.
+  std::vector<eval::PooledClassScore> classes;
 };
 
 struct DatasetEvaluationReport {

@@ -9,3 +9,4 @@ from ._artis import __version__  # noqa: F401
 from .plots import plot_matches, plot_pr_curve, plot_similarity  # noqa: F401
 from .online import recognize_online  # noqa: F401,E402
 from .matching import match  # noqa: F401,E402
+from .evaluation import evaluate_alignment, evaluate_with_baselines  # noqa: F401,E402

@@ -1,10 +1,17 @@
 // Python bindings of the eval module: class-coverage and frame-based
-// evaluation on numpy arrays. Conversion only; the rules live in
-// include/artis/eval/*.h.
+// evaluation, step accuracy and per-class scores, calibration, the trivial
+// baselines, and the on-line action tracker on off-line matches
+// (online/action_tracker.h), on numpy arrays. Conversion only; the rules live
+// in include/artis/eval/*.h.
+#include <algorithm>
 #include <sstream>
 
+#include "artis/eval/baselines.h"
+#include "artis/eval/calibration.h"
 #include "artis/eval/class_coverage.h"
 #include "artis/eval/frame_evaluation.h"
+#include "artis/eval/step_accuracy.h"
+#include "artis/online/action_tracker.h"
 #include "bindings.h"
 
 namespace artis::python {
@@ -521,6 +528,233 @@ void BindEval(py::module_& m) {
                    "error.\n") +
        kLabelsDoc + "\nReturns a FrameEvaluationResult.")
           .c_str());
+
+  // ---- baselines ----
+  m.def(
+      "linear_time_warp_matches",
+      [](int ref_frames, int obs_frames) {
+        return MatchesToNumpy(
+            eval::LinearTimeWarpMatches(ref_frames, obs_frames));
+      },
+      py::arg("ref_frames"),
+      py::arg("obs_frames"),
+      "The linear-time-warp baseline (the diagonal): observation frame j -> "
+      "reference frame round(j (m - 1) / (n - 1)). Returns an (n, 4) match "
+      "array [obs_frame, ref_frame, score, ratio] (score, ratio NaN).");
+  m.def(
+      "random_matches",
+      [](int ref_frames, int obs_frames, uint64_t seed) {
+        return MatchesToNumpy(
+            eval::RandomMatches(ref_frames, obs_frames, seed));
+      },
+      py::arg("ref_frames"),
+      py::arg("obs_frames"),
+      py::arg("seed") = 1,
+      "The random-alignment baseline: every observation frame -> a uniform "
+      "random reference frame (std::mt19937_64(seed), x mod m). Report it "
+      "as the mean over a few seeds (artis_eval: seeds 1..5). Returns an "
+      "(n, 4) match array.");
+  m.attr("LINEAR_BASELINE") = eval::kLinearBaselineName;
+  m.attr("RANDOM_BASELINE") = eval::kRandomBaselineName;
+
+  // ---- step accuracy and per-class scores ----
+  py::class_<eval::ClassStepScore>(
+      m, "ClassStepScore", "Per-class frame scores of one pair.")
+      .def_readonly("cls", &eval::ClassStepScore::cls)
+      .def_readonly("action", &eval::ClassStepScore::action)
+      .def_readonly("in_reference", &eval::ClassStepScore::in_reference)
+      .def_readonly("in_observation", &eval::ClassStepScore::in_observation)
+      .def_readonly("support",
+                    &eval::ClassStepScore::support,
+                    "Labelled observation frames of the class.")
+      .def_readonly("predicted",
+                    &eval::ClassStepScore::predicted,
+                    "Labelled observation frames predicted the class.")
+      .def_readonly("correct", &eval::ClassStepScore::correct)
+      .def_readonly("accuracy",
+                    &eval::ClassStepScore::accuracy,
+                    "correct / support (NaN without support).")
+      .def_readonly("precision", &eval::ClassStepScore::precision)
+      .def_readonly("recall", &eval::ClassStepScore::recall)
+      .def_readonly("f1", &eval::ClassStepScore::f1)
+      .def_readonly("has_coverage", &eval::ClassStepScore::has_coverage)
+      .def_readonly("coverage",
+                    &eval::ClassStepScore::coverage,
+                    "Class coverage of the within-class area (NaN if none).")
+      .def_readonly("coverage_hit",
+                    &eval::ClassStepScore::coverage_hit,
+                    "coverage > the fixed threshold.")
+      .def("__repr__", [](const eval::ClassStepScore& c) {
+        std::ostringstream out;
+        out << "ClassStepScore(" << c.action << ", support=" << c.support
+            << ", accuracy=" << c.accuracy << ", f1=" << c.f1 << ")";
+        return out.str();
+      });
+  py::class_<eval::StepAccuracyResult>(
+      m, "StepAccuracyResult", "Result of evaluate_step_accuracy.")
+      .def_readonly("labelled_frames",
+                    &eval::StepAccuracyResult::labelled_frames)
+      .def_readonly("matched_frames", &eval::StepAccuracyResult::matched_frames)
+      .def_readonly("unmatched_frames",
+                    &eval::StepAccuracyResult::unmatched_frames)
+      .def_readonly("correct_frames", &eval::StepAccuracyResult::correct_frames)
+      .def_readonly("accuracy", &eval::StepAccuracyResult::accuracy)
+      .def_readonly("classes",
+                    &eval::StepAccuracyResult::classes,
+                    "ClassStepScore per class id.")
+      .def("report", &eval::StepAccuracyResult::Report)
+      .def("__repr__", [](const eval::StepAccuracyResult& r) {
+        std::ostringstream out;
+        out << "StepAccuracyResult(accuracy=" << r.accuracy << ", "
+            << r.correct_frames << " of " << r.labelled_frames << ")";
+        return out.str();
+      });
+  m.def(
+      "evaluate_step_accuracy",
+      [](const py::array& matches,
+         const py::object& ref_labels,
+         const py::object& obs_labels,
+         double fixed_threshold,
+         const std::string& area_mode) {
+        eval::ClassCoverageOptions options;
+        options.fixed_threshold = fixed_threshold;
+        options.area_mode = AreaModeFromString(area_mode);
+        const Matches mt = MatchesFromNumpy(matches, "matches");
+        const io::RunLabels ref = LabelsFromPython(ref_labels, "ref_labels");
+        const io::RunLabels obs = LabelsFromPython(obs_labels, "obs_labels");
+        py::gil_scoped_release release;
+        eval::StepAccuracyResult r = eval::EvaluateStepAccuracy(mt, ref, obs);
+        eval::AddClassCoverage(
+            eval::EvaluateClassCoverage(mt, ref, obs, options),
+            fixed_threshold,
+            &r);
+        return r;
+      },
+      py::arg("matches"),
+      py::arg("ref_labels"),
+      py::arg("obs_labels"),
+      py::arg("fixed_threshold") = 0.5,
+      py::arg("area_mode") = "class-union",
+      (std::string(
+           "Per-frame step accuracy (labelled observation frames whose "
+           "first matched reference frame carries their action; unmatched = "
+           "wrong) and per-class scores (frame accuracy, precision, F1, and "
+           "the class coverage of the within-class area with its hit at "
+           "fixed_threshold).\n") +
+       kLabelsDoc + "\nReturns a StepAccuracyResult.")
+          .c_str());
+
+  // ---- calibration ----
+  py::class_<eval::CalibrationResult>(
+      m, "CalibrationResult", "Result of evaluate_calibration.")
+      .def_readonly("high_confidence",
+                    &eval::CalibrationResult::high_confidence)
+      .def_readonly("frames", &eval::CalibrationResult::frames)
+      .def_readonly("right", &eval::CalibrationResult::right)
+      .def_readonly("high_frames", &eval::CalibrationResult::high_frames)
+      .def_readonly("high_right", &eval::CalibrationResult::high_right)
+      .def_readonly("high_share", &eval::CalibrationResult::high_share)
+      .def_readonly("high_accuracy",
+                    &eval::CalibrationResult::high_accuracy,
+                    "Fraction right among frames with confidence >= "
+                    "high_confidence (NaN if none).")
+      .def_readonly("expected_calibration_error",
+                    &eval::CalibrationResult::expected_calibration_error)
+      .def_property_readonly(
+          "bins",
+          [](const eval::CalibrationResult& r) {
+            py::list out;
+            for (const auto& b : r.bins) {
+              py::dict d;
+              d["lower"] = b.lower;
+              d["upper"] = b.upper;
+              d["frames"] = b.frames;
+              d["right"] = b.right;
+              d["mean_confidence"] = b.mean_confidence;
+              d["accuracy"] = b.accuracy;
+              out.append(d);
+            }
+            return out;
+          },
+          "The reliability table: one dict per bin.")
+      .def("report", &eval::CalibrationResult::Report)
+      .def("__repr__", [](const eval::CalibrationResult& r) {
+        std::ostringstream out;
+        out << "CalibrationResult(high_share=" << r.high_share
+            << ", high_accuracy=" << r.high_accuracy
+            << ", ece=" << r.expected_calibration_error << ")";
+        return out.str();
+      });
+  m.def(
+      "evaluate_calibration",
+      [](const std::vector<double>& confidence,
+         const std::vector<int>& right,
+         double high_confidence,
+         int bins) {
+        eval::CalibrationOptions o;
+        o.high_confidence = high_confidence;
+        o.bins = bins;
+        return eval::EvaluateCalibration(confidence, right, o);
+      },
+      py::arg("confidence"),
+      py::arg("right"),
+      py::arg("high_confidence") = 0.9,
+      py::arg("bins") = 10,
+      "Calibration of a per-frame confidence: right per frame is 1, 0 or -1 "
+      "(not counted). Returns a CalibrationResult (high_accuracy: fraction "
+      "right among frames with confidence >= high_confidence; bins: the "
+      "reliability table; expected_calibration_error).");
+  m.def(
+      "action_correctness",
+      [](const std::vector<std::string>& predicted, const py::object& labels) {
+        return eval::ActionCorrectness(predicted,
+                                       LabelsFromPython(labels, "labels"));
+      },
+      py::arg("predicted"),
+      py::arg("labels"),
+      "Per frame of predicted (action names, '' = none): 1 right, 0 wrong, "
+      "-1 unlabelled.");
+
+  // ---- the on-line action tracker on off-line matches ----
+  m.def(
+      "track_matches",
+      [](const py::array& matches,
+         int obs_frames,
+         const py::object& ref_labels,
+         const std::vector<std::string>& actions,
+         int ref_frames) {
+        const Matches mt = MatchesFromNumpy(matches, "matches");
+        const io::RunLabels ref = LabelsFromPython(ref_labels, "ref_labels");
+        if (ref_frames < 0) {
+          ref_frames = 1;
+          for (const auto& s : ref.segments)
+            ref_frames = std::max(ref_frames, s.end + 1);
+          for (const auto& x : mt)
+            ref_frames = std::max(ref_frames, x.ref_frame + 1);
+        }
+        std::vector<online::Estimate> e;
+        {
+          py::gil_scoped_release release;
+          e = online::TrackMatches(mt, obs_frames, ref, actions, ref_frames);
+        }
+        py::list current, next;
+        for (const auto& x : e) {
+          current.append(x.action);
+          next.append(x.next_action);
+        }
+        return py::make_tuple(current, next);
+      },
+      py::arg("matches"),
+      py::arg("obs_frames"),
+      py::arg("ref_labels"),
+      py::arg("actions") = std::vector<std::string>{},
+      py::arg("ref_frames") = -1,
+      "Turns off-line matches into per-frame current and next actions with "
+      "the on-line recognizer's action tracker (hysteresis, visited "
+      "segments, next-action rule; default options). ref_frames: reference "
+      "length (default: past the last label and match). Returns "
+      "(current_actions, next_actions), lists of names ('' = none), for "
+      "evaluate_anticipation.");
 }
 
 }  // namespace artis::python

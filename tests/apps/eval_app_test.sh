@@ -2,7 +2,9 @@
 # End-to-end test of artis_eval on a tiny synthetic dataset (2 runs of
 # lack_side at 160x90, methods fhdof and seqslam):
 #   outputs exist, summary.csv has the exact header and one row per method
-#   with 2 pairs (no self-pairs) and ratios in [0, 1]; a rerun reuses every
+#   and baseline (linear, random) with 2 pairs (no self-pairs) and ratios in
+#   [0, 1]; on two identical runs the linear baseline (the identity) scores
+#   exactly 1 and the random one far less; a rerun reuses every
 #   pair; a changed matcher option recomputes only that method's pairs, and
 #   the same option from a --config file (dotted key) is the same input;
 #   bad inputs exit non-zero with a clear message.
@@ -28,19 +30,50 @@ done
 ls "$out"/cache/*.h5 > /dev/null 2>&1 || fail "no cached features in $out/cache"
 
 header=$(head -1 "$out/summary.csv")
-[ "$header" = "task,method,precision,recall,f1,pairs" ] || fail "summary.csv header '$header'"
+expected="task,method,precision,recall,f1,pairs,baseline,frame_precision,frame_recall,frame_f1"
+expected+=",step_accuracy,tracked_accuracy,next_announced_rate,transitions,online_current_accuracy"
+expected+=",online_next_announced_rate,online_high_conf_share,online_high_conf_accuracy,online_ece"
+[ "$header" = "$expected" ] || fail "summary.csv header '$header'"
 rows=$(tail -n +2 "$out/summary.csv")
-[ "$(echo "$rows" | wc -l)" = 2 ] || fail "summary.csv rows: $rows"
+[ "$(echo "$rows" | wc -l)" = 4 ] || fail "summary.csv rows: $rows"
 echo "$rows" | awk -F, '
-  $1 != "lack_side" || ($2 != "fhdof" && $2 != "seqslam") { print "bad row " $0; bad = 1 }
+  $1 != "lack_side" || ($2 != "fhdof" && $2 != "seqslam" && $2 != "linear" && $2 != "random") { print "bad row " $0; bad = 1 }
+  ($2 == "linear" || $2 == "random") != ($7 == 1) { print "baseline flag in " $0; bad = 1 }
+  { for (i = 8; i <= 13; ++i) if ($i == "" || $i < 0 || $i > 1) { print "column " i " out of [0,1] in " $0; bad = 1 } }
   $6 != 2 { print "pairs " $6 " != 2 in " $0; bad = 1 }
   { for (i = 3; i <= 5; ++i) if ($i == "" || $i < 0 || $i > 1) { print "ratio out of [0,1] in " $0; bad = 1 } }
   $2 == "seqslam" && $4 <= 0 { print "seqslam recall 0 on an easy task: " $0; bad = 1 }
   END { exit bad }' || fail "summary.csv values"
-# pairs.csv: 2 methods x 2 ordered pairs, never a run against itself.
-[ "$(tail -n +2 "$out/pairs.csv" | wc -l)" = 4 ] || fail "pairs.csv rows"
+# pairs.csv: 2 methods x 2 ordered pairs, the linear baseline's 2 and the
+# random baseline's 2 x 5 seeds; never a run against itself.
+[ "$(tail -n +2 "$out/pairs.csv" | wc -l)" = 16 ] || fail "pairs.csv rows"
 tail -n +2 "$out/pairs.csv" | awk -F, '$3 == $4 { exit 1 }' || fail "self-pair in pairs.csv"
+[ "$(awk -F, '$2 == "random" && $26 != "" { n++ } END { print n }' "$out/pairs.csv")" = 10 ] \
+  || fail "random baseline seeds in pairs.csv"
 grep -q "^| lack_side (2) |" "$out/summary.md" || fail "summary.md table: $(cat "$out/summary.md")"
+grep -q "random R | random F1 |" "$out/summary.md" || fail "summary.md lacks the baselines"
+grep -q "^## Per class" "$out/summary.md" || fail "summary.md lacks the per-class table"
+head -1 "$out/classes.csv" | grep -q "^task,method,action,pairs,support,predicted,correct,accuracy" \
+  || fail "classes.csv header: $(head -1 "$out/classes.csv")"
+grep -q "^lack_side,linear," "$out/classes.csv" || fail "classes.csv lacks the baselines"
+
+# Two identical runs: the diagonal is the identity, so the linear baseline is
+# exactly right (class-coverage F1, frame F1, frame accuracy and every
+# next step announced on the frame before it starts: segments of 15-20
+# frames outlast the 5-frame hysteresis); random is far from it.
+mkdir -p "$work/same/twins"
+cp "$work/ds/lack_side/run00.mp4" "$work/same/twins/run00.mp4"
+cp "$work/ds/lack_side/run00.mp4" "$work/same/twins/run01.mp4"
+cp "$work/ds/lack_side/run00.csv" "$work/same/twins/run00.csv"
+cp "$work/ds/lack_side/run00.csv" "$work/same/twins/run01.csv"
+cp "$work/ds/lack_side/actions.txt" "$work/same/twins/actions.txt"
+"$evalapp" "$work/same/twins" --methods seqslam --out "$work/same/out" --no-progress \
+  > "$work/same.log" 2>&1 || fail "twins run failed: $(cat "$work/same.log")"
+awk -F, '
+  $2 == "linear" && ($5 != "1.0000" || $10 != "1.0000" || $11 != "1.0000" || $13 != "1.0000" || $14 < 4) {
+    print "linear on identical runs: " $0; bad = 1 }
+  $2 == "random" && ($11 == "" || $11 >= 0.5 || $13 == "") { print "random on identical runs: " $0; bad = 1 }
+  END { exit bad }' "$work/same/out/summary.csv" || fail "baselines on identical runs: $(cat "$work/same/out/summary.csv")"
 
 # Rerun: nothing recomputed.
 "$evalapp" "$work/ds" --methods fhdof,seqslam --out "$out" --no-progress \
@@ -63,8 +96,13 @@ grep -q "computed 0, reused 4 pairs" "$work/run4.log" || fail "config run: $(cat
   --online > "$work/run5.log" 2>&1 || fail "online run failed: $(cat "$work/run5.log")"
 head -1 "$work/online/pairs.csv" | grep -q "online_current_accuracy,online_anticipation_rate" \
   || fail "online columns missing: $(head -1 "$work/online/pairs.csv")"
-awk -F, 'NR > 1 { if ($23 == "" || $23 < 0 || $23 > 1) bad = 1 } END { exit bad }' \
+awk -F, 'NR > 1 && $2 == "fhdof" { if ($23 == "" || $23 < 0 || $23 > 1 || $31 == "" || $31 < 0 || $31 > 1) bad = 1 }
+  END { exit bad }' \
   "$work/online/pairs.csv" || fail "online accuracy not in [0,1]: $(cat "$work/online/pairs.csv")"
+awk -F, '$2 == "fhdof" { if ($15 == "" || $15 < 0 || $15 > 1 || $17 == "") bad = 1 } END { exit bad }' \
+  "$work/online/summary.csv" || fail "online summary columns: $(cat "$work/online/summary.csv")"
+grep -q "^## Reliability of the on-line confidence" "$work/online/summary.md" \
+  || fail "summary.md lacks the reliability table"
 
 # Bad inputs.
 "$evalapp" "$work/missing" --methods fhdof --out "$work/o2" --no-progress > "$work/bad1.log" 2>&1

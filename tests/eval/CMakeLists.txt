@@ -1,2 +1,5 @@
 artis_add_test(MODULE eval NAME class_coverage)
 artis_add_test(MODULE eval NAME frame_evaluation)
+artis_add_test(MODULE eval NAME baselines)
+artis_add_test(MODULE eval NAME step_accuracy)
+artis_add_test(MODULE eval NAME calibration)

@@ -1,5 +1,6 @@
 artis_add_test(MODULE online NAME online_recognizer LINK artis::similarity artis::matching Threads::Threads)
 artis_add_test(MODULE online NAME anticipation)
+artis_add_test(MODULE online NAME action_tracker)
 
 # The app end to end on the demo task: JSON lines and a summary with metrics.
 if(TARGET artis_online_app)

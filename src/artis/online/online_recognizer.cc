@@ -11,14 +11,13 @@
 #include "artis/features/feature_cache.h"
 #include "artis/io/feature_file.h"
 #include "artis/io/video_source.h"
+#include "artis/online/action_tracker.h"
 #include "artis/util/check.h"
 #include "artis/util/finite.h"
 #include "dot_kernels.h"
 
 namespace artis::online {
 namespace {
-
-constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
 
 // Running mean / variance (Chan et al.'s merge of Welford accumulators).
 struct RunningStats {
@@ -252,17 +251,8 @@ struct OnlineRecognizer::Impl {
 
   // ---- action state ----
   int frames = 0;
-  int raw_segment = -1;
-  int candidate = -1;
-  int candidate_count = 0;
-  int current = -1;
-  std::vector<char> visited;
-  std::vector<int> dwell;  // frames each segment has been current
-  bool revisit = false;    // the current segment was done before this stint
-  int visited_frames = 0;  // frames of visited segments (current included)
-  std::vector<int> speed_obs, speed_ref;  // ring of speed_window matches
-  int speed_count = 0;
-  double speed = 1.0;
+  // From the matched reference frame to actions (action_tracker.h).
+  std::unique_ptr<ActionTracker> tracker;
 
   // Half-float copy of `rows` (reference_precision = kFloat16).
   std::vector<uint16_t> rows_half;
@@ -282,8 +272,9 @@ struct OnlineRecognizer::Impl {
                         float* confidence);
   Match MatchTpdf(const Eigen::Ref<const Eigen::RowVectorXf>& x,
                   float* confidence);
-  void Update(const Match& match, float confidence, Estimate* e);
-  int NextSegmentAction() const;
+  void Update(const Match& match, float confidence, Estimate* e) {
+    tracker->Update(match, confidence, e);
+  }
   void ExtractFrame(const cv::Mat& frame);
 };
 
@@ -301,30 +292,8 @@ void OnlineRecognizer::Impl::Init(const Descriptors& reference,
   d = static_cast<int>(reference.cols());
 
   // Actions and labels.
-  actions = action_list;
-  labels = ref_labels;
-  ARTIS_THROW_CHECK(!labels.segments.empty(),
-                    "OnlineRecognizer: the reference labels have no segment");
-  for (auto& seg : labels.segments) {
-    auto it = std::find(actions.begin(), actions.end(), seg.action);
-    if (it == actions.end()) {
-      ARTIS_THROW_CHECK(action_list.empty(),
-                        "OnlineRecognizer: reference label action \""
-                            << seg.action << "\" is not in the action list");
-      actions.push_back(seg.action);
-      it = actions.end() - 1;
-    }
-    seg.action_id = static_cast<int>(it - actions.begin());
-    ARTIS_THROW_CHECK(seg.start >= 0 && seg.end >= seg.start,
-                      "OnlineRecognizer: bad reference segment "
-                          << seg.action << " [" << seg.start << ", " << seg.end
-                          << "]");
-    ARTIS_THROW_CHECK(seg.end < ref_frames,
-                      "OnlineRecognizer: reference segment "
-                          << seg.action << " ends at frame " << seg.end
-                          << " but the reference has " << ref_frames
-                          << " frames");
-  }
+  labels =
+      ResolveReferenceActions(ref_labels, action_list, ref_frames, &actions);
   segment_of_frame.assign(ref_frames, -1);
   labelled_total = 0;
   for (size_t k = 0; k < labels.segments.size(); ++k) {
@@ -396,23 +365,14 @@ void OnlineRecognizer::Impl::Init(const Descriptors& reference,
     pre1.assign(M + 1, 0.0);
     pre2.assign(M + 1, 0.0);
   }
-  visited.assign(labels.segments.size(), 0);
-  dwell.assign(labels.segments.size(), 0);
-  speed_obs.assign(options.speed_window, 0);
-  speed_ref.assign(options.speed_window, 0);
+  tracker =
+      std::make_unique<ActionTracker>(labels, actions, ref_frames, options);
   ResetState();
 }
 
 void OnlineRecognizer::Impl::ResetState() {
   frames = 0;
-  raw_segment = candidate = current = -1;
-  candidate_count = 0;
-  std::fill(visited.begin(), visited.end(), 0);
-  std::fill(dwell.begin(), dwell.end(), 0);
-  revisit = false;
-  visited_frames = 0;
-  speed_count = 0;
-  speed = 1.0;
+  tracker->Reset();
   diff_stats = RunningStats();
   enh_min = std::numeric_limits<float>::infinity();
   centre = 0.0;
@@ -625,115 +585,6 @@ Match OnlineRecognizer::Impl::MatchTpdf(
   return match;
 }
 
-int OnlineRecognizer::Impl::NextSegmentAction() const {
-  if (current < 0) {
-    return labels.segments.empty() ? -1 : labels.segments[0].action_id;
-  }
-  const int cur_action = labels.segments[current].action_id;
-  if (options.next_action_rule == NextActionRule::kFirstPending && !revisit) {
-    for (size_t k = 0; k < labels.segments.size(); ++k) {
-      if (!visited[k] && labels.segments[k].action_id != cur_action)
-        return labels.segments[k].action_id;
-    }
-  }
-  const size_t next = static_cast<size_t>(current) + 1;
-  return next < labels.segments.size() ? labels.segments[next].action_id : -1;
-}
-
-void OnlineRecognizer::Impl::Update(const Match& match,
-                                    float confidence,
-                                    Estimate* e) {
-  e->frame = match.obs_frame;
-  e->ref_frame = match.ref_frame;
-  e->score = match.ref_frame == kNoMatch ? kNaNf : match.score;
-  e->confidence = confidence;
-  e->announced =
-      match.ref_frame != kNoMatch && confidence >= options.min_confidence;
-  if (e->announced) {
-    const int seg = segment_of_frame[match.ref_frame];
-    if (seg >= 0) raw_segment = seg;
-    if (raw_segment >= 0 && raw_segment != current) {
-      if (raw_segment == candidate) {
-        ++candidate_count;
-      } else {
-        candidate = raw_segment;
-        candidate_count = 1;
-      }
-      if (candidate_count >= options.hysteresis_frames) {
-        current = candidate;
-        revisit = visited[current] != 0;
-        candidate = -1;
-        candidate_count = 0;
-        speed_count = 0;  // a new segment: the speed restarts
-      }
-    } else {
-      candidate = -1;
-      candidate_count = 0;
-    }
-    // Speed: slope of the matched frame over the recent frames in the
-    // current segment.
-    if (current >= 0 && segment_of_frame[match.ref_frame] == current) {
-      const int W = options.speed_window;
-      const int slot = speed_count % W;
-      speed_obs[slot] = match.obs_frame;
-      speed_ref[slot] = match.ref_frame;
-      ++speed_count;
-      const int n = std::min(speed_count, W);
-      if (n >= 2) {
-        const int oldest = (speed_count - n) % W;
-        const double dobs = speed_obs[slot] - speed_obs[oldest];
-        const double dref = speed_ref[slot] - speed_ref[oldest];
-        if (dobs > 0.0) {
-          speed = std::clamp(dref / dobs, options.min_speed, options.max_speed);
-        }
-      }
-    }
-  }
-  // A segment is visited once it has been current for visit_fraction of its
-  // reference length (a short spurious match does not make it done).
-  if (current >= 0 && !visited[current]) {
-    ++dwell[current];
-    const int len = labels.segments[current].length();
-    if (dwell[current] >= options.visit_fraction * len) {
-      visited[current] = 1;
-      visited_frames += len;
-    }
-  }
-  e->segment = current;
-  e->speed = speed;
-  if (current >= 0) {
-    const auto& seg = labels.segments[current];
-    e->action_id = seg.action_id;
-    e->action = actions[seg.action_id];
-    // Where in the current segment: the matched frame when it lies in it,
-    // else the segment's start.
-    int pos = seg.start;
-    if (match.ref_frame != kNoMatch && match.ref_frame >= seg.start &&
-        match.ref_frame <= seg.end) {
-      pos = match.ref_frame;
-    }
-    const int done = visited_frames - (visited[current] ? seg.length() : 0) +
-                     (pos - seg.start + 1);
-    e->progress =
-        labelled_total > 0
-            ? std::clamp(static_cast<double>(done) / labelled_total, 0.0, 1.0)
-            : 0.0;
-    e->frames_to_next = (seg.end - pos + 1) / speed;
-    e->seconds_to_next = options.fps > 0.0
-                             ? e->frames_to_next / options.fps
-                             : std::numeric_limits<double>::quiet_NaN();
-  } else {
-    e->action_id = -1;
-    e->action.clear();
-  }
-  e->next_action_id = NextSegmentAction();
-  if (e->next_action_id >= 0) {
-    e->next_action = actions[e->next_action_id];
-  } else {
-    e->next_action.clear();
-  }
-}
-
 void OnlineRecognizer::Impl::ExtractFrame(const cv::Mat& frame) {
   ARTIS_THROW_CHECK(!frame.empty(), "OnlineRecognizer::Push: empty frame");
   switch (options.method) {
@@ -896,14 +747,14 @@ BufferSizes OnlineRecognizer::buffer_sizes() const {
   b.difference_columns = static_cast<size_t>(p.diff_ring.cols());
   b.enhanced_columns = static_cast<size_t>(p.enh_ring.cols());
   b.frame_features = static_cast<size_t>(p.frame_ring.rows());
-  b.speed_history = p.speed_obs.size();
+  b.speed_history = p.tracker->speed_history_size();
   b.total_floats = static_cast<size_t>(
       p.diff_ring.size() + p.enh_ring.size() + p.window.size() +
       p.column.size() + p.frame_ring.size() + p.clip.size() + p.sim.size() +
       p.warm_fwd.size() + p.warm_rev.size() + p.frame_descriptor.size());
   b.total_floats += p.col_sum.size() + p.col_sq.size() + p.pre1.size() +
-                    p.pre2.size() + p.row_stats.size() * 3 + p.visited.size() +
-                    p.speed_obs.size() + p.speed_ref.size() + p.dwell.size();
+                    p.pre2.size() + p.row_stats.size() * 3 +
+                    p.tracker->state_size();
   return b;
 }
 
