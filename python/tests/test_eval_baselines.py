@@ -28,7 +28,7 @@ def test_random_matches_seeded_and_uniform():
     np.testing.assert_array_equal(a, artis.random_matches(4, 20000, seed=1))
     assert not np.array_equal(a[:, 1], artis.random_matches(4, 20000, seed=2)[:, 1])
     counts = np.bincount(a[:, 1].astype(int), minlength=4)
-    assert counts.min() >= 0 and counts.max() < 4
+    assert a[:, 1].min() >= 0 and a[:, 1].max() < 4 and len(counts) == 4
     np.testing.assert_allclose(counts, 5000, atol=250)
 
 
