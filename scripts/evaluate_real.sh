@@ -14,7 +14,8 @@
 # absent is skipped with a message.
 # Methods: `artis_eval --list-methods` (first word of each line) when the
 # flag exists, else fhdof,seqslam,tpdf; METHODS=a,b overrides.
-# ONLINE=0 skips the on-line runs. Reruns are cheap: features are cached in
+# ONLINE=0 skips the on-line runs; TASKS="pskus gestures" runs only those
+# (default: pskus gestures kallax lack_side). Reruns are cheap: features are cached in
 # OUT/cache and finished pairs are reused. Needs the built artis_eval,
 # artis_synth, the Python module (BUILD_DIR/python, for the gestures task) and
 # models/efficientnet_lite0.onnx (TPDF).
@@ -42,21 +43,30 @@ fi
 echo "evaluate_real: methods $methods" >&2
 
 # name=task folder, in page order.
+want=" ${TASKS:-pskus gestures kallax lack_side} "
 tasks=()
-if [ -f "$root/../shared/data/pskus/actions.txt" ]; then
-  tasks+=("pskus=$(cd "$root/../shared/data/pskus" && pwd)")
+if [[ $want != *" pskus "* ]]; then
+  :
+elif [ -f "$root/../shared/data/pskus/actions.txt" ]; then
+  tasks+=("pskus=$root/../shared/data/pskus")
 else
   echo "evaluate_real: ../shared/data/pskus is absent; skipping it" >&2
 fi
-if [ -d "$root/../shared/data/gestures" ]; then
-  PYTHONPATH=$build/python${PYTHONPATH:+:$PYTHONPATH} "$py" "$root/scripts/make_gestures_dataset.py" \
-    --out "$ds" > /dev/null
+if [[ $want != *" gestures "* ]]; then
+  :
+elif [ -d "$root/../shared/data/gestures" ]; then
+  # Only once: the script rewrites its clip lists, and a new modification
+  # time is a new feature-cache key.
+  [ -f "$ds/gestures/actions.txt" ] ||
+    PYTHONPATH=$build/python${PYTHONPATH:+:$PYTHONPATH} "$py" "$root/scripts/make_gestures_dataset.py" \
+      --out "$ds" > /dev/null
   tasks+=("gestures=$ds/gestures")
 else
   echo "evaluate_real: ../shared/data/gestures is absent; skipping it" >&2
 fi
 last=$(printf 'run%02d' $((runs - 1)))
 for task in kallax lack_side; do
+  [[ $want == *" $task "* ]] || continue
   [ -f "$ds/$task/$last.csv" ] || "$synth" --task "$task" --runs "$runs" --size 320x180 --seed 7 \
     --min-step-frames 20 --max-step-frames 40 --out "$ds" > /dev/null
   tasks+=("$task=$ds/$task")
