@@ -658,7 +658,7 @@ std::string SummaryMarkdown(const std::vector<MethodSummary>& summaries,
     const size_t bins = static_cast<size_t>(options.calibration.bins);
     for (size_t k = 0; k < bins; ++k) {
       md << " [" << Fmt(double(k) / bins, 1) << ", "
-         << Fmt(double(k + 1) / bins, 1) << ") |";
+         << Fmt(double(k + 1) / bins, 1) << (k + 1 == bins ? "] |" : ") |");
     }
     md << "\n|---|---|";
     for (size_t k = 0; k < bins; ++k) md << "---:|";

@@ -145,5 +145,20 @@ TEST(StepAccuracy, PoolClassScoresSumsPairs) {
   EXPECT_EQ(p[1].coverage_hits, 2);
 }
 
+TEST(StepAccuracy, UnusedActionIdsAreNotPooled) {
+  // Ids from an action list with a gap: id 1 is in neither run.
+  const io::RunLabels l = Labels({{0, 0, 9}, {2, 10, 19}});
+  Matches m;
+  AddLine(0, 20, 0, &m);
+  const StepAccuracyResult r = EvaluateStepAccuracy(m, l, l);
+  ASSERT_EQ(r.classes.size(), 3u);
+  EXPECT_FALSE(r.classes[1].in_reference || r.classes[1].in_observation);
+  const std::vector<PooledClassScore> p = PoolClassScores({r});
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[0].action, "A");
+  EXPECT_EQ(p[1].action, "C");
+  EXPECT_DOUBLE_EQ(p[1].accuracy, 1.0);
+}
+
 }  // namespace
 }  // namespace artis::eval

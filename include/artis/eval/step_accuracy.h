@@ -98,7 +98,8 @@ struct PooledClassScore {
   int coverage_hits = 0;
   double mean_coverage = std::numeric_limits<double>::quiet_NaN();
 };
-/// In order of first appearance.
+/// In order of first appearance; classes in neither run of a pair (an
+/// unused id of an action list) are left out.
 std::vector<PooledClassScore> PoolClassScores(
     const std::vector<StepAccuracyResult>& results);
 

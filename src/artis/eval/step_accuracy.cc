@@ -109,6 +109,8 @@ std::vector<PooledClassScore> PoolClassScores(
   std::vector<double> coverage_sum;
   for (const auto& r : results) {
     for (const auto& c : r.classes) {
+      // An id no segment of either run uses (ids from an action list).
+      if (!c.in_reference && !c.in_observation) continue;
       auto it = index.find(c.action);
       if (it == index.end()) {
         it = index.emplace(c.action, pooled.size()).first;
