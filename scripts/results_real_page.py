@@ -20,7 +20,9 @@ import tempfile
 BASELINES = ("linear", "random")
 DESCRIPTIONS = {
     "pskus": "real hospital hand-washing, 13 runs, each a different person and order (../shared/data/pskus)",
-    "gestures": "real arm gestures, 3 persons x 3 macro orders (../shared/data/gestures)",
+    "gestures": "real arm gestures, 3 persons x 3 macro orders (../shared/data/gestures); note: TPDF's "
+                "default window W = 30 was chosen on these clips (docs/TPDF.md), so TPDF's figures here are not "
+                "held out",
     "kallax": "synthetic KALLAX assembly (artis_synth, 320x180)",
     "lack_side": "synthetic LACK side table (artis_synth, 320x180)",
 }
@@ -36,6 +38,10 @@ def num(row, key):
 
 def fmt(v, digits=2):
     return "–" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.{digits}f}"
+
+
+def pct(v):
+    return "–" if math.isnan(v) else f"{100 * v:.1f} %"
 
 
 def read_csv(path):
@@ -77,7 +83,7 @@ def task_tables(name, folder, methods):
         ("on-line next step announced before it starts",
          lambda m: online_or_tracked(m, "online_next_announced_rate", "next_announced_rate")),
         ("on-line: share of labelled frames with confidence ≥ 0.9",
-         lambda m: "–" if m in BASELINES else fmt(num(summary[m], "online_high_conf_share"))),
+         lambda m: "–" if m in BASELINES else pct(num(summary[m], "online_high_conf_share"))),
         ("on-line: fraction right among frames with confidence ≥ 0.9",
          lambda m: "–" if m in BASELINES else fmt(num(summary[m], "online_high_conf_accuracy"))),
         ("on-line: expected calibration error of the confidence",

@@ -47,8 +47,13 @@ class ActionTracker {
 
   /// Starts a new observation run.
   void Reset();
-  /// One observation frame: its match (ref_frame may be kNoMatch) and the
-  /// matcher's confidence. Fills every field of `*e` but latency_ms.
+  /// One observation frame: its match (ref_frame may be kNoMatch), the
+  /// matcher's confidence and the frame's time (seconds, or frames when fps =
+  /// 0; the speed is taken over time, see online_recognizer.h "Time
+  /// stamps"). Fills every field of `*e` but latency_ms and stamp.
+  void Update(const Match& match, float confidence, double time, Estimate* e);
+  /// The same at the nominal time of the frame: obs_frame / fps (obs_frame
+  /// when fps = 0).
   void Update(const Match& match, float confidence, Estimate* e);
 
   const io::RunLabels& labels() const { return labels_; }
@@ -75,6 +80,7 @@ class ActionTracker {
   bool revisit_ = false;    // the current segment was done before this stint
   int visited_frames_ = 0;  // frames of visited segments (current included)
   std::vector<int> speed_obs_, speed_ref_;  // ring of speed_window matches
+  std::vector<double> speed_time_;          // their time (s, or frames)
   int speed_count_ = 0;
   double speed_ = 1.0;
 };

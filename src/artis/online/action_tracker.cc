@@ -74,6 +74,7 @@ ActionTracker::ActionTracker(const io::RunLabels& labels,
   dwell_.assign(labels_.segments.size(), 0);
   speed_obs_.assign(options_.speed_window, 0);
   speed_ref_.assign(options_.speed_window, 0);
+  speed_time_.assign(options_.speed_window, 0.0);
   Reset();
 }
 
@@ -90,7 +91,7 @@ void ActionTracker::Reset() {
 
 size_t ActionTracker::state_size() const {
   return visited_.size() + speed_obs_.size() + speed_ref_.size() +
-         dwell_.size();
+         speed_time_.size() + dwell_.size();
 }
 
 int ActionTracker::NextSegmentAction() const {
@@ -109,6 +110,17 @@ int ActionTracker::NextSegmentAction() const {
 }
 
 void ActionTracker::Update(const Match& match, float confidence, Estimate* e) {
+  Update(match,
+         confidence,
+         options_.fps > 0.0 ? match.obs_frame / options_.fps
+                            : static_cast<double>(match.obs_frame),
+         e);
+}
+
+void ActionTracker::Update(const Match& match,
+                           float confidence,
+                           double time,
+                           Estimate* e) {
   ARTIS_THROW_CHECK(
       match.ref_frame >= kNoMatch &&
           match.ref_frame < static_cast<int>(segment_of_frame_.size()),
@@ -151,11 +163,15 @@ void ActionTracker::Update(const Match& match, float confidence, Estimate* e) {
       const int slot = speed_count_ % W;
       speed_obs_[slot] = match.obs_frame;
       speed_ref_[slot] = match.ref_frame;
+      speed_time_[slot] = time;
       ++speed_count_;
       const int n = std::min(speed_count_, W);
       if (n >= 2) {
         const int oldest = (speed_count_ - n) % W;
-        const double dobs = speed_obs_[slot] - speed_obs_[oldest];
+        // Observation frames elapsed, from the time stamps (in nominal
+        // frames of 1 / fps), so dropped frames do not count.
+        const double dobs = (speed_time_[slot] - speed_time_[oldest]) *
+                            (options_.fps > 0.0 ? options_.fps : 1.0);
         const double dref = speed_ref_[slot] - speed_ref_[oldest];
         if (dobs > 0.0) {
           speed_ =
@@ -176,6 +192,10 @@ void ActionTracker::Update(const Match& match, float confidence, Estimate* e) {
   }
   e->segment = current_;
   e->speed = speed_;
+  e->action_probabilities.assign(actions_.size(), 0.0);
+  if (current_ >= 0) {
+    e->action_probabilities[labels_.segments[current_].action_id] = 1.0;
+  }
   if (current_ >= 0) {
     const auto& seg = labels_.segments[current_];
     e->action_id = seg.action_id;

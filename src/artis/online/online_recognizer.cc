@@ -253,6 +253,13 @@ struct OnlineRecognizer::Impl {
   int frames = 0;
   // From the matched reference frame to actions (action_tracker.h).
   std::unique_ptr<ActionTracker> tracker;
+  // Time of the frame being pushed (seconds; frames / fps without a stamp,
+  // the frame index when fps = 0) and the last given stamp.
+  double time = 0.0;
+  double last_stamp = -std::numeric_limits<double>::infinity();
+  // Sets `time` for the next frame from `stamp` (NaN: none); returns the
+  // stamp to report.
+  double BeginFrame(double stamp);
 
   // Half-float copy of `rows` (reference_precision = kFloat16).
   std::vector<uint16_t> rows_half;
@@ -273,7 +280,7 @@ struct OnlineRecognizer::Impl {
   Match MatchTpdf(const Eigen::Ref<const Eigen::RowVectorXf>& x,
                   float* confidence);
   void Update(const Match& match, float confidence, Estimate* e) {
-    tracker->Update(match, confidence, e);
+    tracker->Update(match, confidence, time, e);
   }
   void ExtractFrame(const cv::Mat& frame);
 };
@@ -373,6 +380,7 @@ void OnlineRecognizer::Impl::Init(const Descriptors& reference,
 void OnlineRecognizer::Impl::ResetState() {
   frames = 0;
   tracker->Reset();
+  last_stamp = -std::numeric_limits<double>::infinity();
   diff_stats = RunningStats();
   enh_min = std::numeric_limits<float>::infinity();
   centre = 0.0;
@@ -658,11 +666,39 @@ std::unique_ptr<OnlineRecognizer> OnlineRecognizer::FromReference(
   return std::make_unique<OnlineRecognizer>(features, labels, actions, options);
 }
 
+double OnlineRecognizer::Impl::BeginFrame(double stamp) {
+  if (std::isfinite(stamp)) {
+    ARTIS_THROW_CHECK(stamp >= last_stamp,
+                      "OnlineRecognizer::Push: stamp "
+                          << stamp << " s is before the previous stamp "
+                          << last_stamp << " s");
+    last_stamp = stamp;
+    time = stamp;
+    return stamp;
+  }
+  if (options.fps > 0.0) {
+    time = frames / options.fps;
+    return time;
+  }
+  time = frames;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 Estimate OnlineRecognizer::Push(const cv::Mat& frame) {
+  return Push(frame, std::numeric_limits<double>::quiet_NaN());
+}
+
+Estimate OnlineRecognizer::Push(
+    const Eigen::Ref<const Eigen::RowVectorXf>& descriptor) {
+  return Push(descriptor, std::numeric_limits<double>::quiet_NaN());
+}
+
+Estimate OnlineRecognizer::Push(const cv::Mat& frame, double stamp) {
   const auto start = std::chrono::steady_clock::now();
   Estimate e;
   {
     std::lock_guard<std::mutex> lock(push_mutex_);
+    e.stamp = impl_->BeginFrame(stamp);
     impl_->ExtractFrame(frame);
     const Eigen::RowVectorXf descriptor = impl_->frame_descriptor;
     float confidence = 0.0f;
@@ -683,11 +719,12 @@ Estimate OnlineRecognizer::Push(const cv::Mat& frame) {
 }
 
 Estimate OnlineRecognizer::Push(
-    const Eigen::Ref<const Eigen::RowVectorXf>& descriptor) {
+    const Eigen::Ref<const Eigen::RowVectorXf>& descriptor, double stamp) {
   const auto start = std::chrono::steady_clock::now();
   Estimate e;
   {
     std::lock_guard<std::mutex> lock(push_mutex_);
+    e.stamp = impl_->BeginFrame(stamp);
     ARTIS_THROW_CHECK(descriptor.size() == impl_->d,
                       "OnlineRecognizer::Push: descriptor has "
                           << descriptor.size() << " values, the reference has "
