@@ -4,7 +4,7 @@ ARTiS: one-shot action recognition in task space (C++ core).
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['CausalTemporalConsistency', 'ClassCoverageResult', 'CnnFeatureOptions', 'CoverageArea', 'CoverageCounts', 'CoverageSummary', 'FeatureExtractor', 'FrameEvaluationResult', 'IoError', 'NO_MATCH', 'OnlineRecognizer', 'OverlayRenderer', 'SyntheticTaskOptions', 'VideoSource', 'VideoSourceOptions', 'approximate_rank_pooling_weights', 'blas_info', 'cnn_features', 'cnn_layers', 'cosine_similarity', 'coverage_areas', 'detect_keypoints', 'detect_surf', 'difference_matrix', 'enhance_contrast', 'evaluate_anticipation', 'evaluate_class_coverage', 'evaluate_frames', 'extract_features', 'feature_histogram', 'feature_method_for', 'feature_methods', 'frame_actions', 'generate_task', 'have_opencv_surf', 'library_version', 'list_images', 'load_features', 'load_task', 'match_sequences', 'matcher_options', 'model_dir', 'rank_pool', 'rank_pool_preprocess', 'rank_pool_sequence', 'rank_svr', 'read_actions', 'read_labels', 'render_synthetic_frames', 'resolve_model_path', 'save_features', 'seqslam_baseline', 'seqslam_descriptor', 'seqslam_search', 'summarize_class_coverage', 'synthetic_task_actions', 'synthetic_tasks', 'temporal_consistency_search', 'write_labels']
+__all__: list[str] = ['CalibrationResult', 'CausalTemporalConsistency', 'ClassCoverageResult', 'ClassStepScore', 'CnnFeatureOptions', 'CoverageArea', 'CoverageCounts', 'CoverageSummary', 'FeatureExtractor', 'FrameEvaluationResult', 'IoError', 'LINEAR_BASELINE', 'NO_MATCH', 'OnlineRecognizer', 'OverlayRenderer', 'RANDOM_BASELINE', 'StepAccuracyResult', 'SyntheticTaskOptions', 'VideoSource', 'VideoSourceOptions', 'action_correctness', 'approximate_rank_pooling_weights', 'blas_info', 'cnn_features', 'cnn_layers', 'cosine_similarity', 'coverage_areas', 'detect_keypoints', 'detect_surf', 'difference_matrix', 'enhance_contrast', 'evaluate_anticipation', 'evaluate_calibration', 'evaluate_class_coverage', 'evaluate_frames', 'evaluate_step_accuracy', 'extract_features', 'feature_histogram', 'feature_method_for', 'feature_methods', 'frame_actions', 'generate_task', 'have_opencv_surf', 'library_version', 'linear_time_warp_matches', 'list_images', 'load_features', 'load_task', 'match_sequences', 'matcher_options', 'model_dir', 'random_matches', 'rank_pool', 'rank_pool_preprocess', 'rank_pool_sequence', 'rank_svr', 'read_actions', 'read_labels', 'render_synthetic_frames', 'resolve_model_path', 'save_features', 'seqslam_baseline', 'seqslam_descriptor', 'seqslam_search', 'summarize_class_coverage', 'synthetic_task_actions', 'synthetic_tasks', 'temporal_consistency_search', 'track_matches', 'write_labels']
 class IoError(OSError):
     pass
 class VideoSourceOptions:
@@ -810,6 +810,131 @@ class FrameEvaluationResult:
     @property
     def within_tolerance(self) -> float:
         ...
+class ClassStepScore:
+    """
+    Per-class frame scores of one pair.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def accuracy(self) -> float:
+        """
+        correct / support (NaN without support).
+        """
+    @property
+    def action(self) -> str:
+        ...
+    @property
+    def cls(self) -> int:
+        ...
+    @property
+    def correct(self) -> int:
+        ...
+    @property
+    def coverage(self) -> float:
+        """
+        Class coverage of the within-class area (NaN if none).
+        """
+    @property
+    def coverage_hit(self) -> bool:
+        """
+        coverage > the fixed threshold.
+        """
+    @property
+    def f1(self) -> float:
+        ...
+    @property
+    def has_coverage(self) -> bool:
+        ...
+    @property
+    def in_observation(self) -> bool:
+        ...
+    @property
+    def in_reference(self) -> bool:
+        ...
+    @property
+    def precision(self) -> float:
+        ...
+    @property
+    def predicted(self) -> int:
+        """
+        Labelled observation frames predicted the class.
+        """
+    @property
+    def recall(self) -> float:
+        ...
+    @property
+    def support(self) -> int:
+        """
+        Labelled observation frames of the class.
+        """
+class StepAccuracyResult:
+    """
+    Result of evaluate_step_accuracy.
+    """
+    def __repr__(self) -> str:
+        ...
+    def report(self) -> str:
+        ...
+    @property
+    def accuracy(self) -> float:
+        ...
+    @property
+    def classes(self) -> list[ClassStepScore]:
+        """
+        ClassStepScore per class id.
+        """
+    @property
+    def correct_frames(self) -> int:
+        ...
+    @property
+    def labelled_frames(self) -> int:
+        ...
+    @property
+    def matched_frames(self) -> int:
+        ...
+    @property
+    def unmatched_frames(self) -> int:
+        ...
+class CalibrationResult:
+    """
+    Result of evaluate_calibration.
+    """
+    def __repr__(self) -> str:
+        ...
+    def report(self) -> str:
+        ...
+    @property
+    def bins(self) -> list:
+        """
+        The reliability table: one dict per bin.
+        """
+    @property
+    def expected_calibration_error(self) -> float:
+        ...
+    @property
+    def frames(self) -> int:
+        ...
+    @property
+    def high_accuracy(self) -> float:
+        """
+        Fraction right among frames with confidence >= high_confidence (NaN if none).
+        """
+    @property
+    def high_confidence(self) -> float:
+        ...
+    @property
+    def high_frames(self) -> int:
+        ...
+    @property
+    def high_right(self) -> int:
+        ...
+    @property
+    def high_share(self) -> float:
+        ...
+    @property
+    def right(self) -> int:
+        ...
 class OnlineRecognizer:
     """
     On-line recognition of the current and next action against a one-shot
@@ -876,6 +1001,10 @@ class OverlayRenderer:
         """
     def reset(self) -> None:
         ...
+def action_correctness(predicted: list[str], labels: typing.Any) -> list[int]:
+    """
+    Per frame of predicted (action names, '' = none): 1 right, 0 wrong, -1 unlabelled.
+    """
 def approximate_rank_pooling_weights(T: int) -> numpy.ndarray[numpy.float64[m, 1]]:
     """
     Bilen's alpha_t = 2(T-t+1) - (T+1)(H_T - H_{t-1}), t = 1..T (1 when T = 1).
@@ -969,6 +1098,10 @@ def evaluate_anticipation(labels: typing.Any, current_actions: list[str], next_a
     num_anticipated, anticipation_rate, mean_frames_early, transitions (frame, from,
     to, announced_next, anticipated, frames_early), report.
     """
+def evaluate_calibration(confidence: list[float], right: list[int], high_confidence: float = 0.9, bins: int = 10) -> CalibrationResult:
+    """
+    Calibration of a per-frame confidence: right per frame is 1, 0 or -1 (not counted). Returns a CalibrationResult (high_accuracy: fraction right among frames with confidence >= high_confidence; bins: the reliability table; expected_calibration_error).
+    """
 def evaluate_class_coverage(matches: numpy.ndarray, ref_labels: typing.Any, obs_labels: typing.Any, thresholds: typing.Any = None, fixed_threshold: float = 0.5, area_mode: str = 'class-union') -> ClassCoverageResult:
     """
     Class-coverage evaluation (the paper's): every class pair defines an area of frame pairs; coverage = matched points / min(segment lengths); hit = coverage > threshold; TP = within-class hits, FP = between-class hits, FN = within-class areas not hit.
@@ -984,6 +1117,12 @@ def evaluate_frames(matches: numpy.ndarray, ref_labels: typing.Any, obs_labels: 
     Frame-based evaluation: a match is correct when both frames carry the same action; precision over matches with both frames labelled, recall over labelled observation frames (whose action the reference shows, unless count_unmatchable_frames); with true_alignment (per observation frame the true reference frame, -1 = undefined) the absolute frame error.
     Labels are either a 1-D integer array of per-frame action ids (-1 = unlabelled), or a sequence of (action, start, end) or (action, start, end, action_id) tuples with inclusive frame bounds (action: a name or an integer id). Give both runs in the same form.
     Returns a FrameEvaluationResult.
+    """
+def evaluate_step_accuracy(matches: numpy.ndarray, ref_labels: typing.Any, obs_labels: typing.Any, fixed_threshold: float = 0.5, area_mode: str = 'class-union') -> StepAccuracyResult:
+    """
+    Per-frame step accuracy (labelled observation frames whose first matched reference frame carries their action; unmatched = wrong) and per-class scores (frame accuracy, precision, F1, and the class coverage of the within-class area with its hit at fixed_threshold).
+    Labels are either a 1-D integer array of per-frame action ids (-1 = unlabelled), or a sequence of (action, start, end) or (action, start, end, action_id) tuples with inclusive frame bounds (action: a name or an integer id). Give both runs in the same form.
+    Returns a StepAccuracyResult.
     """
 def extract_features(source: typing.Any, method: str = 'fhdof', **kwargs) -> tuple:
     """
@@ -1047,6 +1186,10 @@ def library_version() -> str:
     """
     Version of the C++ library.
     """
+def linear_time_warp_matches(ref_frames: int, obs_frames: int) -> numpy.ndarray[numpy.float64]:
+    """
+    The linear-time-warp baseline (the diagonal): observation frame j -> reference frame round(j (m - 1) / (n - 1)). Returns an (n, 4) match array [obs_frame, ref_frame, score, ratio] (score, ratio NaN).
+    """
 def list_images(folder: str) -> list[str]:
     """
     Images of a folder in natural order.
@@ -1076,6 +1219,10 @@ def matcher_options(options_json: str = '{}') -> str:
 def model_dir() -> str:
     """
     Folder bare model names resolve in.
+    """
+def random_matches(ref_frames: int, obs_frames: int, seed: int = 1) -> numpy.ndarray[numpy.float64]:
+    """
+    The random-alignment baseline: every observation frame -> a uniform random reference frame (std::mt19937_64(seed), x mod m). Report it as the mean over a few seeds (artis_eval: seeds 1..5). Returns an (n, 4) match array.
     """
 def rank_pool(X: numpy.ndarray, C: float = 1.0, epsilon: float = 0.1, nonlinearity: str = 'ssr', reverse: bool = True, solver: str = 'ceres', approximate_input: str = 'raw', solve_in_span: bool = True, tolerance: float = 1e-10, max_iterations: int = 100) -> numpy.ndarray[numpy.float32[m, 1]]:
     """
@@ -1191,9 +1338,15 @@ def temporal_consistency_search(similarity: numpy.ndarray, causal: bool = False,
     no match; chains a list of (ref_frames, obs_frames, similarity) (empty when
     causal=True, which decides frame j from columns <= j only).
     """
+def track_matches(matches: numpy.ndarray, obs_frames: int, ref_labels: typing.Any, actions: list[str] = [], ref_frames: int = -1) -> tuple:
+    """
+    Turns off-line matches into per-frame current and next actions with the on-line recognizer's action tracker (hysteresis, visited segments, next-action rule; default options). ref_frames: reference length (default: past the last label and match). Returns (current_actions, next_actions), lists of names ('' = none), for evaluate_anticipation.
+    """
 def write_labels(path: str, segments: list[tuple[str, int, int]]) -> None:
     """
     Write (action, start, end) segments as a label CSV, atomically.
     """
+LINEAR_BASELINE: str = 'linear'
 NO_MATCH: int = -1
+RANDOM_BASELINE: str = 'random'
 __version__: str = '0.1.0'
