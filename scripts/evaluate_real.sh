@@ -14,7 +14,7 @@
 # absent is skipped with a message.
 # Methods: `artis_eval --list-methods` (first word of each line) when the
 # flag exists, else fhdof,seqslam,tpdf; METHODS=a,b overrides.
-# ONLINE=0 skips the on-line runs; TASKS="pskus gestures" runs only those
+# RESULTS_NOTE adds a sentence to the page. ONLINE=0 skips the on-line runs; TASKS="pskus gestures" runs only those
 # (default: pskus gestures kallax lack_side). Reruns are cheap: features are cached in
 # OUT/cache and finished pairs are reused. Needs the built artis_eval,
 # artis_synth, the Python module (BUILD_DIR/python, for the gestures task) and
@@ -87,5 +87,5 @@ names=()
 for t in "${tasks[@]}"; do names+=("${t%%=*}=$out/${t%%=*}"); done
 "$py" "$root/scripts/results_real_page.py" --out "$root/docs/RESULTS_REAL.md" --seconds "$seconds" \
   --commit "$(git -C "$root" rev-parse --short HEAD)$(git -C "$root" diff --quiet HEAD -- src include apps || echo '+local changes')" \
-  --methods "$methods" "${names[@]}"
+  --methods "$methods" --note "${RESULTS_NOTE:-}" "${names[@]}"
 echo "evaluate_real: wrote docs/RESULTS_REAL.md in ${seconds} s" >&2
