@@ -37,6 +37,9 @@ const Command kCommands[] = {
      artis::apps::RunOnline,
      "on-line recognition of the current/next action"},
 #endif
+#ifdef ARTIS_COMMAND_HANDS
+    {"hands", artis::apps::RunHands, "track hands (21 landmarks) in a video"},
+#endif
 };
 
 void PrintUsage() {
@@ -53,7 +56,7 @@ int main(int argc, char** argv) {
   if (argc < 2 || std::strcmp(argv[1], "-h") == 0 ||
       std::strcmp(argv[1], "--help") == 0) {
     PrintUsage();
-    return argc < 2 ? 1 : 0;
+    return argc < 2 ? 2 : 0;  // README: 2 = bad options
   }
   if (std::strcmp(argv[1], "--version") == 0) {
     std::printf("%s\n", artis::Version());
@@ -64,5 +67,5 @@ int main(int argc, char** argv) {
   }
   std::fprintf(stderr, "artis: unknown command '%s'\n", argv[1]);
   PrintUsage();
-  return 1;
+  return 2;
 }
