@@ -1,0 +1,95 @@
+#pragma once
+
+// The tracker's observation model: how well one observation frame matches
+// every reference frame, in units that hold across people and runs.
+//
+// Per observation descriptor x (d values) against the reference R (m x d):
+//  1. per-block L2 normalisation (`blocks`: sizes of concatenated feature
+//     blocks, e.g. CNN + FHDOF; empty = one block), so that no block
+//     dominates a concatenation;
+//  2. centring on the reference mean (what the person, the light and the
+//     bench share is removed) and L2 normalisation;
+//  3. cosine similarity to every reference frame: one GEMV (m x d);
+//  4. hub removal (CSLS, Lample et al. 2018, against the reference only,
+//     precomputed once): s_i -= hub_weight · r_i, where r_i is reference
+//     frame i's mean similarity to its hub_k most similar reference frames
+//     outside |i - j| <= hub_exclusion (a frame similar to everything is
+//     matched by everything; this takes its advantage away);
+//  5. z-scoring (`zscore`): kColumn over the column (the m values of this
+//     frame), so that a frame of another person with lower similarity
+//     everywhere still has a clear best match; kRow against each reference
+//     frame's own similarities to the reference outside its temporal
+//     neighbourhood (mean and std, precomputed), so that a frame like no
+//     reference frame scores low everywhere; kNone keeps the similarity;
+//  6. optionally the mean of the last `smooth_window` frames' z (causal);
+// log-likelihood of position i = beta · z_i; the "none" state has the
+// constant beta · none_z (Drop-DTW's drop cost, in z units).
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "artis/util/types.h"
+
+namespace artis::tracking {
+
+/// How similarities become z values (step 5).
+enum class ZScore { kColumn, kRow, kNone };
+ZScore ZScoreFromString(const std::string& name);
+std::string ZScoreToString(ZScore z);
+
+struct FrameEmissionOptions {
+  /// Sizes of the concatenated descriptor blocks, L2-normalised each
+  /// (empty: the descriptor is one block; the sizes must sum to d).
+  std::vector<int> blocks;
+  /// Subtract the reference mean before the cosine similarity.
+  bool centre = true;
+  /// CSLS-style hub removal: neighbours (0 = off), temporal exclusion
+  /// (reference frames), weight.
+  int hub_k = 10;
+  int hub_exclusion = 15;
+  double hub_weight = 1.0;
+  /// z-scoring of the similarities.
+  ZScore zscore = ZScore::kColumn;
+  /// Causal mean over the last frames' z (1 = off).
+  int smooth_window = 1;
+  /// Log-likelihood scale (inverse temperature).
+  double beta = 2.0;
+  /// Constant z of the "none" state.
+  double none_z = 1.0;
+
+  bool Check(std::string* why = nullptr) const;
+};
+
+class FrameEmission {
+ public:
+  /// Precomputes the normalised reference and the hub terms (O(m^2 d) once,
+  /// blocked; O(m d) memory).
+  FrameEmission(const Descriptors& reference,
+                const FrameEmissionOptions& options);
+
+  /// z (m values) of one observation descriptor; updates the causal window.
+  void Score(const Eigen::Ref<const Eigen::RowVectorXf>& x, Eigen::VectorXf* z);
+  /// Forgets the causal window.
+  void Reset();
+
+  int reference_frames() const { return static_cast<int>(rows_.rows()); }
+  int dim() const { return static_cast<int>(rows_.cols()); }
+  const Eigen::VectorXf& hubs() const { return hubs_; }
+  const FrameEmissionOptions& options() const { return options_; }
+
+ private:
+  void Normalise(const Eigen::Ref<const Eigen::RowVectorXf>& x,
+                 Eigen::RowVectorXf* out) const;
+
+  FrameEmissionOptions options_;
+  Descriptors rows_;           // normalised, centred reference (m x d)
+  Eigen::RowVectorXf mean_;    // reference mean after block normalisation
+  Eigen::VectorXf hubs_;       // r_i (m)
+  Eigen::VectorXf row_mean_, row_inv_sd_;  // kRow statistics (m)
+  Eigen::MatrixXf ring_;       // m x smooth_window
+  Eigen::RowVectorXf scratch_;
+  int pushed_ = 0;
+};
+
+}  // namespace artis::tracking

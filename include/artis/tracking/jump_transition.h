@@ -1,0 +1,81 @@
+#pragma once
+
+// The tracker's transition model over the states "reference position
+// i = 0..m-1" and one "none" state (frames that match no reference step),
+// applied in O(m · K) per frame without ever forming the (m+1) x (m+1)
+// matrix (Nakamura et al. 2016's trick for arbitrary repeats and skips: the
+// mass that jumps does not depend on where it lands, so it is one sum times a
+// landing distribution).
+//
+// From position s (probabilities; rows of the dense matrix T(from, to)):
+//  * with 1 - jump - none_enter: a local move to min(s + k, m - 1) with
+//    weight local[k] (k = 0 stay, 1, 2, 3 advance; a speed prior after
+//    Dixon 2005's on-line time warping step sizes), normalised;
+//  * with `jump`: to position j with probability landing[j] (JumpDTW's jumps,
+//    landing on segment starts; see StepTracker);
+//  * with `none_enter`: to "none" (Drop-DTW's drop, as a state).
+// From "none": stay with none_stay, else land with landing[j].
+//
+// Predict() computes pred = a^T T (forward filter), PredictTransposed()
+// b = T g (backward pass), PredictMax() the max-product (Viterbi) with the
+// argmax source. Dense() builds T itself, for tests on tiny cases.
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+namespace artis::tracking {
+
+struct TransitionParams {
+  /// Weights of a local move by 0, 1, 2, 3 reference frames (normalised
+  /// inside; need not sum to 1).
+  std::array<double, 4> local = {0.3, 0.4, 0.2, 0.1};
+  /// Probability per frame of a jump to the landing distribution.
+  double jump = 0.02;
+  /// Probability per frame of entering "none".
+  double none_enter = 0.02;
+  /// Probability per frame of staying in "none".
+  double none_stay = 0.9;
+
+  bool Check(std::string* why = nullptr) const;
+};
+
+/// Index of the "none" state in Dense(): m.
+class JumpTransition {
+ public:
+  explicit JumpTransition(const TransitionParams& params);
+
+  /// pred (m) and *pred_none from alpha (m) and alpha_none; `landing` (m)
+  /// sums to 1.
+  void Predict(const Eigen::VectorXd& alpha,
+               double alpha_none,
+               const Eigen::VectorXd& landing,
+               Eigen::VectorXd* pred,
+               double* pred_none) const;
+  /// b = T g: b_s = sum_t T(s, t) g_t (the backward recursion's step).
+  void PredictTransposed(const Eigen::VectorXd& g,
+                         double g_none,
+                         const Eigen::VectorXd& landing,
+                         Eigen::VectorXd* b,
+                         double* b_none) const;
+  /// v_t = max_s a_s T(s, t) with the maximising source s (m = none) in
+  /// *from.
+  void PredictMax(const Eigen::VectorXd& alpha,
+                  double alpha_none,
+                  const Eigen::VectorXd& landing,
+                  Eigen::VectorXd* v,
+                  double* v_none,
+                  std::vector<int>* from,
+                  int* from_none) const;
+  /// The dense (m+1) x (m+1) matrix T(from, to), "none" last.
+  Eigen::MatrixXd Dense(const Eigen::VectorXd& landing) const;
+
+  const TransitionParams& params() const { return params_; }
+
+ private:
+  TransitionParams params_;
+  std::array<double, 4> w_;  // normalised local weights x (1 - jump - none)
+};
+
+}  // namespace artis::tracking

@@ -1,0 +1,192 @@
+#pragma once
+
+// Which step of a task a person is in, on-line, in any order of the steps,
+// after one reference run: a hidden Markov model over reference positions
+// plus a "none" state (see docs/TRACKER.md for the model and its anchors).
+//
+//   StepTracker tracker(reference_descriptors, reference_labels,
+//                       num_actions, options);
+//   for each frame:  StepEstimate e = tracker.Step(descriptor);
+//
+// Per frame (O(m d) for the similarity GEMV + O(m) for the filter):
+//  1. z = FrameEmission::Score(x); likelihood e_i = exp(beta z_i), "none"
+//     exp(beta none_z);
+//  2. predict with JumpTransition (stay / advance 1..3, a jump to the
+//     landing distribution, enter / leave "none"), multiply, normalise: the
+//     filtered posterior alpha over positions and none;
+//  3. landing distribution (JumpDTW / Shan & Tsai's jumps to segment starts,
+//     BaGLM's "done" set): with reference labels, the first `jump_spread`
+//     frames of every labelled segment, a segment that is done weighted
+//     `jump_done_weight` against 1 for a pending one, plus the fraction
+//     `jump_uniform` spread over all positions; without labels uniform over
+//     all positions. A segment is done once the posterior mass summed over
+//     frames on it reaches done_fraction x its reference length;
+//  4. outputs: the action posterior (sum of alpha over the action's
+//     segments), current action = argmax (held `hysteresis` frames before it
+//     changes), matched position = argmax of alpha (kNoMatch when "none" holds
+//     more mass than every action), next action (the first pending segment
+//     in reference order whose action differs from the current one; the
+//     reference successor when none is pending or the current segment is a
+//     revisit — OnlineRecognizer's kFirstPending rule), tempo (Antescofo:
+//     reference frames per observation frame, a running mean of the matched
+//     position's local advance) and the expected frames to the next action
+//     (reference frames left in the segment / tempo), confidence = the
+//     posterior of the reported action.
+//
+// Off-line (TrackSequence): the same model over the whole observation; the
+// landing distributions are the filter's (the done set as it was at each
+// frame), then forward-backward (posterior per frame) and Viterbi (the most
+// probable path).
+
+#include <Eigen/Core>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "artis/io/labels.h"
+#include "artis/tracking/frame_emission.h"
+#include "artis/tracking/jump_transition.h"
+#include "artis/util/types.h"
+
+namespace artis::tracking {
+
+/// How the off-line path is read from the model.
+enum class OfflinePath {
+  kViterbi,    ///< The most probable state sequence.
+  kPosterior,  ///< The mode of the smoothed posterior per frame.
+  kFiltered,   ///< The on-line filter's positions (causal).
+};
+OfflinePath OfflinePathFromString(const std::string& name);
+std::string OfflinePathToString(OfflinePath path);
+
+struct StepTrackerOptions {
+  /// Similarity -> likelihood.
+  FrameEmissionOptions emission;
+  /// Stay / advance, jump, none.
+  TransitionParams transition;
+  /// Landing distribution of jumps (with reference labels).
+  int jump_spread = 5;
+  double jump_done_weight = 0.1;
+  double jump_uniform = 0.1;
+  /// A segment is done once its summed posterior reaches this fraction of
+  /// its reference length.
+  double done_fraction = 0.5;
+  /// Frames a new argmax action must hold before it becomes current.
+  int hysteresis = 1;
+  /// While "none" dominates, keep reporting the last action.
+  bool hold_on_none = true;
+  /// Tempo: running-mean rate and clamp (reference frames per frame).
+  double tempo_rate = 0.05;
+  double min_tempo = 0.25;
+  double max_tempo = 4.0;
+  /// Observation frame rate, for seconds (0: NaN).
+  double fps = 30.0;
+  /// Off-line path.
+  OfflinePath offline_path = OfflinePath::kViterbi;
+
+  bool Check(std::string* why = nullptr) const;
+};
+
+/// The tracker's belief after one frame.
+struct StepEstimate {
+  int frame = -1;
+  /// Most probable reference position, kNoMatch when "none" dominates.
+  int ref_frame = kNoMatch;
+  /// z of the most probable position.
+  float score = std::numeric_limits<float>::quiet_NaN();
+  /// Posterior of each action (sum over its segments; without labels empty).
+  std::vector<double> action_probabilities;
+  /// Posterior of the "none" state.
+  double none_probability = 0.0;
+  /// Current action (-1 before the first) and its reference segment.
+  int action_id = -1;
+  int segment = -1;
+  /// Posterior of the current action.
+  double confidence = 0.0;
+  /// Predicted next action (-1: none after the last).
+  int next_action_id = -1;
+  /// Progress through the labelled reference in [0, 1].
+  double progress = 0.0;
+  /// Observed tempo (reference frames per observation frame).
+  double tempo = 1.0;
+  double frames_to_next = std::numeric_limits<double>::quiet_NaN();
+  double seconds_to_next = std::numeric_limits<double>::quiet_NaN();
+};
+
+class StepTracker {
+ public:
+  /// `labels`: the reference's segments with action_id set, 0 <= id <
+  /// num_actions (empty segments: no actions, jumps land anywhere).
+  StepTracker(const Descriptors& reference,
+              const io::RunLabels& labels,
+              int num_actions,
+              const StepTrackerOptions& options = {});
+
+  /// One observation frame's descriptor.
+  StepEstimate Step(const Eigen::Ref<const Eigen::RowVectorXf>& descriptor);
+  /// Starts a new observation (keeps the reference).
+  void Reset();
+
+  /// The filtered posterior over positions after the last Step (m) and of
+  /// "none".
+  const Eigen::VectorXd& posterior() const { return alpha_; }
+  double none_posterior() const { return alpha_none_; }
+  /// The landing distribution used for the next frame.
+  const Eigen::VectorXd& landing() const { return landing_; }
+  /// Last frame's z (m).
+  const Eigen::VectorXf& z() const { return z_; }
+  /// Done bit per reference segment.
+  const std::vector<char>& done() const { return done_; }
+  int reference_frames() const { return m_; }
+  int dim() const { return emission_.dim(); }
+  const StepTrackerOptions& options() const { return options_; }
+
+ private:
+  void UpdateLanding();
+  void Outputs(StepEstimate* e);
+
+  StepTrackerOptions options_;
+  FrameEmission emission_;
+  JumpTransition transition_;
+  io::RunLabels labels_;
+  int num_actions_ = 0;
+  int m_ = 0;
+  std::vector<int> segment_of_frame_;
+  int labelled_total_ = 0;
+
+  Eigen::VectorXd alpha_, pred_, landing_;
+  double alpha_none_ = 0.0;
+  Eigen::VectorXf z_;
+  std::vector<double> mass_;
+  std::vector<char> done_;
+  int frames_ = 0;
+  int current_ = -1;         // current segment
+  int current_action_ = -1;  // current action
+  int candidate_ = -1, candidate_count_ = 0;
+  bool revisit_ = false;
+  int last_pos_ = -1;
+  double tempo_ = 1.0;
+};
+
+/// What TrackSequence found.
+struct TrackResult {
+  /// One match per observation frame (ref_frame = kNoMatch for "none");
+  /// score = the posterior of the frame's state.
+  Matches matches;
+  /// Smoothed posterior over positions (m x n, columns = frames).
+  MatrixXf posterior;
+  /// Smoothed posterior of "none" per frame.
+  Eigen::VectorXf none_posterior;
+  /// The on-line estimates, frame by frame (the filter).
+  std::vector<StepEstimate> online;
+};
+
+/// Off-line tracking of a whole observation (n x d) against the reference.
+void TrackSequence(const Descriptors& reference,
+                   const Descriptors& observation,
+                   const io::RunLabels& labels,
+                   int num_actions,
+                   const StepTrackerOptions& options,
+                   TrackResult* result);
+
+}  // namespace artis::tracking

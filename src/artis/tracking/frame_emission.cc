@@ -1,0 +1,194 @@
+#include "artis/tracking/frame_emission.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "artis/util/check.h"
+#include "artis/util/finite.h"
+
+namespace artis::tracking {
+
+ZScore ZScoreFromString(const std::string& name) {
+  if (name == "column") return ZScore::kColumn;
+  if (name == "row") return ZScore::kRow;
+  if (name == "none") return ZScore::kNone;
+  throw std::invalid_argument("unknown z-scoring \"" + name +
+                              "\" (valid: column, row, none)");
+}
+
+std::string ZScoreToString(ZScore z) {
+  switch (z) {
+    case ZScore::kColumn:
+      return "column";
+    case ZScore::kRow:
+      return "row";
+    case ZScore::kNone:
+      return "none";
+  }
+  return "?";
+}
+
+bool FrameEmissionOptions::Check(std::string* why) const {
+  for (int b : blocks) {
+    const int block_size = b;
+    ARTIS_CHECK_OPTION_GT(block_size, 0);
+  }
+  ARTIS_CHECK_OPTION_GE(hub_k, 0);
+  ARTIS_CHECK_OPTION_GE(hub_exclusion, 0);
+  ARTIS_CHECK_OPTION_GE(hub_weight, 0.0);
+  ARTIS_CHECK_OPTION_GE(smooth_window, 1);
+  ARTIS_CHECK_OPTION_GT(beta, 0.0);
+  ARTIS_CHECK_OPTION(std::isfinite(none_z), none_z, "(none_z) must be finite");
+  return true;
+}
+
+namespace {
+
+// L2-normalises consecutive blocks of `v` in place.
+void NormaliseBlocks(const std::vector<int>& blocks,
+                     Eigen::Ref<Eigen::RowVectorXf> v) {
+  if (blocks.empty()) {
+    const float n = v.norm();
+    if (n > 0.0f) v /= n;
+    return;
+  }
+  Eigen::Index start = 0;
+  for (int b : blocks) {
+    auto seg = v.segment(start, b);
+    const float n = seg.norm();
+    if (n > 0.0f) seg /= n;
+    start += b;
+  }
+}
+
+}  // namespace
+
+FrameEmission::FrameEmission(const Descriptors& reference,
+                             const FrameEmissionOptions& options)
+    : options_(options) {
+  ThrowIfInvalid(options_, "FrameEmissionOptions");
+  ARTIS_THROW_CHECK(reference.rows() > 0 && reference.cols() > 0,
+                    "FrameEmission: the reference is empty ("
+                        << reference.rows() << " x " << reference.cols()
+                        << ")");
+  ARTIS_THROW_CHECK(AllFinite(reference),
+                    "FrameEmission: the reference holds NaN or infinity");
+  if (!options_.blocks.empty()) {
+    const int sum =
+        std::accumulate(options_.blocks.begin(), options_.blocks.end(), 0);
+    ARTIS_THROW_CHECK(sum == reference.cols(),
+                      "FrameEmission: the blocks sum to "
+                          << sum << " values, the descriptors have "
+                          << reference.cols());
+  }
+  const int m = static_cast<int>(reference.rows());
+  rows_ = reference;
+  for (int i = 0; i < m; ++i) NormaliseBlocks(options_.blocks, rows_.row(i));
+  mean_ = rows_.colwise().mean();
+  if (!options_.centre) mean_.setZero();
+  for (int i = 0; i < m; ++i) {
+    rows_.row(i) -= mean_;
+    const float n = rows_.row(i).norm();
+    if (n > 0.0f) rows_.row(i) /= n;
+  }
+  hubs_.setZero(m);
+  row_mean_.setZero(m);
+  row_inv_sd_.setOnes(m);
+  const bool row_stats = options_.zscore == ZScore::kRow;
+  if (options_.hub_k > 0 || row_stats) {
+    // Blocks of reference rows against all rows: O(m^2 d) once, O(B m)
+    // memory.
+    const int block = 256;
+    std::vector<float> candidates;
+    for (int r0 = 0; r0 < m; r0 += block) {
+      const int rn = std::min(block, m - r0);
+      const Eigen::MatrixXf s =
+          rows_.middleRows(r0, rn) * rows_.transpose();  // rn x m
+      for (int r = 0; r < rn; ++r) {
+        const int i = r0 + r;
+        candidates.clear();
+        for (int j = 0; j < m; ++j) {
+          if (std::abs(i - j) > options_.hub_exclusion)
+            candidates.push_back(s(r, j));
+        }
+        if (candidates.empty()) continue;
+        if (row_stats && candidates.size() > 1) {
+          double sum = 0.0, sq = 0.0;
+          for (float c : candidates) {
+            sum += c;
+            sq += static_cast<double>(c) * c;
+          }
+          const double n = static_cast<double>(candidates.size());
+          const double mean = sum / n;
+          const double var = std::max((sq - n * mean * mean) / (n - 1), 1e-12);
+          row_mean_[i] = static_cast<float>(mean);
+          row_inv_sd_[i] = static_cast<float>(1.0 / std::sqrt(var));
+        }
+        if (options_.hub_k == 0) continue;
+        const size_t k = std::min<size_t>(options_.hub_k, candidates.size());
+        std::nth_element(candidates.begin(),
+                         candidates.begin() + (k - 1),
+                         candidates.end(),
+                         std::greater<float>());
+        float sum = 0.0f;
+        for (size_t q = 0; q < k; ++q) sum += candidates[q];
+        hubs_[i] = sum / static_cast<float>(k);
+      }
+    }
+  }
+  ring_.setZero(m, options_.smooth_window);
+}
+
+void FrameEmission::Normalise(const Eigen::Ref<const Eigen::RowVectorXf>& x,
+                              Eigen::RowVectorXf* out) const {
+  *out = x;
+  NormaliseBlocks(options_.blocks, *out);
+  *out -= mean_;
+  const float n = out->norm();
+  if (n > 0.0f) *out /= n;
+}
+
+void FrameEmission::Score(const Eigen::Ref<const Eigen::RowVectorXf>& x,
+                          Eigen::VectorXf* z) {
+  ARTIS_THROW_CHECK(x.size() == rows_.cols(),
+                    "FrameEmission: descriptor has "
+                        << x.size() << " values, the reference "
+                        << rows_.cols());
+  Normalise(x, &scratch_);
+  const int m = reference_frames();
+  z->noalias() = rows_ * scratch_.transpose();
+  if (options_.zscore == ZScore::kRow) {
+    // Against the reference frame's own distribution (the hub term is its
+    // top of that distribution: with kRow, hub removal is the shift of the
+    // row mean towards it).
+    if (options_.hub_k > 0 && options_.hub_weight > 0.0) {
+      *z -= static_cast<float>(options_.hub_weight) * (hubs_ - row_mean_);
+    }
+    *z = (z->array() - row_mean_.array()) * row_inv_sd_.array();
+  } else if (options_.hub_k > 0 && options_.hub_weight > 0.0) {
+    *z -= static_cast<float>(options_.hub_weight) * hubs_;
+  }
+  if (options_.zscore == ZScore::kColumn && m > 1) {
+    const float mean = z->mean();
+    const float var = (z->array() - mean).square().sum() / (m - 1);
+    const float sd = std::sqrt(std::max(var, 1e-12f));
+    *z = (z->array() - mean) / sd;
+  }
+  const int w = options_.smooth_window;
+  if (w > 1) {
+    ring_.col(pushed_ % w) = *z;
+    const int n = std::min(pushed_ + 1, w);
+    z->setZero();
+    for (int k = 0; k < n; ++k) *z += ring_.col(k);
+    *z /= static_cast<float>(n);
+  }
+  ++pushed_;
+}
+
+void FrameEmission::Reset() {
+  ring_.setZero();
+  pushed_ = 0;
+}
+
+}  // namespace artis::tracking

@@ -1,0 +1,148 @@
+#include "artis/tracking/jump_transition.h"
+
+#include <algorithm>
+
+#include "artis/util/check.h"
+
+namespace artis::tracking {
+
+bool TransitionParams::Check(std::string* why) const {
+  double sum = 0.0;
+  for (size_t k = 0; k < local.size(); ++k) {
+    const double local_k = local[k];
+    ARTIS_CHECK_OPTION_GE(local_k, 0.0);
+    sum += local_k;
+  }
+  ARTIS_CHECK_OPTION_GT(sum, 0.0);
+  ARTIS_CHECK_OPTION_GE(jump, 0.0);
+  ARTIS_CHECK_OPTION_GE(none_enter, 0.0);
+  ARTIS_CHECK_OPTION_LT(jump + none_enter, 1.0);
+  ARTIS_CHECK_OPTION_GE(none_stay, 0.0);
+  ARTIS_CHECK_OPTION_LT(none_stay, 1.0);
+  return true;
+}
+
+JumpTransition::JumpTransition(const TransitionParams& params)
+    : params_(params) {
+  ThrowIfInvalid(params_, "TransitionParams");
+  double sum = 0.0;
+  for (double v : params_.local) sum += v;
+  const double keep = 1.0 - params_.jump - params_.none_enter;
+  for (size_t k = 0; k < w_.size(); ++k) w_[k] = keep * params_.local[k] / sum;
+}
+
+void JumpTransition::Predict(const Eigen::VectorXd& alpha,
+                             double alpha_none,
+                             const Eigen::VectorXd& landing,
+                             Eigen::VectorXd* pred,
+                             double* pred_none) const {
+  const int m = static_cast<int>(alpha.size());
+  ARTIS_THROW_CHECK(landing.size() == m, "JumpTransition: landing has "
+                                             << landing.size()
+                                             << " values, alpha " << m);
+  const double total = alpha.sum();
+  const double jumping =
+      params_.jump * total + (1.0 - params_.none_stay) * alpha_none;
+  pred->resize(m);
+  double* out = pred->data();
+  const double* a = alpha.data();
+  for (int i = 0; i < m; ++i) {
+    double v = w_[0] * a[i];
+    if (i >= 1) v += w_[1] * a[i - 1];
+    if (i >= 2) v += w_[2] * a[i - 2];
+    if (i >= 3) v += w_[3] * a[i - 3];
+    out[i] = v + jumping * landing[i];
+  }
+  // Moves past the end stay on the last frame: the sources s with
+  // s + k > m - 1 (k >= 1) add to position m - 1.
+  for (int k = 1; k < 4; ++k) {
+    for (int s = std::max(0, m - k); s < m; ++s) out[m - 1] += w_[k] * a[s];
+  }
+  *pred_none = params_.none_enter * total + params_.none_stay * alpha_none;
+}
+
+void JumpTransition::PredictTransposed(const Eigen::VectorXd& g,
+                                       double g_none,
+                                       const Eigen::VectorXd& landing,
+                                       Eigen::VectorXd* b,
+                                       double* b_none) const {
+  const int m = static_cast<int>(g.size());
+  ARTIS_THROW_CHECK(landing.size() == m, "JumpTransition: landing has "
+                                             << landing.size() << " values, g "
+                                             << m);
+  const double jg = landing.dot(g);
+  const double common = params_.jump * jg + params_.none_enter * g_none;
+  b->resize(m);
+  for (int s = 0; s < m; ++s) {
+    double v = 0.0;
+    for (int k = 0; k < 4; ++k) v += w_[k] * g[std::min(s + k, m - 1)];
+    (*b)[s] = v + common;
+  }
+  *b_none = params_.none_stay * g_none + (1.0 - params_.none_stay) * jg;
+}
+
+void JumpTransition::PredictMax(const Eigen::VectorXd& alpha,
+                                double alpha_none,
+                                const Eigen::VectorXd& landing,
+                                Eigen::VectorXd* v,
+                                double* v_none,
+                                std::vector<int>* from,
+                                int* from_none) const {
+  const int m = static_cast<int>(alpha.size());
+  ARTIS_THROW_CHECK(landing.size() == m, "JumpTransition: landing has "
+                                             << landing.size()
+                                             << " values, alpha " << m);
+  Eigen::Index best_s = 0;
+  const double best = m > 0 ? alpha.maxCoeff(&best_s) : 0.0;
+  // The best jump source: a position (jump) or "none" (leaving it).
+  const double jump_pos = params_.jump * best;
+  const double jump_none = (1.0 - params_.none_stay) * alpha_none;
+  const double jump_src_value = std::max(jump_pos, jump_none);
+  const int jump_src = jump_pos >= jump_none ? static_cast<int>(best_s) : m;
+  v->resize(m);
+  from->assign(m, 0);
+  for (int i = 0; i < m; ++i) {
+    // The dense cell T(s, i) of a local source s adds the local weight and
+    // the jump; every other position reaches i by the jump alone, best from
+    // the most probable one.
+    const double jump_in = params_.jump * landing[i];
+    double bv = jump_src_value * landing[i];
+    int bs = jump_src;
+    for (int s = std::max(0, i - 3); s <= i; ++s) {
+      double local = 0.0;
+      for (int k = 0; k < 4; ++k)
+        if (std::min(s + k, m - 1) == i) local += w_[k];
+      const double c = alpha[s] * (local + jump_in);
+      if (c > bv) {
+        bv = c;
+        bs = s;
+      }
+    }
+    (*v)[i] = bv;
+    (*from)[i] = bs;
+  }
+  const double enter = params_.none_enter * best;
+  const double stay = params_.none_stay * alpha_none;
+  if (enter > stay) {
+    *v_none = enter;
+    *from_none = static_cast<int>(best_s);
+  } else {
+    *v_none = stay;
+    *from_none = m;
+  }
+}
+
+Eigen::MatrixXd JumpTransition::Dense(const Eigen::VectorXd& landing) const {
+  const int m = static_cast<int>(landing.size());
+  Eigen::MatrixXd t = Eigen::MatrixXd::Zero(m + 1, m + 1);
+  for (int s = 0; s < m; ++s) {
+    for (int k = 0; k < 4; ++k) t(s, std::min(s + k, m - 1)) += w_[k];
+    for (int j = 0; j < m; ++j) t(s, j) += params_.jump * landing[j];
+    t(s, m) += params_.none_enter;
+  }
+  t(m, m) = params_.none_stay;
+  for (int j = 0; j < m; ++j) t(m, j) += (1.0 - params_.none_stay) * landing[j];
+  return t;
+}
+
+}  // namespace artis::tracking

@@ -1,0 +1,417 @@
+#include "artis/tracking/step_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "artis/util/check.h"
+#include "artis/util/finite.h"
+
+namespace artis::tracking {
+
+OfflinePath OfflinePathFromString(const std::string& name) {
+  if (name == "viterbi") return OfflinePath::kViterbi;
+  if (name == "posterior") return OfflinePath::kPosterior;
+  if (name == "filtered") return OfflinePath::kFiltered;
+  throw std::invalid_argument("unknown off-line path \"" + name +
+                              "\" (valid: viterbi, posterior, filtered)");
+}
+
+std::string OfflinePathToString(OfflinePath path) {
+  switch (path) {
+    case OfflinePath::kViterbi:
+      return "viterbi";
+    case OfflinePath::kPosterior:
+      return "posterior";
+    case OfflinePath::kFiltered:
+      return "filtered";
+  }
+  return "?";
+}
+
+bool StepTrackerOptions::Check(std::string* why) const {
+  if (!emission.Check(why) || !transition.Check(why)) return false;
+  ARTIS_CHECK_OPTION_GE(jump_spread, 1);
+  ARTIS_CHECK_OPTION_GE(jump_done_weight, 0.0);
+  ARTIS_CHECK_OPTION_GE(jump_uniform, 0.0);
+  ARTIS_CHECK_OPTION_LE(jump_uniform, 1.0);
+  ARTIS_CHECK_OPTION_GT(done_fraction, 0.0);
+  ARTIS_CHECK_OPTION_GE(hysteresis, 1);
+  ARTIS_CHECK_OPTION_GT(tempo_rate, 0.0);
+  ARTIS_CHECK_OPTION_LE(tempo_rate, 1.0);
+  ARTIS_CHECK_OPTION_GT(min_tempo, 0.0);
+  ARTIS_CHECK_OPTION_GE(max_tempo, min_tempo);
+  ARTIS_CHECK_OPTION_GE(fps, 0.0);
+  return true;
+}
+
+StepTracker::StepTracker(const Descriptors& reference,
+                         const io::RunLabels& labels,
+                         int num_actions,
+                         const StepTrackerOptions& options)
+    : options_(options),
+      emission_(reference, options.emission),
+      transition_(options.transition),
+      labels_(labels),
+      num_actions_(num_actions),
+      m_(static_cast<int>(reference.rows())) {
+  ThrowIfInvalid(options_, "StepTrackerOptions");
+  ARTIS_THROW_CHECK(num_actions_ >= 0,
+                    "StepTracker: num_actions = " << num_actions_);
+  segment_of_frame_.assign(m_, -1);
+  labelled_total_ = 0;
+  for (size_t k = 0; k < labels_.segments.size(); ++k) {
+    const io::Segment& s = labels_.segments[k];
+    ARTIS_THROW_CHECK(s.start >= 0 && s.end >= s.start && s.end < m_,
+                      "StepTracker: reference segment "
+                          << s.action << " [" << s.start << ", " << s.end
+                          << "] is outside the reference's " << m_
+                          << " frames");
+    ARTIS_THROW_CHECK(s.action_id >= 0 && s.action_id < num_actions_,
+                      "StepTracker: reference segment "
+                          << s.action << " has action id " << s.action_id
+                          << ", not in [0, " << num_actions_ << ")");
+    for (int f = s.start; f <= s.end; ++f) {
+      ARTIS_THROW_CHECK(segment_of_frame_[f] < 0,
+                        "StepTracker: reference segments overlap at frame "
+                            << f);
+      segment_of_frame_[f] = static_cast<int>(k);
+    }
+    labelled_total_ += s.length();
+  }
+  Reset();
+}
+
+void StepTracker::Reset() {
+  emission_.Reset();
+  mass_.assign(labels_.segments.size(), 0.0);
+  done_.assign(labels_.segments.size(), 0);
+  UpdateLanding();
+  // Start: a person may begin with any step (the landing distribution).
+  alpha_ = landing_;
+  alpha_none_ = 0.0;
+  frames_ = 0;
+  current_ = -1;
+  current_action_ = -1;
+  candidate_ = -1;
+  candidate_count_ = 0;
+  revisit_ = false;
+  last_pos_ = -1;
+  tempo_ = 1.0;
+}
+
+void StepTracker::UpdateLanding() {
+  landing_.setZero(m_);
+  if (labels_.segments.empty()) {
+    landing_.setConstant(1.0 / m_);
+    return;
+  }
+  for (size_t k = 0; k < labels_.segments.size(); ++k) {
+    const io::Segment& s = labels_.segments[k];
+    const double w = done_[k] ? options_.jump_done_weight : 1.0;
+    const int spread = std::min(options_.jump_spread, s.length());
+    for (int f = s.start; f < s.start + spread; ++f) landing_[f] += w / spread;
+  }
+  const double sum = landing_.sum();
+  const double u = sum > 0.0 ? options_.jump_uniform : 1.0;
+  if (sum > 0.0) landing_ *= (1.0 - u) / sum;
+  landing_.array() += u / m_;
+}
+
+StepEstimate StepTracker::Step(
+    const Eigen::Ref<const Eigen::RowVectorXf>& descriptor) {
+  ARTIS_THROW_CHECK(descriptor.size() == emission_.dim(),
+                    "StepTracker::Step: descriptor has "
+                        << descriptor.size() << " values, the reference "
+                        << emission_.dim());
+  ARTIS_THROW_CHECK(AllFinite(descriptor),
+                    "StepTracker::Step: descriptor holds NaN or infinity");
+  emission_.Score(descriptor, &z_);
+  double pred_none = 0.0;
+  if (frames_ == 0) {
+    pred_ = alpha_;
+    pred_none = options_.transition.none_enter;
+    pred_ *= 1.0 - pred_none;
+  } else {
+    transition_.Predict(alpha_, alpha_none_, landing_, &pred_, &pred_none);
+  }
+  const double beta = options_.emission.beta;
+  const float zmax = std::max(z_.maxCoeff(),
+                              static_cast<float>(options_.emission.none_z));
+  for (int i = 0; i < m_; ++i)
+    alpha_[i] = pred_[i] * std::exp(beta * (z_[i] - zmax));
+  alpha_none_ = pred_none * std::exp(beta * (options_.emission.none_z - zmax));
+  double total = alpha_.sum() + alpha_none_;
+  if (!(total > 0.0) || !std::isfinite(total)) {
+    // Every state lost its mass (underflow): restart from the landing.
+    alpha_ = landing_;
+    alpha_none_ = 0.0;
+    total = 1.0;
+  }
+  alpha_ /= total;
+  alpha_none_ /= total;
+  // Done set: posterior mass accumulated per segment.
+  bool changed = false;
+  for (int i = 0; i < m_; ++i) {
+    const int k = segment_of_frame_[i];
+    if (k >= 0) mass_[k] += alpha_[i];
+  }
+  for (size_t k = 0; k < mass_.size(); ++k) {
+    if (!done_[k] &&
+        mass_[k] >= options_.done_fraction * labels_.segments[k].length()) {
+      done_[k] = 1;
+      changed = true;
+    }
+  }
+  StepEstimate e;
+  e.frame = frames_;
+  Outputs(&e);
+  if (changed) UpdateLanding();
+  ++frames_;
+  return e;
+}
+
+void StepTracker::Outputs(StepEstimate* e) {
+  Eigen::Index pos_index = 0;
+  alpha_.maxCoeff(&pos_index);
+  const int pos = static_cast<int>(pos_index);
+  e->none_probability = alpha_none_;
+  e->action_probabilities.assign(num_actions_, 0.0);
+  std::vector<double> seg_mass(labels_.segments.size(), 0.0);
+  for (int i = 0; i < m_; ++i) {
+    const int k = segment_of_frame_[i];
+    if (k >= 0) seg_mass[k] += alpha_[i];
+  }
+  for (size_t k = 0; k < seg_mass.size(); ++k)
+    e->action_probabilities[labels_.segments[k].action_id] += seg_mass[k];
+  int best_action = -1;
+  double best_p = -1.0;
+  for (int a = 0; a < num_actions_; ++a) {
+    if (e->action_probabilities[a] > best_p) {
+      best_p = e->action_probabilities[a];
+      best_action = a;
+    }
+  }
+  const bool none_wins = alpha_none_ > best_p;
+  e->ref_frame = none_wins && alpha_none_ > alpha_[pos] ? kNoMatch : pos;
+  if (none_wins && num_actions_ == 0) e->ref_frame = kNoMatch;
+  e->score = z_.size() > 0 ? z_[pos] : std::numeric_limits<float>::quiet_NaN();
+
+  // Tempo from the local advance of the most probable position.
+  if (e->ref_frame != kNoMatch && last_pos_ >= 0) {
+    const int delta = pos - last_pos_;
+    if (delta >= 0 && delta <= 3) {
+      tempo_ = std::clamp(
+          (1.0 - options_.tempo_rate) * tempo_ + options_.tempo_rate * delta,
+          options_.min_tempo,
+          options_.max_tempo);
+    }
+  }
+  if (e->ref_frame != kNoMatch) last_pos_ = pos;
+  e->tempo = tempo_;
+  if (num_actions_ == 0 || labels_.segments.empty()) return;
+
+  // Current action with hysteresis.
+  if (!(none_wins && options_.hold_on_none) && best_action >= 0) {
+    if (best_action != current_action_) {
+      if (best_action == candidate_) {
+        ++candidate_count_;
+      } else {
+        candidate_ = best_action;
+        candidate_count_ = 1;
+      }
+      if (candidate_count_ >= options_.hysteresis || current_action_ < 0) {
+        current_action_ = best_action;
+        candidate_ = -1;
+        candidate_count_ = 0;
+      }
+    } else {
+      candidate_ = -1;
+      candidate_count_ = 0;
+    }
+  }
+  if (current_action_ >= 0) {
+    // The segment: the one of the most probable position when it is of the
+    // current action, else the current action's segment with most mass.
+    int seg = segment_of_frame_[pos];
+    if (seg < 0 || labels_.segments[seg].action_id != current_action_) {
+      double best = -1.0;
+      seg = -1;
+      for (size_t k = 0; k < seg_mass.size(); ++k) {
+        if (labels_.segments[k].action_id == current_action_ &&
+            seg_mass[k] > best) {
+          best = seg_mass[k];
+          seg = static_cast<int>(k);
+        }
+      }
+    }
+    if (seg != current_) {
+      // A revisit: the segment was done before this stint began.
+      revisit_ = seg >= 0 && done_[seg] && mass_[seg] > seg_mass[seg] + 1.0;
+      current_ = seg;
+    }
+  }
+  e->action_id = current_action_;
+  e->segment = current_;
+  e->confidence =
+      current_action_ >= 0 ? e->action_probabilities[current_action_] : 0.0;
+
+  // Next action (OnlineRecognizer's kFirstPending rule).
+  e->next_action_id = -1;
+  if (current_ < 0) {
+    e->next_action_id = labels_.segments[0].action_id;
+  } else {
+    const int cur_action = labels_.segments[current_].action_id;
+    if (!revisit_) {
+      for (size_t k = 0; k < labels_.segments.size(); ++k) {
+        if (!done_[k] && labels_.segments[k].action_id != cur_action) {
+          e->next_action_id = labels_.segments[k].action_id;
+          break;
+        }
+      }
+    }
+    if (e->next_action_id < 0) {
+      const size_t next = static_cast<size_t>(current_) + 1;
+      if (next < labels_.segments.size())
+        e->next_action_id = labels_.segments[next].action_id;
+    }
+    const io::Segment& s = labels_.segments[current_];
+    const int at = pos >= s.start && pos <= s.end ? pos : s.start;
+    int done_frames = 0;
+    for (size_t k = 0; k < labels_.segments.size(); ++k) {
+      if (done_[k] && static_cast<int>(k) != current_)
+        done_frames += labels_.segments[k].length();
+    }
+    done_frames += at - s.start + 1;
+    e->progress =
+        labelled_total_ > 0
+            ? std::clamp(static_cast<double>(done_frames) / labelled_total_,
+                         0.0,
+                         1.0)
+            : 0.0;
+    e->frames_to_next = (s.end - at + 1) / tempo_;
+    e->seconds_to_next = options_.fps > 0.0
+                             ? e->frames_to_next / options_.fps
+                             : std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+// ---------------------------------------------------------------------------
+
+void TrackSequence(const Descriptors& reference,
+                   const Descriptors& observation,
+                   const io::RunLabels& labels,
+                   int num_actions,
+                   const StepTrackerOptions& options,
+                   TrackResult* result) {
+  ARTIS_THROW_CHECK(result != nullptr, "TrackSequence: result is null");
+  ARTIS_THROW_CHECK(observation.rows() > 0,
+                    "TrackSequence: the observation is empty");
+  ARTIS_THROW_CHECK(observation.cols() == reference.cols(),
+                    "TrackSequence: descriptor sizes differ: reference has "
+                        << reference.cols() << " dimensions, observation "
+                        << observation.cols());
+  StepTracker tracker(reference, labels, num_actions, options);
+  const int m = tracker.reference_frames();
+  const int n = static_cast<int>(observation.rows());
+  *result = TrackResult();
+  result->online.reserve(n);
+  // Forward: the filter, its landing distributions and the likelihoods.
+  Eigen::MatrixXf lik(m, n);  // exp(beta (z - zmax_t))
+  Eigen::VectorXf lik_none(n);
+  Eigen::MatrixXf alpha(m, n);
+  Eigen::VectorXf alpha_none(n);
+  std::vector<Eigen::VectorXd> landings;  // landing used INTO frame t
+  landings.reserve(n);
+  const double beta = options.emission.beta;
+  const double none_z = options.emission.none_z;
+  for (int t = 0; t < n; ++t) {
+    landings.push_back(tracker.landing());
+    result->online.push_back(tracker.Step(observation.row(t)));
+    const Eigen::VectorXf& z = tracker.z();
+    const float zmax = std::max(z.maxCoeff(), static_cast<float>(none_z));
+    lik.col(t) = ((z.array() - zmax) * static_cast<float>(beta)).exp();
+    lik_none[t] = static_cast<float>(std::exp(beta * (none_z - zmax)));
+    alpha.col(t) = tracker.posterior().cast<float>();
+    alpha_none[t] = static_cast<float>(tracker.none_posterior());
+  }
+  JumpTransition transition(options.transition);
+
+  // Backward: beta_t = T (lik_{t+1} * beta_{t+1}), normalised per frame.
+  result->posterior.resize(m, n);
+  result->none_posterior.resize(n);
+  Eigen::VectorXd b = Eigen::VectorXd::Ones(m), g, nb;
+  double b_none = 1.0, nb_none = 0.0;
+  for (int t = n - 1; t >= 0; --t) {
+    if (t < n - 1) {
+      g = lik.col(t + 1).cast<double>().cwiseProduct(b);
+      const double g_none = lik_none[t + 1] * b_none;
+      transition.PredictTransposed(g, g_none, landings[t + 1], &nb, &nb_none);
+      const double s = nb.sum() + nb_none;
+      b = nb / s;
+      b_none = nb_none / s;
+    }
+    Eigen::VectorXd p = alpha.col(t).cast<double>().cwiseProduct(b);
+    double p_none = alpha_none[t] * b_none;
+    const double s = p.sum() + p_none;
+    result->posterior.col(t) = (p / s).cast<float>();
+    result->none_posterior[t] = static_cast<float>(p_none / s);
+  }
+
+  result->matches.resize(n);
+  if (options.offline_path == OfflinePath::kFiltered) {
+    for (int t = 0; t < n; ++t) {
+      const StepEstimate& e = result->online[t];
+      result->matches[t] = {t, e.ref_frame, static_cast<float>(e.confidence),
+                            std::numeric_limits<float>::quiet_NaN()};
+    }
+    return;
+  }
+  if (options.offline_path == OfflinePath::kPosterior) {
+    for (int t = 0; t < n; ++t) {
+      Eigen::Index i = 0;
+      const float p = result->posterior.col(t).maxCoeff(&i);
+      Match mt;
+      mt.obs_frame = t;
+      mt.ref_frame = result->none_posterior[t] > p ? kNoMatch
+                                                   : static_cast<int>(i);
+      mt.score = std::max(p, result->none_posterior[t]);
+      result->matches[t] = mt;
+    }
+    return;
+  }
+  // Viterbi (max-product, rescaled per frame), same landings.
+  std::vector<std::vector<int>> from(n);
+  std::vector<int> from_none(n, m);
+  Eigen::VectorXd v = landings[0];
+  double v_none = options.transition.none_enter;
+  v *= 1.0 - v_none;
+  v = v.cwiseProduct(lik.col(0).cast<double>());
+  v_none *= lik_none[0];
+  from[0].assign(m, -1);
+  Eigen::VectorXd nv;
+  for (int t = 1; t < n; ++t) {
+    double mx = std::max(v.maxCoeff(), v_none);
+    if (mx > 0.0) {
+      v /= mx;
+      v_none /= mx;
+    }
+    transition.PredictMax(
+        v, v_none, landings[t], &nv, &nb_none, &from[t], &from_none[t]);
+    v = nv.cwiseProduct(lik.col(t).cast<double>());
+    v_none = nb_none * lik_none[t];
+  }
+  Eigen::Index best = 0;
+  const double bv = v.maxCoeff(&best);
+  int state = v_none > bv ? m : static_cast<int>(best);
+  for (int t = n - 1; t >= 0; --t) {
+    Match mt;
+    mt.obs_frame = t;
+    mt.ref_frame = state == m ? kNoMatch : state;
+    mt.score = state == m ? result->none_posterior[t]
+                          : result->posterior(state, t);
+    result->matches[t] = mt;
+    if (t > 0) state = state == m ? from_none[t] : from[t][state];
+  }
+}
+
+}  // namespace artis::tracking

@@ -1,0 +1,111 @@
+#include "artis/tracking/frame_emission.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace artis::tracking {
+namespace {
+
+Descriptors Random(int n, int d, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> g(0.0f, 1.0f);
+  Descriptors x(n, d);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < d; ++j) x(i, j) = g(rng);
+  return x;
+}
+
+TEST(FrameEmission, HubTermIsMeanOfNearestOutsideTheNeighbourhood) {
+  const Descriptors ref = Random(12, 6, 1);
+  FrameEmissionOptions o;
+  o.hub_k = 3;
+  o.hub_exclusion = 2;
+  FrameEmission e(ref, o);
+  // Brute force: centre, normalise, cosine, top 3 outside |i - j| <= 2.
+  Descriptors r = ref;
+  for (int i = 0; i < r.rows(); ++i) r.row(i).normalize();
+  const Eigen::RowVectorXf mean = r.colwise().mean();
+  for (int i = 0; i < r.rows(); ++i) {
+    r.row(i) -= mean;
+    r.row(i).normalize();
+  }
+  for (int i = 0; i < r.rows(); ++i) {
+    std::vector<float> s;
+    for (int j = 0; j < r.rows(); ++j)
+      if (std::abs(i - j) > 2) s.push_back(r.row(i).dot(r.row(j)));
+    std::sort(s.rbegin(), s.rend());
+    EXPECT_NEAR(e.hubs()[i], (s[0] + s[1] + s[2]) / 3.0f, 1e-5) << i;
+  }
+}
+
+TEST(FrameEmission, ZScoredColumnAndExactMatchIsBest) {
+  const Descriptors ref = Random(40, 16, 2);
+  FrameEmissionOptions o;
+  FrameEmission e(ref, o);
+  Eigen::VectorXf z;
+  e.Score(ref.row(17), &z);
+  EXPECT_NEAR(z.mean(), 0.0f, 1e-4);
+  EXPECT_NEAR(std::sqrt((z.array() - z.mean()).square().sum() / 39.0f), 1.0f,
+              1e-3);
+  Eigen::Index best = 0;
+  z.maxCoeff(&best);
+  EXPECT_EQ(best, 17);
+}
+
+TEST(FrameEmission, HubRemovalDemotesAFrameSimilarToEverything) {
+  // Reference: random frames, frame 5 is the mean of all others (a "hub":
+  // close to every frame). An observation frame equal to frame 20 plus a
+  // large share of the hub direction prefers the hub without hub removal.
+  Descriptors ref = Random(30, 64, 4);
+  ref.row(5) = ref.colwise().sum() / 30.0f;
+  ref.row(5) += 0.3f * ref.row(20) + 0.3f * ref.row(10) + 0.3f * ref.row(25);
+  FrameEmissionOptions with;
+  with.hub_k = 3;
+  with.hub_exclusion = 0;
+  with.centre = false;
+  FrameEmissionOptions without = with;
+  without.hub_k = 0;
+  FrameEmission a(ref, with), b(ref, without);
+  Eigen::VectorXf za, zb;
+  const Eigen::RowVectorXf x = ref.row(20) * 0.6f + ref.row(5) * 0.7f;
+  a.Score(x, &za);
+  b.Score(x, &zb);
+  EXPECT_GT(a.hubs()[5], a.hubs().maxCoeff() - 1e-6f);
+  EXPECT_LT(za[5] - za[20], zb[5] - zb[20]);
+}
+
+TEST(FrameEmission, BlocksAreNormalisedEach) {
+  // Two blocks, the second scaled by 1000: with blocks the scale is gone.
+  Descriptors ref = Random(20, 6, 5);
+  Descriptors scaled = ref;
+  scaled.rightCols(3) *= 1000.0f;
+  FrameEmissionOptions o;
+  o.blocks = {3, 3};
+  FrameEmission a(ref, o), b(scaled, o);
+  Eigen::VectorXf za, zb;
+  a.Score(ref.row(3), &za);
+  b.Score(scaled.row(3), &zb);
+  EXPECT_LT((za - zb).cwiseAbs().maxCoeff(), 1e-3);
+  o.blocks = {3, 4};
+  EXPECT_THROW(FrameEmission(ref, o), std::invalid_argument);
+}
+
+TEST(FrameEmission, SmoothWindowAveragesTheLastFrames) {
+  const Descriptors ref = Random(25, 8, 6);
+  FrameEmissionOptions o;
+  o.smooth_window = 2;
+  FrameEmissionOptions one = o;
+  one.smooth_window = 1;
+  FrameEmission a(ref, o), b(ref, one);
+  Eigen::VectorXf za, z1, z2;
+  a.Score(ref.row(1), &za);
+  b.Score(ref.row(1), &z1);
+  EXPECT_LT((za - z1).cwiseAbs().maxCoeff(), 1e-6);
+  a.Score(ref.row(2), &za);
+  b.Score(ref.row(2), &z2);
+  EXPECT_LT((za - 0.5f * (z1 + z2)).cwiseAbs().maxCoeff(), 1e-5);
+}
+
+}  // namespace
+}  // namespace artis::tracking

@@ -1,0 +1,123 @@
+#include "artis/tracking/jump_transition.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace artis::tracking {
+namespace {
+
+Eigen::VectorXd RandomSimplex(int m, std::mt19937* rng) {
+  std::uniform_real_distribution<double> u(0.01, 1.0);
+  Eigen::VectorXd v(m);
+  for (int i = 0; i < m; ++i) v[i] = u(*rng);
+  return v / v.sum();
+}
+
+TEST(JumpTransition, HandWorkedStayJumpNone) {
+  // m = 3, local moves: stay only; jump 0.1, none 0.1, none_stay 0.5;
+  // landing all on frame 0. From alpha = (0, 0, 1):
+  //   pred_0 = 0.1 (jump), pred_2 = 0.8 (stay), none = 0.1.
+  TransitionParams p;
+  p.local = {1.0, 0.0, 0.0, 0.0};
+  p.jump = 0.1;
+  p.none_enter = 0.1;
+  p.none_stay = 0.5;
+  JumpTransition t(p);
+  Eigen::VectorXd landing(3), alpha(3), pred;
+  landing << 1.0, 0.0, 0.0;
+  alpha << 0.0, 0.0, 1.0;
+  double none = 0.0;
+  t.Predict(alpha, 0.0, landing, &pred, &none);
+  EXPECT_NEAR(pred[0], 0.1, 1e-12);
+  EXPECT_NEAR(pred[1], 0.0, 1e-12);
+  EXPECT_NEAR(pred[2], 0.8, 1e-12);
+  EXPECT_NEAR(none, 0.1, 1e-12);
+  // From "none" only: half stays, half lands on frame 0.
+  t.Predict(Eigen::VectorXd::Zero(3), 1.0, landing, &pred, &none);
+  EXPECT_NEAR(pred[0], 0.5, 1e-12);
+  EXPECT_NEAR(none, 0.5, 1e-12);
+}
+
+TEST(JumpTransition, HandWorkedAdvanceClampsAtEnd) {
+  // Advance by 2 only, no jump, no none: frame 0 -> 2, frame 1 -> 3 = end,
+  // frames 2 and 3 -> 3 (clamped).
+  TransitionParams p;
+  p.local = {0.0, 0.0, 1.0, 0.0};
+  p.jump = 0.0;
+  p.none_enter = 0.0;
+  JumpTransition t(p);
+  Eigen::VectorXd alpha(4), pred;
+  alpha << 0.1, 0.2, 0.3, 0.4;
+  double none = 0.0;
+  t.Predict(alpha, 0.0, Eigen::VectorXd::Constant(4, 0.25), &pred, &none);
+  EXPECT_NEAR(pred[0], 0.0, 1e-12);
+  EXPECT_NEAR(pred[1], 0.0, 1e-12);
+  EXPECT_NEAR(pred[2], 0.1, 1e-12);
+  EXPECT_NEAR(pred[3], 0.9, 1e-12);
+  EXPECT_NEAR(none, 0.0, 1e-12);
+}
+
+TEST(JumpTransition, LinearTimeEqualsDenseMatrix) {
+  std::mt19937 rng(3);
+  for (int m : {1, 2, 3, 4, 5, 9}) {
+    TransitionParams p;
+    p.local = {0.2, 0.5, 0.2, 0.1};
+    p.jump = 0.07;
+    p.none_enter = 0.05;
+    p.none_stay = 0.8;
+    JumpTransition t(p);
+    const Eigen::VectorXd landing = RandomSimplex(m, &rng);
+    const Eigen::MatrixXd dense = t.Dense(landing);
+    // Every row of T is a distribution.
+    for (int r = 0; r <= m; ++r) EXPECT_NEAR(dense.row(r).sum(), 1.0, 1e-12);
+    Eigen::VectorXd full = RandomSimplex(m + 1, &rng);
+    const Eigen::VectorXd alpha = full.head(m);
+    const double alpha_none = full[m];
+    // Forward: pred = T^T a.
+    Eigen::VectorXd pred;
+    double pred_none = 0.0;
+    t.Predict(alpha, alpha_none, landing, &pred, &pred_none);
+    const Eigen::VectorXd want = dense.transpose() * full;
+    for (int i = 0; i < m; ++i) EXPECT_NEAR(pred[i], want[i], 1e-12) << m;
+    EXPECT_NEAR(pred_none, want[m], 1e-12);
+    // Backward: b = T g.
+    Eigen::VectorXd g = RandomSimplex(m + 1, &rng), b;
+    double b_none = 0.0;
+    t.PredictTransposed(g.head(m), g[m], landing, &b, &b_none);
+    const Eigen::VectorXd want_b = dense * g;
+    for (int i = 0; i < m; ++i) EXPECT_NEAR(b[i], want_b[i], 1e-12) << m;
+    EXPECT_NEAR(b_none, want_b[m], 1e-12);
+    // Max-product: v_t = max_s a_s T(s, t), and the source attains it.
+    Eigen::VectorXd v;
+    double v_none = 0.0;
+    std::vector<int> from;
+    int from_none = -1;
+    t.PredictMax(alpha, alpha_none, landing, &v, &v_none, &from, &from_none);
+    for (int i = 0; i <= m; ++i) {
+      double best = 0.0;
+      for (int s = 0; s <= m; ++s) best = std::max(best, full[s] * dense(s, i));
+      const double got = i < m ? v[i] : v_none;
+      const int src = i < m ? from[i] : from_none;
+      EXPECT_NEAR(got, best, 1e-12) << "m " << m << " to " << i;
+      EXPECT_NEAR(full[src] * dense(src, i), got, 1e-12) << m << " " << i;
+    }
+  }
+}
+
+TEST(TransitionParams, CheckNamesTheField) {
+  TransitionParams p;
+  p.jump = 0.7;
+  p.none_enter = 0.5;
+  std::string why;
+  EXPECT_FALSE(p.Check(&why));
+  EXPECT_NE(why.find("jump + none_enter"), std::string::npos) << why;
+  p = TransitionParams();
+  p.local = {0, 0, 0, 0};
+  why.clear();
+  EXPECT_FALSE(p.Check(&why));
+  EXPECT_NE(why.find("sum"), std::string::npos) << why;
+}
+
+}  // namespace
+}  // namespace artis::tracking

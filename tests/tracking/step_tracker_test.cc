@@ -1,0 +1,260 @@
+#include "artis/tracking/step_tracker.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace artis::tracking {
+namespace {
+
+// A task of kSteps steps; step k is a smooth path through a few random key
+// descriptors. The reference does them in order; the observation ("another
+// person": other speed per step, other noise, a constant offset) does a
+// block moved, a repeat, a skip and some foreign frames. The generator knows
+// the reference frame of every observation frame (kNoMatch for foreign
+// frames).
+constexpr int kSteps = 6;
+constexpr int kDim = 32;
+
+struct Task {
+  std::vector<std::vector<Eigen::RowVectorXf>> keys;
+  Task() {
+    std::mt19937 rng(5);
+    std::normal_distribution<float> g(0.0f, 1.0f);
+    keys.resize(kSteps);
+    for (auto& k : keys) {
+      for (int q = 0; q < 4; ++q) {
+        Eigen::RowVectorXf v(kDim);
+        for (int i = 0; i < kDim; ++i) v[i] = g(rng);
+        k.push_back(v);
+      }
+    }
+  }
+  Eigen::RowVectorXf At(int step, double u) const {
+    const double x = u * 3.0;
+    const int k0 = std::min(static_cast<int>(x), 2);
+    const float a = static_cast<float>(x - k0);
+    return (1.0f - a) * keys[step][k0] + a * keys[step][k0 + 1];
+  }
+};
+
+const int kRefLength[kSteps] = {40, 50, 35, 45, 40, 38};
+
+struct ObsRun {
+  Descriptors x;
+  std::vector<int> truth;  // reference frame or kNoMatch
+  std::vector<int> action;  // step or -1
+};
+
+int RefStart(int step) {
+  int s = 0;
+  for (int k = 0; k < step; ++k) s += kRefLength[k];
+  return s;
+}
+
+Descriptors MakeReference(const Task& task, io::RunLabels* labels) {
+  std::mt19937 rng(1);
+  std::normal_distribution<float> g(0.0f, 0.15f);
+  const int m = RefStart(kSteps);
+  Descriptors r(m, kDim);
+  labels->segments.clear();
+  for (int k = 0; k < kSteps; ++k) {
+    const int L = kRefLength[k];
+    for (int f = 0; f < L; ++f) {
+      r.row(RefStart(k) + f) = task.At(k, f / (L - 1.0));
+      for (int i = 0; i < kDim; ++i) r(RefStart(k) + f, i) += g(rng);
+    }
+    labels->segments.push_back({std::string(1, char('A' + k)), RefStart(k),
+                                RefStart(k) + L - 1, k});
+  }
+  return r;
+}
+
+// Observation: A, D, E (block moved before B C), B, B (repeat), C, F
+// skipped; 20 foreign frames after D.
+ObsRun MakeObservation(const Task& task, int foreign) {
+  const std::vector<int> order = {0, 3, 4, 1, 1, 2};
+  const std::vector<double> speed = {0.8, 1.25, 1.0, 0.7, 1.4, 0.9};
+  std::mt19937 rng(9);
+  std::normal_distribution<float> g(0.0f, 0.25f);
+  std::normal_distribution<float> big(0.0f, 1.0f);
+  Eigen::RowVectorXf offset(kDim);
+  for (int i = 0; i < kDim; ++i) offset[i] = 0.2f * big(rng);
+  ObsRun run;
+  std::vector<Eigen::RowVectorXf> rows;
+  for (size_t s = 0; s < order.size(); ++s) {
+    const int k = order[s];
+    const int L = kRefLength[k];
+    const int n = static_cast<int>(std::lround(L / speed[s]));
+    for (int f = 0; f < n; ++f) {
+      const double u = f / (n - 1.0);
+      Eigen::RowVectorXf v = task.At(k, u) + offset;
+      for (int i = 0; i < kDim; ++i) v[i] += g(rng);
+      rows.push_back(v);
+      run.truth.push_back(RefStart(k) + static_cast<int>(std::lround(u * (L - 1))));
+      run.action.push_back(k);
+    }
+    if (k == 3) {
+      for (int f = 0; f < foreign; ++f) {
+        Eigen::RowVectorXf v(kDim);
+        for (int i = 0; i < kDim; ++i) v[i] = big(rng);
+        rows.push_back(v);
+        run.truth.push_back(kNoMatch);
+        run.action.push_back(-1);
+      }
+    }
+  }
+  run.x.resize(static_cast<int>(rows.size()), kDim);
+  for (size_t t = 0; t < rows.size(); ++t) run.x.row(t) = rows[t];
+  return run;
+}
+
+// Frames whose matched position is within `tol` reference frames of the
+// truth, over the frames that have one, skipping `lag` frames after every
+// change of step (an on-line filter needs a few frames to see a jump).
+double PositionAccuracy(const std::vector<int>& got,
+                        const ObsRun& run,
+                        int tol,
+                        int lag) {
+  int ok = 0, total = 0, since = 0;
+  for (size_t t = 0; t < got.size(); ++t) {
+    since = t > 0 && run.action[t] != run.action[t - 1] ? 0 : since + 1;
+    if (run.truth[t] == kNoMatch || since < lag) continue;
+    ++total;
+    ok += got[t] != kNoMatch && std::abs(got[t] - run.truth[t]) <= tol;
+  }
+  return total > 0 ? static_cast<double>(ok) / total : 0.0;
+}
+
+double ForeignAsNone(const std::vector<int>& got, const ObsRun& run, int lag) {
+  int ok = 0, total = 0, since = 0;
+  for (size_t t = 0; t < got.size(); ++t) {
+    since = t > 0 && run.action[t] != run.action[t - 1] ? 0 : since + 1;
+    if (run.truth[t] != kNoMatch || since < lag) continue;
+    ++total;
+    ok += got[t] == kNoMatch;
+  }
+  return total > 0 ? static_cast<double>(ok) / total : 0.0;
+}
+
+class StepTrackerTest : public ::testing::Test {
+ protected:
+  Task task;
+  io::RunLabels labels;
+  Descriptors reference = MakeReference(task, &labels);
+};
+
+TEST_F(StepTrackerTest, OnlineFollowsMovedBlockRepeatAndSkip) {
+  const ObsRun run = MakeObservation(task, 0);
+  StepTracker tracker(reference, labels, kSteps);
+  std::vector<int> got, action;
+  for (int t = 0; t < run.x.rows(); ++t) {
+    const StepEstimate e = tracker.Step(run.x.row(t));
+    got.push_back(e.ref_frame);
+    action.push_back(e.action_id);
+    ASSERT_EQ(e.action_probabilities.size(), static_cast<size_t>(kSteps));
+    double sum = e.none_probability;
+    for (double p : e.action_probabilities) sum += p;
+    EXPECT_NEAR(sum, 1.0, 1e-6);
+  }
+  EXPECT_GE(PositionAccuracy(got, run, 3, 6), 0.9);
+  int ok = 0;
+  for (size_t t = 0; t < action.size(); ++t) ok += action[t] == run.action[t];
+  EXPECT_GE(static_cast<double>(ok) / action.size(), 0.9);
+  // Every step that was done is marked done; F (skipped) is not.
+  for (int k = 0; k < 5; ++k) EXPECT_TRUE(tracker.done()[k]) << k;
+  EXPECT_FALSE(tracker.done()[5]);
+}
+
+TEST_F(StepTrackerTest, OfflinePathEqualsTheGeneratorsAlignment) {
+  const ObsRun run = MakeObservation(task, 0);
+  for (OfflinePath path : {OfflinePath::kViterbi, OfflinePath::kPosterior}) {
+    StepTrackerOptions o;
+    o.offline_path = path;
+    TrackResult r;
+    TrackSequence(reference, run.x, labels, kSteps, o, &r);
+    ASSERT_EQ(r.matches.size(), static_cast<size_t>(run.x.rows()));
+    std::vector<int> got;
+    for (const Match& m : r.matches) got.push_back(m.ref_frame);
+    EXPECT_GE(PositionAccuracy(got, run, 3, 0), 0.95)
+        << OfflinePathToString(path);
+    // The smoothed posterior is a distribution per frame.
+    for (int t = 0; t < run.x.rows(); ++t) {
+      EXPECT_NEAR(r.posterior.col(t).sum() + r.none_posterior[t], 1.0, 1e-4);
+    }
+  }
+}
+
+TEST_F(StepTrackerTest, NoneStateTakesForeignFrames) {
+  const ObsRun run = MakeObservation(task, 20);
+  StepTrackerOptions o;
+  o.emission.zscore = ZScore::kRow;
+  o.emission.none_z = 0.0;
+  TrackResult r;
+  TrackSequence(reference, run.x, labels, kSteps, o, &r);
+  std::vector<int> offline, online;
+  for (const Match& m : r.matches) offline.push_back(m.ref_frame);
+  for (const StepEstimate& e : r.online) online.push_back(e.ref_frame);
+  EXPECT_GE(ForeignAsNone(offline, run, 0), 0.9);
+  EXPECT_GE(ForeignAsNone(online, run, 3), 0.8);
+  // ... and the steps around them are still followed.
+  EXPECT_GE(PositionAccuracy(offline, run, 3, 0), 0.95);
+  EXPECT_GE(PositionAccuracy(online, run, 3, 6), 0.85);
+  // Without the none state (it can never win) the foreign frames are matched.
+  o.emission.none_z = -100.0;
+  TrackSequence(reference, run.x, labels, kSteps, o, &r);
+  offline.clear();
+  for (const Match& m : r.matches) offline.push_back(m.ref_frame);
+  EXPECT_EQ(ForeignAsNone(offline, run, 0), 0.0);
+}
+
+TEST_F(StepTrackerTest, WithoutLabelsJumpsLandAnywhere) {
+  const ObsRun run = MakeObservation(task, 0);
+  StepTrackerOptions o;
+  TrackResult r;
+  TrackSequence(reference, run.x, io::RunLabels(), 0, o, &r);
+  std::vector<int> got;
+  for (const Match& m : r.matches) got.push_back(m.ref_frame);
+  EXPECT_GE(PositionAccuracy(got, run, 3, 0), 0.9);
+  EXPECT_TRUE(r.online.back().action_probabilities.empty());
+}
+
+TEST_F(StepTrackerTest, NextActionAndTimeToIt) {
+  // The reference itself, played back: the next action is the reference
+  // successor, announced before it starts, and the time to it counts down.
+  StepTracker tracker(reference, labels, kSteps);
+  std::vector<StepEstimate> es;
+  for (int t = 0; t < reference.rows(); ++t)
+    es.push_back(tracker.Step(reference.row(t)));
+  for (int k = 0; k + 1 < kSteps; ++k) {
+    const StepEstimate& before = es[RefStart(k + 1) - 1];
+    EXPECT_EQ(before.action_id, k);
+    EXPECT_EQ(before.next_action_id, k + 1);
+    EXPECT_LT(before.frames_to_next, 4.0);
+    const StepEstimate& mid = es[RefStart(k) + kRefLength[k] / 2];
+    EXPECT_NEAR(mid.frames_to_next, kRefLength[k] - kRefLength[k] / 2, 6.0);
+  }
+  EXPECT_EQ(es.back().next_action_id, -1);
+  EXPECT_NEAR(es.back().progress, 1.0, 0.02);
+  EXPECT_NEAR(es.back().tempo, 1.0, 0.1);
+  EXPECT_GT(es.back().confidence, 0.9);
+}
+
+TEST(StepTrackerOptions, CheckNamesTheField) {
+  StepTrackerOptions o;
+  o.emission.beta = 0.0;
+  std::string why;
+  EXPECT_FALSE(o.Check(&why));
+  EXPECT_NE(why.find("beta"), std::string::npos) << why;
+  o = StepTrackerOptions();
+  o.hysteresis = 0;
+  why.clear();
+  EXPECT_FALSE(o.Check(&why));
+  EXPECT_NE(why.find("hysteresis"), std::string::npos) << why;
+  EXPECT_EQ(OfflinePathFromString("posterior"), OfflinePath::kPosterior);
+  EXPECT_THROW(OfflinePathFromString("x"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace artis::tracking
