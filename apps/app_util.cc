@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "artis/deep/cnn_frame_features.h"
+#include "artis/matching/matcher.h"
 #include "artis/util/check.h"
 #include "artis/util/string.h"
 
@@ -139,6 +140,20 @@ void AddConfigFileOption(CLI::App* app) {
       "--config",
       "",
       "Read options from a JSON or YAML file (keys = long flag names)");
+}
+
+bool HandleListMethods(CLI::App* app, int argc, char** argv) {
+  app->add_flag("--list-methods",
+                "Print the methods, one a line (name, description), and exit");
+  bool wanted = false;
+  for (int i = 1; i < argc; ++i) wanted |= std::string(argv[i]) == "--list-methods";
+  if (!wanted) return false;
+  for (const auto method : matching::AllMatchMethods()) {
+    std::printf("%s\t%s\n",
+                matching::MatchMethodToString(method).c_str(),
+                matching::MatchMethodDescription(method).c_str());
+  }
+  return true;
 }
 
 }  // namespace artis::apps

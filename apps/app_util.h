@@ -17,4 +17,9 @@ int RunGuarded(const std::string& app_name, const std::function<int()>& body);
 /// from the file apply where the flag is not given on the command line.
 void AddConfigFileOption(CLI::App* app);
 
+/// Adds `--list-methods` to `app` (for --help) and returns true when argv
+/// holds it, after printing every matcher, one a line: name, then a one-line
+/// description (the app then exits with 0 without parsing the rest).
+bool HandleListMethods(CLI::App* app, int argc, char** argv);
+
 }  // namespace artis::apps

@@ -46,7 +46,7 @@ int RunEval(int argc, char** argv) {
     app.add_option("--out,-o", o.out_dir, "Output folder")->required();
     app.add_option("--methods",
                    methods,
-                   "Comma-separated matchers: fhdof, tpdf, seqslam")
+                   "Comma-separated matchers: fhdof, tpdf, seqslam, track")
         ->capture_default_str();
     app.add_option(
            "--pairs", pairs, "all (every ordered pair) or first-as-reference")
@@ -109,6 +109,7 @@ int RunEval(int argc, char** argv) {
     matcher.Add(&app);
     app.add_flag("--no-progress", no_progress, "Do not print progress");
     AddConfigFileOption(&app);
+    if (HandleListMethods(&app, argc, argv)) return 0;
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -396,8 +396,10 @@ bool DatasetEvaluationOptions::Check(std::string* why) const {
   ARTIS_CHECK_OPTION(!out_dir.empty(), out_dir, "must name an output folder");
   ARTIS_CHECK_OPTION(!methods.empty(), methods.size(), "must be at least 1");
   for (const auto& m : methods) {
-    const bool known = m == "fhdof" || m == "seqslam" || m == "tpdf";
-    ARTIS_CHECK_OPTION(known, m, "is not a method (fhdof, seqslam, tpdf)");
+    const bool known =
+        m == "fhdof" || m == "seqslam" || m == "tpdf" || m == "track";
+    ARTIS_CHECK_OPTION(
+        known, m, "is not a method (fhdof, seqslam, tpdf, track)");
     const int n =
         static_cast<int>(std::count(methods.begin(), methods.end(), m));
     ARTIS_CHECK_OPTION(n == 1, m, "is listed more than once");
@@ -603,7 +605,12 @@ DatasetEvaluationReport EvaluateDataset(
           const Descriptors& obs = features(j);
           const auto t0 = std::chrono::steady_clock::now();
           matching::MatchResult result;
-          matching::MatchSequences(ref, obs, matcher, &result);
+          matching::MatchSequences(ref,
+                                   obs,
+                                   matcher,
+                                   labels[i],
+                                   static_cast<int>(task.actions.size()),
+                                   &result);
           rec->seconds = std::chrono::duration<double>(
                              std::chrono::steady_clock::now() - t0)
                              .count();

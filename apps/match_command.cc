@@ -90,9 +90,15 @@ int RunMatch(int argc, char** argv) {
         ->required();
     app.add_option("OBSERVATION", observation, "Observation run (same kinds)")
         ->required();
-    app.add_option("--method", method, "Matcher: fhdof, seqslam or tpdf")
+    std::vector<std::string> method_names;
+    for (const auto m : matching::AllMatchMethods())
+      method_names.push_back(matching::MatchMethodToString(m));
+    app.add_option("--method",
+                   method,
+                   "Matcher: fhdof, seqslam, tpdf or track (recommended; "
+                   "with --ref-labels it jumps to segment starts)")
         ->capture_default_str()
-        ->check(CLI::IsMember({"fhdof", "seqslam", "tpdf"}));
+        ->check(CLI::IsMember(method_names));
     app.add_option(
         "--out,-o", out, "Write matches as CSV obs_frame,ref_frame,score");
     app.add_flag("--json", json, "Print the result as JSON on stdout");
@@ -115,6 +121,7 @@ int RunMatch(int argc, char** argv) {
     features.Add(&app);
     matcher.Add(&app);
     AddConfigFileOption(&app);
+    if (HandleListMethods(&app, argc, argv)) return 0;
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -154,7 +161,12 @@ int RunMatch(int argc, char** argv) {
     }
 
     matching::MatchResult result;
-    matching::MatchSequences(ref, obs, matcher.options, &result);
+    matching::MatchSequences(ref,
+                             obs,
+                             matcher.options,
+                             ref_labels,
+                             static_cast<int>(actions.size()),
+                             &result);
     if (!no_progress)
       std::fprintf(stderr, "artis_match: %s\n", result.Report().c_str());
 

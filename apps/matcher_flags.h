@@ -19,7 +19,7 @@ class MatcherFlags {
   /// themselves). `methods` limits them to those matchers' groups.
   void Add(CLI::App* app,
            const std::vector<std::string>& methods = {
-               "fhdof", "seqslam", "tpdf"});
+               "fhdof", "seqslam", "tpdf", "track"});
   /// After parsing: applies the flags that were given onto `options`.
   void Apply();
 

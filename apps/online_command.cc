@@ -36,6 +36,7 @@
 #include "artis/online/anticipation.h"
 #include "artis/online/online_recognizer.h"
 #include "commands.h"
+#include "matcher_flags.h"
 
 namespace artis::apps {
 namespace {
@@ -94,7 +95,9 @@ int RunOnline(int argc, char** argv) {
     app.add_option("--actions", actions_path, "Action list (actions.txt)");
     app.add_option("--source", source_spec, "Observation video or device")
         ->required();
-    app.add_option("--method", method, "fhdof, tpdf or seqslam")
+    app.add_option("--method",
+                   method,
+                   "fhdof, tpdf, seqslam or track (recommended)")
         ->capture_default_str();
     app.add_flag("--realtime",
                  realtime,
@@ -123,10 +126,16 @@ int RunOnline(int argc, char** argv) {
     app.add_option("--threads", options.num_threads, "Threads per frame")
         ->capture_default_str();
     app.add_flag("--quiet", quiet, "Only print the summary");
+    // The tracker's options by the matcher's names (--track.emission.beta).
+    MatcherFlags track_flags;
+    track_flags.Add(&app, {"track"});
     AddConfigFileOption(&app);
+    if (HandleListMethods(&app, argc, argv)) return 0;
     CLI11_PARSE(app, argc, argv);
 
     options.method = online::OnlineMethodFromString(method);
+    track_flags.Apply();
+    options.tracker = track_flags.options.track;
     options.seqslam.search.ds = options.search.ds;
     options.next_action_rule = online::NextActionRuleFromString(next_rule);
     std::vector<std::string> actions;
@@ -166,6 +175,7 @@ int RunOnline(int argc, char** argv) {
       j["frames_to_next"] = Number(e.frames_to_next);
       j["seconds_to_next"] = Number(e.seconds_to_next);
       j["latency_ms"] = Number(e.latency_ms);
+      j["action_probabilities"] = e.action_probabilities;
       std::cout << j.dump() << '\n';
     };
 

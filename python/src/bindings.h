@@ -18,6 +18,7 @@ namespace py = pybind11;
 
 void BindUtil(py::module_& m);
 void BindIo(py::module_& m);
+void BindTracking(py::module_& m);
 void BindSynth(py::module_& m);
 void BindFeatures(py::module_& m);
 void BindDeep(py::module_& m);

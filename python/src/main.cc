@@ -25,6 +25,9 @@ PYBIND11_MODULE(_artis, m) {
 #ifdef ARTIS_BIND_SIMILARITY
   artis::python::BindSimilarity(m);
 #endif
+#ifdef ARTIS_BIND_TRACKING
+  artis::python::BindTracking(m);
+#endif
 #ifdef ARTIS_BIND_MATCHING
   artis::python::BindMatching(m);
 #endif

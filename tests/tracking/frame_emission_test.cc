@@ -21,6 +21,7 @@ TEST(FrameEmission, HubTermIsMeanOfNearestOutsideTheNeighbourhood) {
   FrameEmissionOptions o;
   o.hub_k = 3;
   o.hub_exclusion = 2;
+  o.zscore = ZScore::kRow;
   FrameEmission e(ref, o);
   // Brute force: centre, normalise, cosine, top 3 outside |i - j| <= 2.
   Descriptors r = ref;

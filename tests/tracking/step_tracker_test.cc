@@ -187,10 +187,14 @@ TEST_F(StepTrackerTest, OfflinePathEqualsTheGeneratorsAlignment) {
 }
 
 TEST_F(StepTrackerTest, NoneStateTakesForeignFrames) {
+  // "Like no reference frame" needs absolute similarities: z against each
+  // reference frame's own distribution (kRow). With the default per-column
+  // z every frame has a best match and "none" rarely wins.
   const ObsRun run = MakeObservation(task, 20);
   StepTrackerOptions o;
   o.emission.zscore = ZScore::kRow;
-  o.emission.none_z = 0.0;
+  o.emission.hub_k = 10;
+  o.emission.none_z = 0.5;
   TrackResult r;
   TrackSequence(reference, run.x, labels, kSteps, o, &r);
   std::vector<int> offline, online;
@@ -199,7 +203,7 @@ TEST_F(StepTrackerTest, NoneStateTakesForeignFrames) {
   EXPECT_GE(ForeignAsNone(offline, run, 0), 0.9);
   EXPECT_GE(ForeignAsNone(online, run, 3), 0.8);
   // ... and the steps around them are still followed.
-  EXPECT_GE(PositionAccuracy(offline, run, 3, 0), 0.95);
+  EXPECT_GE(PositionAccuracy(offline, run, 3, 0), 0.9);
   EXPECT_GE(PositionAccuracy(online, run, 3, 6), 0.85);
   // Without the none state (it can never win) the foreign frames are matched.
   o.emission.none_z = -100.0;

@@ -10,11 +10,18 @@
 //  * "tpdf"    (paper §III-B): temporal rank pooling over windows of W frames,
 //              cosine similarity of the L2-normalised pooled features,
 //              threshold T = mean + 0.5 std, temporal-consistency search.
+//  * "track"   (beyond the paper, docs/TRACKER.md): tracking::StepTracker's
+//              hidden Markov model over reference positions + "none", with
+//              jumps to segment starts (any order of steps); the off-line
+//              path is its Viterbi path (or smoothed posterior mode). Jumps
+//              land on the starts of the reference's labelled segments when
+//              MatchSequences gets the reference labels, anywhere otherwise.
 //
 // The descriptors come from features::FrameFeatureExtractor ("fhdof",
 // "seqslam", "cnn"); matching never sees pixels.
 
 #include <string>
+#include <vector>
 
 #include "artis/deep/rank_pooling.h"
 #include "artis/matching/seqslam_baseline.h"
@@ -23,18 +30,28 @@
 #include "artis/similarity/contrast_enhancement.h"
 #include "artis/similarity/cosine_similarity.h"
 #include "artis/similarity/difference_matrix.h"
+#include "artis/tracking/step_tracker.h"
 #include "artis/util/types.h"
 
 namespace artis::matching {
 
-enum class MatchMethod { kFhdof, kSeqslam, kTpdf };
+enum class MatchMethod { kFhdof, kSeqslam, kTpdf, kTrack };
 
-/// "fhdof", "seqslam", "tpdf"; throws std::invalid_argument otherwise.
+/// "fhdof", "seqslam", "tpdf", "track"; throws std::invalid_argument
+/// otherwise.
 MatchMethod MatchMethodFromString(const std::string& name);
 std::string MatchMethodToString(MatchMethod method);
+/// Every method, in the order above.
+std::vector<MatchMethod> AllMatchMethods();
+/// One line describing a method (for --list-methods).
+std::string MatchMethodDescription(MatchMethod method);
 /// The frame-feature method each matcher consumes: fhdof -> "fhdof",
-/// seqslam -> "seqslam", tpdf -> "cnn".
+/// seqslam -> "seqslam", tpdf -> "cnn", track -> kTrackFeatureMethod.
 std::string FeatureMethodFor(MatchMethod method);
+/// The tracker's default frame features (the measured winner,
+/// docs/TRACKER.md). A new feature method is just another descriptor: pass
+/// its features and set FeatureFlags' method.
+inline constexpr const char* kTrackFeatureMethod = "cnn";
 
 /// Which frame of its window a rank-pooled feature stands for.
 enum class PooledFrameAnchor {
@@ -77,6 +94,8 @@ struct MatcherOptions {
   /// The baseline's matching stages (its `descriptor` is used at extraction).
   SeqslamBaselineOptions seqslam;
   TpdfMatchOptions tpdf;
+  /// The step tracker (defaults: docs/TRACKER.md).
+  tracking::StepTrackerOptions track;
 
   bool Check(std::string* why = nullptr) const;
 };
@@ -125,6 +144,15 @@ MatrixXf MatrixInFrames(const MatchResult& result,
 void MatchSequences(const Descriptors& reference,
                     const Descriptors& observation,
                     const MatcherOptions& options,
+                    MatchResult* result);
+/// The same with the reference's labels (segments with action_id set, ids
+/// < num_actions): "track" jumps to their segment starts; the paper's
+/// matchers ignore them.
+void MatchSequences(const Descriptors& reference,
+                    const Descriptors& observation,
+                    const MatcherOptions& options,
+                    const io::RunLabels& ref_labels,
+                    int num_actions,
                     MatchResult* result);
 
 }  // namespace artis::matching

@@ -38,6 +38,13 @@
 //    column; kPerRow keeps running per-row statistics.
 // Before a full window exists (the first ds frames, or W frames for TPDF) the
 // estimate has ref_frame = kNoMatch.
+//  * method kTrack (beyond the paper; docs/TRACKER.md): delegates to
+//    tracking::StepTracker (options `tracker`); the current action is its
+//    action posterior's argmax, the next action, progress and the time to
+//    the next action are its own (the same first-pending rule as below, on
+//    its posterior "done" set); confidence = the current action's
+//    posterior; the action options below (hysteresis_frames, visit_fraction,
+//    speed_window, ...) do not apply. Push(frame) uses `track_features`.
 //
 // From the matched reference frame to actions. The reference's labels are a
 // list of segments (reference order). Every frame:
@@ -102,6 +109,7 @@
 #include "artis/similarity/contrast_enhancement.h"
 #include "artis/similarity/cosine_similarity.h"
 #include "artis/similarity/difference_matrix.h"
+#include "artis/tracking/step_tracker.h"
 #include "artis/util/types.h"
 
 namespace artis::online {
@@ -110,9 +118,11 @@ enum class OnlineMethod {
   kFhdof,    ///< Paper III-A (FHDOF features, SSD, square window).
   kSeqslam,  ///< SeqSLAM baseline (SAD, 1-D window).
   kTpdf,     ///< Paper III-B (rank pooling, cosine, temporal consistency).
+  kTrack,    ///< The step tracker (tracking::StepTracker; recommended).
 };
 
-/// "fhdof", "seqslam", "tpdf"; throws std::invalid_argument otherwise.
+/// "fhdof", "seqslam", "tpdf", "track"; throws std::invalid_argument
+/// otherwise.
 OnlineMethod OnlineMethodFromString(const std::string& name);
 std::string OnlineMethodToString(OnlineMethod method);
 
@@ -171,6 +181,12 @@ struct OnlineRecognizerOptions {
   /// kTpdf: the CNN frame features.
   deep::CnnFeatureOptions cnn;
 
+  // ---- kTrack ----
+  /// The step tracker (matcher options "track.*").
+  tracking::StepTrackerOptions tracker;
+  /// kTrack: the frame features (method matching::kTrackFeatureMethod).
+  features::ExtractorOptions track_features = DefaultTrackFeatures();
+
   // ---- actions ----
   /// Consecutive frames a new segment must be seen before it becomes current.
   int hysteresis_frames = 5;
@@ -203,6 +219,7 @@ struct OnlineRecognizerOptions {
   static similarity::ContrastEnhancementOptions DefaultEnhancement();
   static matching::SeqslamSearchOptions DefaultSearch();
   static matching::SeqslamBaselineOptions DefaultSeqslam();
+  static features::ExtractorOptions DefaultTrackFeatures();
 };
 
 /// On-line options that share the off-line matcher's settings
@@ -245,6 +262,10 @@ struct Estimate {
   double seconds_to_next = std::numeric_limits<double>::quiet_NaN();
   /// Wall-clock time of Push() (feature extraction included for frames).
   double latency_ms = 0.0;
+  /// Probability of each action (index = action id): kTrack its posterior;
+  /// the paper's methods one-hot at the current action; empty before the
+  /// first action.
+  std::vector<double> action_probabilities;
 };
 
 /// Sizes of the internal buffers (for tests: they stay constant).

@@ -44,9 +44,10 @@ struct FrameEmissionOptions {
   std::vector<int> blocks;
   /// Subtract the reference mean before the cosine similarity.
   bool centre = true;
-  /// CSLS-style hub removal: neighbours (0 = off), temporal exclusion
-  /// (reference frames), weight.
-  int hub_k = 10;
+  /// CSLS-style hub removal: neighbours (0 = off, the default: it lowered
+  /// the nearest-neighbour and the tracker's accuracy on pskus,
+  /// docs/TRACKER.md), temporal exclusion (reference frames), weight.
+  int hub_k = 0;
   int hub_exclusion = 15;
   double hub_weight = 1.0;
   /// z-scoring of the similarities.
@@ -56,7 +57,7 @@ struct FrameEmissionOptions {
   /// Log-likelihood scale (inverse temperature).
   double beta = 2.0;
   /// Constant z of the "none" state.
-  double none_z = 1.0;
+  double none_z = 0.0;
 
   bool Check(std::string* why = nullptr) const;
 };

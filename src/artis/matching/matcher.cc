@@ -100,14 +100,55 @@ void MatchTpdf(const Descriptors& reference,
   }
 }
 
+void MatchTrack(const Descriptors& reference,
+                const Descriptors& observation,
+                const tracking::StepTrackerOptions& options,
+                const io::RunLabels& ref_labels,
+                int num_actions,
+                MatchResult* result) {
+  auto t0 = Clock::now();
+  tracking::TrackResult track;
+  tracking::TrackSequence(
+      reference, observation, ref_labels, num_actions, options, &track);
+  result->search_seconds = SecondsSince(t0);
+  result->matches = std::move(track.matches);
+  result->matrix = std::move(track.posterior);
+  result->higher_is_better = true;
+}
+
 }  // namespace
+
+std::vector<MatchMethod> AllMatchMethods() {
+  return {MatchMethod::kFhdof,
+          MatchMethod::kSeqslam,
+          MatchMethod::kTpdf,
+          MatchMethod::kTrack};
+}
+
+std::string MatchMethodDescription(MatchMethod method) {
+  switch (method) {
+    case MatchMethod::kFhdof:
+      return "paper III-A: FHDOF features, SSD, square contrast window, "
+             "SeqSLAM search";
+    case MatchMethod::kSeqslam:
+      return "baseline: SeqSLAM thumbnails, SAD, 1-D window, SeqSLAM search";
+    case MatchMethod::kTpdf:
+      return "paper III-B: CNN features, rank pooling, cosine, temporal "
+             "consistency";
+    case MatchMethod::kTrack:
+      return "recommended: step tracker (HMM over reference positions, jumps "
+             "to segment starts, any step order; docs/TRACKER.md)";
+  }
+  return "?";
+}
 
 MatchMethod MatchMethodFromString(const std::string& name) {
   if (name == "fhdof") return MatchMethod::kFhdof;
   if (name == "seqslam") return MatchMethod::kSeqslam;
   if (name == "tpdf") return MatchMethod::kTpdf;
+  if (name == "track") return MatchMethod::kTrack;
   throw std::invalid_argument("Unknown match method '" + name +
-                              "' (valid: fhdof, seqslam, tpdf)");
+                              "' (valid: fhdof, seqslam, tpdf, track)");
 }
 
 std::string MatchMethodToString(MatchMethod method) {
@@ -118,6 +159,8 @@ std::string MatchMethodToString(MatchMethod method) {
       return "seqslam";
     case MatchMethod::kTpdf:
       return "tpdf";
+    case MatchMethod::kTrack:
+      return "track";
   }
   return "?";
 }
@@ -130,6 +173,8 @@ std::string FeatureMethodFor(MatchMethod method) {
       return "seqslam";
     case MatchMethod::kTpdf:
       return "cnn";
+    case MatchMethod::kTrack:
+      return kTrackFeatureMethod;
   }
   return "?";
 }
@@ -150,6 +195,8 @@ bool MatcherOptions::Check(std::string* why) const {
       return seqslam.Check(why);
     case MatchMethod::kTpdf:
       return tpdf.Check(why);
+    case MatchMethod::kTrack:
+      return track.Check(why);
   }
   return false;
 }
@@ -212,6 +259,15 @@ void MatchSequences(const Descriptors& reference,
                     const Descriptors& observation,
                     const MatcherOptions& options,
                     MatchResult* result) {
+  MatchSequences(reference, observation, options, io::RunLabels(), 0, result);
+}
+
+void MatchSequences(const Descriptors& reference,
+                    const Descriptors& observation,
+                    const MatcherOptions& options,
+                    const io::RunLabels& ref_labels,
+                    int num_actions,
+                    MatchResult* result) {
   ARTIS_THROW_CHECK(result != nullptr, "MatchSequences: result is null");
   ThrowIfInvalid(options, "MatcherOptions");
   CheckInputs(reference, observation);
@@ -226,6 +282,14 @@ void MatchSequences(const Descriptors& reference,
       break;
     case MatchMethod::kTpdf:
       MatchTpdf(reference, observation, options.tpdf, result);
+      break;
+    case MatchMethod::kTrack:
+      MatchTrack(reference,
+                 observation,
+                 options.track,
+                 ref_labels,
+                 num_actions,
+                 result);
       break;
   }
 }

@@ -41,7 +41,16 @@ const EnumNames<PooledFrameAnchor> kAnchor = {
     {PooledFrameAnchor::kCentre, "centre"}, {PooledFrameAnchor::kEnd, "end"}};
 const EnumNames<MatchMethod> kMethod = {{MatchMethod::kFhdof, "fhdof"},
                                         {MatchMethod::kSeqslam, "seqslam"},
-                                        {MatchMethod::kTpdf, "tpdf"}};
+                                        {MatchMethod::kTpdf, "tpdf"},
+                                        {MatchMethod::kTrack, "track"}};
+const EnumNames<tracking::ZScore> kZScore = {
+    {tracking::ZScore::kColumn, "column"},
+    {tracking::ZScore::kRow, "row"},
+    {tracking::ZScore::kNone, "none"}};
+const EnumNames<tracking::OfflinePath> kOfflinePath = {
+    {tracking::OfflinePath::kViterbi, "viterbi"},
+    {tracking::OfflinePath::kPosterior, "posterior"},
+    {tracking::OfflinePath::kFiltered, "filtered"}};
 const EnumNames<similarity::DifferenceMetric> kMetric = {
     {similarity::DifferenceMetric::kSsd, "ssd"},
     {similarity::DifferenceMetric::kSad, "sad"}};
@@ -154,6 +163,34 @@ class Builder {
         [value](const json& v, const std::string& path) {
           if (!v.is_boolean()) BadValue(path, v, "true or false");
           *value = v.get<bool>();
+        });
+  }
+  // A list of integers: a JSON array, or text "512,2304" / "[512, 2304]".
+  void operator()(const std::string& name,
+                  std::vector<int>* value,
+                  const std::string& help) {
+    Add(
+        name,
+        help,
+        [value] { return json(*value); },
+        [value](const json& v, const std::string& path) {
+          json a = v;
+          if (v.is_string()) {
+            std::string text = v.get<std::string>();
+            if (text.empty() || text.front() != '[') text = "[" + text + "]";
+            try {
+              a = json::parse(text);
+            } catch (const json::parse_error&) {
+              BadValue(path, v, "a list of integers");
+            }
+          }
+          if (!a.is_array()) BadValue(path, v, "a list of integers");
+          std::vector<int> out;
+          for (const auto& x : a) {
+            if (!x.is_number_integer()) BadValue(path, v, "a list of integers");
+            out.push_back(x.get<int>());
+          }
+          *value = out;
         });
   }
   template <typename E>
@@ -324,6 +361,60 @@ void Visit(Builder b, TemporalConsistencyOptions* o) {
     "interpolate the reference frame over bridged gaps");
 }
 
+void Visit(Builder b, tracking::StepTrackerOptions* o) {
+  Builder e = b.Child("emission");
+  tracking::FrameEmissionOptions* eo = &o->emission;
+  e("blocks",
+    &eo->blocks,
+    "sizes of concatenated descriptor blocks, L2-normalised each (empty: one)");
+  e("centre", &eo->centre, "subtract the reference mean");
+  e("hub_k", &eo->hub_k, "CSLS hub removal: neighbours (0 = off)");
+  e("hub_exclusion",
+    &eo->hub_exclusion,
+    "hub removal: reference frames |i - j| <= this are not neighbours");
+  e("hub_weight", &eo->hub_weight, "hub removal weight");
+  e.Enum("zscore",
+         &eo->zscore,
+         kZScore,
+         "z-scoring: over the frame's column, per reference row, none");
+  e("smooth_window",
+    &eo->smooth_window,
+    "causal mean of the z of the last frames (1 = off)");
+  e("beta", &eo->beta, "log-likelihood = beta * z (inverse temperature)");
+  e("none_z", &eo->none_z, "constant z of the none state (drop cost)");
+  Builder t = b.Child("transition");
+  tracking::TransitionParams* tp = &o->transition;
+  t("stay", &tp->local[0], "weight of staying on the reference frame");
+  t("advance1", &tp->local[1], "weight of advancing 1 reference frame");
+  t("advance2", &tp->local[2], "weight of advancing 2 reference frames");
+  t("advance3", &tp->local[3], "weight of advancing 3 reference frames");
+  t("jump", &tp->jump, "probability per frame of a jump");
+  t("none_enter", &tp->none_enter, "probability per frame of entering none");
+  t("none_stay", &tp->none_stay, "probability per frame of staying in none");
+  b("jump_spread",
+    &o->jump_spread,
+    "jumps land on the first frames of a segment");
+  b("jump_done_weight",
+    &o->jump_done_weight,
+    "weight of a done segment's start against 1 for a pending one");
+  b("jump_uniform",
+    &o->jump_uniform,
+    "fraction of the jump mass spread over all reference frames");
+  b("done_fraction",
+    &o->done_fraction,
+    "a segment is done once its summed posterior reaches this x its length");
+  b("hysteresis", &o->hysteresis, "frames a new action must lead");
+  b("hold_on_none", &o->hold_on_none, "keep the last action while none leads");
+  b("tempo_rate", &o->tempo_rate, "running-mean rate of the tempo");
+  b("min_tempo", &o->min_tempo, "tempo clamp (reference frames per frame)");
+  b("max_tempo", &o->max_tempo, "tempo clamp (reference frames per frame)");
+  b("fps", &o->fps, "observation frame rate for seconds");
+  b.Enum("offline_path",
+         &o->offline_path,
+         kOfflinePath,
+         "off-line path: Viterbi, smoothed posterior mode, or the filter");
+}
+
 std::map<std::string, Leaf> Leaves(MatcherOptions* o) {
   std::map<std::string, Leaf> leaves;
   Builder root(&leaves);
@@ -342,6 +433,7 @@ std::map<std::string, Leaf> Leaves(MatcherOptions* o) {
   Visit(t.Child("consistency"), &o->tpdf.consistency);
   t.Enum(
       "anchor", &o->tpdf.anchor, kAnchor, "frame a pooled window stands for");
+  Visit(root.Child("track"), &o->track);
   return leaves;
 }
 

@@ -1,5 +1,5 @@
 artis_add_library(NAME online
   SRCS online_recognizer.cc anticipation.cc dot_kernels.cc
-  PUBLIC_LINK artis::io artis::features artis::deep artis::similarity artis::matching
+  PUBLIC_LINK artis::io artis::features artis::deep artis::similarity artis::matching artis::tracking
               artis::util opencv_core
   PRIVATE_LINK OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)

@@ -51,8 +51,9 @@ OnlineMethod OnlineMethodFromString(const std::string& name) {
   if (name == "fhdof") return OnlineMethod::kFhdof;
   if (name == "seqslam") return OnlineMethod::kSeqslam;
   if (name == "tpdf") return OnlineMethod::kTpdf;
+  if (name == "track") return OnlineMethod::kTrack;
   throw std::invalid_argument("unknown on-line method \"" + name +
-                              "\" (valid: fhdof, seqslam, tpdf)");
+                              "\" (valid: fhdof, seqslam, tpdf, track)");
 }
 
 std::string OnlineMethodToString(OnlineMethod method) {
@@ -63,6 +64,8 @@ std::string OnlineMethodToString(OnlineMethod method) {
       return "seqslam";
     case OnlineMethod::kTpdf:
       return "tpdf";
+    case OnlineMethod::kTrack:
+      return "track";
   }
   return "fhdof";
 }
@@ -121,8 +124,16 @@ matching::SeqslamBaselineOptions OnlineRecognizerOptions::DefaultSeqslam() {
   return o;
 }
 
+features::ExtractorOptions OnlineRecognizerOptions::DefaultTrackFeatures() {
+  features::ExtractorOptions o;
+  o.method = matching::kTrackFeatureMethod;
+  return o;
+}
+
 bool OnlineRecognizerOptions::Check(std::string* why) const {
-  if (method == OnlineMethod::kFhdof) {
+  if (method == OnlineMethod::kTrack) {
+    if (!tracker.Check(why)) return false;
+  } else if (method == OnlineMethod::kFhdof) {
     if (!difference.Check(why) || !enhancement.Check(why) ||
         !search.Check(why) || !extractor.Check(why)) {
       return false;
@@ -189,7 +200,11 @@ OnlineRecognizerOptions OnlineOptionsFromMatcher(
     case matching::MatchMethod::kTpdf:
       o.method = OnlineMethod::kTpdf;
       break;
+    case matching::MatchMethod::kTrack:
+      o.method = OnlineMethod::kTrack;
+      break;
   }
+  o.tracker = matcher.track;
   o.difference = matcher.fhdof.difference;
   o.enhancement = causal(matcher.fhdof.enhancement);
   o.search = matcher.fhdof.search;
@@ -263,6 +278,11 @@ struct OnlineRecognizer::Impl {
   std::vector<int> speed_obs, speed_ref;  // ring of speed_window matches
   int speed_count = 0;
   double speed = 1.0;
+
+  // ---- kTrack ----
+  std::unique_ptr<tracking::StepTracker> tracker;
+  Match MatchTrack(const Eigen::Ref<const Eigen::RowVectorXf>& x,
+                   Estimate* e);
 
   // Half-float copy of `rows` (reference_precision = kFloat16).
   std::vector<uint16_t> rows_half;
@@ -338,7 +358,10 @@ void OnlineRecognizer::Impl::Init(const Descriptors& reference,
     labelled_total += seg.length();
   }
 
-  if (options.method == OnlineMethod::kTpdf) {
+  if (options.method == OnlineMethod::kTrack) {
+    tracker = std::make_unique<tracking::StepTracker>(
+        reference, labels, static_cast<int>(actions.size()), options.tracker);
+  } else if (options.method == OnlineMethod::kTpdf) {
     deep::RankPoolingOptions pool = options.pooling;
     pool.include_last_window = true;
     const int W = pool.window;
@@ -430,6 +453,34 @@ void OnlineRecognizer::Impl::ResetState() {
         options.consistency, m());
   }
   if (extractor) extractor->Reset();
+  if (tracker) tracker->Reset();
+}
+
+Match OnlineRecognizer::Impl::MatchTrack(
+    const Eigen::Ref<const Eigen::RowVectorXf>& x, Estimate* e) {
+  const tracking::StepEstimate s = tracker->Step(x);
+  Match match;
+  match.obs_frame = s.frame;
+  match.ref_frame = s.ref_frame;
+  match.score = s.score;
+  e->frame = s.frame;
+  e->ref_frame = s.ref_frame;
+  e->score = s.ref_frame == kNoMatch ? kNaNf : s.score;
+  e->confidence = static_cast<float>(s.confidence);
+  e->announced = s.ref_frame != kNoMatch &&
+                 s.confidence >= options.min_confidence;
+  e->action_id = s.action_id;
+  e->action = s.action_id >= 0 ? actions[s.action_id] : std::string();
+  e->segment = s.segment;
+  e->next_action_id = s.next_action_id;
+  e->next_action =
+      s.next_action_id >= 0 ? actions[s.next_action_id] : std::string();
+  e->progress = s.progress;
+  e->speed = s.tempo;
+  e->frames_to_next = s.frames_to_next;
+  e->seconds_to_next = s.seconds_to_next;
+  if (s.action_id >= 0) e->action_probabilities = s.action_probabilities;
+  return match;
 }
 
 void OnlineRecognizer::Impl::RowProducts(
@@ -760,6 +811,19 @@ void OnlineRecognizer::Impl::ExtractFrame(const cv::Mat& frame) {
       frame_descriptor.resize(d);
       cnn->Extract(frame, frame_descriptor.data());
       break;
+    case OnlineMethod::kTrack:
+      if (!extractor) {
+        deep::RegisterCnnFrameFeatures();
+        extractor =
+            features::FrameFeatureExtractor::Create(options.track_features);
+      }
+      ARTIS_THROW_CHECK(extractor->dim() == d,
+                        "OnlineRecognizer: the extractor gives "
+                            << extractor->dim()
+                            << " values per frame, the reference has " << d);
+      frame_descriptor.resize(d);
+      extractor->Push(frame, frame_descriptor.data());
+      break;
   }
 }
 
@@ -799,6 +863,10 @@ std::unique_ptr<OnlineRecognizer> OnlineRecognizer::FromReference(
       extractor.method = "cnn";
       extractor.method_options_json = deep::CnnOptionsToJson(options.cnn);
       break;
+    case OnlineMethod::kTrack:
+      deep::RegisterCnnFrameFeatures();
+      extractor = options.track_features;
+      break;
   }
   features::FeatureCacheOptions cache;
   cache.progress = false;
@@ -814,11 +882,19 @@ Estimate OnlineRecognizer::Push(const cv::Mat& frame) {
     std::lock_guard<std::mutex> lock(push_mutex_);
     impl_->ExtractFrame(frame);
     const Eigen::RowVectorXf descriptor = impl_->frame_descriptor;
-    float confidence = 0.0f;
-    const Match match = impl_->options.method == OnlineMethod::kTpdf
-                            ? impl_->MatchTpdf(descriptor, &confidence)
-                            : impl_->MatchDifference(descriptor, &confidence);
-    impl_->Update(match, confidence, &e);
+    if (impl_->options.method == OnlineMethod::kTrack) {
+      impl_->MatchTrack(descriptor, &e);
+    } else {
+      float confidence = 0.0f;
+      const Match match = impl_->options.method == OnlineMethod::kTpdf
+                              ? impl_->MatchTpdf(descriptor, &confidence)
+                              : impl_->MatchDifference(descriptor, &confidence);
+      impl_->Update(match, confidence, &e);
+      if (e.action_id >= 0) {
+        e.action_probabilities.assign(impl_->actions.size(), 0.0);
+        e.action_probabilities[e.action_id] = 1.0;
+      }
+    }
     ++impl_->frames;
   }
   e.latency_ms = std::chrono::duration<double, std::milli>(
@@ -844,11 +920,19 @@ Estimate OnlineRecognizer::Push(
     ARTIS_THROW_CHECK(AllFinite(descriptor),
                       "OnlineRecognizer::Push: descriptor holds NaN or "
                       "infinity");
-    float confidence = 0.0f;
-    const Match match = impl_->options.method == OnlineMethod::kTpdf
-                            ? impl_->MatchTpdf(descriptor, &confidence)
-                            : impl_->MatchDifference(descriptor, &confidence);
-    impl_->Update(match, confidence, &e);
+    if (impl_->options.method == OnlineMethod::kTrack) {
+      impl_->MatchTrack(descriptor, &e);
+    } else {
+      float confidence = 0.0f;
+      const Match match = impl_->options.method == OnlineMethod::kTpdf
+                              ? impl_->MatchTpdf(descriptor, &confidence)
+                              : impl_->MatchDifference(descriptor, &confidence);
+      impl_->Update(match, confidence, &e);
+      if (e.action_id >= 0) {
+        e.action_probabilities.assign(impl_->actions.size(), 0.0);
+        e.action_probabilities[e.action_id] = 1.0;
+      }
+    }
     ++impl_->frames;
   }
   e.latency_ms = std::chrono::duration<double, std::milli>(

@@ -1,0 +1,161 @@
+#!/usr/bin/env python3
+"""Measure the step tracker (method "track") on real task datasets.
+
+For every ordered pair (reference i, observation j, i != j) of a task
+dataset, runs artis.track_sequence on cached per-frame features (HDF5 files
+written by artis_features, <feat_dir>/<run>.<method>.h5) and scores:
+
+* on-line current-step accuracy: the causal filter's current action vs the
+  observation's label, over labelled frames;
+* off-line frame accuracy: the action of the reference frame on the
+  off-line (Viterbi) path vs the observation's label;
+beside a linear time warp (obs frame j -> ref frame j (m-1)/(n-1)) and a
+random alignment (uniform reference frame per observation frame, seed 0).
+
+Descriptors: one feature method or a concatenation "cnn+fhdof" (each block
+L2-normalised by the tracker, emission.blocks). Variants of the emission are
+given as JSON overlays of the matcher options' "track" group.
+
+    PYTHONPATH=build/python .venv/bin/python scripts/sweep_tracker.py \
+        --dataset ../shared/data/pskus --features out/feat/pskus \
+        --descriptors cnn fhdof cnn+fhdof --out out/sweep_pskus.json
+
+Writes one JSON with per-variant means and a reliability table (confidence
+bins vs accuracy of the on-line current action).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import itertools
+import json
+import pathlib
+import sys
+
+import h5py
+import numpy as np
+
+import artis
+
+
+def read_labels(path):
+    with open(path) as f:
+        return [(r["action"], int(r["start"]), int(r["end"])) for r in csv.DictReader(f)]
+
+
+def frame_actions(labels, actions, n):
+    out = np.full(n, -1, dtype=int)
+    for a, s, e in labels:
+        out[s : min(e, n - 1) + 1] = actions.index(a)
+    return out
+
+
+def load_runs(dataset: pathlib.Path):
+    actions = [l.strip() for l in open(dataset / "actions.txt") if l.strip() and not l.startswith("#")]
+    runs = sorted(p.stem for p in dataset.glob("*.csv") if not p.name.endswith(".align.csv"))
+    return actions, runs
+
+
+def features(feat_dir, run, descriptor):
+    blocks, parts = [], []
+    for method in descriptor.split("+"):
+        x = np.asarray(h5py.File(feat_dir / f"{run}.{method}.h5", "r")["features"], dtype=np.float32)
+        parts.append(x)
+        blocks.append(x.shape[1])
+    n = min(p.shape[0] for p in parts)
+    return np.hstack([p[:n] for p in parts]), blocks
+
+
+def evaluate(dataset, feat_dir, descriptor, overlay, cache, bins=10):
+    actions, runs = load_runs(dataset)
+    data = {}
+    for r in runs:
+        if r not in cache:
+            cache[r] = {}
+        if descriptor not in cache[r]:
+            cache[r][descriptor] = features(feat_dir, r, descriptor)
+        x, blocks = cache[r][descriptor]
+        labels = read_labels(dataset / f"{r}.csv")
+        data[r] = (x, blocks, labels, frame_actions(labels, actions, x.shape[0]))
+    rng = np.random.default_rng(0)
+    rows = []
+    conf_all, ok_all = [], []
+    for i, j in itertools.permutations(runs, 2):
+        xr, blocks, lr, ar = data[i]
+        xo, _, lo, ao = data[j]
+        track = dict(overlay)
+        em = dict(track.get("emission", {}))
+        if len(blocks) > 1:
+            em["blocks"] = blocks
+        track["emission"] = em
+        res = artis.track_sequence(xr, xo, lr, actions, json.dumps({"track": track}))
+        on = res["online"]
+        lab = ao >= 0
+        cur = on["action_id"]
+        online_acc = float(np.mean(cur[lab] == ao[lab]))
+        m = res["matches"]
+        ref = m[:, 1].astype(int)
+        off = np.where(ref >= 0, ar[np.clip(ref, 0, len(ar) - 1)], -1)
+        offline_acc = float(np.mean(off[lab] == ao[lab]))
+        n, mm = xo.shape[0], xr.shape[0]
+        lin = np.round(np.arange(n) * (mm - 1) / max(n - 1, 1)).astype(int)
+        linear_acc = float(np.mean(ar[lin][lab] == ao[lab]))
+        rnd = rng.integers(0, mm, size=n)
+        random_acc = float(np.mean(ar[rnd][lab] == ao[lab]))
+        # Next action announced on the frame before each transition.
+        trans = [t for t in range(1, n) if ao[t] >= 0 and ao[t - 1] >= 0 and ao[t] != ao[t - 1]]
+        ann = [int(on["next_action_id"][t - 1] == ao[t]) for t in trans]
+        rows.append(
+            dict(ref=i, obs=j, online=online_acc, offline=offline_acc, linear=linear_acc,
+                 random=random_acc, next_announced=float(np.mean(ann)) if ann else float("nan"))
+        )
+        conf_all.append(on["confidence"][lab])
+        ok_all.append(cur[lab] == ao[lab])
+    conf = np.concatenate(conf_all)
+    ok = np.concatenate(ok_all)
+    edges = np.linspace(0, 1, bins + 1)
+    table = []
+    for b in range(bins):
+        sel = (conf >= edges[b]) & ((conf < edges[b + 1]) | (b == bins - 1))
+        table.append(dict(lo=float(edges[b]), hi=float(edges[b + 1]), frames=int(sel.sum()),
+                          accuracy=float(ok[sel].mean()) if sel.any() else float("nan"),
+                          mean_confidence=float(conf[sel].mean()) if sel.any() else float("nan")))
+    hi = conf >= 0.9
+    mean = {k: float(np.nanmean([r[k] for r in rows])) for k in
+            ("online", "offline", "linear", "random", "next_announced")}
+    # Expected calibration error.
+    ece = float(sum(t["frames"] * abs(t["accuracy"] - t["mean_confidence"]) for t in table if t["frames"]) / len(conf))
+    return dict(descriptor=descriptor, overlay=overlay, pairs=len(rows), mean=mean, ece=ece,
+                frames_conf_ge_0_9=float(hi.mean()), accuracy_conf_ge_0_9=float(ok[hi].mean()) if hi.any() else float("nan"),
+                reliability=table, rows=rows)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--dataset", required=True, type=pathlib.Path)
+    ap.add_argument("--features", required=True, type=pathlib.Path)
+    ap.add_argument("--descriptors", nargs="+", default=["cnn"])
+    ap.add_argument("--variants", default="{\"default\": {}}",
+                    help="JSON object name -> overlay of the 'track' options")
+    ap.add_argument("--out", required=True, type=pathlib.Path)
+    a = ap.parse_args()
+    variants = json.loads(a.variants)
+    cache = {}
+    results = []
+    for d in a.descriptors:
+        for name, ov in variants.items():
+            r = evaluate(a.dataset, a.features, d, ov, cache)
+            r["variant"] = name
+            results.append(r)
+            mm = r["mean"]
+            print(f"{d:20s} {name:24s} online {mm['online']:.3f} offline {mm['offline']:.3f} "
+                  f"next {mm['next_announced']:.3f} linear {mm['linear']:.3f} random {mm['random']:.3f} "
+                  f"ece {r['ece']:.3f} conf>=0.9: {r['frames_conf_ge_0_9']:.2f} of frames, "
+                  f"{r['accuracy_conf_ge_0_9']:.3f} right", flush=True)
+    a.out.parent.mkdir(parents=True, exist_ok=True)
+    a.out.write_text(json.dumps(results, indent=1))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
