@@ -39,22 +39,23 @@ TEST(JumpTransition, HandWorkedStayJumpNone) {
   EXPECT_NEAR(none, 0.5, 1e-12);
 }
 
-TEST(JumpTransition, HandWorkedAdvanceClampsAtEnd) {
-  // Advance by 2 only, no jump, no none: frame 0 -> 2, frame 1 -> 3 = end,
-  // frames 2 and 3 -> 3 (clamped).
+TEST(JumpTransition, HandWorkedAdvancePastTheEndLands) {
+  // Advance by 2 only, no jump, no none: frame 0 -> 2, frame 1 -> 3; frames
+  // 2 and 3 run past the end (0.3 + 0.4) and land with landing = (1,0,0,0).
   TransitionParams p;
   p.local = {0.0, 0.0, 1.0, 0.0};
   p.jump = 0.0;
   p.none_enter = 0.0;
   JumpTransition t(p);
-  Eigen::VectorXd alpha(4), pred;
+  Eigen::VectorXd alpha(4), pred, landing(4);
   alpha << 0.1, 0.2, 0.3, 0.4;
+  landing << 1.0, 0.0, 0.0, 0.0;
   double none = 0.0;
-  t.Predict(alpha, 0.0, Eigen::VectorXd::Constant(4, 0.25), &pred, &none);
-  EXPECT_NEAR(pred[0], 0.0, 1e-12);
+  t.Predict(alpha, 0.0, landing, &pred, &none);
+  EXPECT_NEAR(pred[0], 0.7, 1e-12);
   EXPECT_NEAR(pred[1], 0.0, 1e-12);
   EXPECT_NEAR(pred[2], 0.1, 1e-12);
-  EXPECT_NEAR(pred[3], 0.9, 1e-12);
+  EXPECT_NEAR(pred[3], 0.2, 1e-12);
   EXPECT_NEAR(none, 0.0, 1e-12);
 }
 

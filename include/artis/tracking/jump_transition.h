@@ -8,9 +8,11 @@
 // landing distribution).
 //
 // From position s (probabilities; rows of the dense matrix T(from, to)):
-//  * with 1 - jump - none_enter: a local move to min(s + k, m - 1) with
-//    weight local[k] (k = 0 stay, 1, 2, 3 advance; a speed prior after
-//    Dixon 2005's on-line time warping step sizes), normalised;
+//  * with 1 - jump - none_enter: a local move to s + k with weight local[k]
+//    (k = 0 stay, 1, 2, 3 advance; a speed prior after Dixon 2005's on-line
+//    time warping step sizes), normalised; a move past the last frame (the
+//    reference is over, the person goes on with some step) lands like a
+//    jump, with landing[j] (no sink at the end);
 //  * with `jump`: to position j with probability landing[j] (JumpDTW's jumps,
 //    landing on segment starts; see StepTracker);
 //  * with `none_enter`: to "none" (Drop-DTW's drop, as a state).
@@ -75,6 +77,9 @@ class JumpTransition {
 
  private:
   TransitionParams params_;
+  // Local weight of the moves from s that run past the last frame.
+  double Overflow(int s, int m) const;
+
   std::array<double, 4> w_;  // normalised local weights x (1 - jump - none)
 };
 

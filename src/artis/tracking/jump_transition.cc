@@ -31,6 +31,13 @@ JumpTransition::JumpTransition(const TransitionParams& params)
   for (size_t k = 0; k < w_.size(); ++k) w_[k] = keep * params_.local[k] / sum;
 }
 
+double JumpTransition::Overflow(int s, int m) const {
+  double o = 0.0;
+  for (int k = 1; k < 4; ++k)
+    if (s + k > m - 1) o += w_[k];
+  return o;
+}
+
 void JumpTransition::Predict(const Eigen::VectorXd& alpha,
                              double alpha_none,
                              const Eigen::VectorXd& landing,
@@ -41,22 +48,21 @@ void JumpTransition::Predict(const Eigen::VectorXd& alpha,
                                              << landing.size()
                                              << " values, alpha " << m);
   const double total = alpha.sum();
-  const double jumping =
-      params_.jump * total + (1.0 - params_.none_stay) * alpha_none;
+  const double* a = alpha.data();
+  // Moves past the last frame (the reference is over: the person goes on
+  // with some step) land like a jump.
+  double overflow = 0.0;
+  for (int s = std::max(0, m - 3); s < m; ++s) overflow += Overflow(s, m) * a[s];
+  const double jumping = params_.jump * total +
+                         (1.0 - params_.none_stay) * alpha_none + overflow;
   pred->resize(m);
   double* out = pred->data();
-  const double* a = alpha.data();
   for (int i = 0; i < m; ++i) {
     double v = w_[0] * a[i];
     if (i >= 1) v += w_[1] * a[i - 1];
     if (i >= 2) v += w_[2] * a[i - 2];
     if (i >= 3) v += w_[3] * a[i - 3];
     out[i] = v + jumping * landing[i];
-  }
-  // Moves past the end stay on the last frame: the sources s with
-  // s + k > m - 1 (k >= 1) add to position m - 1.
-  for (int k = 1; k < 4; ++k) {
-    for (int s = std::max(0, m - k); s < m; ++s) out[m - 1] += w_[k] * a[s];
   }
   *pred_none = params_.none_enter * total + params_.none_stay * alpha_none;
 }
@@ -75,8 +81,8 @@ void JumpTransition::PredictTransposed(const Eigen::VectorXd& g,
   b->resize(m);
   for (int s = 0; s < m; ++s) {
     double v = 0.0;
-    for (int k = 0; k < 4; ++k) v += w_[k] * g[std::min(s + k, m - 1)];
-    (*b)[s] = v + common;
+    for (int k = 0; k < 4 && s + k < m; ++k) v += w_[k] * g[s + k];
+    (*b)[s] = v + common + Overflow(s, m) * jg;
   }
   *b_none = params_.none_stay * g_none + (1.0 - params_.none_stay) * jg;
 }
@@ -94,30 +100,28 @@ void JumpTransition::PredictMax(const Eigen::VectorXd& alpha,
                                              << " values, alpha " << m);
   Eigen::Index best_s = 0;
   const double best = m > 0 ? alpha.maxCoeff(&best_s) : 0.0;
-  // The best jump source: a position (jump) or "none" (leaving it).
-  const double jump_pos = params_.jump * best;
   const double jump_none = (1.0 - params_.none_stay) * alpha_none;
-  const double jump_src_value = std::max(jump_pos, jump_none);
-  const int jump_src = jump_pos >= jump_none ? static_cast<int>(best_s) : m;
   v->resize(m);
   from->assign(m, 0);
   for (int i = 0; i < m; ++i) {
-    // The dense cell T(s, i) of a local source s adds the local weight and
-    // the jump; every other position reaches i by the jump alone, best from
-    // the most probable one.
-    const double jump_in = params_.jump * landing[i];
-    double bv = jump_src_value * landing[i];
-    int bs = jump_src;
-    for (int s = std::max(0, i - 3); s <= i; ++s) {
-      double local = 0.0;
-      for (int k = 0; k < 4; ++k)
-        if (std::min(s + k, m - 1) == i) local += w_[k];
-      const double c = alpha[s] * (local + jump_in);
+    // Dense cell T(s, i) = local(s, i) + (jump + overflow(s)) landing_i:
+    // the candidates are the local sources of i, the sources that can run
+    // past the end, and the most probable position (best by the jump alone).
+    double bv = jump_none * landing[i];
+    int bs = m;
+    auto consider = [&](int s) {
+      const int k = i - s;
+      const double local = k >= 0 && k < 4 ? w_[k] : 0.0;
+      const double c =
+          alpha[s] * (local + (params_.jump + Overflow(s, m)) * landing[i]);
       if (c > bv) {
         bv = c;
         bs = s;
       }
-    }
+    };
+    for (int s = std::max(0, i - 3); s <= i; ++s) consider(s);
+    for (int s = std::max(0, m - 3); s < m; ++s) consider(s);
+    consider(static_cast<int>(best_s));
     (*v)[i] = bv;
     (*from)[i] = bs;
   }
@@ -136,8 +140,9 @@ Eigen::MatrixXd JumpTransition::Dense(const Eigen::VectorXd& landing) const {
   const int m = static_cast<int>(landing.size());
   Eigen::MatrixXd t = Eigen::MatrixXd::Zero(m + 1, m + 1);
   for (int s = 0; s < m; ++s) {
-    for (int k = 0; k < 4; ++k) t(s, std::min(s + k, m - 1)) += w_[k];
-    for (int j = 0; j < m; ++j) t(s, j) += params_.jump * landing[j];
+    for (int k = 0; k < 4 && s + k < m; ++k) t(s, s + k) += w_[k];
+    for (int j = 0; j < m; ++j)
+      t(s, j) += (params_.jump + Overflow(s, m)) * landing[j];
     t(s, m) += params_.none_enter;
   }
   t(m, m) = params_.none_stay;
