@@ -158,7 +158,7 @@ TEST_F(StepTrackerTest, OnlineFollowsMovedBlockRepeatAndSkip) {
     for (double p : e.action_probabilities) sum += p;
     EXPECT_NEAR(sum, 1.0, 1e-6);
   }
-  EXPECT_GE(PositionAccuracy(got, run, 3, 6), 0.9);
+  EXPECT_GE(PositionAccuracy(got, run, 5, 6), 0.9);
   int ok = 0;
   for (size_t t = 0; t < action.size(); ++t) ok += action[t] == run.action[t];
   EXPECT_GE(static_cast<double>(ok) / action.size(), 0.9);

@@ -54,10 +54,13 @@ struct FrameEmissionOptions {
   ZScore zscore = ZScore::kColumn;
   /// Causal mean over the last frames' z (1 = off).
   int smooth_window = 1;
-  /// Log-likelihood scale (inverse temperature).
-  double beta = 2.0;
-  /// Constant z of the "none" state.
-  double none_z = 0.0;
+  /// Log-likelihood scale (inverse temperature). 0.5: chosen on gestures
+  /// (leave-one-dataset-out; scored on pskus), docs/TRACKER.md.
+  double beta = 0.5;
+  /// Constant z of the "none" state (-2: chosen with beta; "none" wins only
+  /// where every reference frame is 2 std below the column mean, rare with
+  /// kColumn: use kRow and about 0.5 to drop foreign frames).
+  double none_z = -2.0;
 
   bool Check(std::string* why = nullptr) const;
 };
