@@ -12,3 +12,4 @@ if(TARGET artis_online_app)
   set_tests_properties(online/artis_online_app PROPERTIES LABELS online
       PASS_REGULAR_EXPRESSION "\"summary\":{\"anticipation\":{\"anticipation_rate\":1.0.*\"dropped\":0.*\"frames\":346")
 endif()
+artis_add_test(MODULE online NAME track_online LINK artis::matching)
