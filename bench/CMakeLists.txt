@@ -36,3 +36,9 @@ if(TARGET artis::online)
   set_target_properties(online_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   artis_set_warnings(online_bench)
 endif()
+
+# The step tracker's on-line step and end to end (a bench app printing figures).
+add_executable(tracker_bench tracker_bench.cc)
+target_link_libraries(tracker_bench PRIVATE artis::artis)
+set_target_properties(tracker_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+artis_set_warnings(tracker_bench)
