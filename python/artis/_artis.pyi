@@ -4,7 +4,7 @@ ARTiS: one-shot action recognition in task space (C++ core).
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['CausalTemporalConsistency', 'ClassCoverageResult', 'CnnFeatureOptions', 'CoverageArea', 'CoverageCounts', 'CoverageSummary', 'FeatureExtractor', 'FrameEvaluationResult', 'IoError', 'NO_MATCH', 'OnlineRecognizer', 'SyntheticTaskOptions', 'VideoSource', 'VideoSourceOptions', 'approximate_rank_pooling_weights', 'blas_info', 'cnn_features', 'cnn_layers', 'cosine_similarity', 'coverage_areas', 'detect_keypoints', 'detect_surf', 'difference_matrix', 'enhance_contrast', 'evaluate_anticipation', 'evaluate_class_coverage', 'evaluate_frames', 'extract_features', 'feature_histogram', 'feature_method_for', 'feature_methods', 'frame_actions', 'generate_task', 'have_opencv_surf', 'library_version', 'list_images', 'load_features', 'load_task', 'match_sequences', 'matcher_options', 'model_dir', 'rank_pool', 'rank_pool_preprocess', 'rank_pool_sequence', 'rank_svr', 'read_actions', 'read_labels', 'render_synthetic_frames', 'resolve_model_path', 'save_features', 'seqslam_baseline', 'seqslam_descriptor', 'seqslam_search', 'summarize_class_coverage', 'synthetic_task_actions', 'synthetic_tasks', 'temporal_consistency_search', 'write_labels']
+__all__: list[str] = ['CausalTemporalConsistency', 'ClassCoverageResult', 'CnnFeatureOptions', 'CoverageArea', 'CoverageCounts', 'CoverageSummary', 'FeatureExtractor', 'FrameEvaluationResult', 'IoError', 'NO_MATCH', 'OnlineRecognizer', 'SyntheticTaskOptions', 'VideoSource', 'VideoSourceOptions', 'approximate_rank_pooling_weights', 'blas_info', 'cnn_features', 'cnn_layers', 'cosine_similarity', 'coverage_areas', 'detect_keypoints', 'detect_surf', 'difference_matrix', 'enhance_contrast', 'evaluate_anticipation', 'evaluate_class_coverage', 'evaluate_frames', 'extract_features', 'feature_histogram', 'feature_method_for', 'feature_methods', 'frame_actions', 'generate_task', 'have_opencv_surf', 'library_version', 'list_images', 'load_features', 'load_task', 'match_sequences', 'matcher_options', 'model_dir', 'rank_pool', 'rank_pool_preprocess', 'rank_pool_sequence', 'rank_svr', 'read_actions', 'read_labels', 'render_synthetic_frames', 'resolve_model_path', 'save_features', 'seqslam_baseline', 'seqslam_descriptor', 'seqslam_search', 'summarize_class_coverage', 'synthetic_task_actions', 'synthetic_tasks', 'temporal_consistency_search', 'track_sequence', 'write_labels']
 class IoError(OSError):
     pass
 class VideoSourceOptions:
@@ -822,7 +822,8 @@ class OnlineRecognizer:
       or a path (video, image folder, clip list, or .h5 feature file).
     ref_labels: a label CSV path or a list of (action, start, end).
     actions: the task's action list (empty: from the labels).
-    method: "fhdof", "seqslam" or "tpdf".
+    method: "fhdof", "seqslam", "tpdf" or "track" (the step tracker, recommended;
+      its options as options_json='{"track": {"emission": {"beta": 0.5}}}').
     options: hysteresis_frames, min_confidence, next_action_rule
       ("first_pending" | "reference_successor"), speed_window, fps, num_threads,
       reference_precision ("float32" | "float16"), ds, vmin, vmax, vstep, rwindow,
@@ -1174,6 +1175,20 @@ def temporal_consistency_search(similarity: numpy.ndarray, causal: bool = False,
     matches is (n, 4) [obs_frame, ref_frame, score, ratio] with ref_frame = -1 for
     no match; chains a list of (ref_frames, obs_frames, similarity) (empty when
     causal=True, which decides frame j from columns <= j only).
+    """
+def track_sequence(reference: numpy.ndarray, observation: numpy.ndarray, ref_labels: typing.Any = None, actions: list[str] = [], options_json: str = '{}') -> dict:
+    """
+    The step tracker (tracking/step_tracker.h) over a whole observation.
+    reference, observation: (frames, d) float arrays. ref_labels: a label CSV
+    path or (action, start, end) tuples (None: jumps land anywhere). actions:
+    the action list (empty: from the labels). options_json: matcher options
+    JSON, the tracker's under "track", e.g. '{"track": {"emission": {"beta":
+    3}}}'. Returns a dict: matches (n, 4) [obs_frame, ref_frame (-1 = none),
+    score, ratio] on the off-line path, posterior (m, n) smoothed, none_posterior
+    (1, n), online (the causal filter per frame: ref_frame, action_id,
+    next_action_id, segment, confidence, none_probability, tempo,
+    frames_to_next, action_probabilities (n, actions)), actions, options.
+    Releases the GIL.
     """
 def write_labels(path: str, segments: list[tuple[str, int, int]]) -> None:
     """

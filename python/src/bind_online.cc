@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "artis/io/labels.h"
+#include "artis/matching/matcher_options_json.h"
 #include "artis/online/anticipation.h"
 #include "artis/online/online_recognizer.h"
 #include "bindings.h"
@@ -31,6 +32,7 @@ py::dict EstimateToDict(const Estimate& e) {
   d["frames_to_next"] = e.frames_to_next;
   d["seconds_to_next"] = e.seconds_to_next;
   d["latency_ms"] = e.latency_ms;
+  d["action_probabilities"] = e.action_probabilities;
   return d;
 }
 
@@ -55,10 +57,16 @@ void ApplyOptions(const py::kwargs& kwargs, OnlineRecognizerOptions* o) {
       "speed_window, "
       "fps, num_threads, reference_precision, ds, vmin, vmax, vstep, "
       "rwindow, max_ratio, enhancement_window, window (rank pooling W), "
-      "k, min_chain_length, max_obs_step, max_ref_step, solver";
+      "k, min_chain_length, max_obs_step, max_ref_step, solver, "
+      "options_json (the tracker's: {\"track\": {...}})";
   for (const auto& [key_handle, value] : kwargs) {
     const std::string key = key_handle.cast<std::string>();
-    if (key == "hysteresis_frames") {
+    if (key == "options_json") {
+      // Matcher options JSON; the tracker's (method "track") under "track".
+      matching::MatcherOptions m;
+      matching::ApplyMatcherOptionsJson(value.cast<std::string>(), &m);
+      o->tracker = m.track;
+    } else if (key == "hysteresis_frames") {
       o->hysteresis_frames = value.cast<int>();
     } else if (key == "min_confidence") {
       o->min_confidence = value.cast<double>();
@@ -158,7 +166,8 @@ reference_features: (n, d) array of the reference run's frame descriptors,
   or a path (video, image folder, clip list, or .h5 feature file).
 ref_labels: a label CSV path or a list of (action, start, end).
 actions: the task's action list (empty: from the labels).
-method: "fhdof", "seqslam" or "tpdf".
+method: "fhdof", "seqslam", "tpdf" or "track" (the step tracker, recommended;
+  its options as options_json='{"track": {"emission": {"beta": 0.5}}}').
 options: hysteresis_frames, min_confidence, next_action_rule
   ("first_pending" | "reference_successor"), speed_window, fps, num_threads,
   reference_precision ("float32" | "float16"), ds, vmin, vmax, vstep, rwindow,

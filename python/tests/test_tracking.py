@@ -1,0 +1,47 @@
+"""The step tracker from Python: track_sequence and OnlineRecognizer("track")."""
+
+import numpy as np
+
+import artis
+
+
+def _task(seed=0):
+    rng = np.random.default_rng(seed)
+    # Two steps, each a smooth random walk; the observation does them in
+    # the other order.
+    a = np.cumsum(rng.normal(size=(40, 16)), axis=0).astype(np.float32)
+    b = np.cumsum(rng.normal(size=(40, 16)), axis=0).astype(np.float32) + 20
+    ref = np.vstack([a, b])
+    obs = np.vstack([b, a]) + rng.normal(scale=0.3, size=(80, 16)).astype(np.float32)
+    truth = np.concatenate([np.arange(40, 80), np.arange(40)])
+    labels = [("A", 0, 39), ("B", 40, 79)]
+    return ref, obs, truth, labels
+
+
+def test_track_sequence_follows_swapped_steps():
+    ref, obs, truth, labels = _task()
+    r = artis.track_sequence(ref, obs, labels, ["A", "B"])
+    path = r["matches"][:, 1].astype(int)
+    assert np.mean(np.abs(path - truth) <= 2) >= 0.9
+    on = r["online"]
+    want = (truth >= 40).astype(int)
+    assert np.mean(on["action_id"] == want) >= 0.9
+    assert on["action_probabilities"].shape == (80, 2)
+    assert r["posterior"].shape == (80, 80)
+    # Options by the matcher's names.
+    r2 = artis.track_sequence(ref, obs, labels, ["A", "B"],
+                              '{"track": {"emission": {"beta": 1.5}}}')
+    assert '"beta": 1.5' in r2["options"]
+
+
+def test_online_recognizer_track():
+    ref, obs, truth, labels = _task(1)
+    rec = artis.OnlineRecognizer(ref, labels, ["A", "B"], method="track",
+                                 options_json='{"track": {"emission": {"beta": 0.5}}}')
+    ok = 0
+    for t in range(len(obs)):
+        e = rec.push(obs[t])
+        assert len(e["action_probabilities"]) in (0, 2)
+        ok += e["action"] == ("B" if truth[t] >= 40 else "A")
+    assert ok >= 0.85 * len(obs)
+    assert artis.feature_method_for("track") == "cnn"
