@@ -146,7 +146,8 @@ bool HandleListMethods(CLI::App* app, int argc, char** argv) {
   app->add_flag("--list-methods",
                 "Print the methods, one a line (name, description), and exit");
   bool wanted = false;
-  for (int i = 1; i < argc; ++i) wanted |= std::string(argv[i]) == "--list-methods";
+  for (int i = 1; i < argc; ++i)
+    wanted |= std::string(argv[i]) == "--list-methods";
   if (!wanted) return false;
   for (const auto method : matching::AllMatchMethods()) {
     std::printf("%s\t%s\n",

@@ -95,9 +95,8 @@ int RunOnline(int argc, char** argv) {
     app.add_option("--actions", actions_path, "Action list (actions.txt)");
     app.add_option("--source", source_spec, "Observation video or device")
         ->required();
-    app.add_option("--method",
-                   method,
-                   "fhdof, tpdf, seqslam or track (recommended)")
+    app.add_option(
+           "--method", method, "fhdof, tpdf, seqslam or track (recommended)")
         ->capture_default_str();
     app.add_flag("--realtime",
                  realtime,

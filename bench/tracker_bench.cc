@@ -85,7 +85,12 @@ int main(int argc, char** argv) {
   std::printf(
       "track step, reference %d x %d, %d frames: CPU p50 %.3f ms, p99 %.3f "
       "ms (goal <= 2 ms); wall p50 %.3f ms, p99 %.3f ms\n",
-      m, d, frames, Pct(cpu, 0.5), Pct(cpu, 0.99), Pct(wall, 0.5),
+      m,
+      d,
+      frames,
+      Pct(cpu, 0.5),
+      Pct(cpu, 0.99),
+      Pct(wall, 0.5),
       Pct(wall, 0.99));
 
   // End to end with the default features at 640x480.
@@ -115,7 +120,9 @@ int main(int argc, char** argv) {
     std::printf(
         "track end to end 640x480, features \"%s\": p50 %.1f ms/frame = %.1f "
         "fps (goal >= 15 fps)\n",
-        e.track_features.method.c_str(), p50, 1000.0 / p50);
+        e.track_features.method.c_str(),
+        p50,
+        1000.0 / p50);
   } catch (const std::exception& ex) {
     std::printf("track end to end skipped: %s\n", ex.what());
   }

@@ -47,8 +47,8 @@ TEST(FrameEmission, ZScoredColumnAndExactMatchIsBest) {
   Eigen::VectorXf z;
   e.Score(ref.row(17), &z);
   EXPECT_NEAR(z.mean(), 0.0f, 1e-4);
-  EXPECT_NEAR(std::sqrt((z.array() - z.mean()).square().sum() / 39.0f), 1.0f,
-              1e-3);
+  EXPECT_NEAR(
+      std::sqrt((z.array() - z.mean()).square().sum() / 39.0f), 1.0f, 1e-3);
   Eigen::Index best = 0;
   z.maxCoeff(&best);
   EXPECT_EQ(best, 17);

@@ -43,7 +43,7 @@ const int kRefLength[kSteps] = {40, 50, 35, 45, 40, 38};
 
 struct ObsRun {
   Descriptors x;
-  std::vector<int> truth;  // reference frame or kNoMatch
+  std::vector<int> truth;   // reference frame or kNoMatch
   std::vector<int> action;  // step or -1
 };
 
@@ -65,8 +65,8 @@ Descriptors MakeReference(const Task& task, io::RunLabels* labels) {
       r.row(RefStart(k) + f) = task.At(k, f / (L - 1.0));
       for (int i = 0; i < kDim; ++i) r(RefStart(k) + f, i) += g(rng);
     }
-    labels->segments.push_back({std::string(1, char('A' + k)), RefStart(k),
-                                RefStart(k) + L - 1, k});
+    labels->segments.push_back(
+        {std::string(1, char('A' + k)), RefStart(k), RefStart(k) + L - 1, k});
   }
   return r;
 }
@@ -92,7 +92,8 @@ ObsRun MakeObservation(const Task& task, int foreign) {
       Eigen::RowVectorXf v = task.At(k, u) + offset;
       for (int i = 0; i < kDim; ++i) v[i] += g(rng);
       rows.push_back(v);
-      run.truth.push_back(RefStart(k) + static_cast<int>(std::lround(u * (L - 1))));
+      run.truth.push_back(RefStart(k) +
+                          static_cast<int>(std::lround(u * (L - 1))));
       run.action.push_back(k);
     }
     if (k == 3) {

@@ -87,11 +87,11 @@ class FrameEmission {
                  Eigen::RowVectorXf* out) const;
 
   FrameEmissionOptions options_;
-  Descriptors rows_;           // normalised, centred reference (m x d)
-  Eigen::RowVectorXf mean_;    // reference mean after block normalisation
-  Eigen::VectorXf hubs_;       // r_i (m)
+  Descriptors rows_;         // normalised, centred reference (m x d)
+  Eigen::RowVectorXf mean_;  // reference mean after block normalisation
+  Eigen::VectorXf hubs_;     // r_i (m)
   Eigen::VectorXf row_mean_, row_inv_sd_;  // kRow statistics (m)
-  Eigen::MatrixXf ring_;       // m x smooth_window
+  Eigen::MatrixXf ring_;                   // m x smooth_window
   Eigen::RowVectorXf scratch_;
   int pushed_ = 0;
 };

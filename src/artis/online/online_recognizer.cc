@@ -281,8 +281,7 @@ struct OnlineRecognizer::Impl {
 
   // ---- kTrack ----
   std::unique_ptr<tracking::StepTracker> tracker;
-  Match MatchTrack(const Eigen::Ref<const Eigen::RowVectorXf>& x,
-                   Estimate* e);
+  Match MatchTrack(const Eigen::Ref<const Eigen::RowVectorXf>& x, Estimate* e);
 
   // Half-float copy of `rows` (reference_precision = kFloat16).
   std::vector<uint16_t> rows_half;
@@ -467,8 +466,8 @@ Match OnlineRecognizer::Impl::MatchTrack(
   e->ref_frame = s.ref_frame;
   e->score = s.ref_frame == kNoMatch ? kNaNf : s.score;
   e->confidence = static_cast<float>(s.confidence);
-  e->announced = s.ref_frame != kNoMatch &&
-                 s.confidence >= options.min_confidence;
+  e->announced =
+      s.ref_frame != kNoMatch && s.confidence >= options.min_confidence;
   e->action_id = s.action_id;
   e->action = s.action_id >= 0 ? actions[s.action_id] : std::string();
   e->segment = s.segment;

@@ -44,17 +44,18 @@ void JumpTransition::Predict(const Eigen::VectorXd& alpha,
                              Eigen::VectorXd* pred,
                              double* pred_none) const {
   const int m = static_cast<int>(alpha.size());
-  ARTIS_THROW_CHECK(landing.size() == m, "JumpTransition: landing has "
-                                             << landing.size()
-                                             << " values, alpha " << m);
+  ARTIS_THROW_CHECK(landing.size() == m,
+                    "JumpTransition: landing has " << landing.size()
+                                                   << " values, alpha " << m);
   const double total = alpha.sum();
   const double* a = alpha.data();
   // Moves past the last frame (the reference is over: the person goes on
   // with some step) land like a jump.
   double overflow = 0.0;
-  for (int s = std::max(0, m - 3); s < m; ++s) overflow += Overflow(s, m) * a[s];
-  const double jumping = params_.jump * total +
-                         (1.0 - params_.none_stay) * alpha_none + overflow;
+  for (int s = std::max(0, m - 3); s < m; ++s)
+    overflow += Overflow(s, m) * a[s];
+  const double jumping =
+      params_.jump * total + (1.0 - params_.none_stay) * alpha_none + overflow;
   pred->resize(m);
   double* out = pred->data();
   for (int i = 0; i < m; ++i) {
@@ -73,9 +74,9 @@ void JumpTransition::PredictTransposed(const Eigen::VectorXd& g,
                                        Eigen::VectorXd* b,
                                        double* b_none) const {
   const int m = static_cast<int>(g.size());
-  ARTIS_THROW_CHECK(landing.size() == m, "JumpTransition: landing has "
-                                             << landing.size() << " values, g "
-                                             << m);
+  ARTIS_THROW_CHECK(
+      landing.size() == m,
+      "JumpTransition: landing has " << landing.size() << " values, g " << m);
   const double jg = landing.dot(g);
   const double common = params_.jump * jg + params_.none_enter * g_none;
   b->resize(m);
@@ -95,9 +96,9 @@ void JumpTransition::PredictMax(const Eigen::VectorXd& alpha,
                                 std::vector<int>* from,
                                 int* from_none) const {
   const int m = static_cast<int>(alpha.size());
-  ARTIS_THROW_CHECK(landing.size() == m, "JumpTransition: landing has "
-                                             << landing.size()
-                                             << " values, alpha " << m);
+  ARTIS_THROW_CHECK(landing.size() == m,
+                    "JumpTransition: landing has " << landing.size()
+                                                   << " values, alpha " << m);
   Eigen::Index best_s = 0;
   const double best = m > 0 ? alpha.maxCoeff(&best_s) : 0.0;
   const double jump_none = (1.0 - params_.none_stay) * alpha_none;

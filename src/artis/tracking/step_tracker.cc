@@ -71,9 +71,9 @@ StepTracker::StepTracker(const Descriptors& reference,
                           << s.action << " has action id " << s.action_id
                           << ", not in [0, " << num_actions_ << ")");
     for (int f = s.start; f <= s.end; ++f) {
-      ARTIS_THROW_CHECK(segment_of_frame_[f] < 0,
-                        "StepTracker: reference segments overlap at frame "
-                            << f);
+      ARTIS_THROW_CHECK(
+          segment_of_frame_[f] < 0,
+          "StepTracker: reference segments overlap at frame " << f);
       segment_of_frame_[f] = static_cast<int>(k);
     }
     labelled_total_ += s.length();
@@ -135,8 +135,8 @@ StepEstimate StepTracker::Step(
     transition_.Predict(alpha_, alpha_none_, landing_, &pred_, &pred_none);
   }
   const double beta = options_.emission.beta;
-  const float zmax = std::max(z_.maxCoeff(),
-                              static_cast<float>(options_.emission.none_z));
+  const float zmax =
+      std::max(z_.maxCoeff(), static_cast<float>(options_.emission.none_z));
   for (int i = 0; i < m_; ++i)
     alpha_[i] = pred_[i] * std::exp(beta * (z_[i] - zmax));
   alpha_none_ = pred_none * std::exp(beta * (options_.emission.none_z - zmax));
@@ -284,9 +284,8 @@ void StepTracker::Outputs(StepEstimate* e) {
     done_frames += at - s.start + 1;
     e->progress =
         labelled_total_ > 0
-            ? std::clamp(static_cast<double>(done_frames) / labelled_total_,
-                         0.0,
-                         1.0)
+            ? std::clamp(
+                  static_cast<double>(done_frames) / labelled_total_, 0.0, 1.0)
             : 0.0;
     e->frames_to_next = (s.end - at + 1) / tempo_;
     e->seconds_to_next = options_.fps > 0.0
@@ -361,7 +360,9 @@ void TrackSequence(const Descriptors& reference,
   if (options.offline_path == OfflinePath::kFiltered) {
     for (int t = 0; t < n; ++t) {
       const StepEstimate& e = result->online[t];
-      result->matches[t] = {t, e.ref_frame, static_cast<float>(e.confidence),
+      result->matches[t] = {t,
+                            e.ref_frame,
+                            static_cast<float>(e.confidence),
                             std::numeric_limits<float>::quiet_NaN()};
     }
     return;
@@ -372,8 +373,8 @@ void TrackSequence(const Descriptors& reference,
       const float p = result->posterior.col(t).maxCoeff(&i);
       Match mt;
       mt.obs_frame = t;
-      mt.ref_frame = result->none_posterior[t] > p ? kNoMatch
-                                                   : static_cast<int>(i);
+      mt.ref_frame =
+          result->none_posterior[t] > p ? kNoMatch : static_cast<int>(i);
       mt.score = std::max(p, result->none_posterior[t]);
       result->matches[t] = mt;
     }
@@ -407,8 +408,8 @@ void TrackSequence(const Descriptors& reference,
     Match mt;
     mt.obs_frame = t;
     mt.ref_frame = state == m ? kNoMatch : state;
-    mt.score = state == m ? result->none_posterior[t]
-                          : result->posterior(state, t);
+    mt.score =
+        state == m ? result->none_posterior[t] : result->posterior(state, t);
     result->matches[t] = mt;
     if (t > 0) state = state == m ? from_none[t] : from[t][state];
   }
