@@ -51,11 +51,14 @@ TEST(OnlineTrack, FollowsAnotherOrderWithActionProbabilities) {
   OnlineRecognizer s(reference, ref_labels, names, paper);
   for (int t = 0; t < observation.rows(); ++t) {
     const Estimate e = s.Push(observation.row(t));
+    ASSERT_EQ(e.action_probabilities.size(), names.size());
+    double sum = 0.0;
+    for (double p : e.action_probabilities) sum += p;
     if (e.action_id < 0) {
-      EXPECT_TRUE(e.action_probabilities.empty());
+      EXPECT_EQ(sum, 0.0);
     } else {
-      ASSERT_EQ(e.action_probabilities.size(), names.size());
       EXPECT_EQ(e.action_probabilities[e.action_id], 1.0);
+      EXPECT_EQ(sum, 1.0);
     }
   }
 }
