@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "artis/deep/cnn_frame_features.h"
+#include "artis/hands/hand_pose_features.h"
 #include "artis/io/video_source.h"
 #include "artis/matching/matcher.h"
 #include "artis/util/check.h"
@@ -180,6 +181,8 @@ int RunGuarded(const std::string& app_name, const std::function<int()>& body) {
   try {
     // The "cnn" frame features live in the deep module, above features.
     deep::RegisterCnnFrameFeatures();
+    // The "hands" frame features (MediaPipe Hands) live in the hands module.
+    hands::RegisterHandFrameFeatures();
     return body();
   } catch (const CLI::ParseError& e) {
     // Only reached when a command rethrows parse errors; normally CLI11_PARSE

@@ -52,3 +52,13 @@ add_test(NAME apps/long_run
                  $<TARGET_FILE_DIR:artis_features_app>
                  ${CMAKE_CURRENT_BINARY_DIR}/long_run_work 100000 ${long_run_python})
 set_tests_properties(apps/long_run PROPERTIES TIMEOUT 600)
+
+# artis_hands (MediaPipe Hands) on video-samples/cup.mp4; skips without the
+# shared data or the hand models.
+if(TARGET artis_hands_app)
+  add_test(NAME apps/hands_app
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hands_app_test.sh
+                   $<TARGET_FILE:artis_hands_app> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/hands_app_work)
+  set_tests_properties(apps/hands_app PROPERTIES SKIP_RETURN_CODE 77)
+endif()
