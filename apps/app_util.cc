@@ -13,6 +13,7 @@
 #include "artis/deep/cnn_frame_features.h"
 #include "artis/hands/hand_pose_features.h"
 #include "artis/io/video_source.h"
+#include "artis/matching/matcher.h"
 #include "artis/util/check.h"
 #include "artis/util/string.h"
 
@@ -319,6 +320,21 @@ void AddConfigFileOption(CLI::App* app) {
       "--config",
       "",
       "Read options from a JSON or YAML file (keys = long flag names)");
+}
+
+bool HandleListMethods(CLI::App* app, int argc, char** argv) {
+  app->add_flag("--list-methods",
+                "Print the methods, one a line (name, description), and exit");
+  bool wanted = false;
+  for (int i = 1; i < argc; ++i)
+    wanted |= std::string(argv[i]) == "--list-methods";
+  if (!wanted) return false;
+  for (const auto method : matching::AllMatchMethods()) {
+    std::printf("%s\t%s\n",
+                matching::MatchMethodToString(method).c_str(),
+                matching::MatchMethodDescription(method).c_str());
+  }
+  return true;
 }
 
 }  // namespace artis::apps

@@ -46,4 +46,9 @@ void RefuseOutputInside(const std::string& flag,
 /// of its path is an existing file.
 void CheckFolderCreatable(const std::string& flag, const std::string& dir);
 
+/// Adds `--list-methods` to `app` (for --help) and returns true when argv
+/// holds it, after printing every matcher, one a line: name, then a one-line
+/// description (the app then exits with 0 without parsing the rest).
+bool HandleListMethods(CLI::App* app, int argc, char** argv);
+
 }  // namespace artis::apps

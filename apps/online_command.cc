@@ -56,6 +56,7 @@
 #include "artis/online/overlay.h"
 #include "artis/util/check.h"
 #include "commands.h"
+#include "matcher_flags.h"
 #ifdef ARTIS_HAVE_HIGHGUI
 #include <opencv2/highgui.hpp>
 #endif
@@ -157,7 +158,8 @@ int RunOnline(int argc, char** argv) {
     app.add_option("--actions", actions_path, "Action list (actions.txt)");
     app.add_option("--source", source_spec, "Observation video or device")
         ->required();
-    app.add_option("--method", method, "fhdof, tpdf or seqslam")
+    app.add_option(
+           "--method", method, "fhdof, tpdf, seqslam or track (recommended)")
         ->capture_default_str();
     app.add_flag("--realtime",
                  realtime,
@@ -200,7 +202,11 @@ int RunOnline(int argc, char** argv) {
                    overlay_options.panel_height,
                    "Overlay panel height (pixels)")
         ->capture_default_str();
+    // The tracker's options by the matcher's names (--track.emission.beta).
+    MatcherFlags track_flags;
+    track_flags.Add(&app, {"track"});
     AddConfigFileOption(&app);
+    if (HandleListMethods(&app, argc, argv)) return 0;
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -219,6 +225,8 @@ int RunOnline(int argc, char** argv) {
 #endif
     }
     options.method = online::OnlineMethodFromString(method);
+    track_flags.Apply();
+    options.tracker = track_flags.options.track;
     options.seqslam.search.ds = options.search.ds;
     options.next_action_rule = online::NextActionRuleFromString(next_rule);
     ThrowIfInvalid(overlay_options, "--overlay-height");

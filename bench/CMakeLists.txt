@@ -37,6 +37,12 @@ if(TARGET artis::online)
   artis_set_warnings(online_bench)
 endif()
 
+# The step tracker's on-line step and end to end (a bench app printing figures).
+add_executable(tracker_bench tracker_bench.cc)
+target_link_libraries(tracker_bench PRIVATE artis::artis)
+set_target_properties(tracker_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+artis_set_warnings(tracker_bench)
+
 # MediaPipe Hands through cv::dnn: model forwards and two tracked hands at
 # 640 x 480 on 2 OpenCV threads (skips absent models / data).
 add_executable(hands_bench hands_bench.cc)

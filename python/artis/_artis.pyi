@@ -4,7 +4,7 @@ ARTiS: one-shot action recognition in task space (C++ core).
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['CalibrationResult', 'CausalTemporalConsistency', 'ClassCoverageResult', 'ClassStepScore', 'CnnFeatureOptions', 'CoverageArea', 'CoverageCounts', 'CoverageSummary', 'FeatureExtractor', 'FrameEvaluationResult', 'IoError', 'LINEAR_BASELINE', 'NO_MATCH', 'OnlineRecognizer', 'OverlayRenderer', 'RANDOM_BASELINE', 'StepAccuracyResult', 'SyntheticTaskOptions', 'VideoSource', 'VideoSourceOptions', 'action_correctness', 'approximate_rank_pooling_weights', 'blas_info', 'cnn_features', 'cnn_layers', 'cosine_similarity', 'coverage_areas', 'detect_keypoints', 'detect_surf', 'difference_matrix', 'enhance_contrast', 'evaluate_anticipation', 'evaluate_calibration', 'evaluate_class_coverage', 'evaluate_frames', 'evaluate_step_accuracy', 'extract_features', 'feature_histogram', 'feature_method_for', 'feature_methods', 'frame_actions', 'generate_task', 'have_opencv_surf', 'library_version', 'linear_time_warp_matches', 'list_images', 'load_features', 'load_task', 'match_sequences', 'matcher_options', 'model_dir', 'random_matches', 'rank_pool', 'rank_pool_preprocess', 'rank_pool_sequence', 'rank_svr', 'read_actions', 'read_labels', 'render_synthetic_frames', 'resolve_model_path', 'save_features', 'seqslam_baseline', 'seqslam_descriptor', 'seqslam_search', 'summarize_class_coverage', 'synthetic_task_actions', 'synthetic_tasks', 'temporal_consistency_search', 'track_matches', 'write_labels']
+__all__: list[str] = ['CalibrationResult', 'CausalTemporalConsistency', 'ClassCoverageResult', 'ClassStepScore', 'CnnFeatureOptions', 'CoverageArea', 'CoverageCounts', 'CoverageSummary', 'FeatureExtractor', 'FrameEvaluationResult', 'IoError', 'LINEAR_BASELINE', 'NO_MATCH', 'OnlineRecognizer', 'OverlayRenderer', 'RANDOM_BASELINE', 'StepAccuracyResult', 'SyntheticTaskOptions', 'VideoSource', 'VideoSourceOptions', 'action_correctness', 'approximate_rank_pooling_weights', 'blas_info', 'cnn_features', 'cnn_layers', 'cosine_similarity', 'coverage_areas', 'detect_keypoints', 'detect_surf', 'difference_matrix', 'enhance_contrast', 'evaluate_anticipation', 'evaluate_calibration', 'evaluate_class_coverage', 'evaluate_frames', 'evaluate_step_accuracy', 'extract_features', 'feature_histogram', 'feature_method_for', 'feature_methods', 'frame_actions', 'generate_task', 'have_opencv_surf', 'library_version', 'linear_time_warp_matches', 'list_images', 'load_features', 'load_task', 'match_sequences', 'matcher_options', 'model_dir', 'random_matches', 'rank_pool', 'rank_pool_preprocess', 'rank_pool_sequence', 'rank_svr', 'read_actions', 'read_labels', 'render_synthetic_frames', 'resolve_model_path', 'save_features', 'seqslam_baseline', 'seqslam_descriptor', 'seqslam_search', 'summarize_class_coverage', 'synthetic_task_actions', 'synthetic_tasks', 'temporal_consistency_search', 'track_matches', 'track_sequence', 'write_labels']
 class IoError(OSError):
     pass
 class VideoSourceOptions:
@@ -947,7 +947,8 @@ class OnlineRecognizer:
       or a path (video, image folder, clip list, or .h5 feature file).
     ref_labels: a label CSV path or a list of (action, start, end).
     actions: the task's action list (empty: from the labels).
-    method: "fhdof", "seqslam" or "tpdf".
+    method: "fhdof", "seqslam", "tpdf" or "track" (the step tracker, recommended;
+      its options as options_json='{"track": {"emission": {"beta": 0.5}}}').
     options: hysteresis_frames, min_confidence, next_action_rule
       ("first_pending" | "reference_successor"), speed_window, fps, num_threads,
       reference_precision ("float32" | "float16"), ds, vmin, vmax, vstep, rwindow,
@@ -1341,6 +1342,20 @@ def temporal_consistency_search(similarity: numpy.ndarray, causal: bool = False,
 def track_matches(matches: numpy.ndarray, obs_frames: int, ref_labels: typing.Any, actions: list[str] = [], ref_frames: int = -1) -> tuple:
     """
     Turns off-line matches into per-frame current and next actions with the on-line recognizer's action tracker (hysteresis, visited segments, next-action rule; default options). ref_frames: reference length (default: past the last label and match). Returns (current_actions, next_actions), lists of names ('' = none), for evaluate_anticipation.
+    """
+def track_sequence(reference: numpy.ndarray, observation: numpy.ndarray, ref_labels: typing.Any = None, actions: list[str] = [], options_json: str = '{}') -> dict:
+    """
+    The step tracker (tracking/step_tracker.h) over a whole observation.
+    reference, observation: (frames, d) float arrays. ref_labels: a label CSV
+    path or (action, start, end) tuples (None: jumps land anywhere). actions:
+    the action list (empty: from the labels). options_json: matcher options
+    JSON, the tracker's under "track", e.g. '{"track": {"emission": {"beta":
+    3}}}'. Returns a dict: matches (n, 4) [obs_frame, ref_frame (-1 = none),
+    score, ratio] on the off-line path, posterior (m, n) smoothed, none_posterior
+    (1, n), online (the causal filter per frame: ref_frame, action_id,
+    next_action_id, segment, confidence, none_probability, tempo,
+    frames_to_next, action_probabilities (n, actions)), actions, options.
+    Releases the GIL.
     """
 def write_labels(path: str, segments: list[tuple[str, int, int]]) -> None:
     """
