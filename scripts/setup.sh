@@ -12,6 +12,10 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 BUILD_DIR="${ARTIS_BUILD_DIR:-$ROOT/build}"
 JOBS="${ARTIS_JOBS:-$(nproc)}"
+# ccache: paths inside the checkout are hashed relative to it (CCACHE_BASEDIR)
+# and the working directory is not hashed for -g builds, so a fresh clone in
+# another folder (CI) reuses the objects of earlier builds.
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$ROOT}" CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"
 log() { printf '\033[1m[setup]\033[0m %s\n' "$*" >&2; }
 
 # ---- 1. Debian packages -----------------------------------------------------
