@@ -7,3 +7,7 @@ artis_add_test(MODULE features NAME fhdof LINK opencv_imgproc)
 artis_add_test(MODULE features NAME extractor
                LINK opencv_imgproc opencv_videoio nlohmann_json::nlohmann_json)
 artis_add_test(MODULE features NAME feature_cache LINK opencv_videoio opencv_imgproc)
+artis_add_test(MODULE features NAME motion_histograms
+               LINK opencv_imgproc nlohmann_json::nlohmann_json)
+artis_add_test(MODULE features NAME stacked_features
+               LINK opencv_imgproc opencv_videoio nlohmann_json::nlohmann_json)

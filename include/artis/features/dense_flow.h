@@ -129,12 +129,27 @@ class DenseFlow {
   /// Prepare() + PushPrepared() in one call.
   bool Push(const cv::Mat& frame, const cv::Size& grid, cv::Mat* out);
 
+  /// Feeds the next prepared gray frame like PushPrepared() but only computes
+  /// the flow field (no magnitude grid): afterwards flow() holds the flow from
+  /// the previous frame to this one. Returns false (and leaves flow() empty)
+  /// on a first frame. Used by descriptors that need the direction too
+  /// (motion_histograms.h).
+  bool PushPreparedFlow(const cv::Mat& gray);
+
+  /// The flow field of the last successful push: CV_32FC2 (dx, dy) in pixels
+  /// of the working size, from the previous frame to the current one; empty
+  /// before the first pair.
+  const cv::Mat& flow() const { return flow_; }
+
   /// Forgets the previous frame (start of a new sequence).
   void Reset();
 
   const DenseFlowOptions& options() const { return options_; }
 
  private:
+  // Flow from prev_ to `gray` into flow_ (both at the working size).
+  void ComputeFlow(const cv::Mat& gray);
+
   DenseFlowOptions options_;
   cv::Mat prev_;
   cv::Mat push_gray_;

@@ -7,6 +7,9 @@ set(ARTIS_FEATURES_SRCS
     dense_flow.cc
     fhdof.cc
     extractor.cc
+    motion_histograms.cc
+    hofmbh_features.cc
+    stacked_features.cc
     feature_cache.cc)
 set(ARTIS_FEATURES_PRIVATE_LINK opencv_imgproc opencv_video nlohmann_json::nlohmann_json
     Threads::Threads)

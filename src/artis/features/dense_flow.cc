@@ -136,6 +136,25 @@ void DenseFlow::Prepare(const cv::Mat& frame, cv::Mat* gray) const {
   }
 }
 
+void DenseFlow::ComputeFlow(const cv::Mat& gray) {
+  if (options_.algorithm == FlowAlgorithm::kFarneback) {
+    // OPTFLOW_USE_INITIAL_FLOW is not used: each pair is estimated afresh.
+    cv::calcOpticalFlowFarneback(
+        prev_,
+        gray,
+        flow_,
+        options_.pyr_scale,
+        options_.levels,
+        options_.winsize,
+        options_.iterations,
+        options_.poly_n,
+        options_.poly_sigma,
+        options_.gaussian_window ? cv::OPTFLOW_FARNEBACK_GAUSSIAN : 0);
+  } else {
+    dis_->flow->calc(prev_, gray, flow_);
+  }
+}
+
 bool DenseFlow::PushPrepared(const cv::Mat& gray,
                              int input_width,
                              const cv::Size& grid,
@@ -153,22 +172,7 @@ bool DenseFlow::PushPrepared(const cv::Mat& gray,
     out->setTo(0.0f);
     return false;
   }
-  if (options_.algorithm == FlowAlgorithm::kFarneback) {
-    // OPTFLOW_USE_INITIAL_FLOW is not used: each pair is estimated afresh.
-    cv::calcOpticalFlowFarneback(
-        prev_,
-        gray,
-        flow_,
-        options_.pyr_scale,
-        options_.levels,
-        options_.winsize,
-        options_.iterations,
-        options_.poly_n,
-        options_.poly_sigma,
-        options_.gaussian_window ? cv::OPTFLOW_FARNEBACK_GAUSSIAN : 0);
-  } else {
-    dis_->flow->calc(prev_, gray, flow_);
-  }
+  ComputeFlow(gray);
   magnitude_.create(flow_.size(), CV_32FC1);
   const float scale =
       options_.magnitude_in_source_pixels
@@ -189,6 +193,20 @@ bool DenseFlow::PushPrepared(const cv::Mat& gray,
       0,
       0,
       options_.resize == GridResize::kArea ? cv::INTER_AREA : cv::INTER_LINEAR);
+  gray.copyTo(prev_);
+  return true;
+}
+
+bool DenseFlow::PushPreparedFlow(const cv::Mat& gray) {
+  ARTIS_THROW_CHECK(gray.type() == CV_8UC1 && !gray.empty(),
+                    "DenseFlow: prepared frame must be non-empty CV_8UC1");
+  if (!has_prev_ || prev_.size() != gray.size()) {
+    gray.copyTo(prev_);
+    has_prev_ = true;
+    flow_.release();
+    return false;
+  }
+  ComputeFlow(gray);
   gray.copyTo(prev_);
   return true;
 }

@@ -11,7 +11,9 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "artis/features/hofmbh_features.h"
 #include "artis/features/seqslam_descriptor.h"
+#include "artis/features/stacked_features.h"
 #include "artis/util/check.h"
 
 namespace artis::features {
@@ -320,6 +322,10 @@ Registry& GetRegistry() {
       return std::make_unique<SeqslamFrameExtractor>(
           SeqslamFromJson(o.method_options_json));
     };
+    // Local motion descriptors (hofmbh_features.h) and the combination of
+    // methods (stacked_features.h).
+    r->factories["hofmbh"] = CreateHofMbhFrameExtractor;
+    r->factories["stack"] = CreateStackFrameExtractor;
     return r;
   }();
   return *registry;
