@@ -32,6 +32,49 @@ void FeatureFlags::Add(CLI::App* app) {
                   cnn_layer,
                   "CNN output layer (default: the global pool)")
       ->group("CNN (tpdf)");
+  // HOF/MBH ("hofmbh"; see include/artis/features/motion_histograms.h).
+  app->add_option("--hofmbh-bins", hofmbh.bins, "Orientation bins (IDT: 8)")
+      ->capture_default_str()
+      ->group("HOF/MBH (hofmbh)");
+  app->add_option("--hofmbh-min-flow",
+                  hofmbh.min_flow,
+                  "Zero-motion bin threshold in flow pixels (IDT: 0.4)")
+      ->capture_default_str()
+      ->group("HOF/MBH (hofmbh)");
+  app->add_option("--hofmbh-grid-cols",
+                  hofmbh.grid_cols,
+                  "Spatial cells across (IDT: 2)")
+      ->capture_default_str()
+      ->group("HOF/MBH (hofmbh)");
+  app->add_option(
+         "--hofmbh-grid-rows", hofmbh.grid_rows, "Spatial cells down (IDT: 2)")
+      ->capture_default_str()
+      ->group("HOF/MBH (hofmbh)");
+  app->add_option("--hofmbh-temporal-cells",
+                  hofmbh.temporal_cells,
+                  "Trailing temporal cells (IDT: 3)")
+      ->capture_default_str()
+      ->group("HOF/MBH (hofmbh)");
+  app->add_option("--hofmbh-frames-per-cell",
+                  hofmbh.frames_per_cell,
+                  "Frame pairs per temporal cell (IDT: 15 / 3 = 5)")
+      ->capture_default_str()
+      ->group("HOF/MBH (hofmbh)");
+  app->add_option("--hofmbh-normalization",
+                  hofmbh_normalization_,
+                  "root_l1 (RootSIFT, IDT), l2 or none")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"root_l1", "l2", "none"}))
+      ->group("HOF/MBH (hofmbh)");
+  // Stack ("stack"; see include/artis/features/stacked_features.h).
+  app->add_option("--stack-methods",
+                  stack_methods,
+                  "Methods of the stack, comma-separated (default cnn,hofmbh)")
+      ->group("Stack (stack)");
+  app->add_option("--stack-weights",
+                  stack_weights,
+                  "Block weights, comma-separated (default all 1)")
+      ->group("Stack (stack)");
   // Source.
   app->add_option("--start-frame", source.start_frame, "First frame")
       ->capture_default_str()
@@ -202,6 +245,49 @@ void FeatureFlags::Apply() {
     if (!cnn_config.empty()) cnn.config_path = cnn_config;
     if (!cnn_layer.empty()) cnn.output_layer = cnn_layer;
     options.method_options_json = deep::CnnOptionsToJson(cnn);
+  }
+  // HOF/MBH flags: only the values that differ from the defaults.
+  hofmbh.normalization =
+      features::MotionNormalizationFromString(hofmbh_normalization_);
+  const features::MotionHistogramOptions hd;
+  nlohmann::json hj = nlohmann::json::object();
+  if (hofmbh.bins != hd.bins) hj["bins"] = hofmbh.bins;
+  if (hofmbh.min_flow != hd.min_flow) hj["min_flow"] = hofmbh.min_flow;
+  if (hofmbh.grid_cols != hd.grid_cols) hj["grid_cols"] = hofmbh.grid_cols;
+  if (hofmbh.grid_rows != hd.grid_rows) hj["grid_rows"] = hofmbh.grid_rows;
+  if (hofmbh.temporal_cells != hd.temporal_cells)
+    hj["temporal_cells"] = hofmbh.temporal_cells;
+  if (hofmbh.frames_per_cell != hd.frames_per_cell)
+    hj["frames_per_cell"] = hofmbh.frames_per_cell;
+  if (hofmbh.normalization != hd.normalization)
+    hj["normalization"] = hofmbh_normalization_;
+  if (options.method == "hofmbh" && !hj.empty())
+    features::ApplyOptionsJson(hj.dump(), &options);
+  if (options.method == "stack") {
+    nlohmann::json sj = nlohmann::json::object();
+    if (!stack_methods.empty()) sj["methods"] = stack_methods;
+    if (!stack_weights.empty()) sj["weights"] = stack_weights;
+    if (!hj.empty()) sj["hofmbh"] = hj;
+    // The CNN flags go to the stack's cnn block (the default stack has one).
+    const bool has_cnn =
+        stack_methods.empty() ||
+        ("," + stack_methods + ",").find(",cnn,") != std::string::npos;
+    if (has_cnn && (cnn_preset != "lite0" || !cnn_model.empty() ||
+                    !cnn_config.empty() || !cnn_layer.empty())) {
+      deep::CnnFeatureOptions cnn = deep::CnnFeatureOptions::Lite0();
+      if (cnn_preset == "resnet152") {
+        cnn = cnn_model.empty()
+                  ? deep::CnnFeatureOptions::ResNet152Torchvision()
+                  : deep::CnnFeatureOptions::ResNet152Torchvision(cnn_model);
+      } else if (cnn_preset == "resnet152-caffe") {
+        cnn = deep::CnnFeatureOptions::ResNet152Caffe();
+      }
+      if (!cnn_model.empty()) cnn.model_path = cnn_model;
+      if (!cnn_config.empty()) cnn.config_path = cnn_config;
+      if (!cnn_layer.empty()) cnn.output_layer = cnn_layer;
+      sj["cnn"] = nlohmann::json::parse(deep::CnnOptionsToJson(cnn));
+    }
+    if (!sj.empty()) features::ApplyOptionsJson(sj.dump(), &options);
   }
   features::ApplyOptionsJson(feature_options, &options);
 }

@@ -8,6 +8,7 @@
 
 #include "artis/features/extractor.h"
 #include "artis/features/feature_cache.h"
+#include "artis/features/motion_histograms.h"
 #include "artis/io/video_source.h"
 
 namespace artis::apps {
@@ -31,9 +32,15 @@ class FeatureFlags {
   /// CNN ("cnn" method, TPDF): preset lite0 | resnet152 | resnet152-caffe,
   /// model file(s) and output layer; empty = the preset's.
   std::string cnn_preset = "lite0", cnn_model, cnn_config, cnn_layer;
+  /// "hofmbh" (and the hofmbh block of "stack"): the histogram options;
+  /// written into the method's JSON only where they differ from the defaults.
+  features::MotionHistogramOptions hofmbh;
+  /// "stack": comma-separated methods and weights (empty = the defaults).
+  std::string stack_methods, stack_weights;
 
  private:
   std::string detector_, flow_, dis_preset_, grid_resize_, first_frame_;
+  std::string hofmbh_normalization_ = "root_l1";
 };
 
 }  // namespace artis::apps

@@ -36,3 +36,11 @@ if(TARGET artis::online)
   set_target_properties(online_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   artis_set_warnings(online_bench)
 endif()
+
+# HOF/MBH per frame at 640x480 beside the flow (Google Benchmark).
+add_executable(motion_bench motion_bench.cc)
+target_link_libraries(motion_bench PRIVATE benchmark::benchmark artis::artis opencv_imgproc
+                      opencv_videoio)
+target_compile_definitions(motion_bench PRIVATE ARTIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(motion_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+artis_set_warnings(motion_bench)
