@@ -93,6 +93,12 @@ int RunMatch(int argc, char** argv) {
     app.add_option("--method", method, "Matcher: fhdof, seqslam or tpdf")
         ->capture_default_str()
         ->check(CLI::IsMember({"fhdof", "seqslam", "tpdf"}));
+    std::string feature_method;
+    app.add_option("--feature-method",
+                   feature_method,
+                   "Per-frame features the matcher runs on (default: the "
+                   "matcher's own: fhdof, seqslam, cnn for tpdf); e.g. "
+                   "hofmbh or stack, or a feature file of that method");
     app.add_option(
         "--out,-o", out, "Write matches as CSV obs_frame,ref_frame,score");
     app.add_flag("--json", json, "Print the result as JSON on stdout");
@@ -123,11 +129,15 @@ int RunMatch(int argc, char** argv) {
     if (ref_labels_path.empty() != obs_labels_path.empty()) {
       throw std::invalid_argument("--ref-labels and --obs-labels go together");
     }
+    // The method's flags (--hofmbh-*, --stack-*) apply to --feature-method.
+    if (!feature_method.empty()) features.options.method = feature_method;
     features.Apply();
     matcher.Apply();
     matcher.options.method = matching::MatchMethodFromString(method);
     features.options.method =
-        matching::FeatureMethodFor(matcher.options.method);
+        feature_method.empty()
+            ? matching::FeatureMethodFor(matcher.options.method)
+            : feature_method;
     artis::ThrowIfInvalid(matcher.options, "matcher options");
 
     // Labels are read (and validated) before the long work starts.

@@ -14,10 +14,13 @@
 //  * BM_HofMbhRegions/<w>: the same in two 160x160 boxes (hand regions);
 //  * BM_HofMbhMethod/<w>: the whole "hofmbh" frame feature (prepare + flow +
 //    histograms).
-// "fps" is frames per second of wall time on the calling thread (OpenCV may
-// use its thread pool inside Farnebäck).
+// Counters: proc_cpu_ms = process CPU milliseconds a frame (all threads), and
+// fps_cpu = 1000 / proc_cpu_ms, the rate one core's worth of CPU gives; the
+// Time column is wall time, which on a shared machine depends on the load.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <ctime>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -87,9 +90,27 @@ cv::Mat FlowField(int width) {
   return flow.flow().clone();
 }
 
-void SetFps(benchmark::State& state) {
-  state.counters["fps"] = benchmark::Counter(
-      static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+double ProcessCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) +
+         1e-6 * static_cast<double>(ts.tv_nsec);
+}
+
+// Process CPU time over the timed loop (all threads: Farnebäck runs on
+// OpenCV's pool, which the per-thread "CPU" column misses). On the shared
+// 2-core machine wall times vary several-fold with the load; CPU time does
+// not.
+struct ProcessCpu {
+  double start = ProcessCpuMs();
+};
+
+void SetFps(benchmark::State& state, const ProcessCpu& cpu) {
+  const double ms = (ProcessCpuMs() - cpu.start) /
+                    static_cast<double>(std::max<int64_t>(
+                        1, static_cast<int64_t>(state.iterations())));
+  state.counters["proc_cpu_ms"] = ms;
+  state.counters["fps_cpu"] = ms > 0 ? 1e3 / ms : 0.0;
 }
 
 void BM_Flow(benchmark::State& state) {
@@ -99,6 +120,7 @@ void BM_Flow(benchmark::State& state) {
   flow.Prepare(Frames().a, &ga);
   flow.Prepare(Frames().b, &gb);
   bool odd = false;
+  const ProcessCpu cpu;
   for (auto _ : state) {
     flow.PushPreparedFlow(odd ? ga : gb);
     odd = !odd;
@@ -106,20 +128,21 @@ void BM_Flow(benchmark::State& state) {
   }
   state.SetLabel(std::to_string(ga.cols) + "x" + std::to_string(ga.rows) +
                  " flow");
-  SetFps(state);
+  SetFps(state, cpu);
 }
 
 void BM_HofMbh(benchmark::State& state) {
   const cv::Mat flow = FlowField(static_cast<int>(state.range(0)));
   af::HofMbhExtractor e(af::HofMbhOptions{});
   std::vector<float> out(static_cast<size_t>(e.dim()));
+  const ProcessCpu cpu;
   for (auto _ : state) {
     e.PushFlow(flow, nullptr, out.data());
     benchmark::DoNotOptimize(out.data());
   }
   state.SetLabel(std::to_string(flow.cols) + "x" + std::to_string(flow.rows) +
                  " flow, dim " + std::to_string(e.dim()));
-  SetFps(state);
+  SetFps(state, cpu);
 }
 
 void BM_HofMbhRegions(benchmark::State& state) {
@@ -134,12 +157,13 @@ void BM_HofMbhRegions(benchmark::State& state) {
       cv::Rect(cv::Point(static_cast<int>(380 * s), static_cast<int>(200 * s)),
                cv::Size(static_cast<int>(160 * s), static_cast<int>(160 * s)))};
   std::vector<float> out(static_cast<size_t>(e.dim()));
+  const ProcessCpu cpu;
   for (auto _ : state) {
     e.PushFlow(flow, &boxes, out.data());
     benchmark::DoNotOptimize(out.data());
   }
   state.SetLabel("2 boxes of 160x160 input px");
-  SetFps(state);
+  SetFps(state, cpu);
 }
 
 void BM_HofMbhMethod(benchmark::State& state) {
@@ -149,6 +173,7 @@ void BM_HofMbhMethod(benchmark::State& state) {
   std::vector<float> out(static_cast<size_t>(e.dim()));
   cv::Mat g;
   bool odd = false;
+  const ProcessCpu cpu;
   for (auto _ : state) {
     const cv::Mat& f = odd ? Frames().a : Frames().b;
     odd = !odd;
@@ -157,7 +182,7 @@ void BM_HofMbhMethod(benchmark::State& state) {
     benchmark::DoNotOptimize(out.data());
   }
   state.SetLabel("prepare + flow + histograms");
-  SetFps(state);
+  SetFps(state, cpu);
 }
 
 BENCHMARK(BM_Flow)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);

@@ -113,10 +113,10 @@ def gestures_runs(out: Path):
     return artis.load_task(str(folder))
 
 
-def synthetic_runs(out: Path, task: str):
+def synthetic_runs(out: Path, task: str, runs: int):
     folder = out / "synthetic" / task
-    if not (folder / "run03.csv").exists():
-        artis.generate_task(task=task, runs=4, size=(320, 180), seed=7,
+    if not (folder / f"run{runs - 1:02d}.csv").exists():
+        artis.generate_task(task=task, runs=runs, size=(320, 180), seed=7,
                             out_dir=str(out / "synthetic"), min_step_frames=40,
                             max_step_frames=80)
     return artis.load_task(str(folder))
@@ -186,14 +186,15 @@ def score(matches: np.ndarray, ref_ids: np.ndarray, obs_ids: np.ndarray,
 # ---------------------------------------------------------------- main
 
 
-def features_of(task: dict, cache: Path, names: list[str]) -> dict:
+def features_of(task: dict, cache: Path, names: list[str], stride: int = 1) -> dict:
     feats = {}
     for name in names:
         method, opts = BASE[name]
         t0 = time.time()
         feats[name] = {}
         for run in task["runs"]:
-            d, _ = artis.extract_features(run["video"], method, cache_dir=str(cache), **opts)
+            d, _ = artis.extract_features(run["video"], method, cache_dir=str(cache),
+                                          stride=stride, **opts)
             feats[name][run["name"]] = d
         print(f"  {task['name']}: {name} features {time.time() - t0:.1f} s", file=sys.stderr)
     return feats
@@ -210,14 +211,21 @@ def check_stack_equals_method(task: dict, cache: Path, feats: dict) -> None:
     assert err < 1e-4, err
 
 
-def evaluate(task: dict, feats: dict, scorers: list[str], rows: dict, dataset: str) -> None:
+def evaluate(task: dict, feats: dict, scorers: list[str], rows: dict, dataset: str,
+             stride: int = 1) -> None:
     actions = task["actions"]
     runs = task["runs"]
     names = list(feats.keys())
     ids = {}
     for r in runs:
         n = feats[names[0]][r["name"]].shape[0]
-        ids[r["name"]] = artis.frame_actions(r["labels_path"], actions, n)
+        if stride == 1:
+            ids[r["name"]] = artis.frame_actions(r["labels_path"], actions, n)
+        else:
+            full = artis.frame_actions(r["labels_path"], actions, n * stride + stride)
+            ids[r["name"]] = np.ascontiguousarray(full[::stride][:n]).astype(np.int32)
+            # Per-frame ids of the kept frames stand in for the segments.
+            r["labels"] = ids[r["name"]]
     rng = np.random.default_rng(0)
     for ref, obs in itertools.permutations(runs, 2):
         rn, on = ref["name"], obs["name"]
@@ -254,6 +262,10 @@ def main():
     ap.add_argument("--datasets", default="pskus,gestures,synthetic")
     ap.add_argument("--features", default=",".join(list(BASE) + list(STACKS)))
     ap.add_argument("--scorers", default="seqslam,filter,nn")
+    ap.add_argument("--synthetic-tasks", default="kallax,lack_side")
+    ap.add_argument("--synthetic-runs", type=int, default=4)
+    ap.add_argument("--synthetic-stride", type=int, default=1,
+                    help="every k-th frame of the synthetic runs (flow over k frames)")
     ap.add_argument("--markdown", default="")
     ap.add_argument("--json", default="")
     args = ap.parse_args()
@@ -275,14 +287,16 @@ def main():
             if t:
                 tasks.append(("gestures", t))
         elif ds == "synthetic":
-            for task in ("kallax", "lack_side"):
-                tasks.append((f"synthetic/{task}", synthetic_runs(out, task)))
+            for task in args.synthetic_tasks.split(","):
+                tasks.append((f"synthetic/{task}",
+                              synthetic_runs(out, task, args.synthetic_runs)))
         else:
             raise SystemExit(f"unknown dataset {ds}")
     rows: dict = {}
     checked = False
     for dataset, task in tasks:
-        base = features_of(task, cache, base_needed)
+        stride = args.synthetic_stride if dataset.startswith("synthetic") else 1
+        base = features_of(task, cache, base_needed, stride)
         if not checked and "cnn" in base and "hofmbh" in base:
             check_stack_equals_method(task, cache, base)
             checked = True
@@ -293,7 +307,7 @@ def main():
             else:
                 feats[f] = base[f]
         t0 = time.time()
-        evaluate(task, feats, scorers, rows, dataset)
+        evaluate(task, feats, scorers, rows, dataset, stride)
         print(f"  {dataset}: scored in {time.time() - t0:.1f} s", file=sys.stderr)
 
     # Table: one row per (feature, scorer), columns per dataset (acc / F1).
