@@ -200,10 +200,10 @@ def features_of(task: dict, cache: Path, names: list[str], stride: int = 1) -> d
     return feats
 
 
-def check_stack_equals_method(task: dict, cache: Path, feats: dict) -> None:
+def check_stack_equals_method(task: dict, cache: Path, feats: dict, stride: int = 1) -> None:
     run = task["runs"][0]
     d, meta = artis.extract_features(run["video"], "stack", methods=["cnn", "hofmbh"],
-                                     cache_dir=str(cache))
+                                     cache_dir=str(cache), stride=stride)
     mine = stack([feats["cnn"][run["name"]], feats["hofmbh"][run["name"]]])
     err = float(np.abs(d - mine).max())
     print(f"  stack method vs composed blocks on {run['name']}: max |diff| = {err:.2e}; "
@@ -298,7 +298,7 @@ def main():
         stride = args.synthetic_stride if dataset.startswith("synthetic") else 1
         base = features_of(task, cache, base_needed, stride)
         if not checked and "cnn" in base and "hofmbh" in base:
-            check_stack_equals_method(task, cache, base)
+            check_stack_equals_method(task, cache, base, stride)
             checked = True
         feats = {}
         for f in wanted:
