@@ -268,7 +268,19 @@ def main():
                     help="every k-th frame of the synthetic runs (flow over k frames)")
     ap.add_argument("--markdown", default="")
     ap.add_argument("--json", default="")
+    ap.add_argument("--merge", default="",
+                    help="comma-separated --json outputs of earlier runs: print their joint "
+                         "table (e.g. runs split by --features) and exit")
     args = ap.parse_args()
+    if args.merge:
+        summary = {}
+        for f in args.merge.split(","):
+            summary.update(json.loads(Path(f).read_text()))
+        table = markdown_table(summary)
+        print(table)
+        if args.markdown:
+            Path(args.markdown).write_text(table + "\n")
+        return
     out = Path(args.out)
     cache = out / "cache"
     cache.mkdir(parents=True, exist_ok=True)
@@ -310,38 +322,44 @@ def main():
         evaluate(task, feats, scorers, rows, dataset, stride)
         print(f"  {dataset}: scored in {time.time() - t0:.1f} s", file=sys.stderr)
 
-    # Table: one row per (feature, scorer), columns per dataset (acc / F1).
-    datasets = [d for d, _ in tasks]
-    pairs = {d: len(next(v for k, v in rows.items() if k[0] == d)) for d in datasets}
-    keys = []
-    for k in rows:
-        if (k[1], k[2]) not in keys:
-            keys.append((k[1], k[2]))
-    order = {"linear time warp": -2, "random": -1}
-    keys.sort(key=lambda k: (order.get(k[0], 0), {"-": 0, "seqslam": 1, "filter": 2, "nn": 3}[k[1]],
-                             wanted.index(k[0]) if k[0] in wanted else -1))
-    lines = ["| feature | scorer | " + " | ".join(
-        f"{d} ({pairs[d]} pairs): step acc / F1" for d in datasets) + " |",
-        "|---|---|" + "---|" * len(datasets)]
     summary = {}
-    for feat, sc in keys:
-        cells = []
-        for d in datasets:
-            v = rows.get((d, feat, sc))
-            if not v:
-                cells.append("–")
-                continue
-            a = np.nanmean([x[0] for x in v])
-            f1 = np.nanmean([x[1] for x in v])
-            summary[f"{d}|{feat}|{sc}"] = {"accuracy": a, "f1": f1, "pairs": len(v)}
-            cells.append(f"{a:.3f} / {f1:.3f}")
-        lines.append(f"| {feat} | {sc} | " + " | ".join(cells) + " |")
-    table = "\n".join(lines)
+    for (d, feat, sc), v in rows.items():
+        summary[f"{d}|{feat}|{sc}"] = {"accuracy": float(np.nanmean([x[0] for x in v])),
+                                       "f1": float(np.nanmean([x[1] for x in v])),
+                                       "pairs": len(v)}
+    table = markdown_table(summary)
     print(table)
     if args.markdown:
         Path(args.markdown).write_text(table + "\n")
     if args.json:
         Path(args.json).write_text(json.dumps(summary, indent=1))
+
+
+def markdown_table(summary: dict) -> str:
+    """One row per (feature, scorer), one column per dataset: acc / F1."""
+    datasets, keys = [], []
+    for k in summary:
+        d, feat, sc = k.split("|")
+        if d not in datasets:
+            datasets.append(d)
+        if (feat, sc) not in keys:
+            keys.append((feat, sc))
+    pairs = {d: max(v["pairs"] for k, v in summary.items() if k.split("|")[0] == d)
+             for d in datasets}
+    names = list(BASE) + list(STACKS)
+    order = {"linear time warp": -2, "random": -1}
+    keys.sort(key=lambda k: (order.get(k[0], 0), {"-": 0, "seqslam": 1, "filter": 2, "nn": 3}[k[1]],
+                             names.index(k[0]) if k[0] in names else -1))
+    lines = ["| feature | scorer | " + " | ".join(
+        f"{d} ({pairs[d]} pairs): step acc / F1" for d in datasets) + " |",
+        "|---|---|" + "---|" * len(datasets)]
+    for feat, sc in keys:
+        cells = []
+        for d in datasets:
+            v = summary.get(f"{d}|{feat}|{sc}")
+            cells.append("–" if v is None else f"{v['accuracy']:.3f} / {v['f1']:.3f}")
+        lines.append(f"| {feat} | {sc} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
 
 
 if __name__ == "__main__":
