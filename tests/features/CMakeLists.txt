@@ -11,3 +11,4 @@ artis_add_test(MODULE features NAME motion_histograms
                LINK opencv_imgproc nlohmann_json::nlohmann_json)
 artis_add_test(MODULE features NAME stacked_features
                LINK opencv_imgproc opencv_videoio nlohmann_json::nlohmann_json)
+artis_add_test(MODULE features NAME streaming_extract LINK opencv_imgcodecs opencv_imgproc)
