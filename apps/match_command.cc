@@ -99,6 +99,12 @@ int RunMatch(int argc, char** argv) {
                    "with --ref-labels it jumps to segment starts)")
         ->capture_default_str()
         ->check(CLI::IsMember(method_names));
+    std::string feature_method;
+    app.add_option("--feature-method",
+                   feature_method,
+                   "Per-frame features the matcher runs on (default: the "
+                   "matcher's own: fhdof, seqslam, cnn for tpdf); e.g. "
+                   "hofmbh or stack, or a feature file of that method");
     app.add_option(
         "--out,-o", out, "Write matches as CSV obs_frame,ref_frame,score");
     app.add_flag("--json", json, "Print the result as JSON on stdout");
@@ -141,11 +147,15 @@ int RunMatch(int argc, char** argv) {
              ? std::string()
              : (fs::path(ref_labels_path).parent_path() / "actions.txt")
                    .string()});
+    // The method's flags (--hofmbh-*, --stack-*) apply to --feature-method.
+    if (!feature_method.empty()) features.options.method = feature_method;
     features.Apply();
     matcher.Apply();
     matcher.options.method = matching::MatchMethodFromString(method);
     features.options.method =
-        matching::FeatureMethodFor(matcher.options.method);
+        feature_method.empty()
+            ? matching::FeatureMethodFor(matcher.options.method)
+            : feature_method;
     artis::ThrowIfInvalid(matcher.options, "matcher options");
 
     // Labels are read (and validated) before the long work starts.
@@ -183,7 +193,7 @@ int RunMatch(int argc, char** argv) {
       } else if (mo.method == matching::MatchMethod::kSeqslam) {
         window = mo.seqslam.search.ds + 1;
         flag = "--seqslam.search.ds " + std::to_string(mo.seqslam.search.ds);
-      } else {
+      } else if (mo.method == matching::MatchMethod::kTpdf) {
         window = mo.tpdf.pooling.window;
         flag = "--tpdf.pooling.window " + std::to_string(window);
       }

@@ -42,6 +42,13 @@ add_executable(tracker_bench tracker_bench.cc)
 target_link_libraries(tracker_bench PRIVATE artis::artis)
 set_target_properties(tracker_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 artis_set_warnings(tracker_bench)
+# HOF/MBH per frame at 640x480 beside the flow (Google Benchmark).
+add_executable(motion_bench motion_bench.cc)
+target_link_libraries(motion_bench PRIVATE benchmark::benchmark artis::artis opencv_imgproc
+                      opencv_videoio)
+target_compile_definitions(motion_bench PRIVATE ARTIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(motion_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+artis_set_warnings(motion_bench)
 
 # MediaPipe Hands through cv::dnn: model forwards and two tracked hands at
 # 640 x 480 on 2 OpenCV threads (skips absent models / data).
