@@ -801,8 +801,11 @@ DatasetEvaluationReport EvaluateDataset(
     features::ExtractorOptions ext;
     ext.method = matching::FeatureMethodFor(matching::MatchMethodFromString(m));
     ext.fhdof = options.fhdof;
-    if (ext.method == "cnn") deep::RegisterCnnFrameFeatures();
-    if (ext.method == "hands") hands::RegisterHandFrameFeatures();
+    // A stack's blocks may be cnn or hands features.
+    if (ext.method == "cnn" || ext.method == "stack")
+      deep::RegisterCnnFrameFeatures();
+    if (ext.method == "hands" || ext.method == "stack")
+      hands::RegisterHandFrameFeatures();
     const auto it = options.feature_options_json.find(ext.method);
     if (it != options.feature_options_json.end())
       features::ApplyOptionsJson(it->second, &ext);

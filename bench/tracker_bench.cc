@@ -1,13 +1,15 @@
 // Latency of the step tracker (tracking/step_tracker.h, method "track"),
 // printed as figures:
 //  1. the on-line step (OnlineRecognizer::Push(descriptor), features
-//     excluded) against a 4000-frame reference of 1280-d CNN-sized
-//     descriptors, 40 labelled segments (goal: p99 <= 2 ms CPU);
+//     excluded) against a 4000-frame reference of 1580-d descriptors (the
+//     default stack's size: cnn 1280 + hofmbh 300), 40 labelled segments
+//     (goal: p99 <= 2 ms CPU);
 //  2. end to end at 640x480 with the default features
 //     (matching::kTrackFeatureMethod), Push(frame) (goal: >= 15 fps), when
 //     the CNN model is present (models/).
-// Usage: tracker_bench [frames=500] [e2e_frames=30]. Thread CPU times: on a
-// shared machine wall times include waiting for a core.
+// Usage: tracker_bench [frames=500] [e2e_frames=30] [dim=1580]. Thread CPU
+// times (process CPU time end to end, where the CNN may use several
+// threads): on a shared machine wall times include waiting for a core.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -34,6 +36,12 @@ double Pct(std::vector<double> v, double p) {
 double ThreadCpuMs() {
   timespec ts;
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+double ProcessCpuMs() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
@@ -69,7 +77,7 @@ Descriptors Random(int n, int d, unsigned seed) {
 int main(int argc, char** argv) {
   const int frames = argc > 1 ? std::atoi(argv[1]) : 500;
   const int e2e_frames = argc > 2 ? std::atoi(argv[2]) : 30;
-  const int m = 4000, d = 1280;
+  const int m = 4000, d = argc > 3 ? std::atoi(argv[3]) : 1580;
   const Descriptors ref = Random(m, d, 1);
   const Descriptors obs = Random(frames, d, 2);
   OnlineRecognizerOptions o;
@@ -109,20 +117,24 @@ int main(int argc, char** argv) {
     for (int i = 0; i < small.rows(); ++i)
       small.row(i) = row + 0.01f * Random(1, extractor->dim(), i).row(0);
     OnlineRecognizer rr(small, Labels(200, 4), {}, e);
-    std::vector<double> ms;
+    std::vector<double> ms, cpu_ms;
     for (int t = 0; t < e2e_frames; ++t) {
       cv::randu(frame, 0, 255);
-      const double w0 = WallMs();
+      const double w0 = WallMs(), c0 = ProcessCpuMs();
       rr.Push(frame);
       ms.push_back(WallMs() - w0);
+      cpu_ms.push_back(ProcessCpuMs() - c0);
     }
     const double p50 = Pct(ms, 0.5);
     std::printf(
-        "track end to end 640x480, features \"%s\": p50 %.1f ms/frame = %.1f "
-        "fps (goal >= 15 fps)\n",
+        "track end to end 640x480, features \"%s\" (%d-d): wall p50 %.1f "
+        "ms/frame = %.1f fps (goal >= 15 fps); process CPU p50 %.1f "
+        "ms/frame\n",
         e.track_features.method.c_str(),
+        static_cast<int>(extractor->dim()),
         p50,
-        1000.0 / p50);
+        1000.0 / p50,
+        Pct(cpu_ms, 0.5));
   } catch (const std::exception& ex) {
     std::printf("track end to end skipped: %s\n", ex.what());
   }

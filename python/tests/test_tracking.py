@@ -44,4 +44,4 @@ def test_online_recognizer_track():
         assert len(e["action_probabilities"]) in (0, 2)
         ok += e["action"] == ("B" if truth[t] >= 40 else "A")
     assert ok >= 0.85 * len(obs)
-    assert artis.feature_method_for("track") == "cnn"
+    assert artis.feature_method_for("track") == "stack"

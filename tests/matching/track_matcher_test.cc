@@ -37,6 +37,8 @@ TEST(TrackMatcher, SwappedHalvesWithAndWithoutLabels) {
   EXPECT_EQ(o.method, MatchMethod::kTrack);
   EXPECT_EQ(o.track.emission.beta, 1.0);
   EXPECT_EQ(FeatureMethodFor(MatchMethod::kTrack), kTrackFeatureMethod);
+  // The measured default (docs/TRACKER.md): the cnn,hofmbh stack.
+  EXPECT_STREQ(kTrackFeatureMethod, "stack");
   for (bool with_labels : {true, false}) {
     MatchResult r;
     if (with_labels) {

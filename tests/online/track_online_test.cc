@@ -1,9 +1,17 @@
 #include <gtest/gtest.h>
 
+#include "artis/deep/cnn_features.h"
+#include "artis/deep/cnn_frame_features.h"
+#include "artis/features/feature_cache.h"
+#include "artis/io/feature_file.h"
+#include "artis/io/video_source.h"
 #include "artis/matching/matcher.h"
 #include "artis/matching/matcher_options_json.h"
+#include "artis/online/anticipation.h"
 #include "artis/online/online_recognizer.h"
+#include "artis/util/check.h"
 #include "synthetic_runs.h"
+#include "test_util/test_util.h"
 
 namespace artis::online {
 namespace {
@@ -71,6 +79,66 @@ TEST(OnlineTrack, OptionsFromTheMatchersTrackGroup) {
   EXPECT_EQ(o.method, OnlineMethod::kTrack);
   EXPECT_EQ(o.tracker.emission.beta, 3.5);
   EXPECT_EQ(o.track_features.method, matching::kTrackFeatureMethod);
+}
+
+// The default features are a stack (docs/TRACKER.md): FromReference()
+// extracts the reference's stacked features like the batch tools
+// (features::LoadOrExtractFeatures), Push(frame) computes the same blocks
+// frame by frame, and the tracker follows the reference played back. The
+// blocks here are model-free (seqslam,hofmbh; the same stack code path as
+// the default cnn,hofmbh, whose dimension is checked when the CNN model is
+// present).
+TEST(OnlineTrack, FromReferenceExtractsStackFeatures) {
+  EXPECT_EQ(OnlineRecognizerOptions::DefaultTrackFeatures().method, "stack");
+  try {
+    deep::ResolveModelPath("efficientnet_lite0.onnx");
+    deep::RegisterCnnFrameFeatures();
+    EXPECT_EQ(features::FrameFeatureExtractor::Create(
+                  OnlineRecognizerOptions::DefaultTrackFeatures())
+                  ->dim(),
+              1280 + 300);
+  } catch (const artis::IoError&) {
+    // No model: only the model-free stack below.
+  }
+  const std::string dir = artis::test::SourcePath("data/demo/kallax/");
+  const auto actions = io::ReadActionList(dir + "actions.txt");
+  const auto labels = io::ReadRunLabels(dir + "run00.csv", actions);
+  OnlineRecognizerOptions options;
+  options.method = OnlineMethod::kTrack;
+  options.track_features.method = "stack";
+  options.track_features.method_options_json =
+      R"({"methods": "seqslam,hofmbh"})";
+  auto from_video = OnlineRecognizer::FromReference(
+      dir + "run00.mp4", labels, actions, options);
+  EXPECT_EQ(from_video->reference_frames(), 346);
+  EXPECT_EQ(from_video->dim(), 2048 + 300);
+  features::FeatureCacheOptions cache;
+  cache.progress = false;
+  io::FeatureFileMeta meta;
+  const Descriptors f = features::LoadOrExtractFeatures(
+      dir + "run00.mp4", options.track_features, cache, &meta);
+  const std::string path = artis::test::TempDir() + "/run00.stack.h5";
+  io::WriteFeatureFile(path, f, meta);
+  auto from_file =
+      OnlineRecognizer::FromReference(path, labels, actions, options);
+  constexpr int kFrames = 120;
+  io::RunLabels head;  // the labels of the frames pushed
+  for (auto seg : labels.segments) {
+    if (seg.start >= kFrames) break;
+    seg.end = std::min(seg.end, kFrames - 1);
+    head.segments.push_back(seg);
+  }
+  AnticipationEvaluator eval(head);
+  auto source = io::VideoSource::Open(dir + "run00.mp4");
+  cv::Mat frame;
+  for (int t = 0; t < kFrames && source->Read(&frame); ++t) {
+    const Estimate a = from_video->Push(frame);
+    const Estimate b = from_file->Push(frame);
+    ASSERT_EQ(a.ref_frame, b.ref_frame) << "frame " << t;
+    ASSERT_EQ(a.action_id, b.action_id) << "frame " << t;
+    eval.Add(a);
+  }
+  EXPECT_GE(eval.Finish().current_accuracy, 0.9) << eval.Finish().Report();
 }
 
 }  // namespace

@@ -49,9 +49,12 @@ std::string MatchMethodDescription(MatchMethod method);
 /// seqslam -> "seqslam", tpdf -> "cnn", track -> kTrackFeatureMethod.
 std::string FeatureMethodFor(MatchMethod method);
 /// The tracker's default frame features (the measured winner,
-/// docs/TRACKER.md). A new feature method is just another descriptor: pass
-/// its features and set FeatureFlags' method.
-inline constexpr const char* kTrackFeatureMethod = "cnn";
+/// docs/TRACKER.md: `stack` with its default blocks cnn,hofmbh at equal
+/// weights, chosen leave-one-dataset-out on gestures and pskus). The stack
+/// already L2-normalises each block, so the emission's `blocks` stay empty.
+/// A new feature method is just another descriptor: pass its features and
+/// set FeatureFlags' method.
+inline constexpr const char* kTrackFeatureMethod = "stack";
 
 /// Which frame of its window a rank-pooled feature stands for.
 enum class PooledFrameAnchor {
