@@ -15,6 +15,7 @@
 #include "artis/features/seqslam_descriptor.h"
 #include "artis/features/stacked_features.h"
 #include "artis/util/check.h"
+#include "json_options.h"
 
 namespace artis::features {
 namespace {
@@ -39,37 +40,10 @@ Json ParseObject(const std::string& text, const char* what) {
   return j;
 }
 
-int GetInt(const Json& v, const std::string& key) {
-  if (v.is_number_integer() || v.is_number_unsigned()) return v.get<int>();
-  if (v.is_number_float()) {
-    const double d = v.get<double>();
-    if (d == static_cast<double>(static_cast<int>(d)))
-      return static_cast<int>(d);
-  }
-  throw std::invalid_argument("option \"" + key +
-                              "\" must be an integer, got " + v.dump());
-}
-
-double GetDouble(const Json& v, const std::string& key) {
-  ARTIS_THROW_CHECK(
-      v.is_number(),
-      "option \"" << key << "\" must be a number, got " << v.dump());
-  return v.get<double>();
-}
-
-bool GetBool(const Json& v, const std::string& key) {
-  ARTIS_THROW_CHECK(
-      v.is_boolean(),
-      "option \"" << key << "\" must be true or false, got " << v.dump());
-  return v.get<bool>();
-}
-
-std::string GetString(const Json& v, const std::string& key) {
-  ARTIS_THROW_CHECK(
-      v.is_string(),
-      "option \"" << key << "\" must be a string, got " << v.dump());
-  return v.get<std::string>();
-}
+using internal::GetBool;
+using internal::GetDouble;
+using internal::GetInt;
+using internal::GetString;
 
 Json FhdofToJson(const FhdofOptions& o) {
   Json j;

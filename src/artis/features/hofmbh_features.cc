@@ -3,43 +3,12 @@
 #include <nlohmann/json.hpp>
 
 #include "artis/util/check.h"
+#include "json_options.h"
 
 namespace artis::features {
 namespace {
 
 using Json = nlohmann::json;
-
-int JsonInt(const Json& v, const std::string& key) {
-  if (v.is_number_integer() || v.is_number_unsigned()) return v.get<int>();
-  if (v.is_number_float()) {
-    const double d = v.get<double>();
-    if (d == static_cast<double>(static_cast<int>(d)))
-      return static_cast<int>(d);
-  }
-  throw std::invalid_argument("hofmbh option \"" + key +
-                              "\" must be an integer, got " + v.dump());
-}
-
-double JsonDouble(const Json& v, const std::string& key) {
-  ARTIS_THROW_CHECK(
-      v.is_number(),
-      "hofmbh option \"" << key << "\" must be a number, got " << v.dump());
-  return v.get<double>();
-}
-
-bool JsonBool(const Json& v, const std::string& key) {
-  ARTIS_THROW_CHECK(v.is_boolean(),
-                    "hofmbh option \""
-                        << key << "\" must be true or false, got " << v.dump());
-  return v.get<bool>();
-}
-
-std::string JsonString(const Json& v, const std::string& key) {
-  ARTIS_THROW_CHECK(
-      v.is_string(),
-      "hofmbh option \"" << key << "\" must be a string, got " << v.dump());
-  return v.get<std::string>();
-}
 
 Json ToJson(const HofMbhOptions& o) {
   Json j;
@@ -92,49 +61,52 @@ HofMbhOptions HofMbhOptionsFromJson(const std::string& text) {
     const std::string& k = it.key();
     const Json& v = it.value();
     if (k == "flow") {
-      o.flow.algorithm = FlowAlgorithmFromString(JsonString(v, k));
+      o.flow.algorithm =
+          FlowAlgorithmFromString(internal::GetString(v, k, "hofmbh option"));
     } else if (k == "flow_width") {
-      o.flow.width = JsonInt(v, k);
+      o.flow.width = internal::GetInt(v, k, "hofmbh option");
     } else if (k == "flow_height") {
-      o.flow.height = JsonInt(v, k);
+      o.flow.height = internal::GetInt(v, k, "hofmbh option");
     } else if (k == "pyr_scale") {
-      o.flow.pyr_scale = JsonDouble(v, k);
+      o.flow.pyr_scale = internal::GetDouble(v, k, "hofmbh option");
     } else if (k == "levels") {
-      o.flow.levels = JsonInt(v, k);
+      o.flow.levels = internal::GetInt(v, k, "hofmbh option");
     } else if (k == "winsize") {
-      o.flow.winsize = JsonInt(v, k);
+      o.flow.winsize = internal::GetInt(v, k, "hofmbh option");
     } else if (k == "iterations") {
-      o.flow.iterations = JsonInt(v, k);
+      o.flow.iterations = internal::GetInt(v, k, "hofmbh option");
     } else if (k == "poly_n") {
-      o.flow.poly_n = JsonInt(v, k);
+      o.flow.poly_n = internal::GetInt(v, k, "hofmbh option");
     } else if (k == "poly_sigma") {
-      o.flow.poly_sigma = JsonDouble(v, k);
+      o.flow.poly_sigma = internal::GetDouble(v, k, "hofmbh option");
     } else if (k == "gaussian_window") {
-      o.flow.gaussian_window = JsonBool(v, k);
+      o.flow.gaussian_window = internal::GetBool(v, k, "hofmbh option");
     } else if (k == "dis_preset") {
-      o.flow.dis_preset = DisPresetFromString(JsonString(v, k));
+      o.flow.dis_preset =
+          DisPresetFromString(internal::GetString(v, k, "hofmbh option"));
     } else if (k == "bins") {
-      h.bins = JsonInt(v, k);
+      h.bins = internal::GetInt(v, k, "hofmbh option");
     } else if (k == "min_flow") {
-      h.min_flow = JsonDouble(v, k);
+      h.min_flow = internal::GetDouble(v, k, "hofmbh option");
     } else if (k == "grid_cols") {
-      h.grid_cols = JsonInt(v, k);
+      h.grid_cols = internal::GetInt(v, k, "hofmbh option");
     } else if (k == "grid_rows") {
-      h.grid_rows = JsonInt(v, k);
+      h.grid_rows = internal::GetInt(v, k, "hofmbh option");
     } else if (k == "temporal_cells") {
-      h.temporal_cells = JsonInt(v, k);
+      h.temporal_cells = internal::GetInt(v, k, "hofmbh option");
     } else if (k == "frames_per_cell") {
-      h.frames_per_cell = JsonInt(v, k);
+      h.frames_per_cell = internal::GetInt(v, k, "hofmbh option");
     } else if (k == "hof") {
-      h.hof = JsonBool(v, k);
+      h.hof = internal::GetBool(v, k, "hofmbh option");
     } else if (k == "mbhx") {
-      h.mbhx = JsonBool(v, k);
+      h.mbhx = internal::GetBool(v, k, "hofmbh option");
     } else if (k == "mbhy") {
-      h.mbhy = JsonBool(v, k);
+      h.mbhy = internal::GetBool(v, k, "hofmbh option");
     } else if (k == "normalization") {
-      h.normalization = MotionNormalizationFromString(JsonString(v, k));
+      h.normalization = MotionNormalizationFromString(
+          internal::GetString(v, k, "hofmbh option"));
     } else if (k == "num_regions") {
-      o.num_regions = JsonInt(v, k);
+      o.num_regions = internal::GetInt(v, k, "hofmbh option");
     } else {
       std::string valid;
       const Json defaults = ToJson(HofMbhOptions());
