@@ -10,8 +10,9 @@ VENV="$BUILD_DIR/pip-venv"
 if [[ ! -x "$VENV/bin/python" ]]; then
   /usr/bin/python3 -m venv "$VENV"
 fi
-# ccache makes a repeated install quick; the wheel build is otherwise from
-# scratch.
+# ccache makes a repeated install quick: the wheel is built in a fixed folder
+# (build-dir) so that its paths, and so ccache's hashes, are the same every
+# time and in every clone (CCACHE_BASEDIR, scripts/setup.sh).
 LOG="$BUILD_DIR/pip-install.log"
 # First time: with the runtime dependencies; later: rebuild ARTiS only.
 if (cd / && "$VENV/bin/python" -c "import artis") 2>/dev/null; then
@@ -22,6 +23,7 @@ fi
 if ! CMAKE_CXX_COMPILER_LAUNCHER=ccache CMAKE_C_COMPILER_LAUNCHER=ccache \
   CMAKE_BUILD_PARALLEL_LEVEL="${ARTIS_JOBS:-$(nproc)}" \
   "$VENV/bin/pip" install -q --disable-pip-version-check "${PIP_ARGS[@]}" \
+  --config-settings=build-dir="$BUILD_DIR/pip-build" \
   "$ROOT/python" >"$LOG" 2>&1; then
   cat "$LOG" >&2
   echo "pip install ./python failed (log: $LOG)" >&2
