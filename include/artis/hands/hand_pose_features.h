@@ -84,8 +84,8 @@ struct HandFeatureOptions {
 void ApplyHandOptionsJson(const std::string& json, HandFeatureOptions* options);
 std::string HandOptionsToJson(const HandFeatureOptions& options);
 
-/// Registers the frame-feature method "hands" with
-/// features::RegisterExtractor. Idempotent.
+/// Registers the frame-feature methods "hands" and "hofmbh_hands"
+/// (hand_motion_features.h) with features::RegisterExtractor. Idempotent.
 void RegisterHandFrameFeatures();
 
 }  // namespace artis::hands

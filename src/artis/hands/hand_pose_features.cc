@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "artis/features/extractor.h"
+#include "artis/hands/hand_motion_features.h"
 #include "artis/util/check.h"
 
 namespace artis::hands {
@@ -247,6 +248,8 @@ void RegisterHandFrameFeatures() {
           ThrowIfInvalid(o, "hands options");
           return std::make_unique<HandFrameFeatureExtractor>(o);
         });
+    // HOF/MBH in the hand regions (hand_motion_features.h).
+    RegisterHandMotionFeatures();
   });
 }
 

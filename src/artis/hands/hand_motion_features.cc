@@ -1,0 +1,268 @@
+#include "artis/hands/hand_motion_features.h"
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "artis/features/extractor.h"
+#include "artis/features/hofmbh_features.h"
+#include "artis/hands/hand_pose_features.h"
+#include "artis/util/check.h"
+
+namespace artis::hands {
+namespace {
+
+using Json = nlohmann::json;
+
+const std::set<std::string>& TrackerKeys() {
+  static const std::set<std::string> keys = {"palm_model",
+                                             "landmark_model",
+                                             "max_num_hands",
+                                             "min_detection_confidence",
+                                             "min_tracking_confidence",
+                                             "static_image_mode",
+                                             "threads"};
+  return keys;
+}
+
+features::HofMbhOptions InnerMotionOptions(const HandMotionOptions& o) {
+  features::HofMbhOptions m = o.motion;
+  m.num_regions = (o.whole_frame ? 1 : 0) + 2;
+  return m;
+}
+
+class HandMotionFrameExtractor : public features::FrameFeatureExtractor {
+ public:
+  explicit HandMotionFrameExtractor(const HandMotionOptions& options)
+      : options_(options), tracker_(options.tracker), descriptor_(options) {}
+
+  int dim() const override { return descriptor_.dim(); }
+  std::string method() const override { return "hofmbh_hands"; }
+  std::string OptionsJson() const override {
+    return HandMotionOptionsToJson(options_);
+  }
+  // images[0]: the decoded frame (for the tracker), images[1]: the flow's
+  // gray.
+  void Prepare(const cv::Mat& frame,
+               features::PreparedFrame* prepared) const override {
+    prepared->images.resize(2);
+    prepared->images[0] = frame;
+    descriptor_.Prepare(frame, &prepared->images[1]);
+    prepared->input_size = frame.size();
+  }
+  void PushPrepared(const features::PreparedFrame& prepared,
+                    float* out) override {
+    ARTIS_THROW_CHECK(prepared.images.size() == 2,
+                      "hofmbh_hands: prepared frame must hold 2 images, got "
+                          << prepared.images.size());
+    const cv::Mat& frame = prepared.images[0];
+    descriptor_.PushPrepared(
+        prepared.images[1], frame.size(), tracker_.Track(frame), out);
+  }
+  void Reset() override {
+    tracker_.Reset();
+    descriptor_.Reset();
+  }
+
+ private:
+  HandMotionOptions options_;
+  HandTracker tracker_;
+  HandMotionDescriptor descriptor_;
+};
+
+}  // namespace
+
+bool HandMotionOptions::Check(std::string* why) const {
+  if (!tracker.Check(why)) return false;
+  if (!motion.Check(why)) return false;
+  ARTIS_CHECK_OPTION_EQ(motion.num_regions, 1);
+  ARTIS_CHECK_OPTION_GT(box_scale, 0.0f);
+  return true;
+}
+
+int HandMotionDimension(const HandMotionOptions& o) {
+  const int r = features::MotionRegionDimension(o.motion.histograms);
+  return (o.whole_frame ? r : 0) + 2 * (1 + r);
+}
+
+cv::Rect HandBox(const cv::RotatedRect& crop, float scale, cv::Size frame) {
+  const cv::RotatedRect scaled(
+      crop.center,
+      cv::Size2f(crop.size.width * scale, crop.size.height * scale),
+      crop.angle);
+  cv::Point2f p[4];
+  scaled.points(p);
+  float x0 = p[0].x, x1 = p[0].x, y0 = p[0].y, y1 = p[0].y;
+  for (int i = 1; i < 4; ++i) {
+    x0 = std::min(x0, p[i].x);
+    x1 = std::max(x1, p[i].x);
+    y0 = std::min(y0, p[i].y);
+    y1 = std::max(y1, p[i].y);
+  }
+  const int ix0 = static_cast<int>(std::floor(x0));
+  const int iy0 = static_cast<int>(std::floor(y0));
+  const int ix1 = static_cast<int>(std::ceil(x1));
+  const int iy1 = static_cast<int>(std::ceil(y1));
+  return cv::Rect(ix0, iy0, ix1 - ix0, iy1 - iy0) &
+         cv::Rect(0, 0, frame.width, frame.height);
+}
+
+HandMotionDescriptor::HandMotionDescriptor(const HandMotionOptions& options)
+    : options_((ThrowIfInvalid(options, "HandMotionOptions"), options)),
+      motion_(InnerMotionOptions(options)) {}
+
+int HandMotionDescriptor::dim() const { return HandMotionDimension(options_); }
+
+void HandMotionDescriptor::Prepare(const cv::Mat& frame, cv::Mat* gray) const {
+  motion_.Prepare(frame, gray);
+}
+
+std::array<cv::Rect, 2> HandMotionDescriptor::SlotBoxes(
+    const std::vector<Hand>& hands,
+    cv::Size frame_size,
+    std::array<bool, 2>* present) const {
+  const std::array<int, 2> slot = AssignHandSlots(hands);
+  std::array<cv::Rect, 2> boxes;
+  for (int s = 0; s < 2; ++s) {
+    (*present)[s] = slot[s] >= 0;
+    if ((*present)[s])
+      boxes[s] = HandBox(hands[slot[s]].crop, options_.box_scale, frame_size);
+  }
+  return boxes;
+}
+
+void HandMotionDescriptor::PushPrepared(const cv::Mat& gray,
+                                        cv::Size frame_size,
+                                        const std::vector<Hand>& hands,
+                                        float* out) {
+  std::array<bool, 2> present;
+  const std::array<cv::Rect, 2> boxes = SlotBoxes(hands, frame_size, &present);
+  std::vector<cv::Rect> regions;
+  if (options_.whole_frame)
+    regions.emplace_back(0, 0, frame_size.width, frame_size.height);
+  regions.push_back(boxes[0]);
+  regions.push_back(boxes[1]);
+  scratch_.resize(motion_.dim());
+  motion_.PushPrepared(gray, frame_size, &regions, scratch_.data());
+  Assemble(present, out);
+}
+
+void HandMotionDescriptor::PushFlow(const cv::Mat& flow,
+                                    cv::Size frame_size,
+                                    const std::vector<Hand>& hands,
+                                    float* out) {
+  std::array<bool, 2> present;
+  const std::array<cv::Rect, 2> boxes = SlotBoxes(hands, frame_size, &present);
+  std::vector<cv::Rect> regions;
+  if (!flow.empty()) {
+    if (options_.whole_frame) regions.emplace_back(0, 0, flow.cols, flow.rows);
+    for (const cv::Rect& b : boxes)
+      regions.push_back(
+          features::ScaleRectToFlow(b, frame_size, flow.size()) &
+          cv::Rect(0, 0, flow.cols, flow.rows));
+  }
+  scratch_.resize(motion_.dim());
+  motion_.PushFlow(flow, &regions, scratch_.data());
+  Assemble(present, out);
+}
+
+void HandMotionDescriptor::Assemble(const std::array<bool, 2>& present,
+                                    float* out) const {
+  const int r = features::MotionRegionDimension(options_.motion.histograms);
+  const float* in = scratch_.data();
+  if (options_.whole_frame) {
+    std::copy(in, in + r, out);
+    in += r;
+    out += r;
+  }
+  for (int s = 0; s < 2; ++s) {
+    float* o = out + s * (1 + r);
+    o[0] = present[s] ? 1.0f : 0.0f;
+    if (present[s]) {
+      std::copy(in + s * r, in + (s + 1) * r, o + 1);
+    } else {
+      std::fill(o + 1, o + 1 + r, 0.0f);
+    }
+  }
+}
+
+void HandMotionDescriptor::Reset() { motion_.Reset(); }
+
+HandMotionOptions HandMotionOptionsFromJson(const std::string& json) {
+  Json j;
+  try {
+    j = Json::parse(json.empty() ? "{}" : json);
+  } catch (const Json::exception& e) {
+    throw std::invalid_argument("hofmbh_hands options: malformed JSON " +
+                                json + ": " + e.what());
+  }
+  ARTIS_THROW_CHECK(j.is_object(),
+                    "hofmbh_hands options: expected a JSON object, got "
+                        << json);
+  HandMotionOptions o;
+  Json tracker = Json::object(), motion = Json::object();
+  for (const auto& [key, v] : j.items()) {
+    if (TrackerKeys().count(key) != 0) {
+      tracker[key] = v;
+    } else if (key == "whole_frame") {
+      ARTIS_THROW_CHECK(v.is_boolean(),
+                        "hofmbh_hands option \"whole_frame\" must be a "
+                        "boolean, got "
+                            << v.dump());
+      o.whole_frame = v.get<bool>();
+    } else if (key == "box_scale") {
+      ARTIS_THROW_CHECK(v.is_number(),
+                        "hofmbh_hands option \"box_scale\" must be a number, "
+                        "got " << v.dump());
+      o.box_scale = v.get<float>();
+    } else if (key == "num_regions") {
+      throw std::invalid_argument(
+          "hofmbh_hands option \"num_regions\" is not settable (the regions "
+          "are the two hand slots and, with whole_frame, the frame)");
+    } else {
+      motion[key] = v;
+    }
+  }
+  HandFeatureOptions hand;
+  ApplyHandOptionsJson(tracker.dump(), &hand);
+  o.tracker = hand.tracker;
+  try {
+    o.motion = features::HofMbhOptionsFromJson(motion.dump());
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(
+        std::string("hofmbh_hands options: ") + e.what() +
+        " (or the tracker's palm_model, landmark_model, max_num_hands, "
+        "min_detection_confidence, min_tracking_confidence, "
+        "static_image_mode, threads; or whole_frame, box_scale)");
+  }
+  ThrowIfInvalid(o, "hofmbh_hands options");
+  return o;
+}
+
+std::string HandMotionOptionsToJson(const HandMotionOptions& o) {
+  Json j = Json::parse(features::HofMbhOptionsToJson(o.motion));
+  j.erase("num_regions");
+  HandFeatureOptions hand;
+  hand.tracker = o.tracker;
+  const Json t = Json::parse(HandOptionsToJson(hand));
+  for (const auto& [key, v] : t.items())
+    if (TrackerKeys().count(key) != 0) j[key] = v;
+  j["whole_frame"] = o.whole_frame;
+  j["box_scale"] = o.box_scale;
+  return j.dump();
+}
+
+void RegisterHandMotionFeatures() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    features::RegisterExtractor(
+        "hofmbh_hands", [](const features::ExtractorOptions& options) {
+          return std::make_unique<HandMotionFrameExtractor>(
+              HandMotionOptionsFromJson(options.method_options_json));
+        });
+  });
+}
+
+}  // namespace artis::hands
