@@ -239,7 +239,8 @@ TEST(HandMotion, RegisteredMethodOnAClip) {
     const Eigen::RowVectorXf p = pose->Push(frame);
     for (int s = 0; s < 2; ++s) {
       const float present = d[s * (1 + r)];
-      ASSERT_EQ(present, p[s * kSlotDim]) << "frame " << frames << " slot " << s;
+      ASSERT_EQ(present, p[s * kSlotDim])
+          << "frame " << frames << " slot " << s;
       const float norm2 = d.segment(s * (1 + r) + 1, r).squaredNorm();
       if (present == 0.0f || frames == 0) {
         // No hand, or no flow yet (first frame): a zero slot.

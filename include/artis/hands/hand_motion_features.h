@@ -5,10 +5,10 @@
 // track is lost) gives each hand's rotated crop; its axis-aligned bounding
 // box (optionally scaled about its centre, clipped to the frame) is mapped to
 // the flow's pixels (features::ScaleRectToFlow: the flow runs at a reduced
-// width, 320 px by default) and HOF + MBHx + MBHy (features/motion_histograms.h,
-// IDT's defaults: 2 x 2 cells x 3 trailing temporal cells of 5 frame pairs,
-// RootSIFT per region) are computed inside it. One flow per frame serves all
-// regions.
+// width, 320 px by default) and HOF + MBHx + MBHy
+// (features/motion_histograms.h, IDT's defaults: 2 x 2 cells x 3 trailing
+// temporal cells of 5 frame pairs, RootSIFT per region) are computed inside it.
+// One flow per frame serves all regions.
 //
 // Layout (R = features::MotionRegionDimension(motion.histograms), 300 by
 // default):

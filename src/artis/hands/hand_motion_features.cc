@@ -159,9 +159,8 @@ void HandMotionDescriptor::PushFlow(const cv::Mat& flow,
   if (!flow.empty()) {
     if (options_.whole_frame) regions.emplace_back(0, 0, flow.cols, flow.rows);
     for (const cv::Rect& b : boxes)
-      regions.push_back(
-          features::ScaleRectToFlow(b, frame_size, flow.size()) &
-          cv::Rect(0, 0, flow.cols, flow.rows));
+      regions.push_back(features::ScaleRectToFlow(b, frame_size, flow.size()) &
+                        cv::Rect(0, 0, flow.cols, flow.rows));
   }
   scratch_.resize(motion_.dim());
   motion_.PushFlow(flow, &regions, scratch_.data());
@@ -195,12 +194,12 @@ HandMotionOptions HandMotionOptionsFromJson(const std::string& json) {
   try {
     j = Json::parse(json.empty() ? "{}" : json);
   } catch (const Json::exception& e) {
-    throw std::invalid_argument("hofmbh_hands options: malformed JSON " +
-                                json + ": " + e.what());
+    throw std::invalid_argument("hofmbh_hands options: malformed JSON " + json +
+                                ": " + e.what());
   }
-  ARTIS_THROW_CHECK(j.is_object(),
-                    "hofmbh_hands options: expected a JSON object, got "
-                        << json);
+  ARTIS_THROW_CHECK(
+      j.is_object(),
+      "hofmbh_hands options: expected a JSON object, got " << json);
   HandMotionOptions o;
   Json tracker = Json::object(), motion = Json::object();
   for (const auto& [key, v] : j.items()) {
@@ -215,7 +214,8 @@ HandMotionOptions HandMotionOptionsFromJson(const std::string& json) {
     } else if (key == "box_scale") {
       ARTIS_THROW_CHECK(v.is_number(),
                         "hofmbh_hands option \"box_scale\" must be a number, "
-                        "got " << v.dump());
+                        "got "
+                            << v.dump());
       o.box_scale = v.get<float>();
     } else if (key == "num_regions") {
       throw std::invalid_argument(
