@@ -68,6 +68,8 @@ BASE = {
     "seqslam": ("seqslam", {}),
     "hofmbh": ("hofmbh", {}),
     "hofmbh-t1": ("hofmbh", {"temporal_cells": 1, "frames_per_cell": 1}),
+    # HOF/MBH in the left/right hand boxes (hands module).
+    "hofmbh_hands": ("hofmbh_hands", {}),
 }
 # Stacks (equal weights), composed from the cached blocks exactly as the
 # "stack" method does (checked against it on one run below).
@@ -77,6 +79,8 @@ STACKS = {
     "fhdof+hofmbh": ["fhdof", "hofmbh"],
     "cnn+fhdof+hofmbh": ["cnn", "fhdof", "hofmbh"],
     "cnn+seqslam+fhdof+hofmbh": ["cnn", "seqslam", "fhdof", "hofmbh"],
+    "hofmbh+hofmbh_hands": ["hofmbh", "hofmbh_hands"],
+    "cnn+hofmbh_hands": ["cnn", "hofmbh_hands"],
 }
 
 
