@@ -253,7 +253,7 @@ TEST(HandMotion, RegisteredMethodOnAClip) {
     }
   }
   EXPECT_EQ(frames, 40);
-  // box.mp4: one hand is tracked from the start (checked by eye).
+  // box.mp4: one hand holds the box from the start (frame 20 seen by eye).
   EXPECT_GE(with_hand, 30);
 }
 
