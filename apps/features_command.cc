@@ -36,7 +36,8 @@ int RunFeatures(int argc, char** argv) {
     app.add_option("--out,-o", out, "Output HDF5 feature file")->required();
     app.add_option("--method",
                    flags.options.method,
-                   "Feature method (fhdof, seqslam, cnn, hands, hofmbh, hofmbh_hands, stack)")
+                   "Feature method (fhdof, seqslam, cnn, hands, hofmbh, "
+                   "hofmbh_hands, stack)")
         ->capture_default_str();
     flags.Add(&app);
     app.add_flag("--no-progress", no_progress, "Do not print progress");
