@@ -105,7 +105,8 @@ class JsonYamlConfig : public CLI::Config {
       nlohmann::json j;
       try {
         j = nlohmann::json::parse(text);
-      } catch (const nlohmann::json::parse_error& e) {
+      } catch (const nlohmann::json::exception& e) {
+        // parse_error, and out_of_range for numbers such as 8e888.
         throw CLI::ConversionError(
             "config file " + file +
             " is not valid JSON: " + std::string(e.what()));
