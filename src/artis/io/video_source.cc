@@ -333,9 +333,12 @@ std::vector<std::string> ReadClipList(const std::string& path) {
     if (line.empty() || line[0] == '#') continue;
     fs::path p(line);
     if (p.is_relative()) p = base / p;
-    if (!fs::exists(p)) {
+    // The error_code form: a line too long for a path (ENAMETOOLONG) is a
+    // bad line, not an escaping filesystem_error (found by fuzz_clip_list).
+    if (!fs::exists(p, ec)) {
       throw IoError("Clip list " + path + " line " + std::to_string(lineno) +
-                    ": no such file: " + p.string());
+                    ": no such file: " + p.string() +
+                    (ec ? " (" + ec.message() + ")" : std::string()));
     }
     clips.push_back(p.string());
   }
