@@ -302,6 +302,20 @@ struct OnlineRecognizer::Impl {
     tracker->Update(match, confidence, time, e);
   }
   void ExtractFrame(const cv::Mat& frame);
+  /// One frame's matching and action tracking, for the method (both Push()
+  /// overloads).
+  void Step(const Eigen::Ref<const Eigen::RowVectorXf>& x, Estimate* e) {
+    if (options.method == OnlineMethod::kTrack) {
+      MatchTrack(x, e);
+    } else {
+      float confidence = 0.0f;
+      const Match match = options.method == OnlineMethod::kTpdf
+                              ? MatchTpdf(x, &confidence)
+                              : MatchDifference(x, &confidence);
+      Update(match, confidence, e);
+    }
+    ++frames;
+  }
 };
 
 void OnlineRecognizer::Impl::Init(const Descriptors& reference,
@@ -769,16 +783,7 @@ Estimate OnlineRecognizer::Push(const cv::Mat& frame, double stamp) {
     e.stamp = impl_->BeginFrame(stamp);
     impl_->ExtractFrame(frame);
     const Eigen::RowVectorXf descriptor = impl_->frame_descriptor;
-    if (impl_->options.method == OnlineMethod::kTrack) {
-      impl_->MatchTrack(descriptor, &e);
-    } else {
-      float confidence = 0.0f;
-      const Match match = impl_->options.method == OnlineMethod::kTpdf
-                              ? impl_->MatchTpdf(descriptor, &confidence)
-                              : impl_->MatchDifference(descriptor, &confidence);
-      impl_->Update(match, confidence, &e);
-    }
-    ++impl_->frames;
+    impl_->Step(descriptor, &e);
   }
   e.latency_ms = std::chrono::duration<double, std::milli>(
                      std::chrono::steady_clock::now() - start)
@@ -804,16 +809,7 @@ Estimate OnlineRecognizer::Push(
     ARTIS_THROW_CHECK(AllFinite(descriptor),
                       "OnlineRecognizer::Push: descriptor holds NaN or "
                       "infinity");
-    if (impl_->options.method == OnlineMethod::kTrack) {
-      impl_->MatchTrack(descriptor, &e);
-    } else {
-      float confidence = 0.0f;
-      const Match match = impl_->options.method == OnlineMethod::kTpdf
-                              ? impl_->MatchTpdf(descriptor, &confidence)
-                              : impl_->MatchDifference(descriptor, &confidence);
-      impl_->Update(match, confidence, &e);
-    }
-    ++impl_->frames;
+    impl_->Step(descriptor, &e);
   }
   e.latency_ms = std::chrono::duration<double, std::milli>(
                      std::chrono::steady_clock::now() - start)
