@@ -21,8 +21,8 @@ std::unique_ptr<CausalMatcher> CreateCausalMatcher(
     case OnlineMethod::kTpdf:
       return std::make_unique<internal::TpdfMatcher>(reference, options);
     case OnlineMethod::kTrack:
-      return std::make_unique<internal::TrackMatcher>(reference, labels,
-                                                      actions, options);
+      return std::make_unique<internal::TrackMatcher>(
+          reference, labels, actions, options);
   }
   throw std::invalid_argument("CreateCausalMatcher: unknown method");
 }

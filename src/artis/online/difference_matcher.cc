@@ -59,9 +59,8 @@ void DifferenceMatcher::Reset() {
 void DifferenceMatcher::AddBufferSizes(BufferSizes* b) const {
   b->difference_columns += static_cast<size_t>(diff_ring_.cols());
   b->enhanced_columns += static_cast<size_t>(enh_ring_.cols());
-  b->total_floats +=
-      static_cast<size_t>(diff_ring_.size() + enh_ring_.size() +
-                          window_.size() + column_.size());
+  b->total_floats += static_cast<size_t>(diff_ring_.size() + enh_ring_.size() +
+                                         window_.size() + column_.size());
   b->total_floats +=
       col_sum_.size() + col_sq_.size() + pre1_.size() + pre2_.size();
 }
@@ -102,8 +101,7 @@ Match DifferenceMatcher::MatchColumn(
 
   // 2. Causal contrast enhancement of column t.
   const double min_var = enh_options_.min_relative_std *
-                         enh_options_.min_relative_std *
-                         diff_stats_.Variance();
+                         enh_options_.min_relative_std * diff_stats_.Variance();
   const int ncols = std::min(t + 1, diff_cols_);
   std::fill(col_sum_.begin(), col_sum_.end(), 0.0);
   std::fill(col_sq_.begin(), col_sq_.end(), 0.0);

@@ -18,8 +18,7 @@ Descriptors PooledReference(const Descriptors& reference,
   const int W = pool.window;
   ARTIS_THROW_CHECK(reference.rows() >= W,
                     "OnlineRecognizer: the reference has "
-                        << reference.rows() << " frames, fewer than W = "
-                        << W);
+                        << reference.rows() << " frames, fewer than W = " << W);
   Descriptors rows = deep::RankPoolSequence(reference, pool);
   for (Eigen::Index r = 0; r < rows.rows(); ++r) {
     const float n = rows.row(r).norm();
@@ -71,8 +70,8 @@ void TpdfMatcher::Extract(const cv::Mat& frame,
   if (!cnn_) cnn_ = std::make_unique<deep::CnnFeatureExtractor>(options_.cnn);
   ARTIS_THROW_CHECK(cnn_->dim() == d_,
                     "OnlineRecognizer: the CNN gives "
-                        << cnn_->dim() << " values per frame, the reference has "
-                        << d_);
+                        << cnn_->dim()
+                        << " values per frame, the reference has " << d_);
   descriptor->resize(d_);
   cnn_->Extract(frame, descriptor->data());
 }

@@ -1,5 +1,3 @@
-#include "artis/synth/synthetic_task.h"
-
 #include <cctype>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +6,7 @@
 #include <sstream>
 #include <utility>
 
+#include "artis/synth/synthetic_task.h"
 #include "artis/util/atomic_file.h"
 #include "artis/util/check.h"
 #include "artis/util/progress.h"

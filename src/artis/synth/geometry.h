@@ -33,7 +33,9 @@ inline Vec Rotate(Vec v, double deg) {
 }
 
 inline double Clamp01(double u) { return std::min(1.0, std::max(0.0, u)); }
-inline double Seg(double q, double a, double b) { return Clamp01((q - a) / (b - a)); }
+inline double Seg(double q, double a, double b) {
+  return Clamp01((q - a) / (b - a));
+}
 inline double Ease(double u) { return u * u * (3.0 - 2.0 * u); }
 
 // Homogeneous 2-D affine transform.

@@ -12,9 +12,9 @@ namespace artis::synth::internal {
 
 // An mt19937 seeded from the user seed and a purpose tag (no global state).
 inline std::mt19937 MakeRng(uint32_t seed,
-                     uint32_t a,
-                     uint32_t b = 0,
-                     uint32_t c = 0) {
+                            uint32_t a,
+                            uint32_t b = 0,
+                            uint32_t c = 0) {
   std::seed_seq seq{seed, a, b, c, 0x5a17u};
   return std::mt19937(seq);
 }

@@ -1,14 +1,12 @@
-#include "artis/synth/synthetic_task.h"
-
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <random>
 #include <utility>
 
+#include "artis/synth/synthetic_task.h"
 #include "artis/util/check.h"
 #include "artis/util/types.h"
-
 #include "drawing.h"
 #include "geometry.h"
 #include "random_streams.h"

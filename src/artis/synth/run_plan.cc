@@ -1,3 +1,5 @@
+#include "run_plan.h"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -9,7 +11,6 @@
 #include "artis/util/types.h"
 #include "geometry.h"
 #include "random_streams.h"
-#include "run_plan.h"
 
 namespace artis::synth {
 namespace internal {
