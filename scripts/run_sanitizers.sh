@@ -79,10 +79,12 @@ run_fuzz() {
   # mallocs, and with -seed=1 an input on which libhdf5 spins past the 20 s
   # timeout), which ARTiS cannot fix and which would make CI fail at random.
   # Its committed corpus, reproducers included, is still replayed under ASan
-  # by ctest (fuzz/feature_file_corpus), so ARTiS's own checks stay covered.
+  # by ctest (fuzz/feature_file_corpus). ARTiS's own checks of feature files
+  # are fuzzed by feature_file_structured instead: it writes valid HDF5 files
+  # with the HDF5 C API from the fuzz bytes, so libhdf5 never parses damage.
   # -seed=1: the same inputs on every CI run.
   local targets
-  read -r -a targets <<<"${ARTIS_FUZZ_TARGETS:-labels clip_list config matcher_options_json}"
+  read -r -a targets <<<"${ARTIS_FUZZ_TARGETS:-labels clip_list config matcher_options_json feature_file_structured}"
   local names=()
   for t in "${targets[@]}"; do names+=("fuzz_$t"); done
   step "build the fuzz targets"

@@ -10,13 +10,15 @@
 #  * Every build: ctest fuzz/<target>_corpus replays the committed corpus
 #    once through the target (GCC builds link standalone_main.cc instead of
 #    libFuzzer), so that every crash found stays a regression test.
-set(fuzz_targets labels clip_list feature_file matcher_options_json)
+set(fuzz_targets labels clip_list feature_file feature_file_structured matcher_options_json)
 if(TARGET artis_apps)
   list(APPEND fuzz_targets config)
 endif()
 set(fuzz_link_labels artis::io)
 set(fuzz_link_clip_list artis::io opencv_imgcodecs)
 set(fuzz_link_feature_file artis::io)
+# Writes valid HDF5 files itself (the HDF5 C API) from the fuzz bytes.
+set(fuzz_link_feature_file_structured artis::io artis_hdf5 nlohmann_json::nlohmann_json)
 set(fuzz_link_matcher_options_json artis::matching)
 set(fuzz_link_config artis_apps)
 

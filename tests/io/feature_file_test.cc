@@ -147,6 +147,74 @@ void AllAttrs(hid_t d,
   str("extra", "{}");
 }
 
+// A chunked dataset of `rows` x `cols` floats in chunks of `chunk_rows` x
+// `chunk_cols`, of which rows [0, written) are written (values r * cols + c,
+// `nan_at` (row) NaN when >= 0), with every attribute.
+void ChunkedFile(const std::string& path,
+                 hsize_t rows,
+                 hsize_t cols,
+                 hsize_t chunk_rows,
+                 hsize_t chunk_cols,
+                 hsize_t written,
+                 int64_t nan_at = -1) {
+  Writer w(path);
+  const hsize_t dims[2] = {rows, cols};
+  const hsize_t max_dims[2] = {H5S_UNLIMITED, cols};
+  const hsize_t chunk[2] = {chunk_rows, chunk_cols};
+  hid_t space = H5Screate_simple(2, dims, max_dims);
+  hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_chunk(dcpl, 2, chunk);
+  hid_t d = H5Dcreate2(w.file,
+                       "features",
+                       H5T_IEEE_F32LE,
+                       space,
+                       H5P_DEFAULT,
+                       dcpl,
+                       H5P_DEFAULT);
+  std::vector<float> v(written * cols);
+  for (size_t i = 0; i < v.size(); ++i) v[i] = static_cast<float>(i);
+  if (nan_at >= 0)
+    v[nan_at * cols + 1] = std::numeric_limits<float>::quiet_NaN();
+  const hsize_t start[2] = {0, 0}, count[2] = {written, cols};
+  hid_t mem = H5Screate_simple(2, count, nullptr);
+  H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr);
+  H5Dwrite(d, H5T_NATIVE_FLOAT, mem, space, H5P_DEFAULT, v.data());
+  AllAttrs(d, static_cast<int64_t>(rows));
+  H5Sclose(mem);
+  H5Pclose(dcpl);
+  H5Sclose(space);
+  H5Dclose(d);
+}
+
+// Found by fuzz_feature_file_structured (corpus file
+// many_unstored_chunks_2097152x1): 2^21 x 1 floats in chunks of one value,
+// 4096 written: a 60 KB file that libhdf5 took 8 GB and 40 s to read.
+TEST(FeatureFile, MostlyUnstoredChunksAreRefusedBeforeReading) {
+  const std::string path = test::TempDir() + "/sparse.h5";
+  ChunkedFile(path, 200000, 1, 1, 1, 4096);
+  ExpectIoErrorNaming(path, "chunked in 200000 chunks of which only 4096");
+  // Up to 65536 missing chunks (fill values) are still read.
+  ChunkedFile(path, 60000, 1, 1, 1, 1000);
+  const Descriptors f = ReadFeatureFile(path);
+  ASSERT_EQ(f.rows(), 60000);
+  EXPECT_EQ(f(999, 0), 999.0f);
+  EXPECT_EQ(f(59999, 0), 0.0f);
+}
+
+// Datasets of many chunks are read a bounded number of chunks at a time:
+// the blocks join up, and a NaN in a later block names its row.
+TEST(FeatureFile, ManyChunksAreReadInBlocks) {
+  const std::string path = test::TempDir() + "/rows.h5";
+  ChunkedFile(path, 20001, 3, 1, 2, 20001);  // 40002 chunks
+  const Descriptors f = ReadFeatureFile(path);
+  ASSERT_EQ(f.rows(), 20001);
+  ASSERT_EQ(f.cols(), 3);
+  for (Eigen::Index i = 0; i < f.size(); ++i)
+    ASSERT_EQ(f.data()[i], static_cast<float>(i)) << i;
+  ChunkedFile(path, 20001, 3, 1, 2, 20001, /*nan_at=*/17000);
+  ExpectIoErrorNaming(path, "at row 17000, column 1");
+}
+
 TEST(FeatureFile, RoundTrip) {
   const std::string path = test::TempDir() + "/f.h5";
   const Descriptors x = Sample();

@@ -101,8 +101,9 @@ class FeatureFileWriter {
 
 /// Reads a feature file; `meta` may be null. Throws IoError naming `path` when
 /// it is missing, not HDF5, truncated, or when the dataset "features" is
-/// missing, not 2-D, not float32 or holds NaN/Inf, or an attribute is missing
-/// or of the wrong type.
+/// missing, not 2-D, not float32 or holds NaN/Inf, is not (completely) stored
+/// (more than 65536 of its chunks never written), or an attribute is missing
+/// or of the wrong type. Chunked datasets are read 8192 chunks at a time.
 Descriptors ReadFeatureFile(const std::string& path,
                             FeatureFileMeta* meta = nullptr);
 

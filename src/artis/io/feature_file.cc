@@ -259,6 +259,30 @@ double ReadFloatAttr(hid_t obj, const char* name, const std::string& path) {
   return value;
 }
 
+// Chunking of a 2-D dataset: chunk shape and number of chunks (0 when the
+// dataset is not chunked).
+struct ChunkGrid {
+  hsize_t rows = 0, cols = 0, chunks = 0;
+};
+constexpr hsize_t kMaxUnstoredChunks = 65536;
+constexpr hsize_t kChunksPerRead = 8192;
+
+ChunkGrid DatasetChunks(hid_t dset, const hsize_t dims[2]) {
+  ChunkGrid g;
+  Hid dcpl(H5Dget_create_plist(dset), H5Pclose);
+  hsize_t chunk[2] = {0, 0};
+  if (!dcpl.valid() || H5Pget_layout(dcpl.get()) != H5D_CHUNKED ||
+      H5Pget_chunk(dcpl.get(), 2, chunk) != 2 || chunk[0] == 0 ||
+      chunk[1] == 0) {
+    return g;
+  }
+  g.rows = chunk[0];
+  g.cols = chunk[1];
+  g.chunks = ((dims[0] + chunk[0] - 1) / chunk[0]) *
+             ((dims[1] + chunk[1] - 1) / chunk[1]);
+  return g;
+}
+
 // Sizes the destination of a 2-D float dataset read, from dimensions a
 // damaged file may hold anything in (found by tests/fuzz: a tiny file with a
 // huge extent gave std::bad_alloc, or a read of gigabytes of fill values):
@@ -290,12 +314,72 @@ void AllocateForRead(const std::string& path,
                std::to_string(stored) + " bytes stored)");
     }
   }
+  // A chunked dataset whose chunks were mostly never written (a valid file:
+  // found by fuzz_feature_file_structured, 2^21 x 1 floats in chunks of one
+  // value, 4096 written) costs libhdf5 ~6 KB and ~15 us per chunk on
+  // reading, fill-value chunks included: 8 GB and 40 s for a 60 KB file. The
+  // unwritten chunks are bounded; the written ones are bounded by the file's
+  // size, and ReadRows reads a bounded number of chunks at a time.
+  if (bytes > 0) {
+    const ChunkGrid grid = DatasetChunks(dset, dims);
+    hsize_t stored_chunks = 0;
+    Hid space(grid.chunks > 0 ? H5Dget_space(dset) : H5I_INVALID_HID, H5Sclose);
+    if (grid.chunks > 0 &&
+        (!space.valid() ||
+         H5Dget_num_chunks(dset, space.get(), &stored_chunks) < 0 ||
+         grid.chunks - std::min(stored_chunks, grid.chunks) >
+             kMaxUnstoredChunks)) {
+      Fail(path,
+           what + " is chunked in " + std::to_string(grid.chunks) +
+               " chunks of which only " + std::to_string(stored_chunks) +
+               " are stored (at most " + std::to_string(kMaxUnstoredChunks) +
+               " may be missing)");
+    }
+  }
   try {
     out->resize(static_cast<Eigen::Index>(dims[0]),
                 static_cast<Eigen::Index>(dims[1]));
   } catch (const std::bad_alloc&) {
     Fail(path, what + " does not fit in memory");
   }
+}
+
+// Reads the 2-D float dataset into `out` (sized by AllocateForRead) in
+// blocks of rows that cover at most kChunksPerRead chunks each, so that
+// libhdf5's per-chunk bookkeeping stays bounded; false when a read fails.
+// `check` is called on each block (first row, rows) as soon as it is read.
+template <typename Check>
+bool ReadRows(hid_t dset,
+              const hsize_t dims[2],
+              Descriptors* out,
+              Check&& check) {
+  if (out->size() == 0) return true;
+  const ChunkGrid grid = DatasetChunks(dset, dims);
+  hsize_t block = dims[0];
+  if (grid.chunks > 0) {
+    const hsize_t across = (dims[1] + grid.cols - 1) / grid.cols;
+    block = grid.rows * std::max<hsize_t>(1, kChunksPerRead / across);
+  }
+  for (hsize_t r0 = 0; r0 < dims[0]; r0 += block) {
+    const hsize_t n = std::min(block, dims[0] - r0);
+    const hsize_t start[2] = {r0, 0}, count[2] = {n, dims[1]};
+    Hid file_space(H5Dget_space(dset), H5Sclose);
+    Hid mem_space(H5Screate_simple(2, count, nullptr), H5Sclose);
+    if (!file_space.valid() || !mem_space.valid() ||
+        H5Sselect_hyperslab(
+            file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr) <
+            0 ||
+        H5Dread(dset,
+                H5T_NATIVE_FLOAT,
+                mem_space.get(),
+                file_space.get(),
+                H5P_DEFAULT,
+                out->row(static_cast<Eigen::Index>(r0)).data()) < 0) {
+      return false;
+    }
+    check(static_cast<Eigen::Index>(r0), static_cast<Eigen::Index>(n));
+  }
+  return true;
 }
 
 void CheckJsonAttr(const std::string& text,
@@ -569,23 +653,21 @@ Descriptors ReadFeatureFile(const std::string& path, FeatureFileMeta* meta) {
   H5Sget_simple_extent_dims(space.get(), dims, nullptr);
   Descriptors features;
   AllocateForRead(path, "features", dset.get(), dims, &features);
-  if (features.size() > 0 && H5Dread(dset.get(),
-                                     H5T_NATIVE_FLOAT,
-                                     H5S_ALL,
-                                     H5S_ALL,
-                                     H5P_DEFAULT,
-                                     features.data()) < 0) {
-    Fail(path, "cannot read dataset features (damaged or truncated?)");
-  }
-  for (Eigen::Index i = 0; i < features.size(); ++i) {
-    if (!std::isfinite(features.data()[i])) {
-      throw IoError(
-          path +
-          ": dataset features holds a non-finite value (NaN/Inf) at row " +
-          std::to_string(i / features.cols()) + ", column " +
-          std::to_string(i % features.cols()));
-    }
-  }
+  const bool read = ReadRows(
+      dset.get(), dims, &features, [&](Eigen::Index r0, Eigen::Index n) {
+        const Eigen::Index cols = features.cols();
+        const float* v = features.row(r0).data();
+        for (Eigen::Index i = 0; i < n * cols; ++i) {
+          if (!std::isfinite(v[i])) {
+            throw IoError(path +
+                          ": dataset features holds a non-finite value "
+                          "(NaN/Inf) at row " +
+                          std::to_string(r0 + i / cols) + ", column " +
+                          std::to_string(i % cols));
+          }
+        }
+      });
+  if (!read) Fail(path, "cannot read dataset features (damaged or truncated?)");
   FeatureFileMeta m;
   const hid_t d = dset.get();
   m.method = ReadStringAttr(d, "method", path);
@@ -672,12 +754,7 @@ MatrixXf ReadMatrixFile(const std::string& path, std::string* attributes_json) {
   H5Sget_simple_extent_dims(space.get(), dims, nullptr);
   Descriptors rows;
   AllocateForRead(path, "matrix", dset.get(), dims, &rows);
-  if (rows.size() > 0 && H5Dread(dset.get(),
-                                 H5T_NATIVE_FLOAT,
-                                 H5S_ALL,
-                                 H5S_ALL,
-                                 H5P_DEFAULT,
-                                 rows.data()) < 0) {
+  if (!ReadRows(dset.get(), dims, &rows, [](Eigen::Index, Eigen::Index) {})) {
     Fail(path, "cannot read dataset matrix");
   }
   if (attributes_json != nullptr) {
