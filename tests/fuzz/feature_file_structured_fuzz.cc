@@ -110,11 +110,16 @@ struct AttrSpec {
   Kind kind;
 };
 constexpr AttrSpec kAttrs[] = {
-    {"method", Kind::kString},       {"options", Kind::kString},
-    {"source", Kind::kString},       {"frame_count", Kind::kInt},
-    {"fps", Kind::kFloat},           {"frame_width", Kind::kInt},
-    {"frame_height", Kind::kInt},    {"grid_cols", Kind::kInt},
-    {"grid_rows", Kind::kInt},       {"artis_version", Kind::kString},
+    {"method", Kind::kString},
+    {"options", Kind::kString},
+    {"source", Kind::kString},
+    {"frame_count", Kind::kInt},
+    {"fps", Kind::kFloat},
+    {"frame_width", Kind::kInt},
+    {"frame_height", Kind::kInt},
+    {"grid_cols", Kind::kInt},
+    {"grid_rows", Kind::kInt},
+    {"artis_version", Kind::kString},
     {"extra", Kind::kString},
 };
 constexpr int kNumAttrs = sizeof(kAttrs) / sizeof(kAttrs[0]);
@@ -289,9 +294,10 @@ void WriteDataset(Bytes* in, hid_t file, const char* name, Expected* e) {
   Id space(rank == 0 ? H5Screate(H5S_SCALAR)
                      : H5Screate_simple(rank, dims, max_dims),
            H5Sclose);
-  Id dset(H5Dcreate2(file, name, file_type, space.id, H5P_DEFAULT, dcpl.id,
-                     H5P_DEFAULT),
-          H5Dclose);
+  Id dset(
+      H5Dcreate2(
+          file, name, file_type, space.id, H5P_DEFAULT, dcpl.id, H5P_DEFAULT),
+      H5Dclose);
   if (dset.id < 0) {
     e->follows_layout = false;
     return;
@@ -324,14 +330,14 @@ void WriteDataset(Bytes* in, hid_t file, const char* name, Expected* e) {
     if (!std::isfinite(v)) e->follows_layout = false;
   }
   herr_t status;
-  Id mem_space(rank == 0 ? H5Screate(H5S_SCALAR)
-                         : H5Screate_simple(rank, dims, nullptr),
-               H5Sclose);
+  Id mem_space(
+      rank == 0 ? H5Screate(H5S_SCALAR) : H5Screate_simple(rank, dims, nullptr),
+      H5Sclose);
   Id file_space(H5Dget_space(dset.id), H5Sclose);
   if (rank >= 1 && rows_written < dims[0]) {
     hsize_t start[3] = {0, 0, 0}, count[3] = {rows_written, dims[1], dims[2]};
-    H5Sselect_hyperslab(file_space.id, H5S_SELECT_SET, start, nullptr, count,
-                        nullptr);
+    H5Sselect_hyperslab(
+        file_space.id, H5S_SELECT_SET, start, nullptr, count, nullptr);
     H5Sclose(mem_space.id);
     mem_space.id = H5Screate_simple(rank, count, nullptr);
   }
@@ -343,22 +349,38 @@ void WriteDataset(Bytes* in, hid_t file, const char* name, Expected* e) {
       std::vector<char> buf(n * 8, '\0');
       for (uint64_t i = 0; i < n; ++i)
         std::strncpy(&buf[i * 8], text[i].c_str(), 8);
-      status = H5Dwrite(dset.id, file_type, mem_space.id, file_space.id,
-                        H5P_DEFAULT, buf.data());
+      status = H5Dwrite(dset.id,
+                        file_type,
+                        mem_space.id,
+                        file_space.id,
+                        H5P_DEFAULT,
+                        buf.data());
     } else {
       std::vector<const char*> ptrs(n);
       for (uint64_t i = 0; i < n; ++i) ptrs[i] = text[i].c_str();
-      status = H5Dwrite(dset.id, file_type, mem_space.id, file_space.id,
-                        H5P_DEFAULT, ptrs.data());
+      status = H5Dwrite(dset.id,
+                        file_type,
+                        mem_space.id,
+                        file_space.id,
+                        H5P_DEFAULT,
+                        ptrs.data());
     }
   } else if (dtype == 3 || dtype == 4 || dtype == 5) {
     std::vector<double> d(values.begin(), values.end());
     for (auto& v : d) v = std::isfinite(v) ? std::fmod(v, 100.0) : 0.0;
-    status = H5Dwrite(dset.id, H5T_NATIVE_DOUBLE, mem_space.id,
-                      file_space.id, H5P_DEFAULT, d.data());
+    status = H5Dwrite(dset.id,
+                      H5T_NATIVE_DOUBLE,
+                      mem_space.id,
+                      file_space.id,
+                      H5P_DEFAULT,
+                      d.data());
   } else {
-    status = H5Dwrite(dset.id, H5T_NATIVE_FLOAT, mem_space.id, file_space.id,
-                      H5P_DEFAULT, values.data());
+    status = H5Dwrite(dset.id,
+                      H5T_NATIVE_FLOAT,
+                      mem_space.id,
+                      file_space.id,
+                      H5P_DEFAULT,
+                      values.data());
   }
   if (status < 0) {
     e->follows_layout = false;
@@ -389,8 +411,8 @@ void WriteAttribute(Bytes* in, hid_t obj, hid_t root, int a, Expected* e) {
     e->follows_layout = false;
   }
   hsize_t one = 1, two = 2;
-  Id space(how == 3 ? (in->U8() % 2 ? H5Screate_simple(1, &two, nullptr)
-                                    : H5Screate(H5S_NULL))
+  Id space(how == 3   ? (in->U8() % 2 ? H5Screate_simple(1, &two, nullptr)
+                                      : H5Screate(H5S_NULL))
            : how == 5 ? H5Screate_simple(1, &one, nullptr)
                       : H5Screate(H5S_SCALAR),
            H5Sclose);
@@ -420,8 +442,8 @@ void WriteAttribute(Bytes* in, hid_t obj, hid_t root, int a, Expected* e) {
       H5Tset_size(type.id, H5T_VARIABLE);
       H5Tset_cset(type.id, H5T_CSET_UTF8);
     }
-    Id attr(H5Acreate2(target, spec.name, type.id, space.id, H5P_DEFAULT,
-                       H5P_DEFAULT),
+    Id attr(H5Acreate2(
+                target, spec.name, type.id, space.id, H5P_DEFAULT, H5P_DEFAULT),
             H5Aclose);
     if (attr.id < 0) {
       e->follows_layout = false;
@@ -431,8 +453,8 @@ void WriteAttribute(Bytes* in, hid_t obj, hid_t root, int a, Expected* e) {
       const size_t size = H5Tget_size(type.id);
       std::vector<char> buf(size * 2, '\0');
       std::memcpy(buf.data(), value.data(), std::min(size, value.size()));
-      std::memcpy(buf.data() + size, value.data(),
-                  std::min(size, value.size()));
+      std::memcpy(
+          buf.data() + size, value.data(), std::min(size, value.size()));
       H5Awrite(attr.id, type.id, buf.data());
     } else {
       const char* ptrs[2] = {value.c_str(), value.c_str()};
@@ -486,9 +508,10 @@ void WriteAttribute(Bytes* in, hid_t obj, hid_t root, int a, Expected* e) {
         e->follows_layout = false;
       }
     }
-    Id attr(H5Acreate2(target, spec.name, file_type, space.id, H5P_DEFAULT,
-                       H5P_DEFAULT),
-            H5Aclose);
+    Id attr(
+        H5Acreate2(
+            target, spec.name, file_type, space.id, H5P_DEFAULT, H5P_DEFAULT),
+        H5Aclose);
     if (attr.id < 0) {
       e->follows_layout = false;
       return;
@@ -516,9 +539,12 @@ void WriteAttribute(Bytes* in, hid_t obj, hid_t root, int a, Expected* e) {
       default:
         break;
     }
-    Id attr(H5Acreate2(target, spec.name,
-                       alt ? H5T_IEEE_F32BE : H5T_IEEE_F64LE, space.id,
-                       H5P_DEFAULT, H5P_DEFAULT),
+    Id attr(H5Acreate2(target,
+                       spec.name,
+                       alt ? H5T_IEEE_F32BE : H5T_IEEE_F64LE,
+                       space.id,
+                       H5P_DEFAULT,
+                       H5P_DEFAULT),
             H5Aclose);
     if (attr.id < 0) {
       e->follows_layout = false;
@@ -540,8 +566,8 @@ Expected WriteFile(Bytes* in, const std::string& path) {
   hid_t obj = -1;
   Id dset(-1, H5Dclose), group(-1, H5Gclose);
   if (where == 2) {
-    group.id = H5Gcreate2(file.id, "features", H5P_DEFAULT, H5P_DEFAULT,
-                          H5P_DEFAULT);
+    group.id =
+        H5Gcreate2(file.id, "features", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     obj = group.id;
     e.follows_layout = false;
   } else if (where != 1) {
@@ -554,14 +580,17 @@ Expected WriteFile(Bytes* in, const std::string& path) {
     e.follows_layout = false;
   }
   if (obj >= 0) {
-    for (int a = 0; a < kNumAttrs; ++a)
-      WriteAttribute(in, obj, file.id, a, &e);
+    for (int a = 0; a < kNumAttrs; ++a) WriteAttribute(in, obj, file.id, a, &e);
     // Extra attributes nobody reads.
     for (int k = in->Variant(3); k > 0; --k) {
       const std::string name = "x" + std::to_string(k) + in->Text(6);
       Id space(H5Screate(H5S_SCALAR), H5Sclose);
-      Id attr(H5Acreate2(obj, UpToNul(name).c_str(), H5T_STD_I64LE, space.id,
-                         H5P_DEFAULT, H5P_DEFAULT),
+      Id attr(H5Acreate2(obj,
+                         UpToNul(name).c_str(),
+                         H5T_STD_I64LE,
+                         space.id,
+                         H5P_DEFAULT,
+                         H5P_DEFAULT),
               H5Aclose);
     }
   }
@@ -575,9 +604,10 @@ Expected WriteFile(Bytes* in, const std::string& path) {
       Id type(H5Tcopy(H5T_C_S1), H5Tclose);
       H5Tset_size(type.id, H5T_VARIABLE);
       Id space(H5Screate(H5S_SCALAR), H5Sclose);
-      Id attr(H5Acreate2(md.id, "attributes", type.id, space.id, H5P_DEFAULT,
-                         H5P_DEFAULT),
-              H5Aclose);
+      Id attr(
+          H5Acreate2(
+              md.id, "attributes", type.id, space.id, H5P_DEFAULT, H5P_DEFAULT),
+          H5Aclose);
       const char* p = json.c_str();
       if (attr.id >= 0) H5Awrite(attr.id, type.id, &p);
     }
@@ -628,14 +658,21 @@ void CheckAccepted(const Expected& e,
     if (!Same(f.data()[i], want)) Finding("a value differs from the written");
   }
   const std::string* s = e.strings;
-  if (meta.method != s[0] || meta.options_json != s[1] ||
-      meta.source != s[2] || meta.artis_version != s[9] ||
-      meta.extra_json != s[10]) {
+  if (meta.method != s[0] || meta.options_json != s[1] || meta.source != s[2] ||
+      meta.artis_version != s[9] || meta.extra_json != s[10]) {
     Finding("a string attribute differs from the written");
   }
-  const int64_t got[kNumAttrs] = {0, 0, 0, meta.frame_count, 0,
-                                  meta.frame_width, meta.frame_height,
-                                  meta.grid_cols, meta.grid_rows, 0, 0};
+  const int64_t got[kNumAttrs] = {0,
+                                  0,
+                                  0,
+                                  meta.frame_count,
+                                  0,
+                                  meta.frame_width,
+                                  meta.frame_height,
+                                  meta.grid_cols,
+                                  meta.grid_rows,
+                                  0,
+                                  0};
   for (int a = 0; a < kNumAttrs; ++a)
     if (e.have_ints[a] && got[a] != e.ints[a])
       Finding("an integer attribute differs from the written");
@@ -650,10 +687,9 @@ void RoundTrip(const artis::Descriptors& f,
   try {
     // Small chunks (partial last chunks) for short files.
     const int chunk = f.rows() <= 64 ? 1 + static_cast<int>(f.rows() % 7) : 256;
-    artis::io::FeatureFileWriter writer(path, static_cast<int>(f.cols()),
-                                        chunk);
-    for (Eigen::Index r = 0; r < f.rows(); ++r)
-      writer.Append(f.row(r).data());
+    artis::io::FeatureFileWriter writer(
+        path, static_cast<int>(f.cols()), chunk);
+    for (Eigen::Index r = 0; r < f.rows(); ++r) writer.Append(f.row(r).data());
     writer.Commit(meta);
     g = artis::io::ReadFeatureFile(path, &back);
   } catch (const std::exception& e) {
@@ -665,7 +701,8 @@ void RoundTrip(const artis::Descriptors& f,
        std::memcmp(g.data(), f.data(), sizeof(float) * f.size()) != 0) ||
       back.method != meta.method || back.options_json != meta.options_json ||
       back.source != meta.source || back.frame_count != meta.frame_count ||
-      !(back.fps == meta.fps || (std::isnan(back.fps) && std::isnan(meta.fps))) ||
+      !(back.fps == meta.fps ||
+        (std::isnan(back.fps) && std::isnan(meta.fps))) ||
       back.frame_width != meta.frame_width ||
       back.frame_height != meta.frame_height ||
       back.grid_cols != meta.grid_cols || back.grid_rows != meta.grid_rows ||
@@ -691,8 +728,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                  "  written: %llu x %llu (%zu values); follows the layout: %d, "
                  "accepted: %d (%lld x %lld)\n",
                  static_cast<unsigned long long>(e.rows),
-                 static_cast<unsigned long long>(e.cols), e.values.size(),
-                 e.follows_layout, accepted, static_cast<long long>(f.rows()),
+                 static_cast<unsigned long long>(e.cols),
+                 e.values.size(),
+                 e.follows_layout,
+                 accepted,
+                 static_cast<long long>(f.rows()),
                  static_cast<long long>(f.cols()));
   }
   if (e.follows_layout && !accepted)
