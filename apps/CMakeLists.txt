@@ -13,10 +13,6 @@ foreach(cmd ${ARTIS_COMMANDS})
     list(APPEND command_defs ARTIS_COMMAND_${upper})
   endif()
 endforeach()
-# The dataset evaluation loop of artis_eval.
-if(eval IN_LIST present_commands)
-  list(APPEND command_sources eval_runner.cc)
-endif()
 
 add_library(artis_apps STATIC ${command_sources})
 target_include_directories(artis_apps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

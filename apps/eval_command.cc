@@ -11,7 +11,8 @@
 // Fig. 3-style match plots, always beside the two trivial baselines (linear
 // time warp, random alignment). A rerun reuses cached features and finished
 // pairs.
-// See eval_runner.h for the files and rules.
+// A thin app: flags -> pipeline::EvaluateOptions -> pipeline::EvaluateDataset
+// (see artis/pipeline/evaluate_dataset.h for the files and rules).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <fstream>
@@ -22,9 +23,9 @@
 
 #include "app_util.h"
 #include "artis/matching/matcher_options_json.h"
+#include "artis/pipeline/evaluate_dataset.h"
 #include "artis/util/atomic_file.h"
 #include "commands.h"
-#include "eval_runner.h"
 #include "feature_flags.h"
 #include "matcher_flags.h"
 
@@ -36,7 +37,7 @@ int RunEval(int argc, char** argv) {
         "Evaluate matchers on a dataset of task folders (class-coverage and "
         "frame-based P/R/F1, Table II analogue, P/R curves, match plots)",
         "artis_eval"};
-    DatasetEvaluationOptions o;
+    pipeline::EvaluateOptions o;
     std::string methods = "fhdof,tpdf,seqslam";
     std::string pairs = "all";
     std::string seqslam_features, cnn_features;
@@ -143,7 +144,7 @@ int RunEval(int argc, char** argv) {
       if (!item.empty()) o.methods.push_back(item);
       b = e + 1;
     }
-    o.pairs = PairModeFromString(pairs);
+    o.pairs = pipeline::PairModeFromString(pairs);
     if (area_mode == "class-union") {
       o.coverage.area_mode = eval::AreaMode::kClassUnion;
     } else if (area_mode == "segment-pairs") {
@@ -189,7 +190,7 @@ int RunEval(int argc, char** argv) {
     o.matcher = matcher.options;
     o.progress = !no_progress;
 
-    const DatasetEvaluationReport report = EvaluateDataset(o);
+    const pipeline::EvaluationReport report = pipeline::EvaluateDataset(o);
     std::printf(
         "artis_eval: %d task(s), %d pairs: computed %d, reused %d pairs -> "
         "%s/summary.md\n",

@@ -1,7 +1,7 @@
 # Modules in dependency order (see README "Architecture"). Each module is a
 # static library artis_<module> (alias artis::<module>); artis::artis is the
 # umbrella that links them all.
-set(ARTIS_MODULES util io synth features deep hands similarity tracking matching eval vis online)
+set(ARTIS_MODULES util io synth features deep hands similarity tracking matching eval vis online pipeline)
 set(ARTIS_PRESENT_MODULES "")
 foreach(module ${ARTIS_MODULES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)

@@ -21,11 +21,6 @@ add_test(NAME apps/eval_app
                  $<TARGET_FILE:artis_synth_app> $<TARGET_FILE:artis_eval_app>
                  ${CMAKE_CURRENT_BINARY_DIR}/eval_app_work)
 
-# The apps-level helpers of artis_eval (pair modes, alignment composition).
-add_executable(test_apps_eval_runner eval_runner_test.cc)
-target_link_libraries(test_apps_eval_runner PRIVATE artis_test_util artis_apps)
-artis_set_warnings(test_apps_eval_runner)
-add_test(NAME apps/eval_runner COMMAND test_apps_eval_runner)
 
 # Regressions of the bad-input probe (issue 14): one ctest per case of
 # robustness_test.sh (exit codes, messages, no overwritten input, no partial
@@ -62,3 +57,10 @@ if(TARGET artis_hands_app)
                    ${CMAKE_CURRENT_BINARY_DIR}/hands_app_work)
   set_tests_properties(apps/hands_app PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+
+# artis_eval on data/demo, byte-identical (timings masked) to the outputs it
+# gave before the evaluation moved into artis::pipeline (issue 13).
+add_test(NAME apps/eval_demo
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/eval_demo_test.sh
+                 $<TARGET_FILE:artis_eval_app> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/eval_demo_work)

@@ -1,26 +1,16 @@
-// Hand-worked cases of the apps-level helpers of artis_eval: pair modes and
-// the true alignment of a pair composed from per-run alignments onto run 0.
-#include "eval_runner.h"
+// Hand-worked cases of the true alignment of a pair composed from per-run
+// alignments onto run 0, and of the alignment file reader.
+#include "artis/pipeline/alignment.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
-#include <stdexcept>
 
 #include "artis/util/check.h"
 
-namespace artis::apps {
+namespace artis::pipeline {
 namespace {
-
-TEST(PairMode, Names) {
-  EXPECT_EQ(PairModeFromString("all"), PairMode::kAll);
-  EXPECT_EQ(PairModeFromString("first-as-reference"),
-            PairMode::kFirstAsReference);
-  EXPECT_EQ(PairModeToString(PairMode::kFirstAsReference),
-            "first-as-reference");
-  EXPECT_THROW(PairModeFromString("some"), std::invalid_argument);
-}
 
 TEST(ComposeAlignment, ObservationAgainstRunZero) {
   // ref = run 0 (no file: identity), obs frames map onto run 0.
@@ -55,7 +45,7 @@ TEST(ComposeAlignment, UnknownWithoutFiles) {
 
 TEST(ReadAlignmentFile, ParsesAndRejects) {
   const auto dir =
-      std::filesystem::temp_directory_path() / "artis_eval_runner_test";
+      std::filesystem::temp_directory_path() / "artis_pipeline_alignment_test";
   std::filesystem::create_directories(dir);
   const auto good = dir / "a.align.csv";
   std::ofstream(good) << "frame,ref_frame\n0,-1\n1,0\n3,2\n";
@@ -66,21 +56,5 @@ TEST(ReadAlignmentFile, ParsesAndRejects) {
   EXPECT_THROW(ReadAlignmentFile((dir / "missing.csv").string()), IoError);
 }
 
-TEST(DatasetEvaluationOptions, Check) {
-  DatasetEvaluationOptions o;
-  o.dataset = "d";
-  o.out_dir = "o";
-  EXPECT_TRUE(o.Check());
-  o.methods = {"fhdof", "sift"};
-  std::string why;
-  EXPECT_FALSE(o.Check(&why));
-  EXPECT_NE(why.find("sift"), std::string::npos) << why;
-  o.methods = {"fhdof", "fhdof"};
-  EXPECT_FALSE(o.Check());
-  o.methods = {"seqslam"};
-  o.figures = -2;
-  EXPECT_FALSE(o.Check());
-}
-
 }  // namespace
-}  // namespace artis::apps
+}  // namespace artis::pipeline

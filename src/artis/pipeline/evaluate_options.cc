@@ -1,0 +1,80 @@
+#include "artis/pipeline/evaluate_options.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+
+#include "artis/deep/cnn_frame_features.h"
+#include "artis/hands/hand_pose_features.h"
+#include "artis/util/check.h"
+
+namespace artis::pipeline {
+
+PairMode PairModeFromString(const std::string& name) {
+  if (name == "all") return PairMode::kAll;
+  if (name == "first-as-reference") return PairMode::kFirstAsReference;
+  throw std::invalid_argument("unknown pair mode '" + name +
+                              "' (expected all or first-as-reference)");
+}
+
+std::string PairModeToString(PairMode mode) {
+  return mode == PairMode::kAll ? "all" : "first-as-reference";
+}
+
+bool EvaluateOptions::Check(std::string* why) const {
+  ARTIS_CHECK_OPTION(!dataset.empty(), dataset, "must name a dataset folder");
+  ARTIS_CHECK_OPTION(!out_dir.empty(), out_dir, "must name an output folder");
+  ARTIS_CHECK_OPTION(!methods.empty(), methods.size(), "must be at least 1");
+  for (const auto& m : methods) {
+    const bool known =
+        m == "fhdof" || m == "seqslam" || m == "tpdf" || m == "track";
+    ARTIS_CHECK_OPTION(
+        known, m, "is not a method (fhdof, seqslam, tpdf, track)");
+    const int n =
+        static_cast<int>(std::count(methods.begin(), methods.end(), m));
+    ARTIS_CHECK_OPTION(n == 1, m, "is listed more than once");
+  }
+  ARTIS_CHECK_OPTION_GE(figures, -1);
+  std::string sub;
+  if (!random_baseline.Check(&sub)) {
+    ARTIS_CHECK_OPTION(false, sub, "(random baseline options)");
+  }
+  if (!calibration.Check(&sub)) {
+    ARTIS_CHECK_OPTION(false, sub, "(calibration options)");
+  }
+  if (!matcher.Check(&sub)) {
+    ARTIS_CHECK_OPTION(false, sub, "(matcher options)");
+  }
+  if (!coverage.Check(&sub)) {
+    ARTIS_CHECK_OPTION(false, sub, "(class-coverage options)");
+  }
+  if (!frames.Check(&sub)) {
+    ARTIS_CHECK_OPTION(false, sub, "(frame-evaluation options)");
+  }
+  return true;
+}
+
+features::ExtractorOptions ExtractorOptionsFor(const EvaluateOptions& options,
+                                               const std::string& method) {
+  features::ExtractorOptions ext;
+  ext.method =
+      matching::FeatureMethodFor(matching::MatchMethodFromString(method));
+  ext.fhdof = options.fhdof;
+  // A stack's blocks may be cnn or hands features.
+  if (ext.method == "cnn" || ext.method == "stack")
+    deep::RegisterCnnFrameFeatures();
+  if (ext.method == "hands" || ext.method == "stack")
+    hands::RegisterHandFrameFeatures();
+  const auto it = options.feature_options_json.find(ext.method);
+  if (it != options.feature_options_json.end())
+    features::ApplyOptionsJson(it->second, &ext);
+  return ext;
+}
+
+std::string CacheDirOf(const EvaluateOptions& options) {
+  return options.cache_dir.empty()
+             ? (std::filesystem::path(options.out_dir) / "cache").string()
+             : options.cache_dir;
+}
+
+}  // namespace artis::pipeline

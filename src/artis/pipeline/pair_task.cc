@@ -1,0 +1,224 @@
+#include "artis/pipeline/pair_task.h"
+
+#include <chrono>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "artis/eval/calibration.h"
+#include "artis/features/feature_cache.h"
+#include "artis/online/anticipation.h"
+#include "artis/online/online_recognizer.h"
+#include "artis/pipeline/alignment.h"
+#include "artis/util/atomic_file.h"
+#include "artis/util/check.h"
+#include "artis/vis/plots.h"
+#include "internal.h"
+
+namespace artis::pipeline {
+namespace {
+
+namespace fs = std::filesystem;
+using internal::Fmt;
+using nlohmann::json;
+
+void RenderPairFigure(const std::string& path,
+                      const MatrixXf& matrix,
+                      bool higher_is_better,
+                      const PairResult& r,
+                      const io::RunLabels& ref_labels,
+                      const io::RunLabels& obs_labels,
+                      const eval::ClassCoverageOptions& coverage) {
+  vis::MatchPlotOptions plot;
+  plot.area_mode = coverage.area_mode;
+  plot.matrix_is_similarity = higher_is_better;
+  std::ostringstream title;
+  title << r.task << " " << r.method << ": ref " << r.reference << ", obs "
+        << r.observation << "  P " << Fmt(r.coverage.at_fixed.precision, 2)
+        << " R " << Fmt(r.coverage.at_fixed.recall, 2) << " F1 "
+        << Fmt(r.coverage.at_fixed.f1, 2);
+  plot.title = title.str();
+  // The matrix is drawn where it is given in frame coordinates; otherwise
+  // (a reused pair, whose matrix is not kept) a white background.
+  const bool by_frame =
+      matrix.rows() == r.ref_frames && matrix.cols() == r.obs_frames;
+  const MatrixXf none;
+  vis::WritePng(
+      path,
+      vis::RenderMatchPlot(
+          by_frame ? matrix : none, r.matches, ref_labels, obs_labels, plot));
+}
+
+}  // namespace
+
+PairResult RunPairTask(const PairTask& task, const EvaluateOptions& options) {
+  const int i = task.reference, j = task.observation;
+  const io::TaskDataset& ds = task.task;
+  ARTIS_THROW_CHECK(i >= 0 && j >= 0 && i < static_cast<int>(ds.runs.size()) &&
+                        j < static_cast<int>(ds.runs.size()),
+                    "pair task " << i << ", " << j << " of task " << ds.dir
+                                 << " names no run");
+  PairResult rec;
+  rec.task = ds.name;
+  rec.method = task.method;
+  rec.reference = ds.runs[i].name;
+  rec.observation = ds.runs[j].name;
+  const io::RunLabels ref_labels = ds.LoadLabels(i);
+  const io::RunLabels obs_labels = ds.LoadLabels(j);
+  if (fs::exists(task.json_path) &&
+      PairResultFromJson(ReadFileToString(task.json_path), task.key, &rec)) {
+    rec.reused = true;
+    if (task.figure && !fs::exists(task.png_path)) {
+      RenderPairFigure(task.png_path,
+                       MatrixXf(),
+                       false,
+                       rec,
+                       ref_labels,
+                       obs_labels,
+                       options.coverage);
+    }
+    return rec;
+  }
+  const features::ExtractorOptions ext =
+      ExtractorOptionsFor(options, task.method);
+  features::FeatureCacheOptions cache;
+  cache.cache_dir = CacheDirOf(options);
+  cache.video = options.video;
+  cache.pipeline = options.pipeline;
+  cache.progress = options.progress;
+  const Descriptors ref =
+      features::LoadOrExtractFeatures(ds.runs[i].video, ext, cache);
+  // Labels past the end of the run are an error, as in artis_match.
+  ds.LoadLabels(i, static_cast<int>(ref.rows()));
+  const Descriptors obs =
+      features::LoadOrExtractFeatures(ds.runs[j].video, ext, cache);
+  ds.LoadLabels(j, static_cast<int>(obs.rows()));
+
+  matching::MatcherOptions matcher = options.matcher;
+  matcher.method = matching::MatchMethodFromString(task.method);
+  const auto t0 = std::chrono::steady_clock::now();
+  matching::MatchResult result;
+  matching::MatchSequences(ref,
+                           obs,
+                           matcher,
+                           ref_labels,
+                           static_cast<int>(ds.actions.size()),
+                           &result);
+  rec.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
+          .count();
+  rec.matches = result.matches;
+  rec.matched_frames = result.NumMatched();
+  rec.ref_frames = static_cast<int>(ref.rows());
+  rec.obs_frames = static_cast<int>(obs.rows());
+  std::vector<int> truth;
+  if (task.task_has_alignment) {
+    const std::vector<int> ref_align =
+        task.ref_align_path.empty() ? std::vector<int>()
+                                    : ReadAlignmentFile(task.ref_align_path);
+    const std::vector<int> obs_align =
+        task.obs_align_path.empty() ? std::vector<int>()
+                                    : ReadAlignmentFile(task.obs_align_path);
+    truth = ComposeAlignment(
+        ref_align, i == 0, obs_align, j == 0, rec.ref_frames, rec.obs_frames);
+  }
+  ScorePair(
+      result.matches, ref_labels, obs_labels, ds.actions, truth, options, &rec);
+  if (options.online) {
+    // The same pair frame by frame, causally, as a robot would see it.
+    online::OnlineRecognizer recognizer(
+        ref, ref_labels, ds.actions, online::OnlineOptionsFromMatcher(matcher));
+    online::AnticipationEvaluator anticipation(obs_labels);
+    std::vector<double> confidence;
+    std::vector<std::string> current;
+    for (Eigen::Index f = 0; f < obs.rows(); ++f) {
+      const online::Estimate e = recognizer.Push(obs.row(f));
+      anticipation.Add(e);
+      confidence.push_back(e.confidence);
+      current.push_back(e.action);
+    }
+    json online = json::parse(anticipation.Finish().ToJson());
+    online["calibration"] = internal::CalibrationToJson(
+        eval::EvaluateCalibration(confidence,
+                                  eval::ActionCorrectness(current, obs_labels),
+                                  options.calibration));
+    rec.online_json = online.dump();
+  }
+  fs::create_directories(fs::path(task.json_path).parent_path());
+  if (task.figure) {
+    // In frame coordinates (TPDF: pooled windows mapped to frames).
+    RenderPairFigure(
+        task.png_path,
+        matching::MatrixInFrames(result, rec.ref_frames, rec.obs_frames),
+        result.higher_is_better,
+        rec,
+        ref_labels,
+        obs_labels,
+        options.coverage);
+  }
+  WriteStringAtomically(task.json_path, PairResultToJson(rec, task.key));
+  return rec;
+}
+
+std::string PairTaskToJson(const PairTask& task) {
+  json runs = json::array();
+  for (const auto& r : task.task.runs)
+    runs.push_back(
+        {{"name", r.name}, {"video", r.video}, {"labels_path", r.labels_path}});
+  return json{{"task",
+               {{"name", task.task.name},
+                {"dir", task.task.dir},
+                {"actions", task.task.actions},
+                {"runs", runs}}},
+              {"reference", task.reference},
+              {"observation", task.observation},
+              {"pair_index", task.pair_index},
+              {"method", task.method},
+              {"ref_cache_path", task.ref_cache_path},
+              {"obs_cache_path", task.obs_cache_path},
+              {"ref_align_path", task.ref_align_path},
+              {"obs_align_path", task.obs_align_path},
+              {"task_has_alignment", task.task_has_alignment},
+              {"json_path", task.json_path},
+              {"png_path", task.png_path},
+              {"figure", task.figure},
+              {"key", task.key}}
+      .dump();
+}
+
+PairTask PairTaskFromJson(const std::string& text) {
+  try {
+    const json j = json::parse(text);
+    PairTask task;
+    const json& t = j.at("task");
+    task.task.name = t.at("name").get<std::string>();
+    task.task.dir = t.at("dir").get<std::string>();
+    task.task.actions = t.at("actions").get<std::vector<std::string>>();
+    for (const auto& r : t.at("runs")) {
+      io::TaskRun run;
+      run.name = r.at("name").get<std::string>();
+      run.video = r.at("video").get<std::string>();
+      run.labels_path = r.at("labels_path").get<std::string>();
+      task.task.runs.push_back(run);
+    }
+    task.reference = j.at("reference").get<int>();
+    task.observation = j.at("observation").get<int>();
+    task.pair_index = j.at("pair_index").get<int>();
+    task.method = j.at("method").get<std::string>();
+    task.ref_cache_path = j.at("ref_cache_path").get<std::string>();
+    task.obs_cache_path = j.at("obs_cache_path").get<std::string>();
+    task.ref_align_path = j.at("ref_align_path").get<std::string>();
+    task.obs_align_path = j.at("obs_align_path").get<std::string>();
+    task.task_has_alignment = j.at("task_has_alignment").get<bool>();
+    task.json_path = j.at("json_path").get<std::string>();
+    task.png_path = j.at("png_path").get<std::string>();
+    task.figure = j.at("figure").get<bool>();
+    task.key = j.at("key").get<std::string>();
+    return task;
+  } catch (const json::exception& e) {
+    throw std::invalid_argument("pair task JSON: " + std::string(e.what()));
+  }
+}
+
+}  // namespace artis::pipeline

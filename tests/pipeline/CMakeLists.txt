@@ -1,0 +1,2 @@
+artis_add_test(MODULE pipeline NAME alignment)
+artis_add_test(MODULE pipeline NAME evaluate_options)
