@@ -4,7 +4,7 @@ ARTiS: one-shot action recognition in task space (C++ core).
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['CalibrationResult', 'CausalTemporalConsistency', 'ClassCoverageResult', 'ClassStepScore', 'CnnFeatureOptions', 'CoverageArea', 'CoverageCounts', 'CoverageSummary', 'FeatureExtractor', 'FrameEvaluationResult', 'IoError', 'LINEAR_BASELINE', 'NO_MATCH', 'OnlineRecognizer', 'OverlayRenderer', 'RANDOM_BASELINE', 'StepAccuracyResult', 'SyntheticTaskOptions', 'VideoSource', 'VideoSourceOptions', 'action_correctness', 'approximate_rank_pooling_weights', 'blas_info', 'cnn_features', 'cnn_layers', 'cosine_similarity', 'coverage_areas', 'detect_keypoints', 'detect_surf', 'difference_matrix', 'enhance_contrast', 'evaluate_anticipation', 'evaluate_calibration', 'evaluate_class_coverage', 'evaluate_frames', 'evaluate_step_accuracy', 'extract_features', 'feature_histogram', 'feature_method_for', 'feature_methods', 'frame_actions', 'generate_task', 'have_opencv_surf', 'library_version', 'linear_time_warp_matches', 'list_images', 'load_features', 'load_task', 'match_sequences', 'matcher_options', 'model_dir', 'random_matches', 'rank_pool', 'rank_pool_preprocess', 'rank_pool_sequence', 'rank_svr', 'read_actions', 'read_labels', 'render_synthetic_frames', 'resolve_model_path', 'save_features', 'seqslam_baseline', 'seqslam_descriptor', 'seqslam_search', 'summarize_class_coverage', 'synthetic_task_actions', 'synthetic_tasks', 'temporal_consistency_search', 'track_matches', 'track_sequence', 'write_labels']
+__all__: list[str] = ['CalibrationResult', 'CausalTemporalConsistency', 'ClassCoverageResult', 'ClassStepScore', 'CnnFeatureOptions', 'CoverageArea', 'CoverageCounts', 'CoverageSummary', 'EvaluateOptions', 'EvaluationPlan', 'EvaluationReport', 'FeatureExtractor', 'FrameEvaluationResult', 'IoError', 'LINEAR_BASELINE', 'NO_MATCH', 'OnlineRecognizer', 'OverlayRenderer', 'RANDOM_BASELINE', 'StepAccuracyResult', 'SyntheticTaskOptions', 'VideoSource', 'VideoSourceOptions', 'action_correctness', 'approximate_rank_pooling_weights', 'blas_info', 'cnn_features', 'cnn_layers', 'cosine_similarity', 'coverage_areas', 'detect_keypoints', 'detect_surf', 'difference_matrix', 'enhance_contrast', 'evaluate_anticipation', 'evaluate_calibration', 'evaluate_class_coverage', 'evaluate_frames', 'evaluate_step_accuracy', 'extract_features', 'feature_histogram', 'feature_method_for', 'feature_methods', 'frame_actions', 'generate_task', 'have_opencv_surf', 'library_version', 'linear_time_warp_matches', 'list_images', 'load_features', 'load_task', 'match_sequences', 'matcher_options', 'model_dir', 'plan_evaluation', 'random_matches', 'rank_pool', 'rank_pool_preprocess', 'rank_pool_sequence', 'rank_svr', 'read_actions', 'read_labels', 'reduce_evaluation', 'render_synthetic_frames', 'resolve_model_path', 'run_evaluation', 'run_extraction_task', 'run_pair_task', 'save_features', 'seqslam_baseline', 'seqslam_descriptor', 'seqslam_search', 'summarize_class_coverage', 'synthetic_task_actions', 'synthetic_tasks', 'temporal_consistency_search', 'track_matches', 'track_sequence', 'write_labels']
 class IoError(OSError):
     pass
 class VideoSourceOptions:
@@ -1002,6 +1002,102 @@ class OverlayRenderer:
         """
     def reset(self) -> None:
         ...
+class EvaluateOptions:
+    """
+    Options of the dataset evaluation (pipeline/evaluate_options.h); defaults are artis_eval's.
+    """
+    dataset: str
+    fixed_threshold: float
+    frame_tolerance: int
+    methods: list[str]
+    online: bool
+    out_dir: str
+    progress: bool
+    random_seeds: int
+    def __init__(self) -> None:
+        ...
+    def check(self) -> None:
+        """
+        Raises ValueError naming the bad field and value
+        """
+    @property
+    def cache_dir(self) -> str:
+        """
+        Feature cache folder; empty = <out_dir>/cache
+        """
+    @cache_dir.setter
+    def cache_dir(self, arg0: str) -> None:
+        ...
+    @property
+    def feature_options_json(self) -> dict[str, str]:
+        """
+        Per feature method ('seqslam', 'cnn'): a flat JSON object of its options
+        """
+    @feature_options_json.setter
+    def feature_options_json(self, arg0: dict[str, str]) -> None:
+        ...
+    @property
+    def figures(self) -> int:
+        """
+        Match plots per task and method (first N pairs; -1 = all, 0 = none)
+        """
+    @figures.setter
+    def figures(self, arg0: int) -> None:
+        ...
+    @property
+    def matcher_json(self) -> str:
+        """
+        Matcher options as nested JSON (matching/matcher_options_json.h); setting applies the given keys
+        """
+    @matcher_json.setter
+    def matcher_json(self, arg1: str) -> None:
+        ...
+    @property
+    def pairs(self) -> str:
+        """
+        'all' or 'first-as-reference'
+        """
+    @pairs.setter
+    def pairs(self, arg1: str) -> None:
+        ...
+class EvaluationPlan:
+    """
+    The evaluation as independent tasks (pipeline/evaluation_plan.h)
+    """
+    @property
+    def extraction_tasks(self) -> list[str]:
+        ...
+    @property
+    def pair_tasks(self) -> list[str]:
+        ...
+    @property
+    def pairs_stored(self) -> int:
+        ...
+class EvaluationReport:
+    def classes_csv(self) -> str:
+        """
+        The text of classes.csv
+        """
+    def pairs_csv(self) -> str:
+        """
+        The text of pairs.csv
+        """
+    def summary_csv(self) -> str:
+        """
+        The text of summary.csv
+        """
+    @property
+    def pairs_computed(self) -> int:
+        ...
+    @property
+    def pairs_reused(self) -> int:
+        ...
+    @property
+    def pairs_total(self) -> int:
+        ...
+    @property
+    def tasks(self) -> int:
+        ...
 def action_correctness(predicted: list[str], labels: typing.Any) -> list[int]:
     """
     Per frame of predicted (action names, '' = none): 1 right, 0 wrong, -1 unlabelled.
@@ -1221,6 +1317,10 @@ def model_dir() -> str:
     """
     Folder bare model names resolve in.
     """
+def plan_evaluation(options: EvaluateOptions) -> EvaluationPlan:
+    """
+    Checks the options, loads the dataset and plans the extraction and pair tasks
+    """
 def random_matches(ref_frames: int, obs_frames: int, seed: int = 1) -> numpy.ndarray[numpy.float64]:
     """
     The random-alignment baseline: every observation frame -> a uniform random reference frame (std::mt19937_64(seed), x mod m). Report it as the mean over a few seeds (artis_eval: seeds 1..5). Returns an (n, 4) match array.
@@ -1262,6 +1362,10 @@ def read_labels(path: str, actions: list[str] = [], num_frames: int = -1) -> lis
     """
     Read and validate a label CSV (action,start,end; inclusive). Returns a list of (action, start, end) sorted by start. Raises artis.IoError naming file and line.
     """
+def reduce_evaluation(plan: EvaluationPlan, results: list[tuple[str, bool]], options: EvaluateOptions) -> EvaluationReport:
+    """
+    The reduce step: baselines, summaries and output files from the pair results (in plan order)
+    """
 def render_synthetic_frames(task: str, run: int, frames: list[int], size: tuple[int, int] = (320, 180), seed: int = 0, persons: int = 3, min_step_frames: int = 60, max_step_frames: int = 120, noise: float = 3.0) -> list:
     """
     Renders frames of one synthetic run without encoding (BGR uint8 arrays), bit-identical to what generate_task encodes with the same arguments.
@@ -1269,6 +1373,18 @@ def render_synthetic_frames(task: str, run: int, frames: list[int], size: tuple[
 def resolve_model_path(path: str = '') -> str:
     """
     Absolute path of a model file (bare names looked up in model_dir()); raises IoError naming the paths tried.
+    """
+def run_evaluation(options: EvaluateOptions) -> EvaluationReport:
+    """
+    The whole evaluation in this process (as artis_eval)
+    """
+def run_extraction_task(task: str, options: EvaluateOptions) -> None:
+    """
+    Runs one extraction task (JSON from EvaluationPlan.extraction_tasks)
+    """
+def run_pair_task(task: str, options: EvaluateOptions) -> tuple[str, bool]:
+    """
+    Runs one pair task (JSON from EvaluationPlan.pair_tasks); returns (result JSON, reused)
     """
 def save_features(path: str, features: numpy.ndarray, meta: dict = {}) -> None:
     """

@@ -27,6 +27,7 @@ void BindMatching(py::module_& m);
 void BindEval(py::module_& m);
 void BindVis(py::module_& m);
 void BindOnline(py::module_& m);
+void BindPipeline(py::module_& m);
 
 /// A C-contiguous float32 2-D array -> Descriptors (copy). Rejects other
 /// dtypes and ranks with ValueError naming `name`.

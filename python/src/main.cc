@@ -40,4 +40,7 @@ PYBIND11_MODULE(_artis, m) {
 #ifdef ARTIS_BIND_ONLINE
   artis::python::BindOnline(m);
 #endif
+#ifdef ARTIS_BIND_PIPELINE
+  artis::python::BindPipeline(m);
+#endif
 }
