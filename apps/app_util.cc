@@ -16,6 +16,7 @@
 #include "artis/matching/matcher.h"
 #include "artis/util/check.h"
 #include "artis/util/string.h"
+#include "artis/util/version.h"
 
 namespace artis::apps {
 namespace {
@@ -180,6 +181,16 @@ class JsonYamlConfig : public CLI::Config {
 };
 
 }  // namespace
+
+void AddVersionFlag(CLI::App* app) {
+  app->set_version_flag(
+      "--version", std::string(Version()), "Print the version and exit");
+}
+
+int ParseErrorExit(const CLI::App& app, const CLI::ParseError& error) {
+  if (app.exit(error) == 0) return 0;
+  return dynamic_cast<const CLI::FileError*>(&error) != nullptr ? 3 : 2;
+}
 
 int RunGuarded(const std::string& app_name, const std::function<int()>& body) {
   try {

@@ -14,6 +14,15 @@ namespace artis::apps {
 /// 3 for I/O errors, 1 otherwise. CLI11 parse errors print its own message.
 int RunGuarded(const std::string& app_name, const std::function<int()>& body);
 
+/// Adds `--version` to `app`: prints the library version
+/// (artis/util/version.h) on stdout and exits 0, like `artis --version`.
+void AddVersionFlag(CLI::App* app);
+
+/// The exit code of a CLI11 parse error after printing it (app.exit): 0 for
+/// --help and --version, 3 for a --config file that cannot be read (I/O),
+/// 2 for every other parse error (bad options).
+int ParseErrorExit(const CLI::App& app, const CLI::ParseError& error);
+
 /// Adds `--config FILE` to `app`: a JSON (.json) or YAML-like flat "key: value"
 /// file (.yaml/.yml) whose keys are long option names (without "--"); values
 /// from the file apply where the flag is not given on the command line.

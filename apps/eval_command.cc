@@ -42,7 +42,7 @@ int RunEval(int argc, char** argv) {
     std::string pairs = "all";
     std::string seqslam_features, cnn_features;
     std::string matcher_json;
-    bool no_progress = false;
+    bool no_progress = false, quiet = false;
     std::string area_mode = eval::AreaModeName(o.coverage.area_mode);
 
     app.add_option("DATASET", o.dataset, "Dataset root or one task folder")
@@ -124,12 +124,17 @@ int RunEval(int argc, char** argv) {
     MatcherFlags matcher;
     matcher.Add(&app);
     app.add_flag("--no-progress", no_progress, "Do not print progress");
+    app.add_flag(
+        "-q,--quiet",
+        quiet,
+        "No progress and no informational lines (errors still go to stderr)");
     AddConfigFileOption(&app);
+    AddVersionFlag(&app);
     if (HandleListMethods(&app, argc, argv)) return 0;
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-      return app.exit(e) == 0 ? 0 : 2;
+      return ParseErrorExit(app, e);
     }
 
     RefuseOutputInside("--out", o.out_dir, o.dataset, "the dataset");
@@ -188,9 +193,10 @@ int RunEval(int argc, char** argv) {
     }
     matcher.Apply();
     o.matcher = matcher.options;
-    o.progress = !no_progress;
+    o.progress = !no_progress && !quiet;
 
     const pipeline::EvaluationReport report = pipeline::EvaluateDataset(o);
+    if (quiet) return 0;
     std::printf(
         "artis_eval: %d task(s), %d pairs: computed %d, reused %d pairs -> "
         "%s/summary.md\n",

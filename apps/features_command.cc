@@ -27,7 +27,7 @@ int RunFeatures(int argc, char** argv) {
         "artis_features"};
     std::vector<std::string> sources;
     std::string out;
-    bool no_progress = false;
+    bool no_progress = false, quiet = false;
     FeatureFlags flags;
     app.add_option("SOURCE",
                    sources,
@@ -41,12 +41,18 @@ int RunFeatures(int argc, char** argv) {
         ->capture_default_str();
     flags.Add(&app);
     app.add_flag("--no-progress", no_progress, "Do not print progress");
+    app.add_flag(
+        "-q,--quiet",
+        quiet,
+        "No progress and no informational lines (errors still go to stderr)");
     AddConfigFileOption(&app);
+    AddVersionFlag(&app);
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-      return app.exit(e) == 0 ? 0 : 2;
+      return ParseErrorExit(app, e);
     }
+    if (quiet) no_progress = true;
     flags.Apply();
     RefuseOutputsOverInputs({{"--out", out}}, sources);
 

@@ -57,11 +57,17 @@ int RunHands(int argc, char** argv) {
     app.add_flag(
         "--static", options.static_image_mode, "Palm detection on every frame");
     app.add_option("--threads", options.threads)->capture_default_str();
+    bool quiet = false;
+    app.add_flag(
+        "-q,--quiet",
+        quiet,
+        "No progress and no informational lines (errors still go to stderr)");
     AddConfigFileOption(&app);
+    AddVersionFlag(&app);
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-      return app.exit(e) == 0 ? 0 : 2;
+      return ParseErrorExit(app, e);
     }
     ARTIS_THROW_CHECK(sheet_frames >= 1 && sheet_cols >= 1,
                       "--sheet-frames and --sheet-cols must be >= 1");
@@ -130,13 +136,14 @@ int RunHands(int argc, char** argv) {
       }
       ++n;
     }
-    std::fprintf(stderr,
-                 "artis_hands: %d frames, %d with hands, %.2f hands a frame, "
-                 "palm detection on %d frames\n",
-                 n,
-                 with_hands,
-                 n > 0 ? 1.0 * hand_count / n : 0.0,
-                 tracker.palm_runs());
+    if (!quiet)
+      std::fprintf(stderr,
+                   "artis_hands: %d frames, %d with hands, %.2f hands a frame, "
+                   "palm detection on %d frames\n",
+                   n,
+                   with_hands,
+                   n > 0 ? 1.0 * hand_count / n : 0.0,
+                   tracker.palm_runs());
     if (!json_out.empty()) {
       std::ofstream out(json_out);
       ARTIS_THROW_CHECK(out.good(), "cannot write " << json_out);

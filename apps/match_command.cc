@@ -80,7 +80,7 @@ int RunMatch(int argc, char** argv) {
     std::string reference, observation, method = "fhdof", out, matrix_path,
                                         plot_path, cache;
     std::string ref_labels_path, obs_labels_path, actions_path;
-    bool json = false, no_progress = false;
+    bool json = false, no_progress = false, quiet = false;
     FeatureFlags features;
     MatcherFlags matcher;
     app.add_option("REFERENCE",
@@ -124,15 +124,21 @@ int RunMatch(int argc, char** argv) {
                    actions_path,
                    "actions.txt (default: beside the reference labels)");
     app.add_flag("--no-progress", no_progress, "Do not print progress");
+    app.add_flag(
+        "-q,--quiet",
+        quiet,
+        "No progress and no informational lines (errors still go to stderr)");
     features.Add(&app);
     matcher.Add(&app);
     AddConfigFileOption(&app);
+    AddVersionFlag(&app);
     if (HandleListMethods(&app, argc, argv)) return 0;
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-      return app.exit(e) == 0 ? 0 : 2;
+      return ParseErrorExit(app, e);
     }
+    if (quiet) no_progress = true;
     if (ref_labels_path.empty() != obs_labels_path.empty()) {
       throw std::invalid_argument("--ref-labels and --obs-labels go together");
     }
@@ -246,8 +252,9 @@ int RunMatch(int argc, char** argv) {
           eval::EvaluateClassCoverage(result.matches, ref_labels, obs_labels);
       const auto frames =
           eval::EvaluateFrames(result.matches, ref_labels, obs_labels);
-      std::fprintf(
-          stderr, "%s\n%s\n", cov.Report().c_str(), frames.Report().c_str());
+      if (!quiet)
+        std::fprintf(
+            stderr, "%s\n%s\n", cov.Report().c_str(), frames.Report().c_str());
       auto counts = [](const eval::CoverageCounts& c) {
         return nlohmann::json{{"threshold", c.threshold},
                               {"tp", c.tp},

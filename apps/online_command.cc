@@ -206,11 +206,12 @@ int RunOnline(int argc, char** argv) {
     MatcherFlags track_flags;
     track_flags.Add(&app, {"track"});
     AddConfigFileOption(&app);
+    AddVersionFlag(&app);
     if (HandleListMethods(&app, argc, argv)) return 0;
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-      return app.exit(e) == 0 ? 0 : 2;  // README: 2 = bad options
+      return ParseErrorExit(app, e);
     }
     InstallSignalHandlers();
     if (show) {

@@ -59,12 +59,16 @@ int RunSynth(int argc, char** argv) {
   app.add_flag("--list-tasks",
                list_tasks,
                "List the tasks, their actions and macro orders");
-  app.add_flag("-q,--quiet", quiet, "No progress output");
+  app.add_flag(
+      "-q,--quiet",
+      quiet,
+      "No progress and no informational lines (errors still go to stderr)");
   AddConfigFileOption(&app);
+  AddVersionFlag(&app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;  // README: 2 = bad options
+    return ParseErrorExit(app, e);
   }
 
   return RunGuarded("artis_synth", [&]() {
@@ -110,7 +114,7 @@ int RunSynth(int argc, char** argv) {
     CheckFolderCreatable("--out", out_dir);
     const synth::SyntheticDataset ds =
         synth::GenerateTaskDataset(o, out_dir, !quiet);
-    std::printf("%s", ds.Report().c_str());
+    if (!quiet) std::printf("%s", ds.Report().c_str());
     return 0;
   });
 }

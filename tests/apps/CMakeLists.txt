@@ -64,3 +64,10 @@ add_test(NAME apps/eval_demo
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/eval_demo_test.sh
                  $<TARGET_FILE:artis_eval_app> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/eval_demo_work)
+
+# --version, exit codes of bad flags and missing files, --quiet: the same in
+# every app and `artis <app>` (issue 13, item 5).
+add_test(NAME apps/common_flags
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/common_flags_test.sh
+                 $<TARGET_FILE_DIR:artis_features_app>
+                 ${CMAKE_CURRENT_BINARY_DIR}/common_flags_work)
