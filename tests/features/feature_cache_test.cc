@@ -72,6 +72,25 @@ TEST(FeatureCache, ExtractsOnceThenReusesTheCache) {
   EXPECT_EQ(LoadOrExtractFeatures(video, SeqslamOptions(), cache).rows(), 10);
 }
 
+TEST(FeatureCache, OneFileThroughTwoPathsHasOneKey) {
+  const std::string dir = test::TempDir();
+  fs::create_directories(dir + "/a/b");
+  const std::string video = WriteMovingSquareVideo(dir + "/a/clip.avi", 3);
+  fs::create_directory_symlink(dir + "/a", dir + "/link");
+  FeatureCacheOptions cache;
+  cache.cache_dir = dir + "/cache";
+  const std::string key = FeatureCachePath(video, SeqslamOptions(), cache);
+  EXPECT_EQ(FeatureCachePath(dir + "/a/b/../clip.avi", SeqslamOptions(), cache),
+            key);
+  EXPECT_EQ(FeatureCachePath(dir + "/link/clip.avi", SeqslamOptions(), cache),
+            key);
+  // Another file of the same size and time is another key.
+  fs::copy_file(video, dir + "/a/b/clip.avi");
+  fs::last_write_time(dir + "/a/b/clip.avi", fs::last_write_time(video));
+  EXPECT_NE(FeatureCachePath(dir + "/a/b/clip.avi", SeqslamOptions(), cache),
+            key);
+}
+
 TEST(FeatureCache, ReadsFeatureFilesAndChecksTheirMethod) {
   const std::string dir = test::TempDir();
   const std::string video = WriteMovingSquareVideo(dir + "/clip.avi", 6);

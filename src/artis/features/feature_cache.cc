@@ -44,15 +44,18 @@ std::string Lower(std::string s) {
   return s;
 }
 
-// Absolute path, size and modification time of a file or of every image of a
-// folder (or every clip of a list).
+// Normalised absolute path (symlinks and ".." resolved, so that one file seen
+// through two paths, e.g. from two checkouts beside ../shared, has one key),
+// size and modification time of a file or of every image of a folder (or
+// every clip of a list).
 // `lists` holds the clip lists being hashed (a list naming itself is an
 // error, not an endless recursion).
 void AddFileIdentity(const fs::path& p,
                      Fnv1a* h,
                      std::vector<std::string>* lists) {
   std::error_code ec;
-  const fs::path abs = fs::absolute(p, ec);
+  fs::path abs = fs::weakly_canonical(p, ec);
+  if (ec) abs = fs::absolute(p, ec).lexically_normal();
   h->Add(abs.string());
   if (fs::is_directory(p, ec)) {
     for (const auto& img : io::ListImages(p.string()))
