@@ -26,7 +26,7 @@ TEST(EvaluateOptions, Check) {
   o.methods = {"fhdof", "sift"};
   std::string why;
   EXPECT_FALSE(o.Check(&why));
-  EXPECT_NE(why.find("sift"), std::string::npos) << why;
+  EXPECT_NE(why.find("methods[1] = \"sift\""), std::string::npos) << why;
   o.methods = {"fhdof", "fhdof"};
   EXPECT_FALSE(o.Check());
   o.methods = {"seqslam"};

@@ -25,14 +25,18 @@ bool EvaluateOptions::Check(std::string* why) const {
   ARTIS_CHECK_OPTION(!dataset.empty(), dataset, "must name a dataset folder");
   ARTIS_CHECK_OPTION(!out_dir.empty(), out_dir, "must name an output folder");
   ARTIS_CHECK_OPTION(!methods.empty(), methods.size(), "must be at least 1");
-  for (const auto& m : methods) {
+  for (size_t k = 0; k < methods.size(); ++k) {
+    const std::string& m = methods[k];
+    const std::string field =
+        "methods[" + std::to_string(k) + "] = \"" + m + "\" ";
     const bool known =
         m == "fhdof" || m == "seqslam" || m == "tpdf" || m == "track";
-    ARTIS_CHECK_OPTION(
-        known, m, "is not a method (fhdof, seqslam, tpdf, track)");
-    const int n =
-        static_cast<int>(std::count(methods.begin(), methods.end(), m));
-    ARTIS_CHECK_OPTION(n == 1, m, "is listed more than once");
+    if (!known) {
+      return internal::OptionFailed(
+          why, field + "is not a method (fhdof, seqslam, tpdf, track)");
+    }
+    if (std::count(methods.begin(), methods.end(), m) != 1)
+      return internal::OptionFailed(why, field + "is listed more than once");
   }
   ARTIS_CHECK_OPTION_GE(figures, -1);
   std::string sub;
