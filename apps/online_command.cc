@@ -188,7 +188,10 @@ int RunOnline(int argc, char** argv) {
         ->check(CLI::NonNegativeNumber);
     app.add_option("--threads", options.num_threads, "Threads per frame")
         ->capture_default_str();
-    app.add_flag("--quiet", quiet, "Only print the summary");
+    app.add_flag("-q,--quiet",
+                 quiet,
+                 "Only print the summary line (no per-frame lines) and no "
+                 "informational lines on stderr");
     app.add_option("--overlay",
                    overlay_path,
                    "Write the live overlay video (mp4) of the processed "
@@ -455,7 +458,7 @@ int RunOnline(int argc, char** argv) {
     if (evaluator) {
       const online::AnticipationReport report = evaluator->Finish();
       summary["anticipation"] = nlohmann::json::parse(report.ToJson());
-      std::cerr << report.Report();
+      if (!quiet) std::cerr << report.Report();
     }
     out.Write(summary);
     return 0;

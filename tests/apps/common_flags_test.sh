@@ -59,6 +59,11 @@ expect 0 "" "$bin/artis_match" ds/kallax/run00.mp4 ds/kallax/run01.mp4 --method 
 expect 0 "" "$bin/artis_eval" ds --methods seqslam --figures 0 --out res --quiet
 [ ! -s out.log ] && [ ! -s err.log ] || fail "artis_eval --quiet printed: $(cat out.log err.log)"
 [ -s res/summary.csv ] || fail "artis_eval --quiet wrote no summary.csv"
+expect 0 "" "$bin/artis_online" ds/kallax/run00.mp4 --ref-labels ds/kallax/run00.csv \
+  --source ds/kallax/run01.mp4 --obs-labels ds/kallax/run01.csv --method seqslam --quiet
+[ ! -s err.log ] || fail "artis_online --quiet printed on stderr: $(cat err.log)"
+[ "$(wc -l < out.log)" = 1 ] && grep -q '"type": *"summary"' out.log \
+  || fail "artis_online --quiet: want only the summary line, got: $(head -c 300 out.log)"
 # Without --quiet the same runs say what they did.
 expect 0 "" "$bin/artis_eval" ds --methods seqslam --figures 0 --out res --no-progress
 grep -q "reused 2 pairs" out.log || fail "artis_eval printed no summary: $(cat out.log)"
