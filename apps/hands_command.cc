@@ -57,6 +57,13 @@ int RunHands(int argc, char** argv) {
     app.add_flag(
         "--static", options.static_image_mode, "Palm detection on every frame");
     app.add_option("--threads", options.threads)->capture_default_str();
+    app.add_option("--palm-tiles",
+                   options.palm_tiles,
+                   "Palm detection also on an N x N grid of tiles (1 = "
+                   "MediaPipe: the whole frame only)")
+        ->capture_default_str();
+    app.add_option("--palm-tile-overlap", options.palm_tile_overlap)
+        ->capture_default_str();
     AddConfigFileOption(&app);
     try {
       app.parse(argc, argv);
@@ -77,10 +84,11 @@ int RunHands(int argc, char** argv) {
     nlohmann::json frames = nlohmann::json::array();
     std::vector<cv::Mat> tiles;
     cv::Mat frame;
-    int n = 0, with_hands = 0, hand_count = 0;
+    int n = 0, with_hands = 0, with_two = 0, hand_count = 0;
     while ((max_frames <= 0 || n < max_frames) && source->Read(&frame)) {
       const std::vector<hands::Hand> found = tracker.Track(frame);
       with_hands += found.empty() ? 0 : 1;
+      with_two += found.size() >= 2 ? 1 : 0;
       hand_count += static_cast<int>(found.size());
       if (!json_out.empty()) {
         nlohmann::json f = nlohmann::json::array();
@@ -130,13 +138,15 @@ int RunHands(int argc, char** argv) {
       }
       ++n;
     }
-    std::fprintf(stderr,
-                 "artis_hands: %d frames, %d with hands, %.2f hands a frame, "
-                 "palm detection on %d frames\n",
-                 n,
-                 with_hands,
-                 n > 0 ? 1.0 * hand_count / n : 0.0,
-                 tracker.palm_runs());
+    std::fprintf(
+        stderr,
+        "artis_hands: %d frames, %d with hands, %d with two, %.2f hands "
+        "a frame, palm detection on %d frames\n",
+        n,
+        with_hands,
+        with_two,
+        n > 0 ? 1.0 * hand_count / n : 0.0,
+        tracker.palm_runs());
     if (!json_out.empty()) {
       std::ofstream out(json_out);
       ARTIS_THROW_CHECK(out.good(), "cannot write " << json_out);

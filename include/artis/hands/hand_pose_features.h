@@ -84,8 +84,9 @@ struct HandFeatureOptions {
 void ApplyHandOptionsJson(const std::string& json, HandFeatureOptions* options);
 std::string HandOptionsToJson(const HandFeatureOptions& options);
 
-/// Registers the frame-feature methods "hands" and "hofmbh_hands"
-/// (hand_motion_features.h) with features::RegisterExtractor. Idempotent.
+/// Registers the frame-feature methods "hands", "hofmbh_hands"
+/// (hand_motion_features.h) and "cnn_hands" (hand_crop_features.h) with
+/// features::RegisterExtractor. Idempotent.
 void RegisterHandFrameFeatures();
 
 }  // namespace artis::hands

@@ -86,6 +86,16 @@ struct HandTrackerOptions {
   float landmark_shift_y = -0.1f;
   /// cv::setNumThreads before each forward (0 = leave OpenCV's setting).
   int threads = 0;
+  /// Departure for small hands (docs/HANDS.md, "Recall"): besides the whole
+  /// frame, run the palm detector on a palm_tiles x palm_tiles grid of
+  /// overlapping tiles (each letterboxed to 192 x 192 on its own, i.e. at
+  /// about palm_tiles / (1 + palm_tile_overlap) times the whole frame's
+  /// resolution) and merge every detection with the same weighted NMS.
+  /// 1 (default) = MediaPipe: the whole frame only.
+  int palm_tiles = 1;
+  /// Overlap of neighbouring tiles as a fraction of a tile's size: each
+  /// tile is (1 + palm_tile_overlap) / palm_tiles of the frame.
+  float palm_tile_overlap = 0.25f;
 
   bool Check(std::string* why = nullptr) const;
 };
@@ -110,9 +120,17 @@ class HandTracker {
 
   /// The palm detector alone on one image (8-bit BGR or gray): detections
   /// after weighted NMS, in normalised image coordinates (letterbox
-  /// removed). `input` (optional) receives the 1x3x192x192 tensor.
+  /// removed). `input` (optional) receives the 1x3x192x192 tensor of the
+  /// whole frame. With palm_tiles > 1 the tiles' detections (PalmTiles())
+  /// join the whole frame's before the NMS.
   std::vector<PalmDetection> DetectPalms(const cv::Mat& frame,
                                          cv::Mat* input = nullptr);
+  /// The palm detector on the axis-aligned region `roi` (pixels) of `frame`
+  /// only, letterboxed to 192 x 192: detections before NMS, in normalised
+  /// coordinates of the whole frame.
+  std::vector<PalmDetection> DetectPalmsInRegion(const cv::Mat& frame,
+                                                 const cv::Rect2f& roi,
+                                                 cv::Mat* input = nullptr);
   /// The landmark model alone on the crop `rect` of `frame`. `input`
   /// (optional) receives the 1x3x224x224 tensor, `raw` (optional) the 63
   /// raw landmark outputs (crop pixels).
@@ -154,6 +172,12 @@ cv::Mat RectToTensor(const cv::Mat& rgb,
                      int width,
                      int height,
                      bool border_zero);
+
+/// The palm detector's tiles of a frame of `image` pixels: a tiles x tiles
+/// grid, each tile (1 + overlap) / tiles of the frame's width and height
+/// (at most the frame), the first and last flush with the frame's edges,
+/// evenly spaced between; row-major. tiles = 1: the whole frame.
+std::vector<cv::Rect2f> PalmTiles(cv::Size image, int tiles, float overlap);
 
 /// NormalizedRect -> pixel cv::RotatedRect (angle in degrees).
 cv::RotatedRect ToRotatedRect(const NormalizedRect& rect, cv::Size image);

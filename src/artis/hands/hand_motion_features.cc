@@ -23,7 +23,9 @@ const std::set<std::string>& TrackerKeys() {
                                              "min_detection_confidence",
                                              "min_tracking_confidence",
                                              "static_image_mode",
-                                             "threads"};
+                                             "threads",
+                                             "palm_tiles",
+                                             "palm_tile_overlap"};
   return keys;
 }
 

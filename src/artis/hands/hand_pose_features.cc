@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "artis/features/extractor.h"
+#include "artis/hands/hand_crop_features.h"
 #include "artis/hands/hand_motion_features.h"
 #include "artis/util/check.h"
 
@@ -213,6 +214,10 @@ void ApplyHandOptionsJson(const std::string& json,
       t.static_image_mode = Get<bool>(v, key);
     } else if (key == "threads") {
       t.threads = Get<int>(v, key);
+    } else if (key == "palm_tiles") {
+      t.palm_tiles = Get<int>(v, key);
+    } else if (key == "palm_tile_overlap") {
+      t.palm_tile_overlap = Get<float>(v, key);
     } else if (key == "velocity_window") {
       options->pose.velocity_window = Get<int>(v, key);
     } else {
@@ -220,7 +225,8 @@ void ApplyHandOptionsJson(const std::string& json,
           "hands options: unknown key \"" + key +
           "\" (valid: palm_model, landmark_model, max_num_hands, "
           "min_detection_confidence, min_tracking_confidence, "
-          "static_image_mode, threads, velocity_window)");
+          "static_image_mode, threads, palm_tiles, palm_tile_overlap, "
+          "velocity_window)");
     }
   }
 }
@@ -234,6 +240,8 @@ std::string HandOptionsToJson(const HandFeatureOptions& o) {
   j["min_tracking_confidence"] = o.tracker.min_tracking_confidence;
   j["static_image_mode"] = o.tracker.static_image_mode;
   j["threads"] = o.tracker.threads;
+  j["palm_tiles"] = o.tracker.palm_tiles;
+  j["palm_tile_overlap"] = o.tracker.palm_tile_overlap;
   j["velocity_window"] = o.pose.velocity_window;
   return j.dump();
 }
@@ -250,6 +258,8 @@ void RegisterHandFrameFeatures() {
         });
     // HOF/MBH in the hand regions (hand_motion_features.h).
     RegisterHandMotionFeatures();
+    // CNN features of the hand region (hand_crop_features.h).
+    RegisterHandCropFeatures();
   });
 }
 

@@ -93,6 +93,10 @@ bool HandTrackerOptions::Check(std::string* why) const {
   ARTIS_CHECK_OPTION_GT(palm_scale, 0.0f);
   ARTIS_CHECK_OPTION_GT(landmark_scale, 0.0f);
   ARTIS_CHECK_OPTION_GE(threads, 0);
+  ARTIS_CHECK_OPTION_GE(palm_tiles, 1);
+  ARTIS_CHECK_OPTION_LE(palm_tiles, 8);
+  ARTIS_CHECK_OPTION_GE(palm_tile_overlap, 0.0f);
+  ARTIS_CHECK_OPTION_LT(palm_tile_overlap, 1.0f);
   return true;
 }
 
@@ -200,14 +204,37 @@ void HandTracker::Reset() {
   palm_runs_ = 0;
 }
 
-std::vector<PalmDetection> HandTracker::DetectPalms(const cv::Mat& frame,
-                                                    cv::Mat* input) {
+std::vector<cv::Rect2f> PalmTiles(cv::Size image, int tiles, float overlap) {
+  ARTIS_THROW_CHECK(tiles >= 1 && overlap >= 0.0f,
+                    "PalmTiles: tiles " << tiles << " must be >= 1, overlap "
+                                        << overlap << " >= 0");
+  const float iw = static_cast<float>(image.width);
+  const float ih = static_cast<float>(image.height);
+  if (tiles == 1) return {cv::Rect2f(0, 0, iw, ih)};
+  const float tw = std::min(iw, iw * (1.0f + overlap) / tiles);
+  const float th = std::min(ih, ih * (1.0f + overlap) / tiles);
+  std::vector<cv::Rect2f> out;
+  for (int r = 0; r < tiles; ++r) {
+    for (int c = 0; c < tiles; ++c) {
+      out.emplace_back(
+          c * (iw - tw) / (tiles - 1), r * (ih - th) / (tiles - 1), tw, th);
+    }
+  }
+  return out;
+}
+
+std::vector<PalmDetection> HandTracker::DetectPalmsInRegion(
+    const cv::Mat& frame, const cv::Rect2f& region, cv::Mat* input) {
   if (options_.threads > 0) cv::setNumThreads(options_.threads);
   const cv::Mat rgb = ToRgb(frame);
-  cv::RotatedRect roi(
-      cv::Point2f(rgb.cols / 2.0f, rgb.rows / 2.0f),
-      cv::Size2f(static_cast<float>(rgb.cols), static_cast<float>(rgb.rows)),
-      0.0f);
+  const float iw = static_cast<float>(rgb.cols);
+  const float ih = static_cast<float>(rgb.rows);
+  ARTIS_THROW_CHECK(region.width > 0 && region.height > 0,
+                    "HandTracker::DetectPalmsInRegion: empty region");
+  cv::RotatedRect roi(cv::Point2f(region.x + region.width / 2.0f,
+                                  region.y + region.height / 2.0f),
+                      cv::Size2f(region.width, region.height),
+                      0.0f);
   const std::array<float, 4> pad = PadRoi(kPalmInput, kPalmInput, &roi);
   cv::Mat blob = RectToTensor(rgb, roi, kPalmInput, kPalmInput, true);
   impl_->palm.setInput(blob);
@@ -222,23 +249,40 @@ std::vector<PalmDetection> HandTracker::DetectPalms(const cv::Mat& frame,
                                                          outs[1].ptr<float>(),
                                                          impl_->anchors,
                                                          impl_->decoding);
-  dets = WeightedNonMaxSuppression(std::move(dets),
-                                   impl_->decoding.min_suppression_threshold);
-  // Letterbox removal.
+  // Letterbox removal (region-normalised), then region -> frame coordinates
+  // (the identity for the whole frame).
   const float left = pad[0], top = pad[1];
   const float sx = 1.0f - pad[0] - pad[2], sy = 1.0f - pad[1] - pad[3];
+  const float ox = region.x / iw, oy = region.y / ih;
+  const float fx = region.width / iw, fy = region.height / ih;
   for (PalmDetection& d : dets) {
-    d.xmin = (d.xmin - left) / sx;
-    d.ymin = (d.ymin - top) / sy;
-    d.width /= sx;
-    d.height /= sy;
+    d.xmin = ox + fx * (d.xmin - left) / sx;
+    d.ymin = oy + fy * (d.ymin - top) / sy;
+    d.width *= fx / sx;
+    d.height *= fy / sy;
     for (int k = 0; k < 7; ++k) {
-      d.keypoints[2 * k] = (d.keypoints[2 * k] - left) / sx;
-      d.keypoints[2 * k + 1] = (d.keypoints[2 * k + 1] - top) / sy;
+      d.keypoints[2 * k] = ox + fx * (d.keypoints[2 * k] - left) / sx;
+      d.keypoints[2 * k + 1] = oy + fy * (d.keypoints[2 * k + 1] - top) / sy;
     }
   }
   if (input != nullptr) *input = blob;
   return dets;
+}
+
+std::vector<PalmDetection> HandTracker::DetectPalms(const cv::Mat& frame,
+                                                    cv::Mat* input) {
+  const cv::Rect2f whole(
+      0, 0, static_cast<float>(frame.cols), static_cast<float>(frame.rows));
+  std::vector<PalmDetection> dets = DetectPalmsInRegion(frame, whole, input);
+  if (options_.palm_tiles > 1) {
+    for (const cv::Rect2f& tile : PalmTiles(
+             frame.size(), options_.palm_tiles, options_.palm_tile_overlap)) {
+      std::vector<PalmDetection> more = DetectPalmsInRegion(frame, tile);
+      dets.insert(dets.end(), more.begin(), more.end());
+    }
+  }
+  return WeightedNonMaxSuppression(std::move(dets),
+                                   impl_->decoding.min_suppression_threshold);
 }
 
 NormalizedRect HandTracker::PalmToRect(const PalmDetection& palm,

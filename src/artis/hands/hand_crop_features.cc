@@ -1,0 +1,332 @@
+#include "artis/hands/hand_crop_features.h"
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
+#include <set>
+
+#include "artis/deep/cnn_frame_features.h"
+#include "artis/features/extractor.h"
+#include "artis/hands/hand_motion_features.h"
+#include "artis/hands/hand_pose_features.h"
+#include "artis/util/check.h"
+
+namespace artis::hands {
+namespace {
+
+using Json = nlohmann::json;
+
+const std::set<std::string>& TrackerKeys() {
+  static const std::set<std::string> keys = {"palm_model",
+                                             "landmark_model",
+                                             "max_num_hands",
+                                             "min_detection_confidence",
+                                             "min_tracking_confidence",
+                                             "static_image_mode",
+                                             "threads",
+                                             "palm_tiles",
+                                             "palm_tile_overlap"};
+  return keys;
+}
+
+template <typename T>
+T GetValue(const Json& v, const std::string& key) {
+  try {
+    return v.get<T>();
+  } catch (const Json::exception&) {
+    throw std::invalid_argument("cnn_hands option \"" + key +
+                                "\" has the wrong type: " + v.dump());
+  }
+}
+
+class HandCropFrameExtractor : public features::FrameFeatureExtractor {
+ public:
+  explicit HandCropFrameExtractor(const HandCropOptions& options)
+      : options_(options),
+        tracker_(options.tracker),
+        cnn_(options.cnn),
+        selector_(options) {}
+
+  int dim() const override { return HandCropDimension(cnn_.dim()); }
+  std::string method() const override { return "cnn_hands"; }
+  std::string OptionsJson() const override {
+    return HandCropOptionsToJson(options_);
+  }
+  // images[0]: the decoded frame, images[1]: the motion gray.
+  void Prepare(const cv::Mat& frame,
+               features::PreparedFrame* prepared) const override {
+    prepared->images.resize(2);
+    prepared->images[0] = frame;
+    selector_.Prepare(frame, &prepared->images[1]);
+    prepared->input_size = frame.size();
+  }
+  void PushPrepared(const features::PreparedFrame& prepared,
+                    float* out) override {
+    ARTIS_THROW_CHECK(prepared.images.size() == 2,
+                      "cnn_hands: prepared frame must hold 2 images, got "
+                          << prepared.images.size());
+    const cv::Mat& frame = prepared.images[0];
+    const std::vector<Hand> hands = tracker_.Track(frame);
+    const std::array<int, 2> slot = AssignHandSlots(hands);
+    HandCropSource source = HandCropSource::kFrame;
+    const cv::Rect crop =
+        selector_.Next(hands, frame.size(), prepared.images[1], &source);
+    out[0] = slot[0] >= 0 ? 1.0f : 0.0f;
+    out[1] = slot[1] >= 0 ? 1.0f : 0.0f;
+    out[2] = static_cast<float>(source) / 3.0f;
+    cnn_.Extract(frame(crop).clone(), out + 3);
+  }
+  void Reset() override {
+    tracker_.Reset();
+    selector_.Reset();
+  }
+
+ private:
+  HandCropOptions options_;
+  HandTracker tracker_;
+  deep::CnnFeatureExtractor cnn_;
+  HandCropSelector selector_;
+};
+
+}  // namespace
+
+bool HandCropOptions::Check(std::string* why) const {
+  if (!tracker.Check(why)) return false;
+  if (!cnn.Check(why)) return false;
+  ARTIS_CHECK_OPTION_GT(box_scale, 0.0f);
+  ARTIS_CHECK_OPTION_GE(min_side, 0.0f);
+  ARTIS_CHECK_OPTION_LE(min_side, 1.0f);
+  ARTIS_CHECK_OPTION_GE(hold_frames, 0);
+  ARTIS_CHECK_OPTION_GE(motion_width, 8);
+  ARTIS_CHECK_OPTION_GE(motion_threshold, 0);
+  ARTIS_CHECK_OPTION_LE(motion_threshold, 255);
+  ARTIS_CHECK_OPTION_GE(min_motion_fraction, 0.0f);
+  ARTIS_CHECK_OPTION_LE(min_motion_fraction, 1.0f);
+  ARTIS_CHECK_OPTION_GE(motion_quantile, 0.0f);
+  ARTIS_CHECK_OPTION_LT(motion_quantile, 0.5f);
+  return true;
+}
+
+cv::Rect SquareCrop(const cv::Rect& box, cv::Size frame, float min_side) {
+  if (box.width <= 0 || box.height <= 0) return {};
+  const int shorter = std::min(frame.width, frame.height);
+  int side = std::max(box.width, box.height);
+  side = std::max(side, static_cast<int>(std::lround(min_side * shorter)));
+  side = std::min(side, shorter);
+  // Centre (rounded down) of the box, then the square's corner, shifted
+  // into the frame.
+  const int cx = box.x + box.width / 2, cy = box.y + box.height / 2;
+  int x = cx - side / 2, y = cy - side / 2;
+  x = std::clamp(x, 0, frame.width - side);
+  y = std::clamp(y, 0, frame.height - side);
+  return cv::Rect(x, y, side, side);
+}
+
+cv::Rect HandsUnionBox(const std::vector<Hand>& hands,
+                       cv::Size frame_size,
+                       float box_scale) {
+  cv::Rect out;
+  for (const Hand& h : hands) {
+    const cv::Rect b = HandBox(h.crop, box_scale, frame_size);
+    if (b.empty()) continue;
+    out = out.empty() ? b : (out | b);
+  }
+  return out;
+}
+
+cv::Rect MotionBox(const cv::Mat& previous,
+                   const cv::Mat& current,
+                   int threshold,
+                   float min_fraction,
+                   float q) {
+  if (previous.empty() || current.empty() ||
+      previous.size() != current.size() || previous.type() != CV_8UC1 ||
+      current.type() != CV_8UC1) {
+    return {};
+  }
+  cv::Mat diff;
+  cv::absdiff(previous, current, diff);
+  std::vector<int> xs, ys;
+  for (int y = 0; y < diff.rows; ++y) {
+    const uchar* d = diff.ptr<uchar>(y);
+    for (int x = 0; x < diff.cols; ++x) {
+      if (d[x] > threshold) {
+        xs.push_back(x);
+        ys.push_back(y);
+      }
+    }
+  }
+  const double moving = static_cast<double>(xs.size());
+  if (xs.empty() || moving < min_fraction * diff.total()) return {};
+  auto quantile = [](std::vector<int>* v, double p) {
+    const size_t k = std::min(
+        v->size() - 1, static_cast<size_t>(std::floor(p * (v->size() - 1))));
+    std::nth_element(v->begin(), v->begin() + k, v->end());
+    return (*v)[k];
+  };
+  const int x0 = quantile(&xs, q), x1 = quantile(&xs, 1.0 - q);
+  const int y0 = quantile(&ys, q), y1 = quantile(&ys, 1.0 - q);
+  return cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+}
+
+HandCropSelector::HandCropSelector(const HandCropOptions& options)
+    : options_((ThrowIfInvalid(options, "HandCropOptions"), options)) {}
+
+void HandCropSelector::Prepare(const cv::Mat& frame, cv::Mat* gray) const {
+  ARTIS_THROW_CHECK(gray != nullptr, "HandCropSelector::Prepare: gray is null");
+  if (!options_.motion_fallback || frame.empty()) {
+    gray->release();
+    return;
+  }
+  cv::Mat g;
+  if (frame.channels() == 3) {
+    cv::cvtColor(frame, g, cv::COLOR_BGR2GRAY);
+  } else if (frame.channels() == 4) {
+    cv::cvtColor(frame, g, cv::COLOR_BGRA2GRAY);
+  } else {
+    g = frame;
+  }
+  const int w = options_.motion_width;
+  const int h = std::max(1, static_cast<int>(std::lround(
+                                static_cast<double>(w) * frame.rows /
+                                frame.cols)));
+  cv::resize(g, *gray, cv::Size(w, h), 0, 0, cv::INTER_AREA);
+}
+
+cv::Rect HandCropSelector::Next(const std::vector<Hand>& hands,
+                                cv::Size frame_size,
+                                const cv::Mat& gray,
+                                HandCropSource* source) {
+  HandCropSource from = HandCropSource::kFrame;
+  cv::Rect box = HandsUnionBox(hands, frame_size, options_.box_scale);
+  if (!box.empty()) {
+    from = HandCropSource::kHands;
+    held_ = box;
+    held_for_ = 0;
+  } else if (!held_.empty() && held_for_ < options_.hold_frames) {
+    from = HandCropSource::kHeld;
+    box = held_;
+    ++held_for_;
+  } else if (options_.motion_fallback) {
+    const cv::Rect m = MotionBox(previous_,
+                                 gray,
+                                 options_.motion_threshold,
+                                 options_.min_motion_fraction,
+                                 options_.motion_quantile);
+    if (!m.empty()) {
+      from = HandCropSource::kMotion;
+      const double s = static_cast<double>(frame_size.width) / gray.cols;
+      const double t = static_cast<double>(frame_size.height) / gray.rows;
+      const int x0 = static_cast<int>(std::floor(m.x * s));
+      const int y0 = static_cast<int>(std::floor(m.y * t));
+      const int x1 = static_cast<int>(std::ceil((m.x + m.width) * s));
+      const int y1 = static_cast<int>(std::ceil((m.y + m.height) * t));
+      box = cv::Rect(x0, y0, x1 - x0, y1 - y0) &
+            cv::Rect(0, 0, frame_size.width, frame_size.height);
+    }
+  }
+  if (options_.motion_fallback && !gray.empty()) previous_ = gray.clone();
+  cv::Rect crop = SquareCrop(box, frame_size, options_.min_side);
+  if (crop.empty()) {
+    from = HandCropSource::kFrame;
+    crop = cv::Rect(0, 0, frame_size.width, frame_size.height);
+  }
+  if (source != nullptr) *source = from;
+  return crop;
+}
+
+void HandCropSelector::Reset() {
+  previous_.release();
+  held_ = cv::Rect();
+  held_for_ = 0;
+}
+
+HandCropOptions HandCropOptionsFromJson(const std::string& json) {
+  Json j;
+  try {
+    j = Json::parse(json.empty() ? "{}" : json);
+  } catch (const Json::exception& e) {
+    throw std::invalid_argument("cnn_hands options: malformed JSON " + json +
+                                ": " + e.what());
+  }
+  ARTIS_THROW_CHECK(j.is_object(),
+                    "cnn_hands options: expected a JSON object, got " << json);
+  HandCropOptions o;
+  Json tracker = Json::object(), cnn = Json::object();
+  for (const auto& [key, v] : j.items()) {
+    if (TrackerKeys().count(key) != 0) {
+      tracker[key] = v;
+    } else if (key == "box_scale") {
+      o.box_scale = GetValue<float>(v, key);
+    } else if (key == "min_side") {
+      o.min_side = GetValue<float>(v, key);
+    } else if (key == "hold_frames") {
+      o.hold_frames = GetValue<int>(v, key);
+    } else if (key == "motion_fallback") {
+      ARTIS_THROW_CHECK(v.is_boolean(),
+                        "cnn_hands option \"motion_fallback\" must be a "
+                        "boolean, got "
+                            << v.dump());
+      o.motion_fallback = v.get<bool>();
+    } else if (key == "motion_width") {
+      o.motion_width = GetValue<int>(v, key);
+    } else if (key == "motion_threshold") {
+      o.motion_threshold = GetValue<int>(v, key);
+    } else if (key == "min_motion_fraction") {
+      o.min_motion_fraction = GetValue<float>(v, key);
+    } else if (key == "motion_quantile") {
+      o.motion_quantile = GetValue<float>(v, key);
+    } else {
+      cnn[key] = v;
+    }
+  }
+  HandFeatureOptions hand;
+  ApplyHandOptionsJson(tracker.dump(), &hand);
+  o.tracker = hand.tracker;
+  try {
+    deep::ApplyCnnOptionsJson(cnn.dump(), &o.cnn);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(
+        std::string("cnn_hands options: ") + e.what() +
+        " (or the tracker's palm_model, landmark_model, max_num_hands, "
+        "min_detection_confidence, min_tracking_confidence, "
+        "static_image_mode, threads, palm_tiles, palm_tile_overlap; or "
+        "box_scale, min_side, hold_frames, motion_fallback, motion_width, "
+        "motion_threshold, min_motion_fraction, motion_quantile)");
+  }
+  ThrowIfInvalid(o, "cnn_hands options");
+  return o;
+}
+
+std::string HandCropOptionsToJson(const HandCropOptions& o) {
+  Json j = Json::parse(deep::CnnOptionsToJson(o.cnn));
+  HandFeatureOptions hand;
+  hand.tracker = o.tracker;
+  const Json t = Json::parse(HandOptionsToJson(hand));
+  for (const auto& [key, v] : t.items())
+    if (TrackerKeys().count(key) != 0) j[key] = v;
+  j["box_scale"] = o.box_scale;
+  j["min_side"] = o.min_side;
+  j["hold_frames"] = o.hold_frames;
+  j["motion_fallback"] = o.motion_fallback;
+  j["motion_width"] = o.motion_width;
+  j["motion_threshold"] = o.motion_threshold;
+  j["min_motion_fraction"] = o.min_motion_fraction;
+  j["motion_quantile"] = o.motion_quantile;
+  return j.dump();
+}
+
+void RegisterHandCropFeatures() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    features::RegisterExtractor(
+        "cnn_hands", [](const features::ExtractorOptions& options) {
+          return std::make_unique<HandCropFrameExtractor>(
+              HandCropOptionsFromJson(options.method_options_json));
+        });
+  });
+}
+
+}  // namespace artis::hands
