@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app_util.h"
+#include "artis/hands/hand_crop_features.h"
 #include "artis/hands/hand_drawing.h"
 #include "artis/hands/hand_tracker.h"
 #include "artis/io/video_source.h"
@@ -46,6 +47,12 @@ int RunHands(int argc, char** argv) {
                    sheet_width,
                    "Width of one sheet tile in pixels (0 = frame width)");
     app.add_option("--max-frames", max_frames, "Stop after N frames (0 = all)");
+    bool draw_crop = false;
+    app.add_flag("--sheet-crops",
+                 draw_crop,
+                 "Draw the cnn_hands method's crop (default crop options) on "
+                 "the sheet: cyan = from the hands, yellow = held, magenta = "
+                 "motion region, none = whole frame");
     app.add_option("--palm-model", options.palm_model)->capture_default_str();
     app.add_option("--landmark-model", options.landmark_model)
         ->capture_default_str();
@@ -73,6 +80,7 @@ int RunHands(int argc, char** argv) {
     ARTIS_THROW_CHECK(sheet_frames >= 1 && sheet_cols >= 1,
                       "--sheet-frames and --sheet-cols must be >= 1");
     hands::HandTracker tracker(options);
+    hands::HandCropSelector crops{hands::HandCropOptions{}};
     auto source = io::VideoSource::Open(source_spec);
     int total = source->frame_count();
     if (max_frames > 0)
@@ -87,6 +95,13 @@ int RunHands(int argc, char** argv) {
     int n = 0, with_hands = 0, with_two = 0, hand_count = 0;
     while ((max_frames <= 0 || n < max_frames) && source->Read(&frame)) {
       const std::vector<hands::Hand> found = tracker.Track(frame);
+      cv::Rect crop;
+      hands::HandCropSource crop_source = hands::HandCropSource::kFrame;
+      if (draw_crop) {
+        cv::Mat small;
+        crops.Prepare(frame, &small);
+        crop = crops.Next(found, frame.size(), small, &crop_source);
+      }
       with_hands += found.empty() ? 0 : 1;
       with_two += found.size() >= 2 ? 1 : 0;
       hand_count += static_cast<int>(found.size());
@@ -116,6 +131,16 @@ int RunHands(int argc, char** argv) {
         if (tile.channels() == 1) cv::cvtColor(tile, tile, cv::COLOR_GRAY2BGR);
         const double scale = std::max(1.0, tile.cols / 480.0);
         hands::DrawHands(found, &tile, scale);
+        if (draw_crop && crop_source != hands::HandCropSource::kFrame) {
+          static const cv::Scalar kColour[] = {cv::Scalar(255, 255, 0),
+                                               cv::Scalar(0, 255, 255),
+                                               cv::Scalar(255, 0, 255)};
+          cv::rectangle(tile,
+                        crop,
+                        kColour[static_cast<int>(crop_source)],
+                        std::max(1, static_cast<int>(scale)),
+                        cv::LINE_AA);
+        }
         cv::putText(tile,
                     "frame " + std::to_string(n),
                     cv::Point(6, 18),

@@ -26,8 +26,8 @@ bool ModelsPresent() {
   }
 }
 
-#define REQUIRE_MODELS()                                       \
-  if (!ModelsPresent())                                        \
+#define REQUIRE_MODELS()                                              \
+  if (!ModelsPresent())                                               \
   GTEST_SKIP() << "hand or CNN models absent in " << deep::ModelDir() \
                << "; run scripts/export_hand_models.py / export_models.py"
 
@@ -90,8 +90,8 @@ TEST(PalmTiles, RegionDetectionMapsBackToTheFrame) {
   ASSERT_GE(whole.size(), 1u);
   // The whole frame as a region, then the NMS: the default path.
   const cv::Rect2f all(0, 0, frame.cols, frame.rows);
-  const auto region = WeightedNonMaxSuppression(
-      tracker.DetectPalmsInRegion(frame, all), 0.3f);
+  const auto region =
+      WeightedNonMaxSuppression(tracker.DetectPalmsInRegion(frame, all), 0.3f);
   ASSERT_EQ(region.size(), whole.size());
   for (size_t k = 0; k < whole.size(); ++k) {
     EXPECT_FLOAT_EQ(region[k].score, whole[k].score);
@@ -107,8 +107,8 @@ TEST(PalmTiles, RegionDetectionMapsBackToTheFrame) {
   cv::Mat canvas(frame.rows * 2, frame.cols * 2, frame.type(), cv::Scalar(0));
   frame.copyTo(canvas(cv::Rect(100, 50, frame.cols, frame.rows)));
   const auto pasted = WeightedNonMaxSuppression(
-      tracker.DetectPalmsInRegion(
-          canvas, cv::Rect2f(100, 50, frame.cols, frame.rows)),
+      tracker.DetectPalmsInRegion(canvas,
+                                  cv::Rect2f(100, 50, frame.cols, frame.rows)),
       0.3f);
   ASSERT_EQ(pasted.size(), whole.size());
   const float w = frame.cols, h = frame.rows;
@@ -308,9 +308,8 @@ TEST(HandCrop, RegisteredMethodOnAClip) {
     if (i != 38) continue;
     ASSERT_EQ(hands.size(), 1u);
     EXPECT_EQ(d[2], 0.0f);  // from the hands
-    const cv::Rect crop =
-        SquareCrop(HandsUnionBox(hands, frame.size(), 1.0f), frame.size(),
-                   0.25f);
+    const cv::Rect crop = SquareCrop(
+        HandsUnionBox(hands, frame.size(), 1.0f), frame.size(), 0.25f);
     // The crop holds the wrist (about (280, 70), FindsTheHandInARealClip).
     EXPECT_TRUE(crop.contains(cv::Point(280, 70))) << crop;
     std::vector<float> expect(cnn.dim());

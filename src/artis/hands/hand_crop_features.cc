@@ -189,9 +189,10 @@ void HandCropSelector::Prepare(const cv::Mat& frame, cv::Mat* gray) const {
     g = frame;
   }
   const int w = options_.motion_width;
-  const int h = std::max(1, static_cast<int>(std::lround(
-                                static_cast<double>(w) * frame.rows /
-                                frame.cols)));
+  const int h =
+      std::max(1,
+               static_cast<int>(std::lround(static_cast<double>(w) *
+                                            frame.rows / frame.cols)));
   cv::resize(g, *gray, cv::Size(w, h), 0, 0, cv::INTER_AREA);
 }
 
