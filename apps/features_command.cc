@@ -37,7 +37,7 @@ int RunFeatures(int argc, char** argv) {
     app.add_option("--method",
                    flags.options.method,
                    "Feature method (fhdof, seqslam, cnn, hands, hofmbh, "
-                   "hofmbh_hands, stack)")
+                   "hofmbh_hands, cnn_hands, stack)")
         ->capture_default_str();
     flags.Add(&app);
     app.add_flag("--no-progress", no_progress, "Do not print progress");
