@@ -44,6 +44,14 @@ struct FrameEmissionOptions {
   std::vector<int> blocks;
   /// Subtract the reference mean before the cosine similarity.
   bool centre = true;
+  /// Observation-side centring (removes the observed person's appearance):
+  /// with centre and > 0, the observation is centred on its own causal
+  /// running mean instead of the reference's: a mean of the frames seen so
+  /// far, started from the reference mean counted as `obs_mean_prior`
+  /// frames, forgetting with a time constant of `obs_mean_frames` frames
+  /// once that many are seen. 0 = off (the reference mean for both).
+  int obs_mean_frames = 0;
+  double obs_mean_prior = 10.0;
   /// CSLS-style hub removal: neighbours (0 = off, the default: it lowered
   /// the nearest-neighbour and the tracker's accuracy on pskus,
   /// docs/TRACKER.md), temporal exclusion (reference frames), weight.
@@ -84,11 +92,12 @@ class FrameEmission {
 
  private:
   void Normalise(const Eigen::Ref<const Eigen::RowVectorXf>& x,
-                 Eigen::RowVectorXf* out) const;
+                 Eigen::RowVectorXf* out);
 
   FrameEmissionOptions options_;
   Descriptors rows_;         // normalised, centred reference (m x d)
   Eigen::RowVectorXf mean_;  // reference mean after block normalisation
+  Eigen::RowVectorXf obs_mean_;  // running observation mean (obs_mean_frames)
   Eigen::VectorXf hubs_;     // r_i (m)
   Eigen::VectorXf row_mean_, row_inv_sd_;  // kRow statistics (m)
   Eigen::MatrixXf ring_;                   // m x smooth_window

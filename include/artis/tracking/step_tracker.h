@@ -64,6 +64,16 @@ struct StepTrackerOptions {
   FrameEmissionOptions emission;
   /// Stay / advance, jump, none.
   TransitionParams transition;
+  /// Segment-level evidence (with reference labels; after Shan & Tsai's
+  /// two-level states and BaGLM's step-level likelihoods): each labelled
+  /// reference frame's z becomes (1 - w) z_i + w P_k, where P_k pools the
+  /// z of its segment k: the mean of the top `segment_pool_top` fraction of
+  /// the segment's frames (1 = the segment mean, -> 0 the segment max). For
+  /// repetitive movements (hand rubbing) the position inside a segment is
+  /// not comparable across persons, the segment is. 0 = off (frame-level
+  /// evidence only).
+  double segment_pool_weight = 0.0;
+  double segment_pool_top = 0.25;
   /// Landing distribution of jumps (with reference labels).
   int jump_spread = 5;
   double jump_done_weight = 0.1;
@@ -143,6 +153,7 @@ class StepTracker {
 
  private:
   void UpdateLanding();
+  void PoolSegments();
   void Outputs(StepEstimate* e);
 
   StepTrackerOptions options_;
@@ -153,6 +164,7 @@ class StepTracker {
   int m_ = 0;
   std::vector<int> segment_of_frame_;
   int labelled_total_ = 0;
+  std::vector<float> pool_scratch_;
 
   Eigen::VectorXd alpha_, pred_, landing_;
   double alpha_none_ = 0.0;

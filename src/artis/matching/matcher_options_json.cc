@@ -368,6 +368,12 @@ void Visit(Builder b, tracking::StepTrackerOptions* o) {
     &eo->blocks,
     "sizes of concatenated descriptor blocks, L2-normalised each (empty: one)");
   e("centre", &eo->centre, "subtract the reference mean");
+  e("obs_mean_frames",
+    &eo->obs_mean_frames,
+    "centre the observation on its own causal running mean (0 = off)");
+  e("obs_mean_prior",
+    &eo->obs_mean_prior,
+    "running observation mean: the reference mean counts as this many frames");
   e("hub_k", &eo->hub_k, "CSLS hub removal: neighbours (0 = off)");
   e("hub_exclusion",
     &eo->hub_exclusion,
@@ -391,6 +397,12 @@ void Visit(Builder b, tracking::StepTrackerOptions* o) {
   t("jump", &tp->jump, "probability per frame of a jump");
   t("none_enter", &tp->none_enter, "probability per frame of entering none");
   t("none_stay", &tp->none_stay, "probability per frame of staying in none");
+  b("segment_pool_weight",
+    &o->segment_pool_weight,
+    "weight of the segment-pooled z against the frame's own (0 = off)");
+  b("segment_pool_top",
+    &o->segment_pool_top,
+    "segment pooling: mean of this top fraction of the segment's z");
   b("jump_spread",
     &o->jump_spread,
     "jumps land on the first frames of a segment");

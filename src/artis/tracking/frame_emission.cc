@@ -37,6 +37,11 @@ bool FrameEmissionOptions::Check(std::string* why) const {
   ARTIS_CHECK_OPTION_GE(hub_k, 0);
   ARTIS_CHECK_OPTION_GE(hub_exclusion, 0);
   ARTIS_CHECK_OPTION_GE(hub_weight, 0.0);
+  ARTIS_CHECK_OPTION_GE(obs_mean_frames, 0);
+  ARTIS_CHECK_OPTION_GE(obs_mean_prior, 0.0);
+  ARTIS_CHECK_OPTION(std::isfinite(obs_mean_prior),
+                     obs_mean_prior,
+                     "(obs_mean_prior) must be finite");
   ARTIS_CHECK_OPTION_GE(smooth_window, 1);
   ARTIS_CHECK_OPTION_GT(beta, 0.0);
   ARTIS_CHECK_OPTION(std::isfinite(none_z), none_z, "(none_z) must be finite");
@@ -138,13 +143,24 @@ FrameEmission::FrameEmission(const Descriptors& reference,
     }
   }
   ring_.setZero(m, options_.smooth_window);
+  obs_mean_ = mean_;
 }
 
 void FrameEmission::Normalise(const Eigen::Ref<const Eigen::RowVectorXf>& x,
-                              Eigen::RowVectorXf* out) const {
+                              Eigen::RowVectorXf* out) {
+  if (options_.obs_mean_frames > 0 && options_.centre) {
+    // Causal running mean of the block-normalised observation, started
+    // from the reference mean weighted as obs_mean_prior frames.
+    Eigen::RowVectorXf v = x;
+    NormaliseBlocks(options_.blocks, v);
+    const double seen = options_.obs_mean_prior + pushed_ + 1.0;
+    const double rate =
+        std::max(1.0 / seen, 1.0 / static_cast<double>(options_.obs_mean_frames));
+    obs_mean_ += static_cast<float>(rate) * (v - obs_mean_);
+  }
   *out = x;
   NormaliseBlocks(options_.blocks, *out);
-  *out -= mean_;
+  *out -= options_.obs_mean_frames > 0 && options_.centre ? obs_mean_ : mean_;
   const float n = out->norm();
   if (n > 0.0f) *out /= n;
 }
@@ -187,6 +203,7 @@ void FrameEmission::Score(const Eigen::Ref<const Eigen::RowVectorXf>& x,
 }
 
 void FrameEmission::Reset() {
+  obs_mean_ = mean_;
   ring_.setZero();
   pushed_ = 0;
 }

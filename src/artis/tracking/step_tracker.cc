@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "artis/util/check.h"
 #include "artis/util/finite.h"
@@ -30,6 +31,10 @@ std::string OfflinePathToString(OfflinePath path) {
 
 bool StepTrackerOptions::Check(std::string* why) const {
   if (!emission.Check(why) || !transition.Check(why)) return false;
+  ARTIS_CHECK_OPTION_GE(segment_pool_weight, 0.0);
+  ARTIS_CHECK_OPTION_LE(segment_pool_weight, 1.0);
+  ARTIS_CHECK_OPTION_GT(segment_pool_top, 0.0);
+  ARTIS_CHECK_OPTION_LE(segment_pool_top, 1.0);
   ARTIS_CHECK_OPTION_GE(jump_spread, 1);
   ARTIS_CHECK_OPTION_GE(jump_done_weight, 0.0);
   ARTIS_CHECK_OPTION_GE(jump_uniform, 0.0);
@@ -126,6 +131,7 @@ StepEstimate StepTracker::Step(
   ARTIS_THROW_CHECK(AllFinite(descriptor),
                     "StepTracker::Step: descriptor holds NaN or infinity");
   emission_.Score(descriptor, &z_);
+  PoolSegments();
   double pred_none = 0.0;
   if (frames_ == 0) {
     pred_ = alpha_;
@@ -168,6 +174,26 @@ StepEstimate StepTracker::Step(
   if (changed) UpdateLanding();
   ++frames_;
   return e;
+}
+
+void StepTracker::PoolSegments() {
+  const double w = options_.segment_pool_weight;
+  if (!(w > 0.0) || labels_.segments.empty()) return;
+  for (const io::Segment& s : labels_.segments) {
+    const int len = s.length();
+    pool_scratch_.assign(z_.data() + s.start, z_.data() + s.end + 1);
+    const int k = std::clamp(
+        static_cast<int>(std::lround(options_.segment_pool_top * len)), 1, len);
+    std::nth_element(pool_scratch_.begin(),
+                     pool_scratch_.begin() + (k - 1),
+                     pool_scratch_.end(),
+                     std::greater<float>());
+    double sum = 0.0;
+    for (int q = 0; q < k; ++q) sum += pool_scratch_[q];
+    const float pooled = static_cast<float>(w * sum / k);
+    const float keep = static_cast<float>(1.0 - w);
+    for (int f = s.start; f <= s.end; ++f) z_[f] = keep * z_[f] + pooled;
+  }
 }
 
 void StepTracker::Outputs(StepEstimate* e) {
