@@ -196,6 +196,10 @@ TEST_F(StepTrackerTest, NoneStateTakesForeignFrames) {
   o.emission.zscore = ZScore::kRow;
   o.emission.hub_k = 10;
   o.emission.none_z = 0.5;
+  // Centring on the reference mean: the 20 foreign frames (large random
+  // vectors) would pull the observation's running mean (obs_mean_frames)
+  // and blur the on-line positions after them (0.84 within 3 frames).
+  o.emission.obs_mean_frames = 0;
   TrackResult r;
   TrackSequence(reference, run.x, labels, kSteps, o, &r);
   std::vector<int> offline, online;

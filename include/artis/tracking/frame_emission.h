@@ -49,8 +49,9 @@ struct FrameEmissionOptions {
   /// running mean instead of the reference's: a mean of the frames seen so
   /// far, started from the reference mean counted as `obs_mean_prior`
   /// frames, forgetting with a time constant of `obs_mean_frames` frames
-  /// once that many are seen. 0 = off (the reference mean for both).
-  int obs_mean_frames = 0;
+  /// once that many are seen. 0 = off (the reference mean for both). 300:
+  /// chosen leave-one-dataset-out with the segment pooling (docs/TRACKER.md).
+  int obs_mean_frames = 300;
   double obs_mean_prior = 10.0;
   /// CSLS-style hub removal: neighbours (0 = off, the default: it lowered
   /// the nearest-neighbour and the tracker's accuracy on pskus,

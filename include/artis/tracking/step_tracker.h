@@ -66,14 +66,21 @@ struct StepTrackerOptions {
   TransitionParams transition;
   /// Segment-level evidence (with reference labels; after Shan & Tsai's
   /// two-level states and BaGLM's step-level likelihoods): each labelled
-  /// reference frame's z becomes (1 - w) z_i + w P_k, where P_k pools the
-  /// z of its segment k: the mean of the top `segment_pool_top` fraction of
-  /// the segment's frames (1 = the segment mean, -> 0 the segment max). For
+  /// reference frame's z becomes f z_i + w (P_k - max_j P_j), where P_k
+  /// pools the z of its segment k (the best segment keeps its z against
+  /// "none" and unlabelled frames): the mean of the top `segment_pool_top` fraction of the
+  /// segment's frames (1 = the segment mean, -> 0 the segment max). For
   /// repetitive movements (hand rubbing) the position inside a segment is
-  /// not comparable across persons, the segment is. 0 = off (frame-level
-  /// evidence only).
-  double segment_pool_weight = 0.0;
-  double segment_pool_top = 0.25;
+  /// not comparable across persons, the segment is. With f = 1 (the frame
+  /// term kept whole) this is a two-level likelihood, exp(beta w P_k) for
+  /// the segment times exp(beta z_i) for the position inside it; f = 1 - w
+  /// mixes the two (f = 0: segment states only, the position inside is the
+  /// transition prior's). w = 0: off (frame-level evidence only). Defaults
+  /// w = 2, f = 1, top 0.1: chosen leave-one-dataset-out (docs/TRACKER.md;
+  /// f = 1 keeps the matched position's precision inside a segment).
+  double segment_pool_weight = 2.0;
+  double segment_pool_frame_weight = 1.0;
+  double segment_pool_top = 0.1;
   /// Landing distribution of jumps (with reference labels).
   int jump_spread = 5;
   double jump_done_weight = 0.1;
@@ -164,7 +171,7 @@ class StepTracker {
   int m_ = 0;
   std::vector<int> segment_of_frame_;
   int labelled_total_ = 0;
-  std::vector<float> pool_scratch_;
+  std::vector<float> pool_scratch_, pooled_;
 
   Eigen::VectorXd alpha_, pred_, landing_;
   double alpha_none_ = 0.0;

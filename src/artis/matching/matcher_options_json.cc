@@ -399,7 +399,10 @@ void Visit(Builder b, tracking::StepTrackerOptions* o) {
   t("none_stay", &tp->none_stay, "probability per frame of staying in none");
   b("segment_pool_weight",
     &o->segment_pool_weight,
-    "weight of the segment-pooled z against the frame's own (0 = off)");
+    "weight of the segment-pooled z added to each frame's (0 = off)");
+  b("segment_pool_frame_weight",
+    &o->segment_pool_frame_weight,
+    "weight of the frame's own z beside the segment-pooled one");
   b("segment_pool_top",
     &o->segment_pool_top,
     "segment pooling: mean of this top fraction of the segment's z");

@@ -32,7 +32,11 @@ std::string OfflinePathToString(OfflinePath path) {
 bool StepTrackerOptions::Check(std::string* why) const {
   if (!emission.Check(why) || !transition.Check(why)) return false;
   ARTIS_CHECK_OPTION_GE(segment_pool_weight, 0.0);
-  ARTIS_CHECK_OPTION_LE(segment_pool_weight, 1.0);
+  ARTIS_CHECK_OPTION(std::isfinite(segment_pool_weight),
+                     segment_pool_weight,
+                     "(segment_pool_weight) must be finite");
+  ARTIS_CHECK_OPTION_GE(segment_pool_frame_weight, 0.0);
+  ARTIS_CHECK_OPTION_LE(segment_pool_frame_weight, 1.0);
   ARTIS_CHECK_OPTION_GT(segment_pool_top, 0.0);
   ARTIS_CHECK_OPTION_LE(segment_pool_top, 1.0);
   ARTIS_CHECK_OPTION_GE(jump_spread, 1);
@@ -179,20 +183,32 @@ StepEstimate StepTracker::Step(
 void StepTracker::PoolSegments() {
   const double w = options_.segment_pool_weight;
   if (!(w > 0.0) || labels_.segments.empty()) return;
-  for (const io::Segment& s : labels_.segments) {
+  // P_k per segment, then f z_i + w (P_k - max_j P_j): the best segment's
+  // frames keep their z against "none" and the unlabelled frames, the other
+  // segments lose in proportion to how much worse their pooled evidence is.
+  pooled_.resize(labels_.segments.size());
+  float best = -std::numeric_limits<float>::infinity();
+  for (size_t k = 0; k < labels_.segments.size(); ++k) {
+    const io::Segment& s = labels_.segments[k];
     const int len = s.length();
     pool_scratch_.assign(z_.data() + s.start, z_.data() + s.end + 1);
-    const int k = std::clamp(
+    const int top = std::clamp(
         static_cast<int>(std::lround(options_.segment_pool_top * len)), 1, len);
     std::nth_element(pool_scratch_.begin(),
-                     pool_scratch_.begin() + (k - 1),
+                     pool_scratch_.begin() + (top - 1),
                      pool_scratch_.end(),
                      std::greater<float>());
     double sum = 0.0;
-    for (int q = 0; q < k; ++q) sum += pool_scratch_[q];
-    const float pooled = static_cast<float>(w * sum / k);
-    const float keep = static_cast<float>(1.0 - w);
-    for (int f = s.start; f <= s.end; ++f) z_[f] = keep * z_[f] + pooled;
+    for (int q = 0; q < top; ++q) sum += pool_scratch_[q];
+    pooled_[k] = static_cast<float>(sum / top);
+    best = std::max(best, pooled_[k]);
+  }
+  const float keep = static_cast<float>(options_.segment_pool_frame_weight);
+  const float wf = static_cast<float>(w);
+  for (size_t k = 0; k < labels_.segments.size(); ++k) {
+    const io::Segment& s = labels_.segments[k];
+    const float add = wf * (pooled_[k] - best);
+    for (int f = s.start; f <= s.end; ++f) z_[f] = keep * z_[f] + add;
   }
 }
 
