@@ -96,10 +96,10 @@ class FrameEmission {
                  Eigen::RowVectorXf* out);
 
   FrameEmissionOptions options_;
-  Descriptors rows_;         // normalised, centred reference (m x d)
-  Eigen::RowVectorXf mean_;  // reference mean after block normalisation
+  Descriptors rows_;             // normalised, centred reference (m x d)
+  Eigen::RowVectorXf mean_;      // reference mean after block normalisation
   Eigen::RowVectorXf obs_mean_;  // running observation mean (obs_mean_frames)
-  Eigen::VectorXf hubs_;     // r_i (m)
+  Eigen::VectorXf hubs_;         // r_i (m)
   Eigen::VectorXf row_mean_, row_inv_sd_;  // kRow statistics (m)
   Eigen::MatrixXf ring_;                   // m x smooth_window
   Eigen::RowVectorXf scratch_;

@@ -68,11 +68,11 @@ struct StepTrackerOptions {
   /// two-level states and BaGLM's step-level likelihoods): each labelled
   /// reference frame's z becomes f z_i + w (P_k - max_j P_j), where P_k
   /// pools the z of its segment k (the best segment keeps its z against
-  /// "none" and unlabelled frames): the mean of the top `segment_pool_top` fraction of the
-  /// segment's frames (1 = the segment mean, -> 0 the segment max). For
-  /// repetitive movements (hand rubbing) the position inside a segment is
-  /// not comparable across persons, the segment is. With f = 1 (the frame
-  /// term kept whole) this is a two-level likelihood, exp(beta w P_k) for
+  /// "none" and unlabelled frames): the mean of the top `segment_pool_top`
+  /// fraction of the segment's frames (1 = the segment mean, -> 0 the segment
+  /// max). For repetitive movements (hand rubbing) the position inside a
+  /// segment is not comparable across persons, the segment is. With f = 1 (the
+  /// frame term kept whole) this is a two-level likelihood, exp(beta w P_k) for
   /// the segment times exp(beta z_i) for the position inside it; f = 1 - w
   /// mixes the two (f = 0: segment states only, the position inside is the
   /// transition prior's). w = 0: off (frame-level evidence only). Defaults

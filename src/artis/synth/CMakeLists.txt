@@ -1,4 +1,4 @@
 artis_add_library(NAME synth
-  SRCS task_spec.cc synthetic_task.cc
+  SRCS task_spec.cc synthetic_task.cc run_plan_edit.cc
   PUBLIC_LINK artis::io opencv_core
   PRIVATE_LINK opencv_imgproc opencv_videoio nlohmann_json::nlohmann_json)

@@ -154,8 +154,8 @@ void FrameEmission::Normalise(const Eigen::Ref<const Eigen::RowVectorXf>& x,
     Eigen::RowVectorXf v = x;
     NormaliseBlocks(options_.blocks, v);
     const double seen = options_.obs_mean_prior + pushed_ + 1.0;
-    const double rate =
-        std::max(1.0 / seen, 1.0 / static_cast<double>(options_.obs_mean_frames));
+    const double rate = std::max(
+        1.0 / seen, 1.0 / static_cast<double>(options_.obs_mean_frames));
     obs_mean_ += static_cast<float>(rate) * (v - obs_mean_);
   }
   *out = x;
