@@ -101,6 +101,7 @@ int main(int argc, char** argv) {
       Pct(wall, 0.5),
       Pct(wall, 0.99));
 
+  if (e2e_frames <= 0) return 0;
   // End to end with the default features at 640x480.
   try {
     std::mt19937 rng(3);
