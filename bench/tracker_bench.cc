@@ -7,7 +7,9 @@
 //  2. end to end at 640x480 with the default features
 //     (matching::kTrackFeatureMethod), Push(frame) (goal: >= 15 fps), when
 //     the CNN model is present (models/).
-// Usage: tracker_bench [frames=500] [e2e_frames=30] [dim=1580]. Thread CPU
+// Usage: tracker_bench [frames=500] [e2e_frames=30] [dim=1580]
+// [feature_options_json] (merged into the end-to-end features' options, e.g.
+// '{"hofmbh": {"flow_width": 160}}' for the default stack). Thread CPU
 // times (process CPU time end to end, where the CNN may use several
 // threads): on a shared machine wall times include waiting for a core.
 #include <algorithm>
@@ -108,6 +110,7 @@ int main(int argc, char** argv) {
     cv::Mat frame(480, 640, CV_8UC3);
     cv::randu(frame, 0, 255);
     OnlineRecognizerOptions e = o;
+    if (argc > 4) artis::features::ApplyOptionsJson(argv[4], &e.track_features);
     artis::deep::RegisterCnnFrameFeatures();
     // The reference: the default features of a few frames (their dimension).
     auto extractor =
@@ -128,10 +131,11 @@ int main(int argc, char** argv) {
     }
     const double p50 = Pct(ms, 0.5);
     std::printf(
-        "track end to end 640x480, features \"%s\" (%d-d): wall p50 %.1f "
+        "track end to end 640x480, features \"%s\" %s (%d-d): wall p50 %.1f "
         "ms/frame = %.1f fps (goal >= 15 fps); process CPU p50 %.1f "
         "ms/frame\n",
         e.track_features.method.c_str(),
+        argc > 4 ? argv[4] : "(defaults)",
         static_cast<int>(extractor->dim()),
         p50,
         1000.0 / p50,
