@@ -108,5 +108,66 @@ TEST(FrameEmission, SmoothWindowAveragesTheLastFrames) {
   EXPECT_LT((za - 0.5f * (z1 + z2)).cwiseAbs().maxCoeff(), 1e-5);
 }
 
+TEST(FrameEmission, ObservationCentredOnItsOwnRunningMean) {
+  // obs_mean_prior 0 and a long time constant: the running mean is exactly
+  // the mean of the (normalised) frames seen so far, this one included.
+  const Descriptors ref = Random(10, 5, 3);
+  const Descriptors obs = Random(6, 5, 4);
+  FrameEmissionOptions o;
+  o.zscore = ZScore::kNone;
+  o.obs_mean_frames = 1000;
+  o.obs_mean_prior = 0.0;
+  FrameEmission e(ref, o);
+  Descriptors r = ref;
+  for (int i = 0; i < r.rows(); ++i) r.row(i).normalize();
+  const Eigen::RowVectorXf mean = r.colwise().mean();
+  for (int i = 0; i < r.rows(); ++i) {
+    r.row(i) -= mean;
+    r.row(i).normalize();
+  }
+  Eigen::RowVectorXf sum = Eigen::RowVectorXf::Zero(5);
+  Eigen::VectorXf z;
+  for (int t = 1; t < obs.rows(); ++t) {
+    // Frame 0 alone is its own mean (a zero vector after centring); from
+    // frame 1 on the brute force is defined.
+    if (t == 1) {
+      e.Score(obs.row(0), &z);
+      sum += obs.row(0).normalized();
+    }
+    e.Score(obs.row(t), &z);
+    const Eigen::RowVectorXf x = obs.row(t).normalized();
+    sum += x;
+    Eigen::RowVectorXf c = x - sum / static_cast<float>(t + 1);
+    c.normalize();
+    for (int i = 0; i < r.rows(); ++i)
+      EXPECT_NEAR(z[i], r.row(i).dot(c), 1e-4) << t << " " << i;
+  }
+  // A person's constant appearance offset on every frame of a played-back
+  // reference: centred on the reference mean the offset dominates, centred
+  // on the run's own mean each frame finds itself again.
+  Descriptors played = ref;
+  const Eigen::RowVectorXf offset = 3.0f * Random(1, 5, 9).row(0);
+  for (int i = 0; i < played.rows(); ++i)
+    played.row(i) = ref.row(i).normalized() + offset;
+  auto hits = [&](int frames) {
+    FrameEmissionOptions q;
+    q.obs_mean_frames = frames;
+    q.obs_mean_prior = 0.0;
+    FrameEmission em(ref, q);
+    int ok = 0;
+    for (int pass = 0; pass < 3; ++pass) {
+      for (int i = 0; i < played.rows(); ++i) {
+        em.Score(played.row(i), &z);
+        Eigen::Index best = 0;
+        z.maxCoeff(&best);
+        ok += pass == 2 && best == i;
+      }
+    }
+    return ok;
+  };
+  EXPECT_GE(hits(1000), 8);
+  EXPECT_LE(hits(0), 5);
+}
+
 }  // namespace
 }  // namespace artis::tracking

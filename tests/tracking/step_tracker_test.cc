@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -250,6 +251,41 @@ TEST_F(StepTrackerTest, NextActionAndTimeToIt) {
   EXPECT_GT(es.back().confidence, 0.9);
 }
 
+TEST_F(StepTrackerTest, SegmentEvidenceIsAddedPerSegment) {
+  // z'_i = f z_i + w (P_k - max_j P_j), P_k = mean of the top fraction of
+  // segment k's frame z, against the same tracker without it.
+  const ObsRun run = MakeObservation(task, 0);
+  StepTrackerOptions plain;
+  plain.segment_pool_weight = 0.0;
+  StepTrackerOptions pooled;
+  pooled.segment_pool_weight = 2.0;
+  pooled.segment_pool_frame_weight = 0.5;
+  pooled.segment_pool_top = 0.25;
+  StepTracker a(reference, labels, kSteps, plain);
+  StepTracker b(reference, labels, kSteps, pooled);
+  for (int t : {0, 1, 2}) {
+    a.Step(run.x.row(t));
+    b.Step(run.x.row(t));
+  }
+  const Eigen::VectorXf& za = a.z();
+  const Eigen::VectorXf& zb = b.z();
+  std::vector<float> p;
+  for (const io::Segment& s : labels.segments) {
+    std::vector<float> v(za.data() + s.start, za.data() + s.end + 1);
+    std::sort(v.rbegin(), v.rend());
+    const int top = std::max(1, static_cast<int>(std::lround(0.25 * v.size())));
+    float sum = 0.0f;
+    for (int q = 0; q < top; ++q) sum += v[q];
+    p.push_back(sum / top);
+  }
+  const float best = *std::max_element(p.begin(), p.end());
+  for (size_t k = 0; k < labels.segments.size(); ++k) {
+    const io::Segment& s = labels.segments[k];
+    for (int f = s.start; f <= s.end; ++f)
+      EXPECT_NEAR(zb[f], 0.5f * za[f] + 2.0f * (p[k] - best), 1e-4) << f;
+  }
+}
+
 TEST(StepTrackerOptions, CheckNamesTheField) {
   StepTrackerOptions o;
   o.emission.beta = 0.0;
@@ -261,6 +297,16 @@ TEST(StepTrackerOptions, CheckNamesTheField) {
   why.clear();
   EXPECT_FALSE(o.Check(&why));
   EXPECT_NE(why.find("hysteresis"), std::string::npos) << why;
+  o = StepTrackerOptions();
+  o.segment_pool_top = 0.0;
+  why.clear();
+  EXPECT_FALSE(o.Check(&why));
+  EXPECT_NE(why.find("segment_pool_top"), std::string::npos) << why;
+  o = StepTrackerOptions();
+  o.emission.obs_mean_frames = -1;
+  why.clear();
+  EXPECT_FALSE(o.Check(&why));
+  EXPECT_NE(why.find("obs_mean_frames"), std::string::npos) << why;
   EXPECT_EQ(OfflinePathFromString("posterior"), OfflinePath::kPosterior);
   EXPECT_THROW(OfflinePathFromString("x"), std::invalid_argument);
 }

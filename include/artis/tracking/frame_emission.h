@@ -102,7 +102,7 @@ class FrameEmission {
   Eigen::VectorXf hubs_;         // r_i (m)
   Eigen::VectorXf row_mean_, row_inv_sd_;  // kRow statistics (m)
   Eigen::MatrixXf ring_;                   // m x smooth_window
-  Eigen::RowVectorXf scratch_;
+  Eigen::RowVectorXf scratch_, obs_scratch_;
   int pushed_ = 0;
 };
 

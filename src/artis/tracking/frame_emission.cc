@@ -151,7 +151,8 @@ void FrameEmission::Normalise(const Eigen::Ref<const Eigen::RowVectorXf>& x,
   if (options_.obs_mean_frames > 0 && options_.centre) {
     // Causal running mean of the block-normalised observation, started
     // from the reference mean weighted as obs_mean_prior frames.
-    Eigen::RowVectorXf v = x;
+    Eigen::RowVectorXf& v = obs_scratch_;
+    v = x;
     NormaliseBlocks(options_.blocks, v);
     const double seen = options_.obs_mean_prior + pushed_ + 1.0;
     const double rate = std::max(
