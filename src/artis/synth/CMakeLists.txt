@@ -1,4 +1,5 @@
 artis_add_library(NAME synth
   SRCS task_spec.cc run_plan.cc drawing.cc renderer.cc dataset_writer.cc
+       run_plan_edit.cc
   PUBLIC_LINK artis::io opencv_core
   PRIVATE_LINK opencv_imgproc opencv_videoio nlohmann_json::nlohmann_json)
