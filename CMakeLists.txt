@@ -71,6 +71,8 @@ find_package(Threads REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 if(ARTIS_BUILD_APPS)
   find_package(CLI11 2.1 REQUIRED)
+  # Config files of the apps (--config x.yaml; include/artis/util/options_yaml.h).
+  find_package(yaml-cpp REQUIRED)
 endif()
 
 # HDF5's FindModule gives variables; wrap them in one imported target.

@@ -20,7 +20,7 @@ endif()
 
 add_library(artis_apps STATIC ${command_sources})
 target_include_directories(artis_apps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(artis_apps PUBLIC artis::artis CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(artis_apps PUBLIC artis::artis CLI11::CLI11 nlohmann_json::nlohmann_json yaml-cpp)
 target_compile_definitions(artis_apps PUBLIC ${command_defs})
 artis_set_warnings(artis_apps)
 

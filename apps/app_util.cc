@@ -15,6 +15,9 @@
 #include "artis/io/video_source.h"
 #include "artis/matching/matcher.h"
 #include "artis/util/check.h"
+#include "artis/util/nearest.h"
+#include "artis/util/options_cli.h"
+#include "artis/util/options_yaml.h"
 #include "artis/util/string.h"
 
 namespace artis::apps {
@@ -49,21 +52,31 @@ void Flatten(const nlohmann::json& j,
   }
 }
 
-// Levenshtein distance (for "did you mean").
-size_t EditDistance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diag = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min(
-          {row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
+// Nested YAML maps become dotted keys; sequences several inputs. `lines`
+// gets each item's line (1-based).
+void FlattenYaml(const YAML::Node& node,
+                 const std::string& prefix,
+                 std::vector<CLI::ConfigItem>* items,
+                 std::vector<int>* lines) {
+  for (const auto& kv : node) {
+    const std::string name = prefix.empty()
+                                 ? kv.first.as<std::string>()
+                                 : prefix + "." + kv.first.as<std::string>();
+    if (kv.second.IsMap()) {
+      FlattenYaml(kv.second, name, items, lines);
+      continue;
     }
+    CLI::ConfigItem item;
+    item.name = name;
+    if (kv.second.IsSequence()) {
+      for (const auto& v : kv.second)
+        item.inputs.push_back(v.as<std::string>());
+    } else if (!kv.second.IsNull()) {
+      item.inputs.push_back(kv.second.as<std::string>());
+    }
+    items->push_back(item);
+    lines->push_back(kv.first.Mark().line + 1);
   }
-  return row[b.size()];
 }
 
 // CLI11 config reader for JSON objects and flat YAML ("key: value") files.
@@ -82,16 +95,50 @@ class JsonYamlConfig : public CLI::Config {
     for (const CLI::Option* opt : app->get_options()) {
       if (opt->get_lnames().empty() || !opt->get_configurable()) continue;
       const std::string name = opt->get_lnames()[0];
+      if (name == "config" || name == "print-config") continue;
       if (opt->count() > 0) {
-        j[name] = opt->as<std::string>();
+        const auto& r = opt->results();
+        if (r.size() > 1) {
+          nlohmann::json a = nlohmann::json::array();
+          for (const auto& x : r) a.push_back(TypedValue(x));
+          j[name] = a;
+        } else {
+          j[name] = TypedValue(r.empty() ? "" : r.front());
+        }
       } else if (default_also && !opt->get_default_str().empty()) {
-        j[name] = opt->get_default_str();
+        j[name] = TypedValue(opt->get_default_str());
       }
     }
     // Values may hold any bytes (a YAML config is not checked for UTF-8);
     // replace invalid UTF-8 instead of throwing (found by fuzz_config).
     return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) +
            "\n";
+  }
+
+  // "12" -> 12, "true" -> true, other text stays a string.
+  static nlohmann::json TypedValue(const std::string& text) {
+    if (text == "true") return true;
+    if (text == "false") return false;
+    try {
+      const nlohmann::json v = nlohmann::json::parse(text);
+      if (v.is_number()) return v;
+    } catch (const nlohmann::json::exception&) {
+    }
+    return text;
+  }
+
+  // A list given to a flag that takes one value becomes "a,b" (the text
+  // form of list options).
+  void JoinLists(std::vector<CLI::ConfigItem>* items) const {
+    for (auto& item : *items) {
+      if (item.inputs.size() < 2) continue;
+      const CLI::Option* opt = app_->get_option_no_throw("--" + item.name);
+      if (opt == nullptr || opt->get_items_expected_max() > 1) continue;
+      std::string joined;
+      for (const auto& x : item.inputs)
+        joined += (joined.empty() ? "" : ",") + x;
+      item.inputs = {joined};
+    }
   }
 
   std::vector<CLI::ConfigItem> from_config(std::istream& input) const override {
@@ -117,33 +164,33 @@ class JsonYamlConfig : public CLI::Config {
       }
       Flatten(j, "", &items);
       for (const auto& item : items) CheckKnown(file, item.name, "");
+      JoinLists(&items);
+      CheckValues(file, items);
       return items;
     }
-    std::istringstream lines(text);
-    std::string line;
-    int lineno = 0;
-    while (std::getline(lines, line)) {
-      ++lineno;
-      const std::string t = Trim(line.substr(0, line.find('#')));
-      if (t.empty() || t == "---") continue;
-      const auto colon = t.find(':');
-      if (colon == std::string::npos) {
-        throw CLI::ConversionError("config file " + file + " line " +
-                                   std::to_string(lineno) +
-                                   ": expected 'key: value', got '" + t + "'");
+    // YAML (yaml-cpp): nested maps become dotted keys, like JSON objects.
+    YAML::Node root;
+    std::vector<int> lines;
+    try {
+      root = util::ParseYaml(text, "config file " + file);
+      if (root.IsNull()) return items;
+      if (!root.IsMap()) {
+        throw CLI::ConversionError("config file " + file +
+                                   " must hold a YAML mapping");
       }
-      CLI::ConfigItem item;
-      item.name = Trim(t.substr(0, colon));
-      std::string value = Trim(t.substr(colon + 1));
-      if (value.size() >= 2 &&
-          (value.front() == '"' || value.front() == '\'') &&
-          value.back() == value.front()) {
-        value = value.substr(1, value.size() - 2);
-      }
-      item.inputs.push_back(value);
-      CheckKnown(file, item.name, " line " + std::to_string(lineno));
-      items.push_back(item);
+      FlattenYaml(root, "", &items, &lines);
+    } catch (const std::invalid_argument& e) {
+      throw CLI::ConversionError(e.what());
+    } catch (const YAML::Exception& e) {  // e.g. a key that is a list
+      throw CLI::ConversionError("config file " + file + " line " +
+                                 std::to_string(e.mark.line + 1) + ": " +
+                                 e.msg);
     }
+    for (size_t i = 0; i < items.size(); ++i) {
+      CheckKnown(file, items[i].name, " line " + std::to_string(lines[i]));
+    }
+    JoinLists(&items);
+    CheckValues(file, items);
     return items;
   }
 
@@ -154,26 +201,46 @@ class JsonYamlConfig : public CLI::Config {
     return opt->results().back();
   }
 
-  // Throws when `key` is no long option name of the app.
+  // Throws when `key` is no long option name of the app, or when its
+  // options' own check (util::kOptionValidatorName) rejects the value.
   void CheckKnown(const std::string& file,
                   const std::string& key,
                   const std::string& where) const {
-    if (app_->get_option_no_throw("--" + key) != nullptr) return;
-    std::string best;
-    size_t best_distance = std::string::npos;
-    for (const CLI::Option* opt : app_->get_options()) {
-      for (const auto& name : opt->get_lnames()) {
-        if (name == "config" || name == "help") continue;
-        const size_t d = EditDistance(key, name);
-        if (d < best_distance) {
-          best_distance = d;
-          best = name;
+    const CLI::Option* opt = app_->get_option_no_throw("--" + key);
+    if (opt == nullptr) {
+      std::vector<std::string> names;
+      for (const CLI::Option* o : app_->get_options()) {
+        for (const auto& name : o->get_lnames()) {
+          if (name != "config" && name != "help") names.push_back(name);
+        }
+      }
+      throw CLI::ConversionError("config file " + file + where +
+                                 ": unknown key '" + key + "'" +
+                                 util::DidYouMean(key, names));
+    }
+  }
+
+  // Runs the options check of every item's flag on its value.
+  void CheckValues(const std::string& file,
+                   const std::vector<CLI::ConfigItem>& items) const {
+    for (const auto& item : items) {
+      auto* opt =
+          const_cast<CLI::Option*>(app_->get_option_no_throw("--" + item.name));
+      if (opt == nullptr) continue;
+      CLI::Validator* check = nullptr;
+      try {
+        check = opt->get_validator(util::kOptionValidatorName);
+      } catch (const CLI::OptionNotFound&) {
+        continue;
+      }
+      for (auto value : item.inputs) {
+        const std::string error = (*check)(value);
+        if (!error.empty()) {
+          throw CLI::ConversionError("config file " + file + ": key '" +
+                                     item.name + "': " + error);
         }
       }
     }
-    throw CLI::ConversionError(
-        "config file " + file + where + ": unknown key '" + key + "'" +
-        (best.empty() ? "" : " (did you mean '" + best + "'?)"));
   }
 
   const CLI::App* app_;
@@ -317,10 +384,22 @@ void CheckFolderCreatable(const std::string& flag, const std::string& dir) {
 
 void AddConfigFileOption(CLI::App* app) {
   app->config_formatter(std::make_shared<JsonYamlConfig>(app));
-  app->set_config(
-      "--config",
-      "",
-      "Read options from a JSON or YAML file (keys = long flag names)");
+  app->set_config("--config",
+                  "",
+                  "Read options from a JSON or YAML file (keys = long flag "
+                  "names, nested or dotted); unknown keys are errors");
+  // --print-config: the effective configuration (every option, given or
+  // default) as JSON, which --config reads back to reproduce the run.
+  CLI::Option* print = app->add_flag(
+      "--print-config",
+      "Print the effective configuration (JSON; pass it back with --config) "
+      "and exit");
+  print->configurable(false);
+  app->final_callback([app, print] {
+    if (print->count() == 0) return;
+    std::fputs(app->config_to_str(true, false).c_str(), stdout);
+    throw CLI::Success();
+  });
 }
 
 bool HandleListMethods(CLI::App* app, int argc, char** argv) {

@@ -115,8 +115,8 @@ int RunEval(int argc, char** argv) {
                    "Matcher options file (nested JSON as "
                    "matching/matcher_options_json.h); flags override it")
         ->group("Matcher");
-    // Every FHDOF feature option (--flow-width 0 = the paper's full
-    // resolution, --feature-options JSON for FHDOF), the video source and
+    // Every FHDOF feature option (--features.fhdof.flow_width 0 = the paper's
+    // full resolution, --feature-options JSON for FHDOF), the video source and
     // pipeline; every matcher option by its dotted path (--fhdof.search.ds).
     FeatureFlags features;
     features.Add(&app);
@@ -156,8 +156,16 @@ int RunEval(int argc, char** argv) {
     o.fhdof = features.options.fhdof;
     o.video = features.source;
     o.pipeline = features.pipeline;
-    if (!seqslam_features.empty())
-      o.feature_options_json["seqslam"] = seqslam_features;
+    // SeqSLAM features: the --features.seqslam.* flags, then
+    // --seqslam-features on top.
+    {
+      FeatureFlags seq = features;
+      seq.options.method = "seqslam";
+      seq.feature_options = seqslam_features.empty() ? "{}" : seqslam_features;
+      seq.Apply();
+      if (seq.options.method_options_json != "{}")
+        o.feature_options_json["seqslam"] = seq.options.method_options_json;
+    }
     // CNN features (TPDF): the --cnn-preset/--cnn-model/--cnn-layer flags,
     // then --cnn-features on top.
     {

@@ -1,15 +1,19 @@
 #pragma once
 
 // Flags of the per-frame features shared by artis_features, artis_match,
-// artis_eval and artis_online: how the video is read, every FHDOF option,
-// the decode pipeline, and JSON for the options of other methods.
+// artis_eval and artis_online: how the video is read, every option of the
+// feature methods (generated from their Visit descriptions), the decode
+// pipeline, and JSON for the options of other methods.
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
+#include "artis/deep/cnn_features.h"
 #include "artis/features/extractor.h"
 #include "artis/features/feature_cache.h"
 #include "artis/features/motion_histograms.h"
 #include "artis/io/video_source.h"
+#include "artis/util/options_cli.h"
 
 namespace artis::apps {
 
@@ -32,15 +36,22 @@ class FeatureFlags {
   /// CNN ("cnn" method, TPDF): preset lite0 | resnet152 | resnet152-caffe,
   /// model file(s) and output layer; empty = the preset's.
   std::string cnn_preset = "lite0", cnn_model, cnn_config, cnn_layer;
-  /// "hofmbh" (and the hofmbh block of "stack"): the histogram options;
-  /// written into the method's JSON only where they differ from the defaults.
-  features::MotionHistogramOptions hofmbh;
+  /// "hofmbh" (and the hofmbh block of "stack") and "seqslam": their
+  /// options (--features.hofmbh.*, --features.seqslam.*); the flags given
+  /// are written into the method's JSON.
+  features::HofMbhOptions hofmbh;
+  features::SeqslamDescriptorOptions seqslam;
   /// "stack": comma-separated methods and weights (empty = the defaults).
   std::string stack_methods, stack_weights;
 
  private:
-  std::string detector_, flow_, dis_preset_, grid_resize_, first_frame_;
-  std::string hofmbh_normalization_ = "root_l1";
+  /// The CNN options: the preset, the model/config/layer flags, then the
+  /// --features.cnn.* flags given.
+  deep::CnnFeatureOptions Cnn() const;
+
+  deep::CnnFeatureOptions cnn_ = deep::CnnFeatureOptions::Lite0();
+  std::vector<util::OptionFlag> fhdof_flags_, hofmbh_flags_, seqslam_flags_,
+      cnn_flags_;
 };
 
 }  // namespace artis::apps

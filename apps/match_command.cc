@@ -24,6 +24,7 @@
 #include "artis/matching/matcher_options_json.h"
 #include "artis/util/atomic_file.h"
 #include "artis/util/check.h"
+#include "artis/util/version.h"
 #include "artis/vis/plots.h"
 #include "commands.h"
 #include "feature_flags.h"
@@ -228,6 +229,10 @@ int RunMatch(int argc, char** argv) {
         {"source", observation}, {"frames", obs.rows()}, {"fps", obs_meta.fps}};
     report["options"] =
         nlohmann::json::parse(matching::MatcherOptionsToJson(matcher.options));
+    // What reproduces the run: the version and the effective configuration
+    // (--print-config's JSON; pass it back with --config).
+    report["artis_version"] = Version();
+    report["config"] = nlohmann::json::parse(app.config_to_str(true, false));
     report["matched_frames"] = result.NumMatched();
     report["threshold"] = FiniteOrNull(result.threshold);
     nlohmann::json rows = nlohmann::json::array();
@@ -273,7 +278,9 @@ int RunMatch(int argc, char** argv) {
                               {"obs_frame_offset", result.obs_frame_offset},
                               {"frame_step", result.frame_step},
                               {"reference", reference},
-                              {"observation", observation}};
+                              {"observation", observation},
+                              {"artis_version", Version()},
+                              {"options", report["options"]}};
       io::WriteMatrixFile(matrix_path, result.matrix, attrs.dump());
     }
     if (!plot_path.empty()) {

@@ -1,6 +1,9 @@
 #include "matcher_flags.h"
 
 #include <algorithm>
+#include <stdexcept>
+
+#include "artis/util/options_cli.h"
 
 namespace artis::apps {
 
@@ -19,7 +22,19 @@ void MatcherFlags::Add(CLI::App* app, const std::vector<std::string>& methods) {
     flags_.push_back(
         app->add_option("--" + o.path, values_.back().second, o.help)
             ->capture_default_str()
-            ->group("Matcher: " + group));
+            ->group("Matcher: " + group)
+            ->check(CLI::Validator(
+                [this, path = o.path](std::string& text) -> std::string {
+                  matching::MatcherOptions copy = options;
+                  try {
+                    matching::SetMatcherOption(path, text, &copy);
+                  } catch (const std::invalid_argument& e) {
+                    return e.what();
+                  }
+                  return "";
+                },
+                "",
+                util::kOptionValidatorName)));
   }
 }
 

@@ -55,6 +55,7 @@
 #include "artis/online/online_recognizer.h"
 #include "artis/online/overlay.h"
 #include "artis/util/check.h"
+#include "artis/util/options_cli.h"
 #include "commands.h"
 #include "matcher_flags.h"
 #ifdef ARTIS_HAVE_HIGHGUI
@@ -179,8 +180,9 @@ int RunOnline(int argc, char** argv) {
     app.add_option(
            "--next-rule", next_rule, "first_pending or reference_successor")
         ->capture_default_str();
-    app.add_option("--ds", options.search.ds, "Sequence length (fhdof)")
-        ->capture_default_str();
+    CLI::Option* ds_flag =
+        app.add_option("--ds", options.search.ds, "Sequence length (fhdof)")
+            ->capture_default_str();
     app.add_option(
            "--window", options.pooling.window, "Rank-pooling window W (tpdf)")
         ->capture_default_str();
@@ -205,6 +207,14 @@ int RunOnline(int argc, char** argv) {
     // The tracker's options by the matcher's names (--track.emission.beta).
     MatcherFlags track_flags;
     track_flags.Add(&app, {"track"});
+    // Every other option of the recognizer by its path
+    // (--online.hysteresis_frames, --online.search.ds, ...; the flags above
+    // are shorthands for some of them).
+    util::AddOptionFlags(&app,
+                         &options,
+                         "online.",
+                         "On-line recognizer",
+                         {"method", "tracker."});
     AddConfigFileOption(&app);
     if (HandleListMethods(&app, argc, argv)) return 0;
     try {
@@ -227,7 +237,7 @@ int RunOnline(int argc, char** argv) {
     options.method = online::OnlineMethodFromString(method);
     track_flags.Apply();
     options.tracker = track_flags.options.track;
-    options.seqslam.search.ds = options.search.ds;
+    if (ds_flag->count() > 0) options.seqslam.search.ds = options.search.ds;
     options.next_action_rule = online::NextActionRuleFromString(next_rule);
     ThrowIfInvalid(overlay_options, "--overlay-height");
     const bool camera = IsCamera(source_spec);

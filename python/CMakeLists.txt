@@ -15,6 +15,11 @@ foreach(module ${ARTIS_PRESENT_MODULES})
     list(APPEND bind_defs ARTIS_BIND_${upper})
   endif()
 endforeach()
+# The options classes (options_class.h) of every module's options structs.
+if(online IN_LIST ARTIS_PRESENT_MODULES)
+  list(APPEND bind_sources src/bind_options.cc)
+  list(APPEND bind_defs ARTIS_BIND_OPTIONS)
+endif()
 list(TRANSFORM bind_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/src/ REGEX "^main.cc$")
 
 pybind11_add_module(_artis NO_EXTRAS ${bind_sources})

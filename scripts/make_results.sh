@@ -102,7 +102,7 @@ for task in kallax lack_side; do
 done
 # 4. FHDOF at the paper's full resolution (flow on the native 640x480 frames
 #    instead of the default 320 px working width), gestures task.
-"$evalapp" "$ds/gestures" --methods fhdof --pairs all --flow-width 0 \
+"$evalapp" "$ds/gestures" --methods fhdof --pairs all --features.fhdof.flow_width 0 \
   --out "$res/gestures_flow_native" --cache "$res/cache" --figures 2
 mkdir -p "$docs/gestures_flow_native"
 cp "$res/gestures_flow_native/summary.csv" "$res/gestures_flow_native/summary.md" "$docs/gestures_flow_native/"

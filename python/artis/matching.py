@@ -25,7 +25,7 @@ def _features(source: Source, feature_method: str, feature_options: Mapping[str,
 
 
 def match(reference: Source, observation: Source, method: str = "fhdof",
-          options: Optional[Union[Mapping[str, Any], str]] = None,
+          options: Optional[Union[Mapping[str, Any], str, "_artis.MatcherOptions"]] = None,
           feature_options: Optional[Mapping[str, Any]] = None,
           cache_dir: Optional[str] = None) -> dict:
     """Aligns an observation run with a reference run.
@@ -36,8 +36,9 @@ def match(reference: Source, observation: Source, method: str = "fhdof",
       seqslam -> "seqslam", tpdf -> "cnn") and `feature_options`; with
       `cache_dir` they are cached there as HDF5.
     method: "fhdof", "seqslam" or "tpdf".
-    options: matcher options as a (partial) nested dict or JSON string, e.g.
-      {"fhdof": {"search": {"ds": 20}}}; see artis.matcher_options().
+    options: matcher options as an artis.MatcherOptions, a (partial) nested
+      dict or JSON string, e.g. {"fhdof": {"search": {"ds": 20}}}; see
+      artis.matcher_options().
 
     Returns a dict with `matches` ((N, 4) [obs_frame, ref_frame, score,
     ratio], ref_frame -1 where none), `matrix`, `higher_is_better`, the
@@ -50,6 +51,8 @@ def match(reference: Source, observation: Source, method: str = "fhdof",
         options_json = "{}"
     elif isinstance(options, str):
         options_json = options
+    elif isinstance(options, _artis.MatcherOptions):
+        options_json = options.to_json()
     else:
         options_json = json.dumps(options)
     return _artis.match_sequences(np.ascontiguousarray(ref, dtype=np.float32),

@@ -2,7 +2,6 @@
 #include <pybind11/eigen.h>
 
 #include <memory>
-#include <sstream>
 
 #include "artis/deep/cnn_features.h"
 #include "artis/deep/cnn_frame_features.h"
@@ -10,45 +9,12 @@
 #include "artis/hands/hand_pose_features.h"
 #include "artis/io/video_source.h"
 #include "bindings.h"
+#include "options_class.h"
 
 namespace artis::python {
 namespace {
 
 // ---- CNN frame features (artis/deep/cnn_features.h) -------------------------
-
-py::tuple ScalarToTuple(const cv::Scalar& s) {
-  return py::make_tuple(s[0], s[1], s[2]);
-}
-
-cv::Scalar ScalarFromObject(const py::object& value, const char* name) {
-  if (py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value)) {
-    return cv::Scalar::all(value.cast<double>());
-  }
-  const auto v = CastArg<std::vector<double>>(
-      value, std::string(name) + " (a number or 3 numbers)");
-  if (v.size() != 3) {
-    throw std::invalid_argument(std::string(name) +
-                                " must be a number or 3 numbers, got " +
-                                std::to_string(v.size()));
-  }
-  return cv::Scalar(v[0], v[1], v[2]);
-}
-
-std::string Repr(const deep::CnnFeatureOptions& o) {
-  std::ostringstream out;
-  out << "CnnFeatureOptions(model_path='" << o.model_path << "', config_path='"
-      << o.config_path << "', framework='" << o.framework << "', output_layer='"
-      << o.output_layer << "', input_width=" << o.input_width
-      << ", input_height=" << o.input_height << ", scale=" << o.scale
-      << ", mean=(" << o.mean[0] << ", " << o.mean[1] << ", " << o.mean[2]
-      << "), std=(" << o.std[0] << ", " << o.std[1] << ", " << o.std[2]
-      << "), swap_rb=" << (o.swap_rb ? "True" : "False")
-      << ", center_crop=" << (o.center_crop ? "True" : "False")
-      << ", batch_size=" << o.batch_size << ", backend='" << o.backend
-      << "', target='" << o.target << "', threads=" << o.threads
-      << ", convolution='" << o.convolution << "')";
-  return out.str();
-}
 
 // Options from an optional CnnFeatureOptions plus keyword overrides (any
 // field name; "model" and "layer" as short names).
@@ -77,85 +43,15 @@ deep::CnnFeatureOptions MakeOptions(const py::object& options,
 }
 
 void BindCnnFeatures(py::module_& m) {
-  py::class_<deep::CnnFeatureOptions>(
+  // The class from the options' one description (options_class.h):
+  // attributes, to_dict() / from_dict(), check(), keyword construction.
+  BindOptionsClass<deep::CnnFeatureOptions>(
       m,
       "CnnFeatureOptions",
       "How frames become CNN features through cv::dnn (defaults: the embedded "
       "EfficientNet-Lite0, its global-average-pool layer, RGB, (x - 127) / "
-      "128, "
-      "centre crop 224 x 224). Input value = scale * (pixel - mean[c]) / "
-      "std[c].")
-      .def(py::init<>())
-      .def_readwrite("model_path",
-                     &deep::CnnFeatureOptions::model_path,
-                     "Model weights: a path or a bare name in the model folder "
-                     "(ARTIS_MODEL_DIR or the build's models/); '' = "
-                     "efficientnet_lite0.onnx.")
-      .def_readwrite("config_path",
-                     &deep::CnnFeatureOptions::config_path,
-                     "Network description (Caffe .prototxt, TensorFlow .pbtxt, "
-                     "Darknet .cfg).")
-      .def_readwrite(
-          "framework",
-          &deep::CnnFeatureOptions::framework,
-          "'onnx', 'caffe', 'tensorflow', 'darknet', 'torch' or '' (from the "
-          "extension).")
-      .def_readwrite(
-          "output_layer",
-          &deep::CnnFeatureOptions::output_layer,
-          "Layer giving the feature; '' = the last global pooling layer "
-          "('pool' in Lite0, 'pool5' in ResNet-152).")
-      .def_readwrite("input_width",
-                     &deep::CnnFeatureOptions::input_width,
-                     "Network input width (224).")
-      .def_readwrite("input_height",
-                     &deep::CnnFeatureOptions::input_height,
-                     "Network input height (224).")
-      .def_readwrite("scale",
-                     &deep::CnnFeatureOptions::scale,
-                     "Multiplier after mean subtraction and std division.")
-      .def_property(
-          "mean",
-          [](const deep::CnnFeatureOptions& o) {
-            return ScalarToTuple(o.mean);
-          },
-          [](deep::CnnFeatureOptions& o, const py::object& v) {
-            o.mean = ScalarFromObject(v, "mean");
-          },
-          "Per-channel mean of pixels in [0, 255], network channel order.")
-      .def_property(
-          "std",
-          [](const deep::CnnFeatureOptions& o) { return ScalarToTuple(o.std); },
-          [](deep::CnnFeatureOptions& o, const py::object& v) {
-            o.std = ScalarFromObject(v, "std");
-          },
-          "Per-channel standard deviation, network channel order.")
-      .def_readwrite(
-          "swap_rb",
-          &deep::CnnFeatureOptions::swap_rb,
-          "Feed RGB (True: PyTorch/TensorFlow) or BGR (False: Caffe).")
-      .def_readwrite(
-          "center_crop",
-          &deep::CnnFeatureOptions::center_crop,
-          "Resize the shorter side and centre-crop (True) or resize the frame.")
-      .def_readwrite("batch_size",
-                     &deep::CnnFeatureOptions::batch_size,
-                     "Frames per forward pass.")
-      .def_readwrite(
-          "backend",
-          &deep::CnnFeatureOptions::backend,
-          "cv::dnn backend: 'opencv', 'default', 'openvino', 'cuda', 'vkcom'.")
-      .def_readwrite("target",
-                     &deep::CnnFeatureOptions::target,
-                     "cv::dnn target: 'cpu', 'opencl', 'opencl_fp16', 'cuda', "
-                     "'cuda_fp16'.")
-      .def_readwrite("threads",
-                     &deep::CnnFeatureOptions::threads,
-                     "cv::setNumThreads (process-wide); 0 leaves it unchanged.")
-      .def_readwrite("convolution",
-                     &deep::CnnFeatureOptions::convolution,
-                     "Convolution arithmetic: 'auto' (OpenBLAS for layers of "
-                     ">= 50 MFLOP where built with it), 'opencv', 'blas'.")
+      "128, centre crop 224 x 224). Input value = scale * (pixel - mean[c]) / "
+      "std[c] (the --features.cnn.* flags).")
       .def_static("lite0",
                   &deep::CnnFeatureOptions::Lite0,
                   "Preset of the embedded Lite0.")
@@ -169,16 +65,7 @@ void BindCnnFeatures(py::module_& m) {
                   py::arg("caffemodel") = "ResNet-152-model.caffemodel",
                   py::arg("prototxt") = "ResNet-152-deploy.prototxt",
                   "Preset of the paper's Caffe ResNet-152 (BGR, mean "
-                  "subtraction, pool5).")
-      .def(
-          "check",
-          [](const deep::CnnFeatureOptions& o) {
-            std::string why;
-            const bool ok = o.Check(&why);
-            return py::make_tuple(ok, why);
-          },
-          "(ok, why): whether the options are valid, and why not.")
-      .def("__repr__", &Repr);
+                  "subtraction, pool5).");
 
   m.def("model_dir", &deep::ModelDir, "Folder bare model names resolve in.");
   m.def("resolve_model_path",

@@ -23,6 +23,7 @@ void BindSynth(py::module_& m);
 void BindFeatures(py::module_& m);
 void BindDeep(py::module_& m);
 void BindSimilarity(py::module_& m);
+void BindOptions(py::module_& m);
 void BindMatching(py::module_& m);
 void BindEval(py::module_& m);
 void BindVis(py::module_& m);

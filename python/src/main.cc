@@ -28,6 +28,9 @@ PYBIND11_MODULE(_artis, m) {
 #ifdef ARTIS_BIND_TRACKING
   artis::python::BindTracking(m);
 #endif
+#ifdef ARTIS_BIND_OPTIONS
+  artis::python::BindOptions(m);
+#endif
 #ifdef ARTIS_BIND_MATCHING
   artis::python::BindMatching(m);
 #endif

@@ -62,3 +62,19 @@ if(TARGET artis_hands_app)
                    ${CMAKE_CURRENT_BINARY_DIR}/hands_app_work)
   set_tests_properties(apps/hands_app PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+
+# Every options struct's leaves through the app flags, JSON and YAML configs
+# with one name and default (issue 13; util/options_visit.h).
+add_executable(test_apps_options options_test.cc)
+target_link_libraries(test_apps_options PRIVATE artis_test_util artis_apps)
+artis_set_warnings(test_apps_options)
+add_test(NAME apps/options COMMAND test_apps_options)
+
+# docs/OPTIONS.md is generated from the options descriptions; the test fails
+# when it is not current (regenerate: build/tests/apps/artis_options_doc >
+# docs/OPTIONS.md).
+add_executable(artis_options_doc options_doc_main.cc)
+target_link_libraries(artis_options_doc PRIVATE artis::artis)
+artis_set_warnings(artis_options_doc)
+add_test(NAME apps/options_doc_current
+         COMMAND bash -c "\"$<TARGET_FILE:artis_options_doc>\" | diff -u \"${PROJECT_SOURCE_DIR}/docs/OPTIONS.md\" -")

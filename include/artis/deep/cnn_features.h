@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "artis/util/options_cv.h"
 #include "artis/util/types.h"
 
 namespace artis::io {
@@ -100,6 +101,64 @@ struct CnnFeatureOptions {
   /// ResNet-152 about 1.5–2x faster (bench/cnn_bench.cc) and leaves Lite0
   /// about unchanged ("auto" keeps Lite0's small layers on OpenCV's path).
   std::string convolution = "auto";
+
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    v.Field("model_path",
+            &CnnFeatureOptions::model_path,
+            "network weights: a path or a file name in the model folder; "
+            "empty: the embedded efficientnet_lite0.onnx");
+    v.Field("config_path",
+            &CnnFeatureOptions::config_path,
+            "network description where the framework needs one (.prototxt, "
+            ".pbtxt, .cfg)");
+    v.Field("framework",
+            &CnnFeatureOptions::framework,
+            "onnx, caffe, tensorflow, darknet, torch, or empty: from the file "
+            "extensions");
+    v.Field("output_layer",
+            &CnnFeatureOptions::output_layer,
+            "layer whose output is the frame feature; empty: the global "
+            "average pool");
+    v.Field("input_width",
+            &CnnFeatureOptions::input_width,
+            "network input width in pixels (ImageNet: 224)");
+    v.Field("input_height",
+            &CnnFeatureOptions::input_height,
+            "network input height in pixels (ImageNet: 224)");
+    v.Field("scale",
+            &CnnFeatureOptions::scale,
+            "multiplier after mean subtraction and std division");
+    v.Field("mean",
+            &CnnFeatureOptions::mean,
+            "per-channel mean subtracted from pixels in [0, 255] (Lite0: 127)");
+    v.Field("std",
+            &CnnFeatureOptions::std,
+            "per-channel std the mean-free pixels are divided by (Lite0: 128)");
+    v.Field("swap_rb",
+            &CnnFeatureOptions::swap_rb,
+            "BGR frames to RGB (PyTorch/TensorFlow models; false for Caffe)");
+    v.Field("center_crop",
+            &CnnFeatureOptions::center_crop,
+            "resize the shorter side and centre-crop (ImageNet evaluation); "
+            "false: resize the whole frame");
+    v.Field("batch_size",
+            &CnnFeatureOptions::batch_size,
+            "frames per forward pass");
+    v.Field("backend",
+            &CnnFeatureOptions::backend,
+            "cv::dnn backend: opencv, default, openvino, cuda, vkcom");
+    v.Field("target",
+            &CnnFeatureOptions::target,
+            "cv::dnn target: cpu, opencl, opencl_fp16, cuda, cuda_fp16");
+    v.Field("threads",
+            &CnnFeatureOptions::threads,
+            "OpenCV threads (0 = unchanged)");
+    v.Field("convolution",
+            &CnnFeatureOptions::convolution,
+            "convolution arithmetic: opencv, blas (OpenBLAS sgemm), auto");
+  }
 
   /// Preset for the embedded EfficientNet-Lite0 (= the defaults).
   static CnnFeatureOptions Lite0();

@@ -49,6 +49,7 @@
 
 #include <string>
 
+#include "artis/util/enum_names.h"
 #include "artis/util/types.h"
 
 namespace artis::deep {
@@ -60,24 +61,58 @@ enum class RankPoolingNonlinearity {
   kTanh,        ///< tanh(m)
   kRootExpand,  ///< [sqrt(m) 1(m>0), sqrt(-m) 1(m<0)]: doubles the dimension
 };
+/// The one name table of RankPoolingNonlinearity (util/enum_names.h).
+inline constexpr util::EnumName<RankPoolingNonlinearity>
+    kRankPoolingNonlinearityNames[] = {
+        {RankPoolingNonlinearity::kSsr, "ssr"},
+        {RankPoolingNonlinearity::kNone, "none"},
+        {RankPoolingNonlinearity::kTanh, "tanh"},
+        {RankPoolingNonlinearity::kRootExpand, "root_expand"}};
+constexpr util::EnumNameTable<RankPoolingNonlinearity> EnumNames(
+    RankPoolingNonlinearity) {
+  return kRankPoolingNonlinearityNames;
+}
 
 /// How the pooled vector is computed.
 enum class RankPoolingSolver {
   kCeres,        ///< exact SVR solve with Ceres (VideoDarwin)
   kApproximate,  ///< Bilen et al.'s closed-form approximate rank pooling
 };
+/// The one name table of RankPoolingSolver (util/enum_names.h).
+inline constexpr util::EnumName<RankPoolingSolver> kRankPoolingSolverNames[] = {
+    {RankPoolingSolver::kCeres, "ceres"},
+    {RankPoolingSolver::kApproximate, "approximate"}};
+constexpr util::EnumNameTable<RankPoolingSolver> EnumNames(RankPoolingSolver) {
+  return kRankPoolingSolverNames;
+}
 
 /// The input of the approximate (closed-form) rank pooling.
 enum class ApproximateRankPoolingInput {
   kRawFrames,     ///< alpha_t weights on the raw frames (Bilen et al.)
   kPreprocessed,  ///< beta_t = 2t-T-1 weights on the rows v_t (steps 1-3)
 };
+/// The one name table of ApproximateRankPoolingInput (util/enum_names.h).
+inline constexpr util::EnumName<ApproximateRankPoolingInput>
+    kApproximateRankPoolingInputNames[] = {
+        {ApproximateRankPoolingInput::kRawFrames, "raw_frames"},
+        {ApproximateRankPoolingInput::kPreprocessed, "preprocessed"}};
+constexpr util::EnumNameTable<ApproximateRankPoolingInput> EnumNames(
+    ApproximateRankPoolingInput) {
+  return kApproximateRankPoolingInputNames;
+}
 
 /// Which Ceres entry point solves the (small, dense) SVR.
 enum class CeresInterface {
   kTinySolver,  ///< ceres::TinySolver: dense LM without the Problem machinery
   kSolve,       ///< ceres::Problem + ceres::Solve (LM, DENSE_QR)
 };
+/// The one name table of CeresInterface (util/enum_names.h).
+inline constexpr util::EnumName<CeresInterface> kCeresInterfaceNames[] = {
+    {CeresInterface::kTinySolver, "tiny_solver"},
+    {CeresInterface::kSolve, "solve"}};
+constexpr util::EnumNameTable<CeresInterface> EnumNames(CeresInterface) {
+  return kCeresInterfaceNames;
+}
 
 struct RankPoolingOptions {
   /// SVR cost C (VideoDarwin's CVAL = 1; Fernando's dynamic-image code uses
@@ -123,6 +158,51 @@ struct RankPoolingOptions {
   double tolerance = 1e-10;
   /// Ceres max_num_iterations.
   int max_iterations = 100;
+
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    v.Field("C", &RankPoolingOptions::C, "SVR cost C (VideoDarwin: 1)");
+    v.Field("epsilon",
+            &RankPoolingOptions::epsilon,
+            "epsilon-insensitive tube (0.1)");
+    v.Field("nonlinearity",
+            &RankPoolingOptions::nonlinearity,
+            "on the time-varying means");
+    v.Field("reverse",
+            &RankPoolingOptions::reverse,
+            "also pool the reversed window and concatenate");
+    v.Field("solver",
+            &RankPoolingOptions::solver,
+            "exact SVR with Ceres or Bilen's approximation");
+    v.Field("approximate_input",
+            &RankPoolingOptions::approximate_input,
+            "input of the approximate pooling");
+    v.Field("solve_in_span",
+            &RankPoolingOptions::solve_in_span,
+            "solve in the span of the window (exact, fast)");
+    v.Field("ceres_interface",
+            &RankPoolingOptions::ceres_interface,
+            "Ceres entry point");
+    v.Field(
+        "window", &RankPoolingOptions::window, "pooling window W in frames");
+    v.Field(
+        "stride", &RankPoolingOptions::stride, "step between window starts");
+    v.Field("include_last_window",
+            &RankPoolingOptions::include_last_window,
+            "n-W+1 windows instead of n-W");
+    v.Field("warm_start",
+            &RankPoolingOptions::warm_start,
+            "start each solve from the previous window's");
+    v.Field(
+        "num_threads", &RankPoolingOptions::num_threads, "threads (0 = all)");
+    v.Field("tolerance",
+            &RankPoolingOptions::tolerance,
+            "solver gradient tolerance");
+    v.Field("max_iterations",
+            &RankPoolingOptions::max_iterations,
+            "solver iteration limit");
+  }
 
   bool Check(std::string* why = nullptr) const;
 };

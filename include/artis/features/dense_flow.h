@@ -29,30 +29,66 @@
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "artis/util/enum_names.h"
+
 namespace artis::features {
 
 enum class FlowAlgorithm {
   kFarneback,  ///< cv::calcOpticalFlowFarneback, the paper's choice.
   kDis,        ///< cv::DISOpticalFlow (Kroeger et al. 2016).
 };
+/// The one name table of FlowAlgorithm (util/enum_names.h).
+inline constexpr util::EnumName<FlowAlgorithm> kFlowAlgorithmNames[] = {
+    {FlowAlgorithm::kFarneback, "farneback"}, {FlowAlgorithm::kDis, "dis"}};
+constexpr util::EnumNameTable<FlowAlgorithm> EnumNames(FlowAlgorithm) {
+  return kFlowAlgorithmNames;
+}
 /// "farneback" | "dis"; throws std::invalid_argument otherwise.
-FlowAlgorithm FlowAlgorithmFromString(const std::string& name);
-std::string FlowAlgorithmToString(FlowAlgorithm algorithm);
+inline FlowAlgorithm FlowAlgorithmFromString(const std::string& name) {
+  return util::EnumFromString<FlowAlgorithm>(name, "flow algorithm");
+}
+inline std::string FlowAlgorithmToString(FlowAlgorithm algorithm) {
+  return util::EnumToString(algorithm);
+}
 
 /// How the magnitude image is resampled to the grid.
 enum class GridResize {
   kBilinear,  ///< cv::INTER_LINEAR, the paper's "bilinear interpolation".
   kArea,      ///< cv::INTER_AREA: mean over each cell's pixels.
 };
+/// The one name table of GridResize (util/enum_names.h).
+inline constexpr util::EnumName<GridResize> kGridResizeNames[] = {
+    {GridResize::kBilinear, "linear"},
+    {GridResize::kArea, "area"},
+    {GridResize::kBilinear, "bilinear", true}};
+constexpr util::EnumNameTable<GridResize> EnumNames(GridResize) {
+  return kGridResizeNames;
+}
 /// "linear" | "bilinear" | "area"; throws std::invalid_argument otherwise.
-GridResize GridResizeFromString(const std::string& name);
-std::string GridResizeToString(GridResize resize);
+inline GridResize GridResizeFromString(const std::string& name) {
+  return util::EnumFromString<GridResize>(name, "grid resize");
+}
+inline std::string GridResizeToString(GridResize resize) {
+  return util::EnumToString(resize);
+}
 
 /// cv::DISOpticalFlow presets.
 enum class DisPreset { kUltrafast, kFast, kMedium };
+/// The one name table of DisPreset (util/enum_names.h).
+inline constexpr util::EnumName<DisPreset> kDisPresetNames[] = {
+    {DisPreset::kUltrafast, "ultrafast"},
+    {DisPreset::kFast, "fast"},
+    {DisPreset::kMedium, "medium"}};
+constexpr util::EnumNameTable<DisPreset> EnumNames(DisPreset) {
+  return kDisPresetNames;
+}
 /// "ultrafast" | "fast" | "medium"; throws std::invalid_argument otherwise.
-DisPreset DisPresetFromString(const std::string& name);
-std::string DisPresetToString(DisPreset preset);
+inline DisPreset DisPresetFromString(const std::string& name) {
+  return util::EnumFromString<DisPreset>(name, "DIS preset");
+}
+inline std::string DisPresetToString(DisPreset preset) {
+  return util::EnumToString(preset);
+}
 
 struct DenseFlowOptions {
   /// Flow algorithm.
@@ -91,6 +127,40 @@ struct DenseFlowOptions {
   /// Scale magnitudes to pixels of the input frame (input width / working
   /// width); a no-op at full resolution.
   bool magnitude_in_source_pixels = true;
+
+  /// The one description of every field (util/options_visit.h); the
+  /// working-size resampling fields are fhdof's (FhdofOptions::Visit).
+  template <class V>
+  static void Visit(V& v) {
+    // Flat names (the keys of feature files' `options`), shared by the
+    // methods that compute flow (fhdof, hofmbh).
+    v.Field("flow",
+            &DenseFlowOptions::algorithm,
+            "dense flow: farneback (paper) or dis");
+    v.Field("flow_width",
+            &DenseFlowOptions::width,
+            "flow working width; 0 = native (paper)");
+    v.Field("flow_height",
+            &DenseFlowOptions::height,
+            "flow working height; 0 = aspect ratio");
+    v.Field(
+        "pyr_scale", &DenseFlowOptions::pyr_scale, "Farneback pyramid scale");
+    v.Field("levels", &DenseFlowOptions::levels, "Farneback pyramid levels");
+    v.Field("winsize", &DenseFlowOptions::winsize, "Farneback window size");
+    v.Field("iterations",
+            &DenseFlowOptions::iterations,
+            "Farneback iterations per level");
+    v.Field("poly_n",
+            &DenseFlowOptions::poly_n,
+            "Farneback polynomial neighbourhood (5 or 7)");
+    v.Field("poly_sigma",
+            &DenseFlowOptions::poly_sigma,
+            "Farneback polynomial sigma");
+    v.Field("gaussian_window",
+            &DenseFlowOptions::gaussian_window,
+            "Farneback Gaussian window");
+    v.Field("dis_preset", &DenseFlowOptions::dis_preset, "DIS preset");
+  }
 
   bool Check(std::string* why = nullptr) const;
 };

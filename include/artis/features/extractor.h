@@ -43,6 +43,20 @@ struct ExtractorOptions {
   /// its factory parses them. "{}" = that method's defaults.
   std::string method_options_json = "{}";
 
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    v.Field("method",
+            &ExtractorOptions::method,
+            "registered feature method (fhdof, seqslam, cnn, hofmbh, stack, "
+            "hands, ...)");
+    v.Nested("fhdof", &ExtractorOptions::fhdof);
+    v.Field("method_options_json",
+            &ExtractorOptions::method_options_json,
+            "options of any other method as a flat JSON object ({} = its "
+            "defaults)");
+  }
+
   bool Check(std::string* why = nullptr) const;
 };
 

@@ -33,6 +33,8 @@
 #include "artis/features/dense_flow.h"
 #include "artis/features/feature_histogram.h"
 #include "artis/features/keypoint_detector.h"
+#include "artis/util/enum_names.h"
+#include "artis/util/options_access.h"
 
 namespace artis::features {
 
@@ -41,9 +43,20 @@ enum class FirstFrameRule {
                 ///< predecessor).
   kCopySecond,  ///< Batch extraction copies frame 1's descriptor into frame 0.
 };
+/// The one name table of FirstFrameRule (util/enum_names.h).
+inline constexpr util::EnumName<FirstFrameRule> kFirstFrameRuleNames[] = {
+    {FirstFrameRule::kZero, "zero"},
+    {FirstFrameRule::kCopySecond, "copy_second"}};
+constexpr util::EnumNameTable<FirstFrameRule> EnumNames(FirstFrameRule) {
+  return kFirstFrameRuleNames;
+}
 /// "zero" | "copy_second"; throws std::invalid_argument otherwise.
-FirstFrameRule FirstFrameRuleFromString(const std::string& name);
-std::string FirstFrameRuleToString(FirstFrameRule rule);
+inline FirstFrameRule FirstFrameRuleFromString(const std::string& name) {
+  return util::EnumFromString<FirstFrameRule>(name, "first-frame rule");
+}
+inline std::string FirstFrameRuleToString(FirstFrameRule rule) {
+  return util::EnumToString(rule);
+}
 
 struct FhdofOptions {
   /// Keypoint detector giving the feature density (paper: SURF, OpenCV's
@@ -59,6 +72,76 @@ struct FhdofOptions {
   /// Run keypoint detection and flow of one frame on two threads (an
   /// implementation choice; results are identical either way).
   bool parallel_stages = true;
+
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    // Flat names: the keys of a feature file's `options` attribute.
+    v.Field(
+        "detector",
+        util::Member(&FhdofOptions::detector, &KeypointDetectorOptions::type),
+        "keypoint detector (paper: surf)");
+    v.Field("hessian_threshold",
+            util::Member(&FhdofOptions::detector,
+                         &KeypointDetectorOptions::hessian_threshold),
+            "SURF Hessian threshold");
+    v.Field("n_octaves",
+            util::Member(&FhdofOptions::detector,
+                         &KeypointDetectorOptions::n_octaves),
+            "SURF octaves");
+    v.Field("n_octave_layers",
+            util::Member(&FhdofOptions::detector,
+                         &KeypointDetectorOptions::n_octave_layers),
+            "SURF layers per octave");
+    v.Field("fast_threshold",
+            util::Member(&FhdofOptions::detector,
+                         &KeypointDetectorOptions::fast_threshold),
+            "FAST/AGAST threshold");
+    v.Field("max_keypoints",
+            util::Member(&FhdofOptions::detector,
+                         &KeypointDetectorOptions::max_keypoints),
+            "ORB/GFTT keypoint limit");
+    v.Field("grid_cols",
+            util::Member(&FhdofOptions::histogram,
+                         &FeatureHistogramOptions::grid_cols),
+            "grid columns (paper: 64)");
+    v.Field("grid_rows",
+            util::Member(&FhdofOptions::histogram,
+                         &FeatureHistogramOptions::grid_rows),
+            "grid rows (paper: 36)");
+    v.Field(
+        "working_width",
+        util::Member(&FhdofOptions::histogram,
+                     &FeatureHistogramOptions::working_width),
+        "detection working width (paper reading: 960 = 64 patches of 15 px)");
+    v.Field("working_height",
+            util::Member(&FhdofOptions::histogram,
+                         &FeatureHistogramOptions::working_height),
+            "detection working height (paper reading: 540 = 36 x 15 px)");
+    v.Field("patch_size",
+            util::Member(&FhdofOptions::histogram,
+                         &FeatureHistogramOptions::patch_size),
+            "cell side in working pixels (paper: 15); working size must be "
+            "grid x patch; 0 = set grid and working size freely");
+    v.Field("normalize_histogram",
+            util::Member(&FhdofOptions::histogram,
+                         &FeatureHistogramOptions::normalize),
+            "histogram cells sum to 1 (paper: raw counts)");
+    v.Nested("", &FhdofOptions::flow);  // flow, flow_width, ...
+    v.Field("grid_resize",
+            util::Member(&FhdofOptions::flow, &DenseFlowOptions::resize),
+            "flow magnitude to grid: linear (paper) or area");
+    v.Field("magnitude_in_source_pixels",
+            util::Member(&FhdofOptions::flow,
+                         &DenseFlowOptions::magnitude_in_source_pixels),
+            "scale flow magnitude to input-frame pixels");
+    v.Field("first_frame",
+            &FhdofOptions::first_frame,
+            "what frame 0 gets: zero, or (batch) frame 1's descriptor");
+    v.Field("parallel_stages",
+            &FhdofOptions::parallel_stages,
+            "detect and compute flow of a frame on two threads");
+  }
 
   bool Check(std::string* why = nullptr) const;
 };

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "artis/util/enum_names.h"
+
 namespace artis::features {
 
 /// Which keypoint detector gives the feature density of FHDOF.
@@ -18,11 +20,26 @@ enum class DetectorType {
   kAgast,
   kGftt,
 };
+/// The one name table of DetectorType (util/enum_names.h).
+inline constexpr util::EnumName<DetectorType> kDetectorTypeNames[] = {
+    {DetectorType::kSurf, "surf"},
+    {DetectorType::kOpenCvSurf, "opencv-surf"},
+    {DetectorType::kFast, "fast"},
+    {DetectorType::kOrb, "orb"},
+    {DetectorType::kAgast, "agast"},
+    {DetectorType::kGftt, "gftt"}};
+constexpr util::EnumNameTable<DetectorType> EnumNames(DetectorType) {
+  return kDetectorTypeNames;
+}
 
 /// Parses "surf", "opencv-surf", "fast", "orb", "agast", "gftt"; throws
 /// std::invalid_argument listing the valid names otherwise.
-DetectorType DetectorTypeFromString(const std::string& name);
-std::string DetectorTypeToString(DetectorType type);
+inline DetectorType DetectorTypeFromString(const std::string& name) {
+  return util::EnumFromString<DetectorType>(name, "keypoint detector");
+}
+inline std::string DetectorTypeToString(DetectorType type) {
+  return util::EnumToString(type);
+}
 
 /// True when this build can create DetectorType::kOpenCvSurf: CMake found
 /// xfeatures2d (ARTIS_HAVE_XFEATURES2D) and it was built with non-free SURF.

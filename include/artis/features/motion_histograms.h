@@ -43,6 +43,7 @@
 #include <vector>
 
 #include "artis/features/dense_flow.h"
+#include "artis/util/enum_names.h"
 
 namespace artis::features {
 
@@ -51,9 +52,24 @@ enum class MotionNormalization {
   kL2,      ///< L2 (DT 2011, Dalal et al. 2006 use L2-based block norms).
   kNone,    ///< Raw magnitude sums.
 };
+/// The one name table of MotionNormalization (util/enum_names.h).
+inline constexpr util::EnumName<MotionNormalization>
+    kMotionNormalizationNames[] = {{MotionNormalization::kRootL1, "root_l1"},
+                                   {MotionNormalization::kL2, "l2"},
+                                   {MotionNormalization::kNone, "none"}};
+constexpr util::EnumNameTable<MotionNormalization> EnumNames(
+    MotionNormalization) {
+  return kMotionNormalizationNames;
+}
 /// "root_l1" | "l2" | "none"; throws std::invalid_argument otherwise.
-MotionNormalization MotionNormalizationFromString(const std::string& name);
-std::string MotionNormalizationToString(MotionNormalization n);
+inline MotionNormalization MotionNormalizationFromString(
+    const std::string& name) {
+  return util::EnumFromString<MotionNormalization>(name,
+                                                   "motion normalization");
+}
+inline std::string MotionNormalizationToString(MotionNormalization n) {
+  return util::EnumToString(n);
+}
 
 struct MotionHistogramOptions {
   /// Orientation bins over 360° for HOF and MBH (IDT: 8).
@@ -76,6 +92,39 @@ struct MotionHistogramOptions {
   bool mbhy = true;
   /// Normalisation of each descriptor kind over the region (IDT: RootSIFT).
   MotionNormalization normalization = MotionNormalization::kRootL1;
+
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    v.Field("bins",
+            &MotionHistogramOptions::bins,
+            "orientation bins over 360 degrees (IDT: 8)");
+    v.Field("min_flow",
+            &MotionHistogramOptions::min_flow,
+            "zero-motion bin threshold in flow pixels (IDT: 0.4)");
+    v.Field("grid_cols",
+            &MotionHistogramOptions::grid_cols,
+            "spatial cells across (IDT: 2)");
+    v.Field("grid_rows",
+            &MotionHistogramOptions::grid_rows,
+            "spatial cells down (IDT: 2)");
+    v.Field("temporal_cells",
+            &MotionHistogramOptions::temporal_cells,
+            "trailing temporal cells (IDT: 3)");
+    v.Field("frames_per_cell",
+            &MotionHistogramOptions::frames_per_cell,
+            "frame pairs per temporal cell (IDT: 15 / 3 = 5)");
+    v.Field("hof", &MotionHistogramOptions::hof, "histogram of flow");
+    v.Field("mbhx",
+            &MotionHistogramOptions::mbhx,
+            "motion boundary histogram of the flow's x component");
+    v.Field("mbhy",
+            &MotionHistogramOptions::mbhy,
+            "motion boundary histogram of the flow's y component");
+    v.Field("normalization",
+            &MotionHistogramOptions::normalization,
+            "root_l1 (RootSIFT, IDT), l2 or none");
+  }
 
   bool Check(std::string* why = nullptr) const;
 };
@@ -145,6 +194,17 @@ struct HofMbhOptions {
   MotionHistogramOptions histograms;
   /// Region slots when regions are pushed (1 = the whole frame).
   int num_regions = 1;
+
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    // Flat names: the keys of a feature file's `options` attribute.
+    v.Nested("", &HofMbhOptions::flow);
+    v.Nested("", &HofMbhOptions::histograms);
+    v.Field("num_regions",
+            &HofMbhOptions::num_regions,
+            "region slots when regions are pushed (1 = the whole frame)");
+  }
 
   bool Check(std::string* why = nullptr) const;
 };

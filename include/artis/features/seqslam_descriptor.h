@@ -31,6 +31,8 @@
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "artis/util/enum_names.h"
+
 namespace artis::features {
 
 /// Interpolation used when a frame must be resized to width x height.
@@ -38,12 +40,26 @@ enum class SeqslamResize {
   kArea,     ///< cv::INTER_AREA (good for down-sampling video frames).
   kLanczos,  ///< cv::INTER_LANCZOS4 (closest to Matlab's imresize 'lanczos3').
 };
+/// The one name table of SeqslamResize (util/enum_names.h).
+inline constexpr util::EnumName<SeqslamResize> kSeqslamResizeNames[] = {
+    {SeqslamResize::kArea, "area"}, {SeqslamResize::kLanczos, "lanczos"}};
+constexpr util::EnumNameTable<SeqslamResize> EnumNames(SeqslamResize) {
+  return kSeqslamResizeNames;
+}
 
 /// Weights of the colour-to-gray conversion.
 enum class SeqslamGrayWeights {
   kMatlab,  ///< 0.2989 R + 0.5870 G + 0.1140 B in double (Matlab rgb2gray).
   kOpenCv,  ///< cv::cvtColor BGR2GRAY: 0.299 R + 0.587 G + 0.114 B.
 };
+/// The one name table of SeqslamGrayWeights (util/enum_names.h).
+inline constexpr util::EnumName<SeqslamGrayWeights> kSeqslamGrayWeightsNames[] =
+    {{SeqslamGrayWeights::kMatlab, "matlab"},
+     {SeqslamGrayWeights::kOpenCv, "opencv"}};
+constexpr util::EnumNameTable<SeqslamGrayWeights> EnumNames(
+    SeqslamGrayWeights) {
+  return kSeqslamGrayWeightsNames;
+}
 
 struct SeqslamDescriptorOptions {
   /// Width of the down-sampled image (OpenSeqSLAM: 64).
@@ -62,6 +78,32 @@ struct SeqslamDescriptorOptions {
   /// uint8 semantics of the normalised patch: round, saturate to 0..255
   /// (OpenSeqSLAM). false: float values without rounding or saturation.
   bool round_output = true;
+
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    v.Field("width",
+            &SeqslamDescriptorOptions::width,
+            "down-sampled width (OpenSeqSLAM: 64)");
+    v.Field("height",
+            &SeqslamDescriptorOptions::height,
+            "down-sampled height (OpenSeqSLAM: 32)");
+    v.Field("patch_size",
+            &SeqslamDescriptorOptions::patch_size,
+            "patch normalisation side (OpenSeqSLAM: 8)");
+    v.Field("gray_weights",
+            &SeqslamDescriptorOptions::gray_weights,
+            "colour to gray: Matlab rgb2gray or OpenCV weights");
+    v.Field("resize",
+            &SeqslamDescriptorOptions::resize,
+            "down-sampling interpolation");
+    v.Field("round_gray",
+            &SeqslamDescriptorOptions::round_gray,
+            "round the gray image to 8 bits (Matlab uint8)");
+    v.Field("round_output",
+            &SeqslamDescriptorOptions::round_output,
+            "round the normalised patches to 8 bits (OpenSeqSLAM)");
+  }
 
   bool Check(std::string* why = nullptr) const;
 };

@@ -31,16 +31,30 @@
 #include "artis/similarity/cosine_similarity.h"
 #include "artis/similarity/difference_matrix.h"
 #include "artis/tracking/step_tracker.h"
+#include "artis/util/enum_names.h"
 #include "artis/util/types.h"
 
 namespace artis::matching {
 
 enum class MatchMethod { kFhdof, kSeqslam, kTpdf, kTrack };
+/// The one name table of MatchMethod (util/enum_names.h).
+inline constexpr util::EnumName<MatchMethod> kMatchMethodNames[] = {
+    {MatchMethod::kFhdof, "fhdof"},
+    {MatchMethod::kSeqslam, "seqslam"},
+    {MatchMethod::kTpdf, "tpdf"},
+    {MatchMethod::kTrack, "track"}};
+constexpr util::EnumNameTable<MatchMethod> EnumNames(MatchMethod) {
+  return kMatchMethodNames;
+}
 
 /// "fhdof", "seqslam", "tpdf", "track"; throws std::invalid_argument
 /// otherwise.
-MatchMethod MatchMethodFromString(const std::string& name);
-std::string MatchMethodToString(MatchMethod method);
+inline MatchMethod MatchMethodFromString(const std::string& name) {
+  return util::EnumFromString<MatchMethod>(name, "match method");
+}
+inline std::string MatchMethodToString(MatchMethod method) {
+  return util::EnumToString(method);
+}
 /// Every method, in the order above.
 std::vector<MatchMethod> AllMatchMethods();
 /// One line describing a method (for --list-methods).
@@ -61,6 +75,12 @@ enum class PooledFrameAnchor {
   kCentre,  ///< frame start + W/2 (off-line default).
   kEnd,     ///< frame start + W - 1 (causal; what the on-line matcher uses).
 };
+/// The one name table of PooledFrameAnchor (util/enum_names.h).
+inline constexpr util::EnumName<PooledFrameAnchor> kPooledFrameAnchorNames[] = {
+    {PooledFrameAnchor::kCentre, "centre"}, {PooledFrameAnchor::kEnd, "end"}};
+constexpr util::EnumNameTable<PooledFrameAnchor> EnumNames(PooledFrameAnchor) {
+  return kPooledFrameAnchorNames;
+}
 
 /// FHDOF matching (defaults: the paper).
 struct FhdofMatchOptions {
@@ -71,6 +91,14 @@ struct FhdofMatchOptions {
   similarity::ContrastEnhancementOptions enhancement;
   /// OpenSeqSLAM's search (ds = 10, v = 0.8..1.2, uniqueness window 10).
   SeqslamSearchOptions search;
+
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    v.Nested("difference", &FhdofMatchOptions::difference);
+    v.Nested("enhancement", &FhdofMatchOptions::enhancement);
+    v.Nested("search", &FhdofMatchOptions::search);
+  }
 
   bool Check(std::string* why = nullptr) const;
 };
@@ -88,6 +116,17 @@ struct TpdfMatchOptions {
   /// Frame a pooled window stands for in the output matches.
   PooledFrameAnchor anchor = PooledFrameAnchor::kCentre;
 
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    v.Nested("pooling", &TpdfMatchOptions::pooling);
+    v.Nested("similarity", &TpdfMatchOptions::similarity);
+    v.Nested("consistency", &TpdfMatchOptions::consistency);
+    v.Field("anchor",
+            &TpdfMatchOptions::anchor,
+            "frame a pooled window stands for");
+  }
+
   bool Check(std::string* why = nullptr) const;
 };
 
@@ -99,6 +138,16 @@ struct MatcherOptions {
   TpdfMatchOptions tpdf;
   /// The step tracker (defaults: docs/TRACKER.md).
   tracking::StepTrackerOptions track;
+
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    v.Field("method", &MatcherOptions::method, "matcher");
+    v.Nested("fhdof", &MatcherOptions::fhdof);
+    v.Nested("seqslam", &MatcherOptions::seqslam);
+    v.Nested("tpdf", &MatcherOptions::tpdf);
+    v.Nested("track", &MatcherOptions::track);
+  }
 
   bool Check(std::string* why = nullptr) const;
 };

@@ -30,6 +30,15 @@ struct SeqslamBaselineOptions {
   /// Centred search with OpenSeqSLAM's defaults.
   SeqslamSearchOptions search;
 
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    // `descriptor` is an extraction option: the "seqslam" feature method's.
+    v.Nested("difference", &SeqslamBaselineOptions::difference);
+    v.Nested("enhancement", &SeqslamBaselineOptions::enhancement);
+    v.Nested("search", &SeqslamBaselineOptions::search);
+  }
+
   bool Check(std::string* why = nullptr) const;
 
   static similarity::DifferenceMatrixOptions DefaultDifference();

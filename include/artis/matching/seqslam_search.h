@@ -35,6 +35,7 @@
 #include <string>
 #include <vector>
 
+#include "artis/util/enum_names.h"
 #include "artis/util/types.h"
 
 namespace artis::matching {
@@ -43,11 +44,27 @@ enum class TrajectoryPlacement {
   kCentred,   ///< Columns N − ds/2 … N + ds/2 (OpenSeqSLAM; not on-line).
   kTrailing,  ///< Columns N − ds … N (causal; the paper's T − ds … T).
 };
+/// The one name table of TrajectoryPlacement (util/enum_names.h).
+inline constexpr util::EnumName<TrajectoryPlacement>
+    kTrajectoryPlacementNames[] = {
+        {TrajectoryPlacement::kCentred, "centred"},
+        {TrajectoryPlacement::kTrailing, "trailing"},
+        {TrajectoryPlacement::kCentred, "centered", true}};
+constexpr util::EnumNameTable<TrajectoryPlacement> EnumNames(
+    TrajectoryPlacement) {
+  return kTrajectoryPlacementNames;
+}
 
 /// Parses "centred" (or "centered") / "trailing"; throws std::invalid_argument
 /// otherwise.
-TrajectoryPlacement TrajectoryPlacementFromString(const std::string& name);
-std::string TrajectoryPlacementToString(TrajectoryPlacement placement);
+inline TrajectoryPlacement TrajectoryPlacementFromString(
+    const std::string& name) {
+  return util::EnumFromString<TrajectoryPlacement>(name,
+                                                   "trajectory placement");
+}
+inline std::string TrajectoryPlacementToString(TrajectoryPlacement placement) {
+  return util::EnumToString(placement);
+}
 
 struct SeqslamSearchOptions {
   /// Sequence length: trajectories span ds + 1 observation frames
@@ -78,6 +95,40 @@ struct SeqslamSearchOptions {
   bool velocity_aware_index = false;
   /// OpenMP threads over observation frames; 0 uses OpenMP's default.
   int num_threads = 0;
+
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    v.Field("ds",
+            &SeqslamSearchOptions::ds,
+            "trajectory length in observation frames (OpenSeqSLAM: 10)");
+    v.Field("vmin",
+            &SeqslamSearchOptions::vmin,
+            "slowest trajectory velocity (0.8)");
+    v.Field("vmax",
+            &SeqslamSearchOptions::vmax,
+            "fastest trajectory velocity (1.2)");
+    v.Field("vstep", &SeqslamSearchOptions::vstep, "velocity step (0.1)");
+    v.Field("rwindow",
+            &SeqslamSearchOptions::rwindow,
+            "uniqueness exclusion window around the best match (10)");
+    v.Field(
+        "exclusion_end_inclusive",
+        &SeqslamSearchOptions::exclusion_end_inclusive,
+        "exclusion window [m-R/2, m+R/2] inclusive (Matlab) or [m-R/2, m+R/2)");
+    v.Field("max_ratio",
+            &SeqslamSearchOptions::max_ratio,
+            "accept a match when best/second-best <= this");
+    v.Field("placement",
+            &SeqslamSearchOptions::placement,
+            "trajectory centred on the frame (needs future frames) or ending "
+            "at it");
+    v.Field("velocity_aware_index",
+            &SeqslamSearchOptions::velocity_aware_index,
+            "report the trajectory's row at the frame instead of start + ds/2");
+    v.Field(
+        "num_threads", &SeqslamSearchOptions::num_threads, "threads (0 = all)");
+  }
 
   bool Check(std::string* why = nullptr) const;
   /// The velocities searched, in increasing order.

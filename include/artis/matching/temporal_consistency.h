@@ -79,6 +79,32 @@ struct TemporalConsistencyOptions {
   /// Give bridged observation frames the interpolated reference frame.
   bool fill_gaps = true;
 
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    v.Field("max_obs_step",
+            &TemporalConsistencyOptions::max_obs_step,
+            "largest observation step inside a chain");
+    v.Field("min_ref_step",
+            &TemporalConsistencyOptions::min_ref_step,
+            "smallest reference step (0 = the paper's literal rule)");
+    v.Field("max_ref_step",
+            &TemporalConsistencyOptions::max_ref_step,
+            "largest reference step inside a chain");
+    v.Field("min_chain_length",
+            &TemporalConsistencyOptions::min_chain_length,
+            "shorter chains are dropped");
+    v.Field("node_reward",
+            &TemporalConsistencyOptions::node_reward,
+            "score of each chain node beyond its similarity");
+    v.Field("min_similarity",
+            &TemporalConsistencyOptions::min_similarity,
+            "extra floor on the similarity of chain nodes");
+    v.Field("fill_gaps",
+            &TemporalConsistencyOptions::fill_gaps,
+            "interpolate the reference frame over bridged gaps");
+  }
+
   bool Check(std::string* why = nullptr) const;
 };
 

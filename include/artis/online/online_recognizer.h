@@ -119,6 +119,7 @@
 #include "artis/similarity/cosine_similarity.h"
 #include "artis/similarity/difference_matrix.h"
 #include "artis/tracking/step_tracker.h"
+#include "artis/util/enum_names.h"
 #include "artis/util/types.h"
 
 namespace artis::online {
@@ -129,19 +130,43 @@ enum class OnlineMethod {
   kTpdf,     ///< Paper III-B (rank pooling, cosine, temporal consistency).
   kTrack,    ///< The step tracker (tracking::StepTracker; recommended).
 };
+/// The one name table of OnlineMethod (util/enum_names.h).
+inline constexpr util::EnumName<OnlineMethod> kOnlineMethodNames[] = {
+    {OnlineMethod::kFhdof, "fhdof"},
+    {OnlineMethod::kSeqslam, "seqslam"},
+    {OnlineMethod::kTpdf, "tpdf"},
+    {OnlineMethod::kTrack, "track"}};
+constexpr util::EnumNameTable<OnlineMethod> EnumNames(OnlineMethod) {
+  return kOnlineMethodNames;
+}
 
 /// "fhdof", "seqslam", "tpdf", "track"; throws std::invalid_argument
 /// otherwise.
-OnlineMethod OnlineMethodFromString(const std::string& name);
-std::string OnlineMethodToString(OnlineMethod method);
+inline OnlineMethod OnlineMethodFromString(const std::string& name) {
+  return util::EnumFromString<OnlineMethod>(name, "on-line method");
+}
+inline std::string OnlineMethodToString(OnlineMethod method) {
+  return util::EnumToString(method);
+}
 
 /// How the next action is predicted (see the header comment, step 4).
 enum class NextActionRule {
   kFirstPending,        ///< First unvisited reference segment (default).
   kReferenceSuccessor,  ///< The segment after the current one.
 };
-NextActionRule NextActionRuleFromString(const std::string& name);
-std::string NextActionRuleToString(NextActionRule rule);
+/// The one name table of NextActionRule (util/enum_names.h).
+inline constexpr util::EnumName<NextActionRule> kNextActionRuleNames[] = {
+    {NextActionRule::kFirstPending, "first_pending"},
+    {NextActionRule::kReferenceSuccessor, "reference_successor"}};
+constexpr util::EnumNameTable<NextActionRule> EnumNames(NextActionRule) {
+  return kNextActionRuleNames;
+}
+inline NextActionRule NextActionRuleFromString(const std::string& name) {
+  return util::EnumFromString<NextActionRule>(name, "next-action rule");
+}
+inline std::string NextActionRuleToString(NextActionRule rule) {
+  return util::EnumToString(rule);
+}
 
 /// Storage of the reference rows for the per-frame products (fhdof,
 /// seqslam). The per-frame step reads the whole reference (4000 x 2304
@@ -151,9 +176,22 @@ enum class ReferencePrecision {
   kFloat16,  ///< IEEE half floats: half the traffic; every reference value
              ///< is rounded (relative error <= 2^-11). A departure for speed.
 };
+/// The one name table of ReferencePrecision (util/enum_names.h).
+inline constexpr util::EnumName<ReferencePrecision> kReferencePrecisionNames[] =
+    {{ReferencePrecision::kFloat32, "float32"},
+     {ReferencePrecision::kFloat16, "float16"}};
+constexpr util::EnumNameTable<ReferencePrecision> EnumNames(
+    ReferencePrecision) {
+  return kReferencePrecisionNames;
+}
 /// "float32" / "float16".
-ReferencePrecision ReferencePrecisionFromString(const std::string& name);
-std::string ReferencePrecisionToString(ReferencePrecision precision);
+inline ReferencePrecision ReferencePrecisionFromString(
+    const std::string& name) {
+  return util::EnumFromString<ReferencePrecision>(name, "reference precision");
+}
+inline std::string ReferencePrecisionToString(ReferencePrecision precision) {
+  return util::EnumToString(precision);
+}
 
 struct OnlineRecognizerOptions {
   /// Matcher.
@@ -221,6 +259,54 @@ struct OnlineRecognizerOptions {
   int num_threads = 1;
   /// Storage of the reference for the per-frame products (fhdof, seqslam).
   ReferencePrecision reference_precision = ReferencePrecision::kFloat32;
+
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    v.Field("method", &OnlineRecognizerOptions::method, "matcher");
+    v.Nested("difference", &OnlineRecognizerOptions::difference);
+    v.Nested("enhancement", &OnlineRecognizerOptions::enhancement);
+    v.Nested("search", &OnlineRecognizerOptions::search);
+    v.Nested("seqslam", &OnlineRecognizerOptions::seqslam);
+    v.Nested("pooling", &OnlineRecognizerOptions::pooling);
+    v.Nested("similarity", &OnlineRecognizerOptions::similarity);
+    v.Nested("consistency", &OnlineRecognizerOptions::consistency);
+    v.Nested("extractor", &OnlineRecognizerOptions::extractor);
+    v.Nested("cnn", &OnlineRecognizerOptions::cnn);
+    v.Nested("tracker", &OnlineRecognizerOptions::tracker);
+    v.Nested("track_features", &OnlineRecognizerOptions::track_features);
+    v.Field("hysteresis_frames",
+            &OnlineRecognizerOptions::hysteresis_frames,
+            "consecutive frames a new segment must be seen to become current");
+    v.Field("min_confidence",
+            &OnlineRecognizerOptions::min_confidence,
+            "frames below this confidence neither change nor announce");
+    v.Field("visit_fraction",
+            &OnlineRecognizerOptions::visit_fraction,
+            "a segment is visited once current on this fraction of its "
+            "reference length");
+    v.Field("next_action_rule",
+            &OnlineRecognizerOptions::next_action_rule,
+            "next-action rule");
+    v.Field("speed_window",
+            &OnlineRecognizerOptions::speed_window,
+            "frames over which the observed speed is estimated");
+    v.Field("min_speed",
+            &OnlineRecognizerOptions::min_speed,
+            "speed clamp (reference frames per observation frame)");
+    v.Field("max_speed",
+            &OnlineRecognizerOptions::max_speed,
+            "speed clamp (reference frames per observation frame)");
+    v.Field("fps",
+            &OnlineRecognizerOptions::fps,
+            "observation frame rate (0: seconds are NaN)");
+    v.Field("num_threads",
+            &OnlineRecognizerOptions::num_threads,
+            "threads of the per-frame reference products (0 = OpenMP's)");
+    v.Field("reference_precision",
+            &OnlineRecognizerOptions::reference_precision,
+            "storage of the reference for the per-frame products");
+  }
 
   bool Check(std::string* why = nullptr) const;
 

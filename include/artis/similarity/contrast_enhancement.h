@@ -31,6 +31,7 @@
 
 #include <string>
 
+#include "artis/util/enum_names.h"
 #include "artis/util/types.h"
 
 namespace artis::similarity {
@@ -41,11 +42,23 @@ enum class ContrastMode {
                   ///< observation.
   kReference1d,   ///< 1-D window along the reference axis (OpenSeqSLAM).
 };
+/// The one name table of ContrastMode (util/enum_names.h).
+inline constexpr util::EnumName<ContrastMode> kContrastModeNames[] = {
+    {ContrastMode::kSquare, "square"},
+    {ContrastMode::kSquareCausal, "square_causal"},
+    {ContrastMode::kReference1d, "reference_1d"}};
+constexpr util::EnumNameTable<ContrastMode> EnumNames(ContrastMode) {
+  return kContrastModeNames;
+}
 
 /// Parses "square", "square_causal", "reference_1d"; throws
 /// std::invalid_argument listing the valid names otherwise.
-ContrastMode ContrastModeFromString(const std::string& name);
-std::string ContrastModeToString(ContrastMode mode);
+inline ContrastMode ContrastModeFromString(const std::string& name) {
+  return util::EnumFromString<ContrastMode>(name, "contrast enhancement mode");
+}
+inline std::string ContrastModeToString(ContrastMode mode) {
+  return util::EnumToString(mode);
+}
 
 struct ContrastEnhancementOptions {
   /// Window shape (the paper's square window by default).
@@ -59,6 +72,27 @@ struct ContrastEnhancementOptions {
   bool subtract_min = true;
   /// OpenMP threads; 0 uses OpenMP's default.
   int num_threads = 0;
+
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    v.Field("mode",
+            &ContrastEnhancementOptions::mode,
+            "square window (paper), its causal variant, or OpenSeqSLAM's 1-D "
+            "window");
+    v.Field("window",
+            &ContrastEnhancementOptions::window,
+            "window size w (paper/OpenSeqSLAM: 10)");
+    v.Field("min_relative_std",
+            &ContrastEnhancementOptions::min_relative_std,
+            "windows with std below this x the matrix std give 0");
+    v.Field("subtract_min",
+            &ContrastEnhancementOptions::subtract_min,
+            "shift the result to be >= 0 (OpenSeqSLAM)");
+    v.Field("num_threads",
+            &ContrastEnhancementOptions::num_threads,
+            "threads (0 = all)");
+  }
 
   bool Check(std::string* why = nullptr) const;
 };

@@ -20,6 +20,7 @@
 
 #include <string>
 
+#include "artis/util/enum_names.h"
 #include "artis/util/types.h"
 
 namespace artis::similarity {
@@ -30,6 +31,14 @@ enum class ThresholdScope {
   kPerRow,     ///< one T per reference frame (row)
   kPerColumn,  ///< one T per observation frame (column)
 };
+/// The one name table of ThresholdScope (util/enum_names.h).
+inline constexpr util::EnumName<ThresholdScope> kThresholdScopeNames[] = {
+    {ThresholdScope::kGlobal, "global"},
+    {ThresholdScope::kPerRow, "per_row"},
+    {ThresholdScope::kPerColumn, "per_column"}};
+constexpr util::EnumNameTable<ThresholdScope> EnumNames(ThresholdScope) {
+  return kThresholdScopeNames;
+}
 
 struct CosineSimilarityOptions {
   /// L2-normalise the feature rows before the product (the paper).
@@ -44,6 +53,29 @@ struct CosineSimilarityOptions {
   float below_threshold_value = -std::numeric_limits<float>::infinity();
   /// Keep the unthresholded matrix in CosineSimilarityResult::similarity.
   bool keep_similarity = false;
+
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    v.Field("normalize",
+            &CosineSimilarityOptions::normalize,
+            "L2-normalise features first (paper)");
+    v.Field("k",
+            &CosineSimilarityOptions::k,
+            "threshold T = mean + k std (paper: 0.5)");
+    v.Field("scope",
+            &CosineSimilarityOptions::scope,
+            "one threshold for the matrix (paper), per row or column");
+    v.Field("population_std",
+            &CosineSimilarityOptions::population_std,
+            "std with N instead of N-1");
+    v.Field("below_threshold_value",
+            &CosineSimilarityOptions::below_threshold_value,
+            "value of cells below T");
+    v.Field("keep_similarity",
+            &CosineSimilarityOptions::keep_similarity,
+            "also keep the unthresholded matrix");
+  }
 
   bool Check(std::string* why = nullptr) const;
 };

@@ -29,6 +29,7 @@
 #include <string>
 
 #include "artis/similarity/gemm.h"
+#include "artis/util/enum_names.h"
 #include "artis/util/types.h"
 
 namespace artis::similarity {
@@ -37,6 +38,12 @@ enum class DifferenceMetric {
   kSsd,  ///< Sum of squared differences (the paper's S).
   kSad,  ///< Sum of absolute differences (SeqSLAM).
 };
+/// The one name table of DifferenceMetric (util/enum_names.h).
+inline constexpr util::EnumName<DifferenceMetric> kDifferenceMetricNames[] = {
+    {DifferenceMetric::kSsd, "ssd"}, {DifferenceMetric::kSad, "sad"}};
+constexpr util::EnumNameTable<DifferenceMetric> EnumNames(DifferenceMetric) {
+  return kDifferenceMetricNames;
+}
 
 enum class DifferenceNormalisation {
   kDimension,       ///< Divide by the descriptor dimension d (default).
@@ -44,15 +51,34 @@ enum class DifferenceNormalisation {
                     ///< (OpenSeqSLAM).
   kNone,            ///< No division.
 };
+/// The one name table of DifferenceNormalisation (util/enum_names.h).
+inline constexpr util::EnumName<DifferenceNormalisation>
+    kDifferenceNormalisationNames[] = {
+        {DifferenceNormalisation::kDimension, "dimension"},
+        {DifferenceNormalisation::kReferenceCount, "reference_count"},
+        {DifferenceNormalisation::kNone, "none"}};
+constexpr util::EnumNameTable<DifferenceNormalisation> EnumNames(
+    DifferenceNormalisation) {
+  return kDifferenceNormalisationNames;
+}
 
 /// Parses "ssd" / "sad" and "dimension" / "reference_count" / "none";
 /// throws std::invalid_argument listing the valid names otherwise.
-DifferenceMetric DifferenceMetricFromString(const std::string& name);
-std::string DifferenceMetricToString(DifferenceMetric metric);
-DifferenceNormalisation DifferenceNormalisationFromString(
-    const std::string& name);
-std::string DifferenceNormalisationToString(
-    DifferenceNormalisation normalisation);
+inline DifferenceMetric DifferenceMetricFromString(const std::string& name) {
+  return util::EnumFromString<DifferenceMetric>(name, "difference metric");
+}
+inline std::string DifferenceMetricToString(DifferenceMetric metric) {
+  return util::EnumToString(metric);
+}
+inline DifferenceNormalisation DifferenceNormalisationFromString(
+    const std::string& name) {
+  return util::EnumFromString<DifferenceNormalisation>(
+      name, "difference normalisation");
+}
+inline std::string DifferenceNormalisationToString(
+    DifferenceNormalisation normalisation) {
+  return util::EnumToString(normalisation);
+}
 
 struct DifferenceMatrixOptions {
   /// Per-pair difference: the paper's SSD by default.
@@ -68,6 +94,27 @@ struct DifferenceMatrixOptions {
   /// Implementation of the SSD GEMM (gemm.h); results agree to float
   /// rounding. kAuto uses OpenBLAS where the build has it.
   GemmBackend gemm = GemmBackend::kAuto;
+
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    v.Field("metric",
+            &DifferenceMatrixOptions::metric,
+            "ssd = sum of squared differences, sad = absolute");
+    v.Field("normalisation",
+            &DifferenceMatrixOptions::normalisation,
+            "divisor of the sums: descriptor dimension, number of reference "
+            "frames, none");
+    v.Field("block_columns",
+            &DifferenceMatrixOptions::block_columns,
+            "observation columns per GEMM block");
+    v.Field("num_threads",
+            &DifferenceMatrixOptions::num_threads,
+            "threads (0 = all)");
+    v.Field("gemm",
+            &DifferenceMatrixOptions::gemm,
+            "SSD GEMM: OpenBLAS where built with it (auto), eigen, blas");
+  }
 
   bool Check(std::string* why = nullptr) const;
 };

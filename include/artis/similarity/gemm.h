@@ -23,6 +23,7 @@
 #include <string>
 
 #include "artis/util/blas.h"
+#include "artis/util/enum_names.h"
 
 namespace artis::similarity {
 
@@ -31,11 +32,23 @@ enum class GemmBackend {
   kEigen,  ///< Eigen's GEMM (always available).
   kBlas,   ///< The CBLAS the library was built with (error if none).
 };
+/// The one name table of GemmBackend (util/enum_names.h).
+inline constexpr util::EnumName<GemmBackend> kGemmBackendNames[] = {
+    {GemmBackend::kAuto, "auto"},
+    {GemmBackend::kEigen, "eigen"},
+    {GemmBackend::kBlas, "blas"}};
+constexpr util::EnumNameTable<GemmBackend> EnumNames(GemmBackend) {
+  return kGemmBackendNames;
+}
 
 /// Parses "auto" / "eigen" / "blas"; throws std::invalid_argument listing the
 /// valid names otherwise.
-GemmBackend GemmBackendFromString(const std::string& name);
-std::string GemmBackendToString(GemmBackend backend);
+inline GemmBackend GemmBackendFromString(const std::string& name) {
+  return util::EnumFromString<GemmBackend>(name, "GEMM backend");
+}
+inline std::string GemmBackendToString(GemmBackend backend) {
+  return util::EnumToString(backend);
+}
 
 /// The backend kAuto resolves to for an m x n x d product.
 GemmBackend ResolveGemmBackend(GemmBackend backend,

@@ -29,14 +29,23 @@
 #include <string>
 #include <vector>
 
+#include "artis/util/enum_names.h"
 #include "artis/util/types.h"
 
 namespace artis::tracking {
 
 /// How similarities become z values (step 5).
 enum class ZScore { kColumn, kRow, kNone };
-ZScore ZScoreFromString(const std::string& name);
-std::string ZScoreToString(ZScore z);
+/// The one name table of ZScore (util/enum_names.h).
+inline constexpr util::EnumName<ZScore> kZScoreNames[] = {
+    {ZScore::kColumn, "column"},
+    {ZScore::kRow, "row"},
+    {ZScore::kNone, "none"}};
+constexpr util::EnumNameTable<ZScore> EnumNames(ZScore) { return kZScoreNames; }
+inline ZScore ZScoreFromString(const std::string& name) {
+  return util::EnumFromString<ZScore>(name, "z-scoring");
+}
+inline std::string ZScoreToString(ZScore z) { return util::EnumToString(z); }
 
 struct FrameEmissionOptions {
   /// Sizes of the concatenated descriptor blocks, L2-normalised each
@@ -61,6 +70,37 @@ struct FrameEmissionOptions {
   /// where every reference frame is 2 std below the column mean, rare with
   /// kColumn: use kRow and about 0.5 to drop foreign frames).
   double none_z = -2.0;
+
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    v.Field("blocks",
+            &FrameEmissionOptions::blocks,
+            "sizes of concatenated descriptor blocks, L2-normalised each "
+            "(empty: one)");
+    v.Field(
+        "centre", &FrameEmissionOptions::centre, "subtract the reference mean");
+    v.Field("hub_k",
+            &FrameEmissionOptions::hub_k,
+            "CSLS hub removal: neighbours (0 = off)");
+    v.Field("hub_exclusion",
+            &FrameEmissionOptions::hub_exclusion,
+            "hub removal: reference frames |i - j| <= this are not neighbours");
+    v.Field(
+        "hub_weight", &FrameEmissionOptions::hub_weight, "hub removal weight");
+    v.Field("zscore",
+            &FrameEmissionOptions::zscore,
+            "z-scoring: over the frame's column, per reference row, none");
+    v.Field("smooth_window",
+            &FrameEmissionOptions::smooth_window,
+            "causal mean of the z of the last frames (1 = off)");
+    v.Field("beta",
+            &FrameEmissionOptions::beta,
+            "log-likelihood = beta * z (inverse temperature)");
+    v.Field("none_z",
+            &FrameEmissionOptions::none_z,
+            "constant z of the none state (drop cost)");
+  }
 
   bool Check(std::string* why = nullptr) const;
 };

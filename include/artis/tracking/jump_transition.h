@@ -27,6 +27,8 @@
 #include <string>
 #include <vector>
 
+#include "artis/util/options_access.h"
+
 namespace artis::tracking {
 
 struct TransitionParams {
@@ -39,6 +41,30 @@ struct TransitionParams {
   double none_enter = 0.02;
   /// Probability per frame of staying in "none".
   double none_stay = 0.9;
+
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    v.Field("stay",
+            util::Element(&TransitionParams::local, 0),
+            "weight of staying on the reference frame");
+    v.Field("advance1",
+            util::Element(&TransitionParams::local, 1),
+            "weight of advancing 1 reference frame");
+    v.Field("advance2",
+            util::Element(&TransitionParams::local, 2),
+            "weight of advancing 2 reference frames");
+    v.Field("advance3",
+            util::Element(&TransitionParams::local, 3),
+            "weight of advancing 3 reference frames");
+    v.Field("jump", &TransitionParams::jump, "probability per frame of a jump");
+    v.Field("none_enter",
+            &TransitionParams::none_enter,
+            "probability per frame of entering none");
+    v.Field("none_stay",
+            &TransitionParams::none_stay,
+            "probability per frame of staying in none");
+  }
 
   bool Check(std::string* why = nullptr) const;
 };

@@ -46,6 +46,7 @@
 #include "artis/io/labels.h"
 #include "artis/tracking/frame_emission.h"
 #include "artis/tracking/jump_transition.h"
+#include "artis/util/enum_names.h"
 #include "artis/util/types.h"
 
 namespace artis::tracking {
@@ -56,8 +57,20 @@ enum class OfflinePath {
   kPosterior,  ///< The mode of the smoothed posterior per frame.
   kFiltered,   ///< The on-line filter's positions (causal).
 };
-OfflinePath OfflinePathFromString(const std::string& name);
-std::string OfflinePathToString(OfflinePath path);
+/// The one name table of OfflinePath (util/enum_names.h).
+inline constexpr util::EnumName<OfflinePath> kOfflinePathNames[] = {
+    {OfflinePath::kViterbi, "viterbi"},
+    {OfflinePath::kPosterior, "posterior"},
+    {OfflinePath::kFiltered, "filtered"}};
+constexpr util::EnumNameTable<OfflinePath> EnumNames(OfflinePath) {
+  return kOfflinePathNames;
+}
+inline OfflinePath OfflinePathFromString(const std::string& name) {
+  return util::EnumFromString<OfflinePath>(name, "off-line path");
+}
+inline std::string OfflinePathToString(OfflinePath path) {
+  return util::EnumToString(path);
+}
 
 struct StepTrackerOptions {
   /// Similarity -> likelihood.
@@ -83,6 +96,46 @@ struct StepTrackerOptions {
   double fps = 30.0;
   /// Off-line path.
   OfflinePath offline_path = OfflinePath::kViterbi;
+
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    v.Nested("emission", &StepTrackerOptions::emission);
+    v.Nested("transition", &StepTrackerOptions::transition);
+    v.Field("jump_spread",
+            &StepTrackerOptions::jump_spread,
+            "jumps land on the first frames of a segment");
+    v.Field("jump_done_weight",
+            &StepTrackerOptions::jump_done_weight,
+            "weight of a done segment's start against 1 for a pending one");
+    v.Field("jump_uniform",
+            &StepTrackerOptions::jump_uniform,
+            "fraction of the jump mass spread over all reference frames");
+    v.Field("done_fraction",
+            &StepTrackerOptions::done_fraction,
+            "a segment is done once its summed posterior reaches this x its "
+            "length");
+    v.Field("hysteresis",
+            &StepTrackerOptions::hysteresis,
+            "frames a new action must lead");
+    v.Field("hold_on_none",
+            &StepTrackerOptions::hold_on_none,
+            "keep the last action while none leads");
+    v.Field("tempo_rate",
+            &StepTrackerOptions::tempo_rate,
+            "running-mean rate of the tempo");
+    v.Field("min_tempo",
+            &StepTrackerOptions::min_tempo,
+            "tempo clamp (reference frames per frame)");
+    v.Field("max_tempo",
+            &StepTrackerOptions::max_tempo,
+            "tempo clamp (reference frames per frame)");
+    v.Field(
+        "fps", &StepTrackerOptions::fps, "observation frame rate for seconds");
+    v.Field("offline_path",
+            &StepTrackerOptions::offline_path,
+            "off-line path: Viterbi, smoothed posterior mode, or the filter");
+  }
 
   bool Check(std::string* why = nullptr) const;
 };

@@ -14,6 +14,7 @@
 #include "artis/io/video_source.h"
 #include "artis/util/blas.h"
 #include "artis/util/check.h"
+#include "artis/util/nearest.h"
 #include "artis/util/progress.h"
 #include "blas_convolution.h"
 
@@ -96,22 +97,6 @@ std::string FrameworkFromExtension(const std::string& path) {
   return "";
 }
 
-int EditDistance(const std::string& a, const std::string& b) {
-  std::vector<int> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
-  for (size_t i = 1; i <= a.size(); ++i) {
-    int diag = row[0];
-    row[0] = static_cast<int>(i);
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const int up = row[j];
-      row[j] = std::min(
-          {row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
 // "N layers; nearest: ...; last: ..." for error messages.
 std::string SummariseLayers(const std::vector<std::string>& names,
                             const std::string& asked) {
@@ -125,7 +110,7 @@ std::string SummariseLayers(const std::vector<std::string>& names,
           n.rfind("onnx_node", 0) == 0 ? n.find('!') : std::string::npos;
       const std::string bare =
           bang == std::string::npos ? n : n.substr(bang + 1);
-      scored.emplace_back(EditDistance(asked, bare), n);
+      scored.emplace_back(static_cast<int>(util::EditDistance(asked, bare)), n);
     }
     std::stable_sort(
         scored.begin(), scored.end(), [](const auto& x, const auto& y) {

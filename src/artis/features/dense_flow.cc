@@ -8,48 +8,6 @@
 
 namespace artis::features {
 
-FlowAlgorithm FlowAlgorithmFromString(const std::string& name) {
-  if (name == "farneback") return FlowAlgorithm::kFarneback;
-  if (name == "dis") return FlowAlgorithm::kDis;
-  throw std::invalid_argument("Unknown flow algorithm \"" + name +
-                              "\"; valid: \"farneback\", \"dis\"");
-}
-
-std::string FlowAlgorithmToString(FlowAlgorithm algorithm) {
-  return algorithm == FlowAlgorithm::kDis ? "dis" : "farneback";
-}
-
-GridResize GridResizeFromString(const std::string& name) {
-  if (name == "linear" || name == "bilinear") return GridResize::kBilinear;
-  if (name == "area") return GridResize::kArea;
-  throw std::invalid_argument("Unknown grid resize \"" + name +
-                              "\"; valid: \"linear\" (bilinear), \"area\"");
-}
-
-std::string GridResizeToString(GridResize resize) {
-  return resize == GridResize::kArea ? "area" : "linear";
-}
-
-DisPreset DisPresetFromString(const std::string& name) {
-  if (name == "ultrafast") return DisPreset::kUltrafast;
-  if (name == "fast") return DisPreset::kFast;
-  if (name == "medium") return DisPreset::kMedium;
-  throw std::invalid_argument("Unknown DIS preset \"" + name +
-                              "\"; valid: \"ultrafast\", \"fast\", \"medium\"");
-}
-
-std::string DisPresetToString(DisPreset preset) {
-  switch (preset) {
-    case DisPreset::kUltrafast:
-      return "ultrafast";
-    case DisPreset::kFast:
-      return "fast";
-    case DisPreset::kMedium:
-      return "medium";
-  }
-  return "fast";
-}
-
 bool DenseFlowOptions::Check(std::string* why) const {
   ARTIS_CHECK_OPTION_GE(width, 0);
   ARTIS_CHECK_OPTION_GE(height, 0);

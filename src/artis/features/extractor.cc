@@ -15,7 +15,7 @@
 #include "artis/features/seqslam_descriptor.h"
 #include "artis/features/stacked_features.h"
 #include "artis/util/check.h"
-#include "json_options.h"
+#include "artis/util/options_json.h"
 
 namespace artis::features {
 namespace {
@@ -40,111 +40,10 @@ Json ParseObject(const std::string& text, const char* what) {
   return j;
 }
 
-using internal::GetBool;
-using internal::GetDouble;
-using internal::GetInt;
-using internal::GetString;
-
-Json FhdofToJson(const FhdofOptions& o) {
-  Json j;
-  j["detector"] = DetectorTypeToString(o.detector.type);
-  j["hessian_threshold"] = o.detector.hessian_threshold;
-  j["n_octaves"] = o.detector.n_octaves;
-  j["n_octave_layers"] = o.detector.n_octave_layers;
-  j["fast_threshold"] = o.detector.fast_threshold;
-  j["max_keypoints"] = o.detector.max_keypoints;
-  j["grid_cols"] = o.histogram.grid_cols;
-  j["grid_rows"] = o.histogram.grid_rows;
-  j["working_width"] = o.histogram.working_width;
-  j["working_height"] = o.histogram.working_height;
-  j["patch_size"] = o.histogram.patch_size;
-  j["normalize_histogram"] = o.histogram.normalize;
-  j["flow"] = FlowAlgorithmToString(o.flow.algorithm);
-  j["flow_width"] = o.flow.width;
-  j["flow_height"] = o.flow.height;
-  j["pyr_scale"] = o.flow.pyr_scale;
-  j["levels"] = o.flow.levels;
-  j["winsize"] = o.flow.winsize;
-  j["iterations"] = o.flow.iterations;
-  j["poly_n"] = o.flow.poly_n;
-  j["poly_sigma"] = o.flow.poly_sigma;
-  j["gaussian_window"] = o.flow.gaussian_window;
-  j["dis_preset"] = DisPresetToString(o.flow.dis_preset);
-  j["grid_resize"] = GridResizeToString(o.flow.resize);
-  j["magnitude_in_source_pixels"] = o.flow.magnitude_in_source_pixels;
-  j["first_frame"] = FirstFrameRuleToString(o.first_frame);
-  j["parallel_stages"] = o.parallel_stages;
-  return j;
-}
+Json FhdofToJson(const FhdofOptions& o) { return util::OptionsToJson(o); }
 
 void ApplyFhdofJson(const Json& j, FhdofOptions* o) {
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const std::string& k = it.key();
-    const Json& v = it.value();
-    if (k == "detector") {
-      o->detector.type = DetectorTypeFromString(GetString(v, k));
-    } else if (k == "hessian_threshold") {
-      o->detector.hessian_threshold = GetDouble(v, k);
-    } else if (k == "n_octaves") {
-      o->detector.n_octaves = GetInt(v, k);
-    } else if (k == "n_octave_layers") {
-      o->detector.n_octave_layers = GetInt(v, k);
-    } else if (k == "fast_threshold") {
-      o->detector.fast_threshold = GetInt(v, k);
-    } else if (k == "max_keypoints") {
-      o->detector.max_keypoints = GetInt(v, k);
-    } else if (k == "grid_cols") {
-      o->histogram.grid_cols = GetInt(v, k);
-    } else if (k == "grid_rows") {
-      o->histogram.grid_rows = GetInt(v, k);
-    } else if (k == "working_width") {
-      o->histogram.working_width = GetInt(v, k);
-    } else if (k == "working_height") {
-      o->histogram.working_height = GetInt(v, k);
-    } else if (k == "patch_size") {
-      o->histogram.patch_size = GetInt(v, k);
-    } else if (k == "normalize_histogram") {
-      o->histogram.normalize = GetBool(v, k);
-    } else if (k == "flow") {
-      o->flow.algorithm = FlowAlgorithmFromString(GetString(v, k));
-    } else if (k == "flow_width") {
-      o->flow.width = GetInt(v, k);
-    } else if (k == "flow_height") {
-      o->flow.height = GetInt(v, k);
-    } else if (k == "pyr_scale") {
-      o->flow.pyr_scale = GetDouble(v, k);
-    } else if (k == "levels") {
-      o->flow.levels = GetInt(v, k);
-    } else if (k == "winsize") {
-      o->flow.winsize = GetInt(v, k);
-    } else if (k == "iterations") {
-      o->flow.iterations = GetInt(v, k);
-    } else if (k == "poly_n") {
-      o->flow.poly_n = GetInt(v, k);
-    } else if (k == "poly_sigma") {
-      o->flow.poly_sigma = GetDouble(v, k);
-    } else if (k == "gaussian_window") {
-      o->flow.gaussian_window = GetBool(v, k);
-    } else if (k == "dis_preset") {
-      o->flow.dis_preset = DisPresetFromString(GetString(v, k));
-    } else if (k == "grid_resize") {
-      o->flow.resize = GridResizeFromString(GetString(v, k));
-    } else if (k == "magnitude_in_source_pixels") {
-      o->flow.magnitude_in_source_pixels = GetBool(v, k);
-    } else if (k == "first_frame") {
-      o->first_frame = FirstFrameRuleFromString(GetString(v, k));
-    } else if (k == "parallel_stages") {
-      o->parallel_stages = GetBool(v, k);
-    } else {
-      std::string valid;
-      const Json defaults = FhdofToJson(FhdofOptions());
-      for (auto jt = defaults.begin(); jt != defaults.end(); ++jt) {
-        valid += (valid.empty() ? "" : ", ") + jt.key();
-      }
-      throw std::invalid_argument("Unknown fhdof option \"" + k +
-                                  "\"; valid: " + valid);
-    }
-  }
+  util::ApplyOptionsJson(j, o, "fhdof options");
 }
 
 // The FHDOF method.
@@ -206,56 +105,12 @@ class FhdofFrameExtractor : public FrameFeatureExtractor {
 // The SeqSLAM baseline ("seqslam").
 
 Json SeqslamToJson(const SeqslamDescriptorOptions& o) {
-  Json j;
-  j["width"] = o.width;
-  j["height"] = o.height;
-  j["patch_size"] = o.patch_size;
-  j["gray_weights"] =
-      o.gray_weights == SeqslamGrayWeights::kOpenCv ? "opencv" : "matlab";
-  j["resize"] = o.resize == SeqslamResize::kLanczos ? "lanczos" : "area";
-  j["round_gray"] = o.round_gray;
-  j["round_output"] = o.round_output;
-  return j;
+  return util::OptionsToJson(o);
 }
 
 SeqslamDescriptorOptions SeqslamFromJson(const std::string& text) {
   SeqslamDescriptorOptions o;
-  const Json j = ParseObject(text, "seqslam options");
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const std::string& k = it.key();
-    const Json& v = it.value();
-    if (k == "width") {
-      o.width = GetInt(v, k);
-    } else if (k == "height") {
-      o.height = GetInt(v, k);
-    } else if (k == "patch_size") {
-      o.patch_size = GetInt(v, k);
-    } else if (k == "resize") {
-      const std::string r = GetString(v, k);
-      ARTIS_THROW_CHECK(
-          r == "area" || r == "lanczos",
-          "option \"resize\" must be \"area\" or \"lanczos\", got " << r);
-      o.resize =
-          r == "lanczos" ? SeqslamResize::kLanczos : SeqslamResize::kArea;
-    } else if (k == "gray_weights") {
-      const std::string g = GetString(v, k);
-      ARTIS_THROW_CHECK(
-          g == "matlab" || g == "opencv",
-          "option \"gray_weights\" must be \"matlab\" or \"opencv\", got "
-              << g);
-      o.gray_weights = g == "opencv" ? SeqslamGrayWeights::kOpenCv
-                                     : SeqslamGrayWeights::kMatlab;
-    } else if (k == "round_gray") {
-      o.round_gray = GetBool(v, k);
-    } else if (k == "round_output") {
-      o.round_output = GetBool(v, k);
-    } else {
-      throw std::invalid_argument("Unknown seqslam option \"" + k +
-                                  "\"; valid: width, height, patch_size, "
-                                  "gray_weights, resize, round_gray, "
-                                  "round_output");
-    }
-  }
+  util::ApplyOptionsJsonText(text, &o, "seqslam options");
   ThrowIfInvalid(o, "SeqslamDescriptorOptions");
   return o;
 }

@@ -21,17 +21,6 @@ double MsSince(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-FirstFrameRule FirstFrameRuleFromString(const std::string& name) {
-  if (name == "zero") return FirstFrameRule::kZero;
-  if (name == "copy_second") return FirstFrameRule::kCopySecond;
-  throw std::invalid_argument("Unknown first-frame rule \"" + name +
-                              "\"; valid: \"zero\", \"copy_second\"");
-}
-
-std::string FirstFrameRuleToString(FirstFrameRule rule) {
-  return rule == FirstFrameRule::kCopySecond ? "copy_second" : "zero";
-}
-
 bool FhdofOptions::Check(std::string* why) const {
   if (!detector.Check(why)) return false;
   if (!histogram.Check(why)) return false;

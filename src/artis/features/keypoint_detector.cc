@@ -14,19 +14,6 @@ namespace artis::features {
 
 namespace {
 
-struct NamedType {
-  const char* name;
-  DetectorType type;
-};
-constexpr NamedType kTypes[] = {
-    {"surf", DetectorType::kSurf},
-    {"opencv-surf", DetectorType::kOpenCvSurf},
-    {"fast", DetectorType::kFast},
-    {"orb", DetectorType::kOrb},
-    {"agast", DetectorType::kAgast},
-    {"gftt", DetectorType::kGftt},
-};
-
 FastHessianOptions ToFastHessian(const KeypointDetectorOptions& o) {
   FastHessianOptions f;
   f.hessian_threshold = o.hessian_threshold;
@@ -88,25 +75,6 @@ class OpenCvDetector final : public KeypointDetector {
 };
 
 }  // namespace
-
-DetectorType DetectorTypeFromString(const std::string& name) {
-  std::string valid;
-  for (const auto& t : kTypes) {
-    if (name == t.name) return t.type;
-    valid += valid.empty() ? "" : ", ";
-    valid += t.name;
-  }
-  throw std::invalid_argument("Unknown keypoint detector \"" + name +
-                              "\"; valid: " + valid);
-}
-
-std::string DetectorTypeToString(DetectorType type) {
-  for (const auto& t : kTypes) {
-    if (t.type == type) return t.name;
-  }
-  throw std::invalid_argument("Unknown DetectorType value " +
-                              std::to_string(static_cast<int>(type)));
-}
 
 bool KeypointDetectorOptions::Check(std::string* why) const {
   if (!ToFastHessian(*this).Check(why)) return false;

@@ -8,26 +8,6 @@
 
 namespace artis::features {
 
-MotionNormalization MotionNormalizationFromString(const std::string& name) {
-  if (name == "root_l1") return MotionNormalization::kRootL1;
-  if (name == "l2") return MotionNormalization::kL2;
-  if (name == "none") return MotionNormalization::kNone;
-  throw std::invalid_argument("Unknown motion normalization \"" + name +
-                              "\"; valid: \"root_l1\", \"l2\", \"none\"");
-}
-
-std::string MotionNormalizationToString(MotionNormalization n) {
-  switch (n) {
-    case MotionNormalization::kRootL1:
-      return "root_l1";
-    case MotionNormalization::kL2:
-      return "l2";
-    case MotionNormalization::kNone:
-      return "none";
-  }
-  return "root_l1";
-}
-
 bool MotionHistogramOptions::Check(std::string* why) const {
   ARTIS_CHECK_OPTION_GE(bins, 1);
   ARTIS_CHECK_OPTION_GE(min_flow, 0.0);

@@ -142,29 +142,6 @@ std::string MatchMethodDescription(MatchMethod method) {
   return "?";
 }
 
-MatchMethod MatchMethodFromString(const std::string& name) {
-  if (name == "fhdof") return MatchMethod::kFhdof;
-  if (name == "seqslam") return MatchMethod::kSeqslam;
-  if (name == "tpdf") return MatchMethod::kTpdf;
-  if (name == "track") return MatchMethod::kTrack;
-  throw std::invalid_argument("Unknown match method '" + name +
-                              "' (valid: fhdof, seqslam, tpdf, track)");
-}
-
-std::string MatchMethodToString(MatchMethod method) {
-  switch (method) {
-    case MatchMethod::kFhdof:
-      return "fhdof";
-    case MatchMethod::kSeqslam:
-      return "seqslam";
-    case MatchMethod::kTpdf:
-      return "tpdf";
-    case MatchMethod::kTrack:
-      return "track";
-  }
-  return "?";
-}
-
 std::string FeatureMethodFor(MatchMethod method) {
   switch (method) {
     case MatchMethod::kFhdof:

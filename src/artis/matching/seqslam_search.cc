@@ -10,18 +10,6 @@
 
 namespace artis::matching {
 
-TrajectoryPlacement TrajectoryPlacementFromString(const std::string& name) {
-  if (name == "centred" || name == "centered")
-    return TrajectoryPlacement::kCentred;
-  if (name == "trailing") return TrajectoryPlacement::kTrailing;
-  throw std::invalid_argument("Unknown trajectory placement \"" + name +
-                              "\"; valid: \"centred\", \"trailing\"");
-}
-
-std::string TrajectoryPlacementToString(TrajectoryPlacement placement) {
-  return placement == TrajectoryPlacement::kCentred ? "centred" : "trailing";
-}
-
 bool SeqslamSearchOptions::Check(std::string* why) const {
   ARTIS_CHECK_OPTION_GE(ds, 1);
   ARTIS_CHECK_OPTION(

@@ -46,52 +46,6 @@ struct RunningStats {
 
 }  // namespace
 
-OnlineMethod OnlineMethodFromString(const std::string& name) {
-  if (name == "fhdof") return OnlineMethod::kFhdof;
-  if (name == "seqslam") return OnlineMethod::kSeqslam;
-  if (name == "tpdf") return OnlineMethod::kTpdf;
-  if (name == "track") return OnlineMethod::kTrack;
-  throw std::invalid_argument("unknown on-line method \"" + name +
-                              "\" (valid: fhdof, seqslam, tpdf, track)");
-}
-
-std::string OnlineMethodToString(OnlineMethod method) {
-  switch (method) {
-    case OnlineMethod::kFhdof:
-      return "fhdof";
-    case OnlineMethod::kSeqslam:
-      return "seqslam";
-    case OnlineMethod::kTpdf:
-      return "tpdf";
-    case OnlineMethod::kTrack:
-      return "track";
-  }
-  return "fhdof";
-}
-
-NextActionRule NextActionRuleFromString(const std::string& name) {
-  if (name == "first_pending") return NextActionRule::kFirstPending;
-  if (name == "reference_successor") return NextActionRule::kReferenceSuccessor;
-  throw std::invalid_argument("unknown next-action rule \"" + name +
-                              "\" (valid: first_pending, reference_successor)");
-}
-
-std::string NextActionRuleToString(NextActionRule rule) {
-  return rule == NextActionRule::kFirstPending ? "first_pending"
-                                               : "reference_successor";
-}
-
-ReferencePrecision ReferencePrecisionFromString(const std::string& name) {
-  if (name == "float32") return ReferencePrecision::kFloat32;
-  if (name == "float16") return ReferencePrecision::kFloat16;
-  throw std::invalid_argument("unknown reference precision \"" + name +
-                              "\" (valid: float32, float16)");
-}
-
-std::string ReferencePrecisionToString(ReferencePrecision precision) {
-  return precision == ReferencePrecision::kFloat32 ? "float32" : "float16";
-}
-
 similarity::DifferenceMatrixOptions
 OnlineRecognizerOptions::DefaultDifference() {
   similarity::DifferenceMatrixOptions o;

@@ -12,27 +12,6 @@
 
 namespace artis::similarity {
 
-ContrastMode ContrastModeFromString(const std::string& name) {
-  if (name == "square") return ContrastMode::kSquare;
-  if (name == "square_causal") return ContrastMode::kSquareCausal;
-  if (name == "reference_1d") return ContrastMode::kReference1d;
-  throw std::invalid_argument(
-      "Unknown contrast enhancement mode \"" + name +
-      "\"; valid: \"square\", \"square_causal\", \"reference_1d\"");
-}
-
-std::string ContrastModeToString(ContrastMode mode) {
-  switch (mode) {
-    case ContrastMode::kSquare:
-      return "square";
-    case ContrastMode::kSquareCausal:
-      return "square_causal";
-    case ContrastMode::kReference1d:
-      return "reference_1d";
-  }
-  return "?";
-}
-
 bool ContrastEnhancementOptions::Check(std::string* why) const {
   ARTIS_CHECK_OPTION_GE(window, 2);
   ARTIS_CHECK_OPTION_GE(min_relative_std, 0.0);

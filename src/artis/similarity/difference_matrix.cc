@@ -13,41 +13,6 @@
 
 namespace artis::similarity {
 
-DifferenceMetric DifferenceMetricFromString(const std::string& name) {
-  if (name == "ssd") return DifferenceMetric::kSsd;
-  if (name == "sad") return DifferenceMetric::kSad;
-  throw std::invalid_argument("Unknown difference metric \"" + name +
-                              "\"; valid: \"ssd\", \"sad\"");
-}
-
-std::string DifferenceMetricToString(DifferenceMetric metric) {
-  return metric == DifferenceMetric::kSsd ? "ssd" : "sad";
-}
-
-DifferenceNormalisation DifferenceNormalisationFromString(
-    const std::string& name) {
-  if (name == "dimension") return DifferenceNormalisation::kDimension;
-  if (name == "reference_count")
-    return DifferenceNormalisation::kReferenceCount;
-  if (name == "none") return DifferenceNormalisation::kNone;
-  throw std::invalid_argument(
-      "Unknown difference normalisation \"" + name +
-      "\"; valid: \"dimension\", \"reference_count\", \"none\"");
-}
-
-std::string DifferenceNormalisationToString(
-    DifferenceNormalisation normalisation) {
-  switch (normalisation) {
-    case DifferenceNormalisation::kDimension:
-      return "dimension";
-    case DifferenceNormalisation::kReferenceCount:
-      return "reference_count";
-    case DifferenceNormalisation::kNone:
-      return "none";
-  }
-  return "?";
-}
-
 bool DifferenceMatrixOptions::Check(std::string* why) const {
   ARTIS_CHECK_OPTION_GT(block_columns, 0);
   ARTIS_CHECK_OPTION_GE(num_threads, 0);

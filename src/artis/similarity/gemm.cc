@@ -10,26 +10,6 @@
 
 namespace artis::similarity {
 
-GemmBackend GemmBackendFromString(const std::string& name) {
-  if (name == "auto") return GemmBackend::kAuto;
-  if (name == "eigen") return GemmBackend::kEigen;
-  if (name == "blas") return GemmBackend::kBlas;
-  throw std::invalid_argument("Unknown GEMM backend \"" + name +
-                              "\"; valid: \"auto\", \"eigen\", \"blas\"");
-}
-
-std::string GemmBackendToString(GemmBackend backend) {
-  switch (backend) {
-    case GemmBackend::kAuto:
-      return "auto";
-    case GemmBackend::kEigen:
-      return "eigen";
-    case GemmBackend::kBlas:
-      return "blas";
-  }
-  return "?";
-}
-
 GemmBackend ResolveGemmBackend(GemmBackend backend,
                                Eigen::Index m,
                                Eigen::Index n,

@@ -9,26 +9,6 @@
 
 namespace artis::tracking {
 
-ZScore ZScoreFromString(const std::string& name) {
-  if (name == "column") return ZScore::kColumn;
-  if (name == "row") return ZScore::kRow;
-  if (name == "none") return ZScore::kNone;
-  throw std::invalid_argument("unknown z-scoring \"" + name +
-                              "\" (valid: column, row, none)");
-}
-
-std::string ZScoreToString(ZScore z) {
-  switch (z) {
-    case ZScore::kColumn:
-      return "column";
-    case ZScore::kRow:
-      return "row";
-    case ZScore::kNone:
-      return "none";
-  }
-  return "?";
-}
-
 bool FrameEmissionOptions::Check(std::string* why) const {
   for (int b : blocks) {
     const int block_size = b;

@@ -8,26 +8,6 @@
 
 namespace artis::tracking {
 
-OfflinePath OfflinePathFromString(const std::string& name) {
-  if (name == "viterbi") return OfflinePath::kViterbi;
-  if (name == "posterior") return OfflinePath::kPosterior;
-  if (name == "filtered") return OfflinePath::kFiltered;
-  throw std::invalid_argument("unknown off-line path \"" + name +
-                              "\" (valid: viterbi, posterior, filtered)");
-}
-
-std::string OfflinePathToString(OfflinePath path) {
-  switch (path) {
-    case OfflinePath::kViterbi:
-      return "viterbi";
-    case OfflinePath::kPosterior:
-      return "posterior";
-    case OfflinePath::kFiltered:
-      return "filtered";
-  }
-  return "?";
-}
-
 bool StepTrackerOptions::Check(std::string* why) const {
   if (!emission.Check(why) || !transition.Check(why)) return false;
   ARTIS_CHECK_OPTION_GE(jump_spread, 1);

@@ -1,0 +1,128 @@
+"""The options classes (python/src/options_class.h): generated from the same
+description as the apps' flags and config files, so every field has the same
+name and default in Python, in the C++ JSON and in docs/OPTIONS.md."""
+
+import json
+import math
+import os
+import pathlib
+
+import pytest
+
+import artis
+
+CLASSES = {
+    # class: (flag prefix in the apps, the C++ JSON of the defaults or None)
+    "MatcherOptions": ("", lambda: json.loads(artis.matcher_options())),
+    "FhdofOptions": ("features.fhdof.", lambda: artis.FeatureExtractor("fhdof").options),
+    "HofMbhOptions": ("features.hofmbh.", lambda: artis.FeatureExtractor("hofmbh").options),
+    "SeqslamDescriptorOptions": ("features.seqslam.",
+                                 lambda: artis.FeatureExtractor("seqslam").options),
+    "StepTrackerOptions": ("track.", lambda: json.loads(artis.matcher_options())["track"]),
+    "CnnFeatureOptions": ("features.cnn.", None),
+    "OnlineRecognizerOptions": ("online.", None),
+}
+DOCS = pathlib.Path(__file__).resolve().parents[2] / "docs" / "OPTIONS.md"
+
+
+def flatten(d, prefix=""):
+    out = {}
+    for k, v in d.items():
+        if isinstance(v, dict):
+            out.update(flatten(v, prefix + k + "."))
+        else:
+            out[prefix + k] = v
+    return out
+
+
+def changed(value, obj, path):
+    """A value other than `value` that the field accepts."""
+    if isinstance(value, bool):
+        return not value
+    if isinstance(value, int):
+        return value + 3
+    if isinstance(value, float):
+        return 2.5 if math.isinf(value) else value * 2 + 0.5
+    if isinstance(value, list):
+        return [4, 5] if not value else [7] * len(value)
+    if isinstance(value, str):
+        # An enum: its doc lists the names; take another one.
+        owner, name = resolve(obj, path)
+        doc = getattr(type(owner), name).__doc__
+        names = doc[doc.rindex("(") + 1:doc.rindex(")")].split(", ")
+        return next(n for n in names if n != value)
+    raise AssertionError(f"{path}: unexpected {value!r}")
+
+
+def resolve(obj, path):
+    *parents, name = path.split(".")
+    for p in parents:
+        obj = getattr(obj, p)
+    return obj, name
+
+
+def same(a, b):
+    if isinstance(a, float) and isinstance(b, float):
+        return a == b or (math.isnan(a) and math.isnan(b))
+    return a == b
+
+
+@pytest.mark.parametrize("cls_name", sorted(CLASSES))
+def test_every_field_has_the_cpp_name_default_and_round_trips(cls_name):
+    cls = getattr(artis, cls_name)
+    prefix, cpp_defaults = CLASSES[cls_name]
+    o = cls()
+    d = flatten(o.to_dict())
+    # The same names and defaults as the C++ JSON (configs, feature files).
+    if cpp_defaults is not None:
+        assert json.loads(o.to_json()) == cpp_defaults()
+    docs = DOCS.read_text()
+    for path, default in d.items():
+        owner, name = resolve(o, path)
+        assert same(getattr(owner, name), default), path
+        assert getattr(type(owner), name).__doc__, path
+        # The same name as the apps' flag (docs/OPTIONS.md lists them).
+        if cls_name != "OnlineRecognizerOptions" or not (
+                path == "method" or path.startswith("tracker.")):
+            assert f"`--{prefix}{path}`" in docs, path
+        # Attribute, to_dict, from_dict, keyword construction.
+        value = changed(default, o, path)
+        p = cls()
+        p_owner, _ = resolve(p, path)
+        setattr(p_owner, name, value)
+        got = flatten(p.to_dict())[path]
+        assert not same(got, default), path
+        assert cls.from_dict(p.to_dict()) == p, path
+        assert cls.from_dict({path: value}) == p, path
+        if "." not in path:
+            assert cls(**{path: value}) == p, path
+        for other, v in flatten(p.to_dict()).items():
+            if other != path:
+                assert same(v, d[other]), (path, other)
+
+
+def test_errors_name_the_key_and_the_nearest_one():
+    with pytest.raises(ValueError, match=r"fhdof\.search\.dss.*did you mean 'fhdof\.search\.ds'"):
+        artis.MatcherOptions.from_dict({"fhdof": {"search": {"dss": 3}}})
+    with pytest.raises(ValueError, match="expected an integer"):
+        artis.MatcherOptions.from_dict({"fhdof.search.ds": "many"})
+    with pytest.raises(ValueError, match="did you mean 'dis'"):
+        artis.FhdofOptions(flow="disk")
+    o = artis.MatcherOptions()
+    with pytest.raises(ValueError):
+        o.fhdof.enhancement.mode = "round"
+
+
+def test_options_objects_are_accepted_where_options_are_taken():
+    import numpy as np
+    rng = np.random.default_rng(0)
+    ref = rng.random((40, 8), dtype=np.float32)
+    o = artis.MatcherOptions()
+    o.fhdof.search.ds = 6
+    r = artis.match(ref, ref, "fhdof", options=o)
+    assert json.loads(r["options"])["fhdof"]["search"]["ds"] == 6
+    f = artis.FhdofOptions(grid_cols=16, grid_rows=9, working_width=240,
+                           working_height=135)
+    e = artis.FeatureExtractor("fhdof", **f.to_dict())
+    assert e.grid == (16, 9)
+    assert artis.FhdofOptions.from_dict(e.options) == f

@@ -1,0 +1,53 @@
+// Prints docs/OPTIONS.md: the table of every option of the matchers and the
+// feature methods, generated from their Visit descriptions. Regenerate with
+//   build/tests/apps/artis_options_doc > docs/OPTIONS.md
+// (the test apps/options_doc_current fails when the file is not current).
+
+#include <cstdio>
+#include <string>
+
+#include "artis/deep/cnn_features.h"
+#include "artis/features/fhdof.h"
+#include "artis/features/motion_histograms.h"
+#include "artis/features/seqslam_descriptor.h"
+#include "artis/matching/matcher.h"
+#include "artis/online/online_recognizer.h"
+#include "artis/util/options_doc.h"
+
+int main() {
+  using artis::util::OptionsMarkdownTable;
+  std::string s =
+      "# Options\n\n"
+      "Generated from the options structs' one description (`Visit`, "
+      "include/artis/util/options_visit.h) by\n"
+      "`build/tests/apps/artis_options_doc > docs/OPTIONS.md`; the test "
+      "`apps/options_doc_current` fails when\n"
+      "this file is not current. Every row is a flag of the apps "
+      "(`artis_match`, `artis_eval`, `artis_features`,\n"
+      "`artis_online`) and a key of their `--config` files (JSON or YAML, "
+      "nested or dotted: `fhdof: {search: {ds: 12}}`\n"
+      "or `fhdof.search.ds: 12`), and an attribute of the Python classes "
+      "(`artis.MatcherOptions().fhdof.search.ds`,\n"
+      "`artis.FhdofOptions().grid_cols`). `--print-config` prints the "
+      "effective configuration of a run.\n\n";
+  s += "## Matchers (`artis.MatcherOptions`)\n\n";
+  s += OptionsMarkdownTable<artis::matching::MatcherOptions>("");
+  s += "\n## Feature method `fhdof` (`artis.FhdofOptions`; the keys of a "
+       "feature file's `options`)\n\n";
+  s += OptionsMarkdownTable<artis::features::FhdofOptions>("features.fhdof.");
+  s += "\n## Feature method `hofmbh` (`artis.HofMbhOptions`)\n\n";
+  s += OptionsMarkdownTable<artis::features::HofMbhOptions>("features.hofmbh.");
+  s += "\n## Feature method `seqslam` (`artis.SeqslamDescriptorOptions`)\n\n";
+  s += OptionsMarkdownTable<artis::features::SeqslamDescriptorOptions>(
+      "features.seqslam.");
+  s += "\n## Feature method `cnn` (`artis.CnnFeatureOptions`; over "
+       "`--cnn-preset`)\n\n";
+  s += OptionsMarkdownTable<artis::deep::CnnFeatureOptions>("features.cnn.");
+  s += "\n## On-line recognizer (`artis_online`; "
+       "`artis.OnlineRecognizerOptions`; its tracker: the `--track.*` "
+       "rows above)\n\n";
+  s += OptionsMarkdownTable<artis::online::OnlineRecognizerOptions>(
+      "online.", {"method", "tracker."});
+  std::fputs(s.c_str(), stdout);
+  return 0;
+}

@@ -1,0 +1,283 @@
+// Every options struct described once (util/options_visit.h): each leaf of
+// every struct round-trips through the app flags, JSON and YAML (a config
+// file read by the apps) with the same dotted name and the struct's default.
+
+#include <gtest/gtest.h>
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "app_util.h"
+#include "artis/deep/cnn_features.h"
+#include "artis/features/extractor.h"
+#include "artis/features/hofmbh_features.h"
+#include "artis/features/motion_histograms.h"
+#include "artis/matching/matcher.h"
+#include "artis/online/online_recognizer.h"
+#include "artis/util/options_cli.h"
+#include "artis/util/options_json.h"
+#include "artis/util/options_yaml.h"
+#include "feature_flags.h"
+#include "matcher_flags.h"
+
+namespace artis {
+namespace {
+
+using nlohmann::json;
+using util::OptionKind;
+
+// A value of `leaf` that differs from `def` (its default).
+template <class T>
+json Changed(const util::OptionLeaf<T>& leaf, const json& def) {
+  switch (leaf.kind) {
+    case OptionKind::kBool:
+      return !def.get<bool>();
+    case OptionKind::kInt:
+      return def.get<int>() + 3;
+    case OptionKind::kFloat:
+      return def.is_string() ? json(2.5) : json(def.get<double>() * 2 + 0.5);
+    case OptionKind::kString:
+      return def.get<std::string>() + "x";
+    case OptionKind::kEnum:
+      for (const auto& c : leaf.choices)
+        if (c != def.get<std::string>()) return c;
+      return def;
+    case OptionKind::kIntList:
+      return def.empty() ? json({4, 5}) : json(std::vector<int>(def.size(), 7));
+    case OptionKind::kFloatList:
+      return json(std::vector<double>(std::max<size_t>(def.size(), 1), 0.125));
+    case OptionKind::kStringList:
+      return json({"a", "b"});
+  }
+  return def;
+}
+
+// Writes `text` to a file in the test's temporary folder.
+std::string WriteFile(const std::string& name, const std::string& text) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / "artis_options_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / name).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+// {"a": {"b": v}} for path "a.b".
+json Nest(const std::string& path, const json& v) {
+  json j;
+  std::string pointer = "/" + path;
+  for (char& c : pointer) c = c == '.' ? '/' : c;
+  j[json::json_pointer(pointer)] = v;
+  return j;
+}
+
+// One leaf through generic JSON, YAML and flags of T; returns the number of
+// leaves checked.
+template <class T>
+int CheckStruct(const std::string& prefix) {
+  const T defaults;
+  std::set<std::string> paths;
+  int n = 0;
+  for (const auto& leaf : util::OptionLeaves<T>()) {
+    SCOPED_TRACE(prefix + leaf.path);
+    EXPECT_TRUE(paths.insert(leaf.path).second) << "duplicate name";
+    EXPECT_FALSE(leaf.doc.empty());
+    const json def = leaf.get(defaults);
+    const json value = Changed(leaf, def);
+    if (value == def) {
+      ADD_FAILURE() << "no second value to try";
+      continue;
+    }
+    // JSON, nested and dotted.
+    T a;
+    util::ApplyOptionsJson(Nest(leaf.path, value), &a, "test");
+    const json got = leaf.get(a);
+    EXPECT_NE(got, def) << "JSON did not change the field";
+    T a2;
+    util::ApplyOptionsJson(json{{leaf.path, value}}, &a2, "test");
+    EXPECT_EQ(leaf.get(a2), got);
+    // YAML (text scalars typed by the field).
+    T y;
+    // (A string in YAML's double quotes, which are JSON's.)
+    const std::string yaml_value = leaf.kind == OptionKind::kString
+                                       ? value.dump()
+                                       : util::OptionJsonToText(value);
+    util::ApplyOptionsYaml(leaf.path + ": " + yaml_value + "\n", &y, "test");
+    EXPECT_EQ(leaf.get(y), got) << "YAML";
+    // Flags: the name, the default in --help, the parsed value.
+    T c;
+    CLI::App app;
+    const auto flags = util::AddOptionFlags(&app, &c, prefix, "test");
+    const std::string name = "--" + prefix + leaf.path;
+    CLI::Option* opt = app.get_option_no_throw(name);
+    if (opt == nullptr) {
+      ADD_FAILURE() << "no flag " << name;
+      continue;
+    }
+    EXPECT_EQ(opt->get_default_str(), util::OptionJsonToText(def));
+    app.parse(std::vector<std::string>{util::OptionJsonToText(value), name});
+    EXPECT_EQ(leaf.get(c), got) << "flag";
+    EXPECT_EQ(util::GivenOptionsJson(flags, c), json({{leaf.path, got}}));
+    // Every other field keeps its default.
+    for (const auto& other : util::OptionLeaves<T>()) {
+      if (other.path != leaf.path) {
+        EXPECT_EQ(other.get(c), other.get(defaults)) << other.path;
+      }
+    }
+    ++n;
+  }
+  // The whole struct: JSON and YAML write what they read.
+  T j;
+  util::ApplyOptionsJson(util::OptionsToJson(defaults), &j, "test");
+  EXPECT_EQ(util::OptionsToJson(j), util::OptionsToJson(defaults));
+  T yy;
+  util::ApplyOptionsYaml(util::OptionsToYaml(defaults), &yy, "test");
+  EXPECT_EQ(util::OptionsToJson(yy), util::OptionsToJson(defaults));
+  return n;
+}
+
+TEST(Options, EveryFieldRoundTripsThroughJsonYamlAndFlags) {
+  EXPECT_GT(CheckStruct<matching::MatcherOptions>(""), 90);
+  EXPECT_EQ(CheckStruct<features::FhdofOptions>("features.fhdof."), 27);
+  EXPECT_EQ(CheckStruct<features::HofMbhOptions>("features.hofmbh."), 22);
+  EXPECT_EQ(
+      CheckStruct<features::SeqslamDescriptorOptions>("features.seqslam."), 7);
+  EXPECT_EQ(CheckStruct<tracking::StepTrackerOptions>("track."), 27);
+  EXPECT_EQ(CheckStruct<deep::CnnFeatureOptions>("features.cnn."), 16);
+  EXPECT_GT(CheckStruct<online::OnlineRecognizerOptions>("online."), 150);
+}
+
+// The feature-file `options` attribute is the description's JSON: the same
+// keys and defaults.
+TEST(Options, FeatureFileOptionsAreTheDescription) {
+  features::ExtractorOptions o;
+  auto fhdof = features::FrameFeatureExtractor::Create(o);
+  EXPECT_EQ(json::parse(fhdof->OptionsJson()),
+            util::OptionsToJson(features::FhdofOptions()));
+  o.method = "hofmbh";
+  auto hofmbh = features::FrameFeatureExtractor::Create(o);
+  EXPECT_EQ(json::parse(hofmbh->OptionsJson()),
+            util::OptionsToJson(features::HofMbhOptions()));
+  o.method = "seqslam";
+  auto seqslam = features::FrameFeatureExtractor::Create(o);
+  EXPECT_EQ(json::parse(seqslam->OptionsJson()),
+            util::OptionsToJson(features::SeqslamDescriptorOptions()));
+}
+
+// The apps' own flags and config files: every matcher and feature option by
+// the same name on the command line and in a YAML --config.
+struct AppFlags {
+  CLI::App app;
+  apps::FeatureFlags features;
+  apps::MatcherFlags matcher;
+  AppFlags() {
+    features.Add(&app);
+    matcher.Add(&app);
+    apps::AddConfigFileOption(&app);
+  }
+};
+
+TEST(Options, AppFlagsAndYamlConfigAgree) {
+  int n = 0;
+  for (const auto& leaf : util::OptionLeaves<matching::MatcherOptions>()) {
+    if (leaf.path == "method") continue;
+    SCOPED_TRACE(leaf.path);
+    const json value = Changed(leaf, leaf.get(matching::MatcherOptions()));
+    const std::string text = util::OptionJsonToText(value);
+    AppFlags flag;
+    flag.app.parse(std::vector<std::string>{text, "--" + leaf.path});
+    flag.matcher.Apply();
+    AppFlags yaml;
+    const std::string file =
+        WriteFile("m.yaml", leaf.path + ": " + text + "\n");
+    yaml.app.parse(std::vector<std::string>{file, "--config"});
+    yaml.matcher.Apply();
+    EXPECT_EQ(leaf.get(flag.matcher.options), leaf.get(yaml.matcher.options));
+    EXPECT_NE(leaf.get(flag.matcher.options),
+              leaf.get(matching::MatcherOptions()));
+    ++n;
+  }
+  EXPECT_GT(n, 90);
+  for (const auto& leaf : util::OptionLeaves<features::HofMbhOptions>()) {
+    SCOPED_TRACE(leaf.path);
+    const json value = Changed(leaf, leaf.get(features::HofMbhOptions()));
+    const std::string text = util::OptionJsonToText(value);
+    AppFlags flag;
+    flag.features.options.method = "hofmbh";
+    flag.app.parse(
+        std::vector<std::string>{text, "--features.hofmbh." + leaf.path});
+    flag.features.Apply();
+    // Nested YAML: features: {hofmbh: {bins: 12}}.
+    AppFlags yaml;
+    yaml.features.options.method = "hofmbh";
+    const std::string file = WriteFile(
+        "h.yaml",
+        "features:\n  hofmbh:\n    " + leaf.path + ": " + text + "\n");
+    yaml.app.parse(std::vector<std::string>{file, "--config"});
+    yaml.features.Apply();
+    // (Read without Check(): a changed value may be out of range.)
+    features::HofMbhOptions a, b;
+    util::ApplyOptionsJsonText(
+        flag.features.options.method_options_json, &a, "flags");
+    util::ApplyOptionsJsonText(
+        yaml.features.options.method_options_json, &b, "yaml");
+    EXPECT_EQ(leaf.get(a), leaf.get(b));
+    EXPECT_NE(leaf.get(a), leaf.get(features::HofMbhOptions()));
+  }
+}
+
+std::string ConfigError(const std::string& name, const std::string& text) {
+  AppFlags f;
+  const std::string file = WriteFile(name, text);
+  try {
+    f.app.parse(std::vector<std::string>{file, "--config"});
+  } catch (const CLI::ParseError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Options, ConfigErrorsNameFileKeyAndNearestKey) {
+  std::string e = ConfigError("typo.yaml", "fhdof:\n  search:\n    dss: 3\n");
+  EXPECT_NE(e.find("typo.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("'fhdof.search.dss'"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'fhdof.search.ds'"), std::string::npos) << e;
+  e = ConfigError("type.json", R"({"fhdof": {"search": {"ds": "many"}}})");
+  EXPECT_NE(e.find("type.json"), std::string::npos) << e;
+  EXPECT_NE(e.find("fhdof.search.ds"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected an integer"), std::string::npos) << e;
+  e = ConfigError("enum.yaml", "features.fhdof.flow: disk\n");
+  EXPECT_NE(e.find("enum.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'dis'"), std::string::npos) << e;
+  e = ConfigError("syntax.yaml", "fhdof: [unclosed\n");
+  EXPECT_NE(e.find("syntax.yaml"), std::string::npos) << e;
+  EXPECT_EQ(ConfigError("ok.yaml", "fhdof.search.ds: 12\n"), "");
+}
+
+TEST(Options, PrintConfigReproducesTheRun) {
+  AppFlags a;
+  a.app.parse(std::vector<std::string>{"3",
+                                       "--features.hofmbh.bins",
+                                       "square_causal",
+                                       "--fhdof.enhancement.mode",
+                                       "14",
+                                       "--fhdof.search.ds"});
+  a.matcher.Apply();
+  const std::string config = a.app.config_to_str(true, false);
+  AppFlags b;
+  b.app.parse(
+      std::vector<std::string>{WriteFile("printed.json", config), "--config"});
+  b.matcher.Apply();
+  EXPECT_EQ(matching::MatcherOptionsToJson(b.matcher.options),
+            matching::MatcherOptionsToJson(a.matcher.options));
+  EXPECT_EQ(b.matcher.options.fhdof.search.ds, 14);
+  EXPECT_EQ(b.features.hofmbh.histograms.bins, 3);
+}
+
+}  // namespace
+}  // namespace artis
