@@ -192,32 +192,21 @@ layers (listing existing ones) and bad options. The GIL is released.)");
 
 // ---- Temporal rank pooling (artis/deep/rank_pooling.h) ----------------------
 
+// Enum names: the one table of each enum (rank_pooling.h).
 deep::RankPoolingNonlinearity ParseNonlinearity(const std::string& name) {
-  if (name == "ssr") return deep::RankPoolingNonlinearity::kSsr;
-  if (name == "none") return deep::RankPoolingNonlinearity::kNone;
-  if (name == "tanh") return deep::RankPoolingNonlinearity::kTanh;
-  if (name == "root_expand") return deep::RankPoolingNonlinearity::kRootExpand;
-  throw std::invalid_argument(
-      "nonlinearity must be \"ssr\", \"none\", \"tanh\" or "
-      "\"root_expand\", got \"" +
-      name + "\"");
+  return util::EnumFromString<deep::RankPoolingNonlinearity>(name,
+                                                             "nonlinearity");
 }
 
 deep::RankPoolingSolver ParseSolver(const std::string& name) {
-  if (name == "ceres") return deep::RankPoolingSolver::kCeres;
-  if (name == "approximate") return deep::RankPoolingSolver::kApproximate;
-  throw std::invalid_argument(
-      "solver must be \"ceres\" or \"approximate\", got \"" + name + "\"");
+  return util::EnumFromString<deep::RankPoolingSolver>(name, "solver");
 }
 
 deep::ApproximateRankPoolingInput ParseApproximateInput(
     const std::string& name) {
-  if (name == "raw") return deep::ApproximateRankPoolingInput::kRawFrames;
-  if (name == "preprocessed")
-    return deep::ApproximateRankPoolingInput::kPreprocessed;
-  throw std::invalid_argument(
-      "approximate_input must be \"raw\" or \"preprocessed\", got \"" + name +
-      "\"");
+  // "raw": this keyword's spelling before the one table ("raw_frames").
+  return util::EnumFromString<deep::ApproximateRankPoolingInput>(
+      name == "raw" ? "raw_frames" : name, "approximate_input");
 }
 
 deep::RankPoolingOptions MakeRankPoolingOptions(

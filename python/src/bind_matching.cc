@@ -174,23 +174,9 @@ features::SeqslamDescriptorOptions DescriptorOptions(
   o.patch_size = patch_size;
   o.round_gray = round_gray;
   o.round_output = round_output;
-  if (resize == "area") {
-    o.resize = features::SeqslamResize::kArea;
-  } else if (resize == "lanczos") {
-    o.resize = features::SeqslamResize::kLanczos;
-  } else {
-    throw std::invalid_argument(
-        "resize must be \"area\" or \"lanczos\", got \"" + resize + "\"");
-  }
-  if (gray_weights == "matlab") {
-    o.gray_weights = features::SeqslamGrayWeights::kMatlab;
-  } else if (gray_weights == "opencv") {
-    o.gray_weights = features::SeqslamGrayWeights::kOpenCv;
-  } else {
-    throw std::invalid_argument(
-        "gray_weights must be \"matlab\" or \"opencv\", got \"" + gray_weights +
-        "\"");
-  }
+  o.resize = util::EnumFromString<features::SeqslamResize>(resize, "resize");
+  o.gray_weights = util::EnumFromString<features::SeqslamGrayWeights>(
+      gray_weights, "gray_weights");
   return o;
 }
 

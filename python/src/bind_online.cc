@@ -92,7 +92,8 @@ void ApplyOptions(const py::kwargs& kwargs, OnlineRecognizerOptions* o) {
       "fps, num_threads, reference_precision, ds, vmin, vmax, vstep, "
       "rwindow, max_ratio, enhancement_window, window (rank pooling W), "
       "k, min_chain_length, max_obs_step, max_ref_step, solver, "
-      "options_json (the tracker's: {\"track\": {...}})";
+      "options_json (the tracker's: {\"track\": {...}}), options (an "
+      "OnlineRecognizerOptions)";
   for (const auto& [key_handle, value] : kwargs) {
     const std::string key = key_handle.cast<std::string>();
     if (key == "options_json") {
@@ -143,17 +144,12 @@ void ApplyOptions(const py::kwargs& kwargs, OnlineRecognizerOptions* o) {
     } else if (key == "max_ref_step") {
       o->consistency.max_ref_step = value.cast<int>();
     } else if (key == "solver") {
-      const auto s = value.cast<std::string>();
-      if (s == "ceres") {
-        o->pooling.solver = deep::RankPoolingSolver::kCeres;
-      } else if (s == "approximate") {
-        o->pooling.solver = deep::RankPoolingSolver::kApproximate;
-      } else {
-        throw std::invalid_argument(
-            "solver must be \"ceres\" or "
-            "\"approximate\", got \"" +
-            s + "\"");
-      }
+      o->pooling.solver = util::EnumFromString<deep::RankPoolingSolver>(
+          value.cast<std::string>(), "solver");
+    } else if (key == "options") {
+      // A whole artis.OnlineRecognizerOptions (keywords after it on top).
+      *o = CastArg<OnlineRecognizerOptions>(
+          value, "options (an OnlineRecognizerOptions)");
     } else {
       throw std::invalid_argument("unknown OnlineRecognizer option \"" + key +
                                   "\" (valid: " + kKeys + ")");

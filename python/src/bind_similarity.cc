@@ -25,17 +25,13 @@ void BindCosineSimilarity(py::module_& m) {
         similarity::CosineSimilarityOptions options;
         options.normalize = normalize;
         options.k = k;
-        if (scope == "global") {
-          options.scope = similarity::ThresholdScope::kGlobal;
-        } else if (scope == "row") {
-          options.scope = similarity::ThresholdScope::kPerRow;
-        } else if (scope == "column") {
-          options.scope = similarity::ThresholdScope::kPerColumn;
-        } else {
-          throw std::invalid_argument(
-              "scope must be \"global\", \"row\" or \"column\", got \"" +
-              scope + "\"");
-        }
+        // The one name table (cosine_similarity.h); "row" / "column" are
+        // this keyword's spellings of per_row / per_column.
+        options.scope = util::EnumFromString<similarity::ThresholdScope>(
+            scope == "row"      ? "per_row"
+            : scope == "column" ? "per_column"
+                                : scope,
+            "scope");
         options.population_std = population_std;
         options.below_threshold_value = below_threshold_value;
         options.keep_similarity = true;

@@ -116,6 +116,18 @@ py::class_<T> BindOptionsClass(py::module_& m,
       "to_dict",
       [](const T& o) { return JsonToPy(util::OptionsToJson(o)); },
       "Every field as a nested dict (the keys of the JSON / YAML configs).");
+  cls.def_static(
+      "fields",
+      [] {
+        py::list out;
+        for (const auto& leaf : util::OptionLeaves<T>()) {
+          out.append(
+              py::make_tuple(leaf.path, util::OptionTypeName(leaf), leaf.doc));
+        }
+        return out;
+      },
+      "Every field as (dotted path, type, documentation); type is int, "
+      "float, bool, string, 'a|b|c' (the names of an enum) or '... list'.");
   cls.def(
       "to_json",
       [](const T& o) { return util::OptionsToJson(o).dump(); },

@@ -35,7 +35,7 @@ def flatten(d, prefix=""):
     return out
 
 
-def changed(value, obj, path):
+def changed(value, types, path):
     """A value other than `value` that the field accepts."""
     if isinstance(value, bool):
         return not value
@@ -46,11 +46,9 @@ def changed(value, obj, path):
     if isinstance(value, list):
         return [4, 5] if not value else [7] * len(value)
     if isinstance(value, str):
-        # An enum: its doc lists the names; take another one.
-        owner, name = resolve(obj, path)
-        doc = getattr(type(owner), name).__doc__
-        names = doc[doc.rindex("(") + 1:doc.rindex(")")].split(", ")
-        return next(n for n in names if n != value)
+        if types[path] == "string":
+            return value + "x"
+        return next(n for n in types[path].split("|") if n != value)  # enum
     raise AssertionError(f"{path}: unexpected {value!r}")
 
 
@@ -62,6 +60,8 @@ def resolve(obj, path):
 
 
 def same(a, b):
+    if isinstance(a, tuple):
+        a = list(a)
     if isinstance(a, float) and isinstance(b, float):
         return a == b or (math.isnan(a) and math.isnan(b))
     return a == b
@@ -73,6 +73,8 @@ def test_every_field_has_the_cpp_name_default_and_round_trips(cls_name):
     prefix, cpp_defaults = CLASSES[cls_name]
     o = cls()
     d = flatten(o.to_dict())
+    types = {path: t for path, t, _doc in cls.fields()}
+    assert sorted(types) == sorted(d)
     # The same names and defaults as the C++ JSON (configs, feature files).
     if cpp_defaults is not None:
         assert json.loads(o.to_json()) == cpp_defaults()
@@ -86,7 +88,7 @@ def test_every_field_has_the_cpp_name_default_and_round_trips(cls_name):
                 path == "method" or path.startswith("tracker.")):
             assert f"`--{prefix}{path}`" in docs, path
         # Attribute, to_dict, from_dict, keyword construction.
-        value = changed(default, o, path)
+        value = changed(default, types, path)
         p = cls()
         p_owner, _ = resolve(p, path)
         setattr(p_owner, name, value)
