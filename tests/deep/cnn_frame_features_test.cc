@@ -45,12 +45,13 @@ TEST(CnnFrameFeatures, OptionsJsonRoundTrip) {
 TEST(CnnFrameFeatures, BadJsonNamesTheKey) {
   CnnFeatureOptions o;
   try {
-    ApplyCnnOptionsJson(R"({"layer": "pool5"})", &o);
+    ApplyCnnOptionsJson(R"({"output_layr": "pool5"})", &o);
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("\"layer\""), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("'output_layr'"), std::string::npos)
         << e.what();
-    EXPECT_NE(std::string(e.what()).find("output_layer"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("did you mean 'output_layer'"),
+              std::string::npos)
         << e.what();
   }
   EXPECT_THROW(ApplyCnnOptionsJson(R"({"input_width": "wide"})", &o),

@@ -127,7 +127,8 @@ TEST(Extractor, OptionsJsonRoundTripAndErrors) {
           << e.what();
     }
   };
-  expect_error(R"({"gridcols": 3})", "winsize");  // lists the valid keys
+  // Names the key and the nearest valid one.
+  expect_error(R"({"gridcols": 3})", "did you mean 'grid_cols'");
   expect_error(R"({"grid_cols": "3"})", "grid_cols");
   expect_error(R"({"grid_cols": 3.5})", "integer");
   expect_error(R"({"flow": "lk"})", "farneback");

@@ -310,7 +310,9 @@ TEST(MotionHistograms, HofMbhMethodSeesTheMotion) {
     HofMbhOptionsFromJson(R"({"bin": 4})");
     ADD_FAILURE() << "no throw";
   } catch (const std::invalid_argument& ex) {
-    EXPECT_NE(std::string(ex.what()).find("min_flow"), std::string::npos);
+    EXPECT_NE(std::string(ex.what()).find("did you mean 'bins'"),
+              std::string::npos)
+        << ex.what();
   }
   EXPECT_THROW(HofMbhOptionsFromJson(R"({"bins": 0})"), std::invalid_argument);
   // Regions: at most num_regions.
