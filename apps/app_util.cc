@@ -19,6 +19,7 @@
 #include "artis/util/options_cli.h"
 #include "artis/util/options_yaml.h"
 #include "artis/util/string.h"
+#include "artis/util/version.h"
 
 namespace artis::apps {
 namespace {
@@ -247,6 +248,16 @@ class JsonYamlConfig : public CLI::Config {
 };
 
 }  // namespace
+
+void AddVersionFlag(CLI::App* app) {
+  app->set_version_flag(
+      "--version", std::string(Version()), "Print the version and exit");
+}
+
+int ParseErrorExit(const CLI::App& app, const CLI::ParseError& error) {
+  if (app.exit(error) == 0) return 0;
+  return dynamic_cast<const CLI::FileError*>(&error) != nullptr ? 3 : 2;
+}
 
 int RunGuarded(const std::string& app_name, const std::function<int()>& body) {
   try {
