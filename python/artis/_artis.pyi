@@ -4,7 +4,7 @@ ARTiS: one-shot action recognition in task space (C++ core).
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['CalibrationResult', 'CausalTemporalConsistency', 'ClassCoverageResult', 'ClassStepScore', 'CnnFeatureOptions', 'CoverageArea', 'CoverageCounts', 'CoverageSummary', 'EvaluateOptions', 'EvaluationPlan', 'EvaluationReport', 'FeatureExtractor', 'FrameEvaluationResult', 'IoError', 'LINEAR_BASELINE', 'NO_MATCH', 'OnlineRecognizer', 'OverlayRenderer', 'RANDOM_BASELINE', 'StepAccuracyResult', 'SyntheticTaskOptions', 'VideoSource', 'VideoSourceOptions', 'action_correctness', 'approximate_rank_pooling_weights', 'blas_info', 'cnn_features', 'cnn_layers', 'cosine_similarity', 'coverage_areas', 'detect_keypoints', 'detect_surf', 'difference_matrix', 'enhance_contrast', 'evaluate_anticipation', 'evaluate_calibration', 'evaluate_class_coverage', 'evaluate_frames', 'evaluate_step_accuracy', 'extract_features', 'feature_histogram', 'feature_method_for', 'feature_methods', 'frame_actions', 'generate_task', 'have_opencv_surf', 'library_version', 'linear_time_warp_matches', 'list_images', 'load_features', 'load_task', 'match_sequences', 'matcher_options', 'model_dir', 'plan_evaluation', 'random_matches', 'rank_pool', 'rank_pool_preprocess', 'rank_pool_sequence', 'rank_svr', 'read_actions', 'read_labels', 'reduce_evaluation', 'render_synthetic_frames', 'resolve_model_path', 'run_evaluation', 'run_extraction_task', 'run_pair_task', 'save_features', 'seqslam_baseline', 'seqslam_descriptor', 'seqslam_search', 'summarize_class_coverage', 'synthetic_task_actions', 'synthetic_tasks', 'temporal_consistency_search', 'track_matches', 'track_sequence', 'write_labels']
+__all__: list[str] = ['CalibrationResult', 'CausalTemporalConsistency', 'ClassCoverageResult', 'ClassStepScore', 'CnnFeatureOptions', 'ContrastEnhancementOptions', 'CosineSimilarityOptions', 'CoverageArea', 'CoverageCounts', 'CoverageSummary', 'DifferenceMatrixOptions', 'EvaluateOptions', 'EvaluationPlan', 'EvaluationReport', 'ExtractorOptions', 'FeatureExtractor', 'FhdofMatchOptions', 'FhdofOptions', 'FrameEmissionOptions', 'FrameEvaluationResult', 'HofMbhOptions', 'IoError', 'LINEAR_BASELINE', 'MatcherOptions', 'NO_MATCH', 'OnlineRecognizer', 'OnlineRecognizerOptions', 'OverlayRenderer', 'RANDOM_BASELINE', 'RankPoolingOptions', 'SeqslamBaselineOptions', 'SeqslamDescriptorOptions', 'SeqslamSearchOptions', 'StepAccuracyResult', 'StepTrackerOptions', 'SyntheticTaskOptions', 'TemporalConsistencyOptions', 'TpdfMatchOptions', 'TransitionParams', 'VideoSource', 'VideoSourceOptions', 'action_correctness', 'approximate_rank_pooling_weights', 'blas_info', 'cnn_features', 'cnn_layers', 'cosine_similarity', 'coverage_areas', 'detect_keypoints', 'detect_surf', 'difference_matrix', 'enhance_contrast', 'evaluate_anticipation', 'evaluate_calibration', 'evaluate_class_coverage', 'evaluate_frames', 'evaluate_step_accuracy', 'extract_features', 'feature_histogram', 'feature_method_for', 'feature_methods', 'frame_actions', 'generate_task', 'have_opencv_surf', 'library_version', 'linear_time_warp_matches', 'list_images', 'load_features', 'load_task', 'match_sequences', 'matcher_options', 'model_dir', 'plan_evaluation', 'random_matches', 'rank_pool', 'rank_pool_preprocess', 'rank_pool_sequence', 'rank_svr', 'read_actions', 'read_labels', 'reduce_evaluation', 'render_synthetic_frames', 'resolve_model_path', 'run_evaluation', 'run_extraction_task', 'run_pair_task', 'save_features', 'seqslam_baseline', 'seqslam_descriptor', 'seqslam_search', 'summarize_class_coverage', 'synthetic_task_actions', 'synthetic_tasks', 'temporal_consistency_search', 'track_matches', 'track_sequence', 'write_labels']
 class IoError(OSError):
     pass
 class VideoSourceOptions:
@@ -347,8 +347,19 @@ class FeatureExtractor:
         """
 class CnnFeatureOptions:
     """
-    How frames become CNN features through cv::dnn (defaults: the embedded EfficientNet-Lite0, its global-average-pool layer, RGB, (x - 127) / 128, centre crop 224 x 224). Input value = scale * (pixel - mean[c]) / std[c].
+    How frames become CNN features through cv::dnn (defaults: the embedded EfficientNet-Lite0, its global-average-pool layer, RGB, (x - 127) / 128, centre crop 224 x 224). Input value = scale * (pixel - mean[c]) / std[c] (the --features.cnn.* flags).
     """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> CnnFeatureOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
     @staticmethod
     def lite0() -> CnnFeatureOptions:
         """
@@ -364,141 +375,2319 @@ class CnnFeatureOptions:
         """
         Preset of ResNet-152 exported from torchvision weights (layer pool5).
         """
-    def __init__(self) -> None:
+    def __copy__(self) -> CnnFeatureOptions:
         ...
+    def __deepcopy__(self, arg0: dict) -> CnnFeatureOptions:
+        ...
+    def __eq__(self, arg0: CnnFeatureOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
         ...
     def check(self) -> tuple:
         """
         (ok, why): whether the options are valid, and why not.
         """
-    @property
-    def backend(self) -> str:
+    def to_dict(self) -> typing.Any:
         """
-        cv::dnn backend: 'opencv', 'default', 'openvino', 'cuda', 'vkcom'.
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def backend(self) -> typing.Any:
+        """
+        cv::dnn backend: opencv, default, openvino, cuda, vkcom
         """
     @backend.setter
-    def backend(self, arg0: str) -> None:
+    def backend(self, arg1: typing.Any) -> None:
         ...
     @property
-    def batch_size(self) -> int:
+    def batch_size(self) -> typing.Any:
         """
-        Frames per forward pass.
+        frames per forward pass
         """
     @batch_size.setter
-    def batch_size(self, arg0: int) -> None:
+    def batch_size(self, arg1: typing.Any) -> None:
         ...
     @property
-    def center_crop(self) -> bool:
+    def center_crop(self) -> typing.Any:
         """
-        Resize the shorter side and centre-crop (True) or resize the frame.
+        resize the shorter side and centre-crop (ImageNet evaluation); false: resize the whole frame
         """
     @center_crop.setter
-    def center_crop(self, arg0: bool) -> None:
+    def center_crop(self, arg1: typing.Any) -> None:
         ...
     @property
-    def config_path(self) -> str:
+    def config_path(self) -> typing.Any:
         """
-        Network description (Caffe .prototxt, TensorFlow .pbtxt, Darknet .cfg).
+        network description where the framework needs one (.prototxt, .pbtxt, .cfg)
         """
     @config_path.setter
-    def config_path(self, arg0: str) -> None:
+    def config_path(self, arg1: typing.Any) -> None:
         ...
     @property
-    def convolution(self) -> str:
+    def convolution(self) -> typing.Any:
         """
-        Convolution arithmetic: 'auto' (OpenBLAS for layers of >= 50 MFLOP where built with it), 'opencv', 'blas'.
+        convolution arithmetic: opencv, blas (OpenBLAS sgemm), auto
         """
     @convolution.setter
-    def convolution(self, arg0: str) -> None:
+    def convolution(self, arg1: typing.Any) -> None:
         ...
     @property
-    def framework(self) -> str:
+    def framework(self) -> typing.Any:
         """
-        'onnx', 'caffe', 'tensorflow', 'darknet', 'torch' or '' (from the extension).
+        onnx, caffe, tensorflow, darknet, torch, or empty: from the file extensions
         """
     @framework.setter
-    def framework(self, arg0: str) -> None:
+    def framework(self, arg1: typing.Any) -> None:
         ...
     @property
-    def input_height(self) -> int:
+    def input_height(self) -> typing.Any:
         """
-        Network input height (224).
+        network input height in pixels (ImageNet: 224)
         """
     @input_height.setter
-    def input_height(self, arg0: int) -> None:
+    def input_height(self, arg1: typing.Any) -> None:
         ...
     @property
-    def input_width(self) -> int:
+    def input_width(self) -> typing.Any:
         """
-        Network input width (224).
+        network input width in pixels (ImageNet: 224)
         """
     @input_width.setter
-    def input_width(self, arg0: int) -> None:
+    def input_width(self, arg1: typing.Any) -> None:
         ...
     @property
-    def mean(self) -> tuple:
+    def mean(self) -> typing.Any:
         """
-        Per-channel mean of pixels in [0, 255], network channel order.
+        per-channel mean subtracted from pixels in [0, 255] (Lite0: 127)
         """
     @mean.setter
     def mean(self, arg1: typing.Any) -> None:
         ...
     @property
-    def model_path(self) -> str:
+    def model_path(self) -> typing.Any:
         """
-        Model weights: a path or a bare name in the model folder (ARTIS_MODEL_DIR or the build's models/); '' = efficientnet_lite0.onnx.
+        network weights: a path or a file name in the model folder; empty: the embedded efficientnet_lite0.onnx
         """
     @model_path.setter
-    def model_path(self, arg0: str) -> None:
+    def model_path(self, arg1: typing.Any) -> None:
         ...
     @property
-    def output_layer(self) -> str:
+    def output_layer(self) -> typing.Any:
         """
-        Layer giving the feature; '' = the last global pooling layer ('pool' in Lite0, 'pool5' in ResNet-152).
+        layer whose output is the frame feature; empty: the global average pool
         """
     @output_layer.setter
-    def output_layer(self, arg0: str) -> None:
+    def output_layer(self, arg1: typing.Any) -> None:
         ...
     @property
-    def scale(self) -> float:
+    def scale(self) -> typing.Any:
         """
-        Multiplier after mean subtraction and std division.
+        multiplier after mean subtraction and std division
         """
     @scale.setter
-    def scale(self, arg0: float) -> None:
+    def scale(self, arg1: typing.Any) -> None:
         ...
     @property
-    def std(self) -> tuple:
+    def std(self) -> typing.Any:
         """
-        Per-channel standard deviation, network channel order.
+        per-channel std the mean-free pixels are divided by (Lite0: 128)
         """
     @std.setter
     def std(self, arg1: typing.Any) -> None:
         ...
     @property
-    def swap_rb(self) -> bool:
+    def swap_rb(self) -> typing.Any:
         """
-        Feed RGB (True: PyTorch/TensorFlow) or BGR (False: Caffe).
+        BGR frames to RGB (PyTorch/TensorFlow models; false for Caffe)
         """
     @swap_rb.setter
-    def swap_rb(self, arg0: bool) -> None:
+    def swap_rb(self, arg1: typing.Any) -> None:
         ...
     @property
-    def target(self) -> str:
+    def target(self) -> typing.Any:
         """
-        cv::dnn target: 'cpu', 'opencl', 'opencl_fp16', 'cuda', 'cuda_fp16'.
+        cv::dnn target: cpu, opencl, opencl_fp16, cuda, cuda_fp16
         """
     @target.setter
-    def target(self, arg0: str) -> None:
+    def target(self, arg1: typing.Any) -> None:
         ...
     @property
-    def threads(self) -> int:
+    def threads(self) -> typing.Any:
         """
-        cv::setNumThreads (process-wide); 0 leaves it unchanged.
+        OpenCV threads (0 = unchanged)
         """
     @threads.setter
-    def threads(self, arg0: int) -> None:
+    def threads(self, arg1: typing.Any) -> None:
+        ...
+class DifferenceMatrixOptions:
+    """
+    Difference matrix (SSD / SAD).
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> DifferenceMatrixOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> DifferenceMatrixOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> DifferenceMatrixOptions:
+        ...
+    def __eq__(self, arg0: DifferenceMatrixOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def block_columns(self) -> typing.Any:
+        """
+        observation columns per GEMM block
+        """
+    @block_columns.setter
+    def block_columns(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def gemm(self) -> typing.Any:
+        """
+        SSD GEMM: OpenBLAS where built with it (auto), eigen, blas (auto, eigen, blas)
+        """
+    @gemm.setter
+    def gemm(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def metric(self) -> typing.Any:
+        """
+        ssd = sum of squared differences, sad = absolute (ssd, sad)
+        """
+    @metric.setter
+    def metric(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def normalisation(self) -> typing.Any:
+        """
+        divisor of the sums: descriptor dimension, number of reference frames, none (dimension, reference_count, none)
+        """
+    @normalisation.setter
+    def normalisation(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def num_threads(self) -> typing.Any:
+        """
+        threads (0 = all)
+        """
+    @num_threads.setter
+    def num_threads(self, arg1: typing.Any) -> None:
+        ...
+class ContrastEnhancementOptions:
+    """
+    Contrast enhancement of a matrix.
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> ContrastEnhancementOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> ContrastEnhancementOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> ContrastEnhancementOptions:
+        ...
+    def __eq__(self, arg0: ContrastEnhancementOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def min_relative_std(self) -> typing.Any:
+        """
+        windows with std below this x the matrix std give 0
+        """
+    @min_relative_std.setter
+    def min_relative_std(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def mode(self) -> typing.Any:
+        """
+        square window (paper), its causal variant, or OpenSeqSLAM's 1-D window (square, square_causal, reference_1d)
+        """
+    @mode.setter
+    def mode(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def num_threads(self) -> typing.Any:
+        """
+        threads (0 = all)
+        """
+    @num_threads.setter
+    def num_threads(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def subtract_min(self) -> typing.Any:
+        """
+        shift the result to be >= 0 (OpenSeqSLAM)
+        """
+    @subtract_min.setter
+    def subtract_min(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def window(self) -> typing.Any:
+        """
+        window size w (paper/OpenSeqSLAM: 10)
+        """
+    @window.setter
+    def window(self, arg1: typing.Any) -> None:
+        ...
+class SeqslamSearchOptions:
+    """
+    SeqSLAM trajectory search.
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> SeqslamSearchOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> SeqslamSearchOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> SeqslamSearchOptions:
+        ...
+    def __eq__(self, arg0: SeqslamSearchOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def ds(self) -> typing.Any:
+        """
+        trajectory length in observation frames (OpenSeqSLAM: 10)
+        """
+    @ds.setter
+    def ds(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def exclusion_end_inclusive(self) -> typing.Any:
+        """
+        exclusion window [m-R/2, m+R/2] inclusive (Matlab) or [m-R/2, m+R/2)
+        """
+    @exclusion_end_inclusive.setter
+    def exclusion_end_inclusive(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def max_ratio(self) -> typing.Any:
+        """
+        accept a match when best/second-best <= this
+        """
+    @max_ratio.setter
+    def max_ratio(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def num_threads(self) -> typing.Any:
+        """
+        threads (0 = all)
+        """
+    @num_threads.setter
+    def num_threads(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def placement(self) -> typing.Any:
+        """
+        trajectory centred on the frame (needs future frames) or ending at it (centred, trailing)
+        """
+    @placement.setter
+    def placement(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def rwindow(self) -> typing.Any:
+        """
+        uniqueness exclusion window around the best match (10)
+        """
+    @rwindow.setter
+    def rwindow(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def velocity_aware_index(self) -> typing.Any:
+        """
+        report the trajectory's row at the frame instead of start + ds/2
+        """
+    @velocity_aware_index.setter
+    def velocity_aware_index(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def vmax(self) -> typing.Any:
+        """
+        fastest trajectory velocity (1.2)
+        """
+    @vmax.setter
+    def vmax(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def vmin(self) -> typing.Any:
+        """
+        slowest trajectory velocity (0.8)
+        """
+    @vmin.setter
+    def vmin(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def vstep(self) -> typing.Any:
+        """
+        velocity step (0.1)
+        """
+    @vstep.setter
+    def vstep(self, arg1: typing.Any) -> None:
+        ...
+class RankPoolingOptions:
+    """
+    Temporal rank pooling (VideoDarwin).
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> RankPoolingOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> RankPoolingOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> RankPoolingOptions:
+        ...
+    def __eq__(self, arg0: RankPoolingOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def C(self) -> typing.Any:
+        """
+        SVR cost C (VideoDarwin: 1)
+        """
+    @C.setter
+    def C(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def approximate_input(self) -> typing.Any:
+        """
+        input of the approximate pooling (raw_frames, preprocessed)
+        """
+    @approximate_input.setter
+    def approximate_input(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def ceres_interface(self) -> typing.Any:
+        """
+        Ceres entry point (tiny_solver, solve)
+        """
+    @ceres_interface.setter
+    def ceres_interface(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def epsilon(self) -> typing.Any:
+        """
+        epsilon-insensitive tube (0.1)
+        """
+    @epsilon.setter
+    def epsilon(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def include_last_window(self) -> typing.Any:
+        """
+        n-W+1 windows instead of n-W
+        """
+    @include_last_window.setter
+    def include_last_window(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def max_iterations(self) -> typing.Any:
+        """
+        solver iteration limit
+        """
+    @max_iterations.setter
+    def max_iterations(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def nonlinearity(self) -> typing.Any:
+        """
+        on the time-varying means (ssr, none, tanh, root_expand)
+        """
+    @nonlinearity.setter
+    def nonlinearity(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def num_threads(self) -> typing.Any:
+        """
+        threads (0 = all)
+        """
+    @num_threads.setter
+    def num_threads(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def reverse(self) -> typing.Any:
+        """
+        also pool the reversed window and concatenate
+        """
+    @reverse.setter
+    def reverse(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def solve_in_span(self) -> typing.Any:
+        """
+        solve in the span of the window (exact, fast)
+        """
+    @solve_in_span.setter
+    def solve_in_span(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def solver(self) -> typing.Any:
+        """
+        exact SVR with Ceres or Bilen's approximation (ceres, approximate)
+        """
+    @solver.setter
+    def solver(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def stride(self) -> typing.Any:
+        """
+        step between window starts
+        """
+    @stride.setter
+    def stride(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def tolerance(self) -> typing.Any:
+        """
+        solver gradient tolerance
+        """
+    @tolerance.setter
+    def tolerance(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def warm_start(self) -> typing.Any:
+        """
+        start each solve from the previous window's
+        """
+    @warm_start.setter
+    def warm_start(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def window(self) -> typing.Any:
+        """
+        pooling window W in frames
+        """
+    @window.setter
+    def window(self, arg1: typing.Any) -> None:
+        ...
+class CosineSimilarityOptions:
+    """
+    Cosine similarity and its threshold.
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> CosineSimilarityOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> CosineSimilarityOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> CosineSimilarityOptions:
+        ...
+    def __eq__(self, arg0: CosineSimilarityOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def below_threshold_value(self) -> typing.Any:
+        """
+        value of cells below T
+        """
+    @below_threshold_value.setter
+    def below_threshold_value(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def k(self) -> typing.Any:
+        """
+        threshold T = mean + k std (paper: 0.5)
+        """
+    @k.setter
+    def k(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def keep_similarity(self) -> typing.Any:
+        """
+        also keep the unthresholded matrix
+        """
+    @keep_similarity.setter
+    def keep_similarity(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def normalize(self) -> typing.Any:
+        """
+        L2-normalise features first (paper)
+        """
+    @normalize.setter
+    def normalize(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def population_std(self) -> typing.Any:
+        """
+        std with N instead of N-1
+        """
+    @population_std.setter
+    def population_std(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def scope(self) -> typing.Any:
+        """
+        one threshold for the matrix (paper), per row or column (global, per_row, per_column)
+        """
+    @scope.setter
+    def scope(self, arg1: typing.Any) -> None:
+        ...
+class TemporalConsistencyOptions:
+    """
+    TPDF temporal-consistency search.
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> TemporalConsistencyOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> TemporalConsistencyOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> TemporalConsistencyOptions:
+        ...
+    def __eq__(self, arg0: TemporalConsistencyOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def fill_gaps(self) -> typing.Any:
+        """
+        interpolate the reference frame over bridged gaps
+        """
+    @fill_gaps.setter
+    def fill_gaps(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def max_obs_step(self) -> typing.Any:
+        """
+        largest observation step inside a chain
+        """
+    @max_obs_step.setter
+    def max_obs_step(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def max_ref_step(self) -> typing.Any:
+        """
+        largest reference step inside a chain
+        """
+    @max_ref_step.setter
+    def max_ref_step(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def min_chain_length(self) -> typing.Any:
+        """
+        shorter chains are dropped
+        """
+    @min_chain_length.setter
+    def min_chain_length(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def min_ref_step(self) -> typing.Any:
+        """
+        smallest reference step (0 = the paper's literal rule)
+        """
+    @min_ref_step.setter
+    def min_ref_step(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def min_similarity(self) -> typing.Any:
+        """
+        extra floor on the similarity of chain nodes
+        """
+    @min_similarity.setter
+    def min_similarity(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def node_reward(self) -> typing.Any:
+        """
+        score of each chain node beyond its similarity
+        """
+    @node_reward.setter
+    def node_reward(self, arg1: typing.Any) -> None:
+        ...
+class FrameEmissionOptions:
+    """
+    Step tracker: emission model.
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> FrameEmissionOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> FrameEmissionOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> FrameEmissionOptions:
+        ...
+    def __eq__(self, arg0: FrameEmissionOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def beta(self) -> typing.Any:
+        """
+        log-likelihood = beta * z (inverse temperature)
+        """
+    @beta.setter
+    def beta(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def blocks(self) -> typing.Any:
+        """
+        sizes of concatenated descriptor blocks, L2-normalised each (empty: one)
+        """
+    @blocks.setter
+    def blocks(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def centre(self) -> typing.Any:
+        """
+        subtract the reference mean
+        """
+    @centre.setter
+    def centre(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def hub_exclusion(self) -> typing.Any:
+        """
+        hub removal: reference frames |i - j| <= this are not neighbours
+        """
+    @hub_exclusion.setter
+    def hub_exclusion(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def hub_k(self) -> typing.Any:
+        """
+        CSLS hub removal: neighbours (0 = off)
+        """
+    @hub_k.setter
+    def hub_k(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def hub_weight(self) -> typing.Any:
+        """
+        hub removal weight
+        """
+    @hub_weight.setter
+    def hub_weight(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def none_z(self) -> typing.Any:
+        """
+        constant z of the none state (drop cost)
+        """
+    @none_z.setter
+    def none_z(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def smooth_window(self) -> typing.Any:
+        """
+        causal mean of the z of the last frames (1 = off)
+        """
+    @smooth_window.setter
+    def smooth_window(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def zscore(self) -> typing.Any:
+        """
+        z-scoring: over the frame's column, per reference row, none (column, row, none)
+        """
+    @zscore.setter
+    def zscore(self, arg1: typing.Any) -> None:
+        ...
+class TransitionParams:
+    """
+    Step tracker: transition model.
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> TransitionParams:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> TransitionParams:
+        ...
+    def __deepcopy__(self, arg0: dict) -> TransitionParams:
+        ...
+    def __eq__(self, arg0: TransitionParams) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def advance1(self) -> typing.Any:
+        """
+        weight of advancing 1 reference frame
+        """
+    @advance1.setter
+    def advance1(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def advance2(self) -> typing.Any:
+        """
+        weight of advancing 2 reference frames
+        """
+    @advance2.setter
+    def advance2(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def advance3(self) -> typing.Any:
+        """
+        weight of advancing 3 reference frames
+        """
+    @advance3.setter
+    def advance3(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def jump(self) -> typing.Any:
+        """
+        probability per frame of a jump
+        """
+    @jump.setter
+    def jump(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def none_enter(self) -> typing.Any:
+        """
+        probability per frame of entering none
+        """
+    @none_enter.setter
+    def none_enter(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def none_stay(self) -> typing.Any:
+        """
+        probability per frame of staying in none
+        """
+    @none_stay.setter
+    def none_stay(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def stay(self) -> typing.Any:
+        """
+        weight of staying on the reference frame
+        """
+    @stay.setter
+    def stay(self, arg1: typing.Any) -> None:
+        ...
+class StepTrackerOptions:
+    """
+    The step tracker (docs/TRACKER.md).
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> StepTrackerOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> StepTrackerOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> StepTrackerOptions:
+        ...
+    def __eq__(self, arg0: StepTrackerOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def done_fraction(self) -> typing.Any:
+        """
+        a segment is done once its summed posterior reaches this x its length
+        """
+    @done_fraction.setter
+    def done_fraction(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def emission(self) -> FrameEmissionOptions:
+        """
+        the emission options
+        """
+    @emission.setter
+    def emission(self, arg1: FrameEmissionOptions) -> None:
+        ...
+    @property
+    def fps(self) -> typing.Any:
+        """
+        observation frame rate for seconds
+        """
+    @fps.setter
+    def fps(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def hold_on_none(self) -> typing.Any:
+        """
+        keep the last action while none leads
+        """
+    @hold_on_none.setter
+    def hold_on_none(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def hysteresis(self) -> typing.Any:
+        """
+        frames a new action must lead
+        """
+    @hysteresis.setter
+    def hysteresis(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def jump_done_weight(self) -> typing.Any:
+        """
+        weight of a done segment's start against 1 for a pending one
+        """
+    @jump_done_weight.setter
+    def jump_done_weight(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def jump_spread(self) -> typing.Any:
+        """
+        jumps land on the first frames of a segment
+        """
+    @jump_spread.setter
+    def jump_spread(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def jump_uniform(self) -> typing.Any:
+        """
+        fraction of the jump mass spread over all reference frames
+        """
+    @jump_uniform.setter
+    def jump_uniform(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def max_tempo(self) -> typing.Any:
+        """
+        tempo clamp (reference frames per frame)
+        """
+    @max_tempo.setter
+    def max_tempo(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def min_tempo(self) -> typing.Any:
+        """
+        tempo clamp (reference frames per frame)
+        """
+    @min_tempo.setter
+    def min_tempo(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def offline_path(self) -> typing.Any:
+        """
+        off-line path: Viterbi, smoothed posterior mode, or the filter (viterbi, posterior, filtered)
+        """
+    @offline_path.setter
+    def offline_path(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def tempo_rate(self) -> typing.Any:
+        """
+        running-mean rate of the tempo
+        """
+    @tempo_rate.setter
+    def tempo_rate(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def transition(self) -> TransitionParams:
+        """
+        the transition options
+        """
+    @transition.setter
+    def transition(self, arg1: TransitionParams) -> None:
+        ...
+class FhdofMatchOptions:
+    """
+    FHDOF matching (paper III-A).
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> FhdofMatchOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> FhdofMatchOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> FhdofMatchOptions:
+        ...
+    def __eq__(self, arg0: FhdofMatchOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def difference(self) -> DifferenceMatrixOptions:
+        """
+        the difference options
+        """
+    @difference.setter
+    def difference(self, arg1: DifferenceMatrixOptions) -> None:
+        ...
+    @property
+    def enhancement(self) -> ContrastEnhancementOptions:
+        """
+        the enhancement options
+        """
+    @enhancement.setter
+    def enhancement(self, arg1: ContrastEnhancementOptions) -> None:
+        ...
+    @property
+    def search(self) -> SeqslamSearchOptions:
+        """
+        the search options
+        """
+    @search.setter
+    def search(self, arg1: SeqslamSearchOptions) -> None:
+        ...
+class SeqslamBaselineOptions:
+    """
+    SeqSLAM baseline matching stages.
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> SeqslamBaselineOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> SeqslamBaselineOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> SeqslamBaselineOptions:
+        ...
+    def __eq__(self, arg0: SeqslamBaselineOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def difference(self) -> DifferenceMatrixOptions:
+        """
+        the difference options
+        """
+    @difference.setter
+    def difference(self, arg1: DifferenceMatrixOptions) -> None:
+        ...
+    @property
+    def enhancement(self) -> ContrastEnhancementOptions:
+        """
+        the enhancement options
+        """
+    @enhancement.setter
+    def enhancement(self, arg1: ContrastEnhancementOptions) -> None:
+        ...
+    @property
+    def search(self) -> SeqslamSearchOptions:
+        """
+        the search options
+        """
+    @search.setter
+    def search(self, arg1: SeqslamSearchOptions) -> None:
+        ...
+class TpdfMatchOptions:
+    """
+    TPDF matching (paper III-B).
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> TpdfMatchOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> TpdfMatchOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> TpdfMatchOptions:
+        ...
+    def __eq__(self, arg0: TpdfMatchOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def anchor(self) -> typing.Any:
+        """
+        frame a pooled window stands for (centre, end)
+        """
+    @anchor.setter
+    def anchor(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def consistency(self) -> TemporalConsistencyOptions:
+        """
+        the consistency options
+        """
+    @consistency.setter
+    def consistency(self, arg1: TemporalConsistencyOptions) -> None:
+        ...
+    @property
+    def pooling(self) -> RankPoolingOptions:
+        """
+        the pooling options
+        """
+    @pooling.setter
+    def pooling(self, arg1: RankPoolingOptions) -> None:
+        ...
+    @property
+    def similarity(self) -> CosineSimilarityOptions:
+        """
+        the similarity options
+        """
+    @similarity.setter
+    def similarity(self, arg1: CosineSimilarityOptions) -> None:
+        ...
+class MatcherOptions:
+    """
+    Every matcher option (the --fhdof.*, --seqslam.*, --tpdf.*, --track.* flags).
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> MatcherOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> MatcherOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> MatcherOptions:
+        ...
+    def __eq__(self, arg0: MatcherOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def fhdof(self) -> FhdofMatchOptions:
+        """
+        the fhdof options
+        """
+    @fhdof.setter
+    def fhdof(self, arg1: FhdofMatchOptions) -> None:
+        ...
+    @property
+    def method(self) -> typing.Any:
+        """
+        matcher (fhdof, seqslam, tpdf, track)
+        """
+    @method.setter
+    def method(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def seqslam(self) -> SeqslamBaselineOptions:
+        """
+        the seqslam options
+        """
+    @seqslam.setter
+    def seqslam(self, arg1: SeqslamBaselineOptions) -> None:
+        ...
+    @property
+    def tpdf(self) -> TpdfMatchOptions:
+        """
+        the tpdf options
+        """
+    @tpdf.setter
+    def tpdf(self, arg1: TpdfMatchOptions) -> None:
+        ...
+    @property
+    def track(self) -> StepTrackerOptions:
+        """
+        the track options
+        """
+    @track.setter
+    def track(self, arg1: StepTrackerOptions) -> None:
+        ...
+class FhdofOptions:
+    """
+    FHDOF frame features (the --features.fhdof.* flags; the keys of a feature file's options).
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> FhdofOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> FhdofOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> FhdofOptions:
+        ...
+    def __eq__(self, arg0: FhdofOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def detector(self) -> typing.Any:
+        """
+        keypoint detector (paper: surf) (surf, opencv-surf, fast, orb, agast, gftt)
+        """
+    @detector.setter
+    def detector(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def dis_preset(self) -> typing.Any:
+        """
+        DIS preset (ultrafast, fast, medium)
+        """
+    @dis_preset.setter
+    def dis_preset(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def fast_threshold(self) -> typing.Any:
+        """
+        FAST/AGAST threshold
+        """
+    @fast_threshold.setter
+    def fast_threshold(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def first_frame(self) -> typing.Any:
+        """
+        what frame 0 gets: zero, or (batch) frame 1's descriptor (zero, copy_second)
+        """
+    @first_frame.setter
+    def first_frame(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def flow(self) -> typing.Any:
+        """
+        dense flow: farneback (paper) or dis (farneback, dis)
+        """
+    @flow.setter
+    def flow(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def flow_height(self) -> typing.Any:
+        """
+        flow working height; 0 = aspect ratio
+        """
+    @flow_height.setter
+    def flow_height(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def flow_width(self) -> typing.Any:
+        """
+        flow working width; 0 = native (paper)
+        """
+    @flow_width.setter
+    def flow_width(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def gaussian_window(self) -> typing.Any:
+        """
+        Farneback Gaussian window
+        """
+    @gaussian_window.setter
+    def gaussian_window(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def grid_cols(self) -> typing.Any:
+        """
+        grid columns (paper: 64)
+        """
+    @grid_cols.setter
+    def grid_cols(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def grid_resize(self) -> typing.Any:
+        """
+        flow magnitude to grid: linear (paper) or area (linear, area)
+        """
+    @grid_resize.setter
+    def grid_resize(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def grid_rows(self) -> typing.Any:
+        """
+        grid rows (paper: 36)
+        """
+    @grid_rows.setter
+    def grid_rows(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def hessian_threshold(self) -> typing.Any:
+        """
+        SURF Hessian threshold
+        """
+    @hessian_threshold.setter
+    def hessian_threshold(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def iterations(self) -> typing.Any:
+        """
+        Farneback iterations per level
+        """
+    @iterations.setter
+    def iterations(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def levels(self) -> typing.Any:
+        """
+        Farneback pyramid levels
+        """
+    @levels.setter
+    def levels(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def magnitude_in_source_pixels(self) -> typing.Any:
+        """
+        scale flow magnitude to input-frame pixels
+        """
+    @magnitude_in_source_pixels.setter
+    def magnitude_in_source_pixels(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def max_keypoints(self) -> typing.Any:
+        """
+        ORB/GFTT keypoint limit
+        """
+    @max_keypoints.setter
+    def max_keypoints(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def n_octave_layers(self) -> typing.Any:
+        """
+        SURF layers per octave
+        """
+    @n_octave_layers.setter
+    def n_octave_layers(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def n_octaves(self) -> typing.Any:
+        """
+        SURF octaves
+        """
+    @n_octaves.setter
+    def n_octaves(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def normalize_histogram(self) -> typing.Any:
+        """
+        histogram cells sum to 1 (paper: raw counts)
+        """
+    @normalize_histogram.setter
+    def normalize_histogram(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def parallel_stages(self) -> typing.Any:
+        """
+        detect and compute flow of a frame on two threads
+        """
+    @parallel_stages.setter
+    def parallel_stages(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def patch_size(self) -> typing.Any:
+        """
+        cell side in working pixels (paper: 15); working size must be grid x patch; 0 = set grid and working size freely
+        """
+    @patch_size.setter
+    def patch_size(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def poly_n(self) -> typing.Any:
+        """
+        Farneback polynomial neighbourhood (5 or 7)
+        """
+    @poly_n.setter
+    def poly_n(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def poly_sigma(self) -> typing.Any:
+        """
+        Farneback polynomial sigma
+        """
+    @poly_sigma.setter
+    def poly_sigma(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def pyr_scale(self) -> typing.Any:
+        """
+        Farneback pyramid scale
+        """
+    @pyr_scale.setter
+    def pyr_scale(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def winsize(self) -> typing.Any:
+        """
+        Farneback window size
+        """
+    @winsize.setter
+    def winsize(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def working_height(self) -> typing.Any:
+        """
+        detection working height (paper reading: 540 = 36 x 15 px)
+        """
+    @working_height.setter
+    def working_height(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def working_width(self) -> typing.Any:
+        """
+        detection working width (paper reading: 960 = 64 patches of 15 px)
+        """
+    @working_width.setter
+    def working_width(self, arg1: typing.Any) -> None:
+        ...
+class HofMbhOptions:
+    """
+    HOF/MBH frame features (--features.hofmbh.*).
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> HofMbhOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> HofMbhOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> HofMbhOptions:
+        ...
+    def __eq__(self, arg0: HofMbhOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def bins(self) -> typing.Any:
+        """
+        orientation bins over 360 degrees (IDT: 8)
+        """
+    @bins.setter
+    def bins(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def dis_preset(self) -> typing.Any:
+        """
+        DIS preset (ultrafast, fast, medium)
+        """
+    @dis_preset.setter
+    def dis_preset(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def flow(self) -> typing.Any:
+        """
+        dense flow: farneback (paper) or dis (farneback, dis)
+        """
+    @flow.setter
+    def flow(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def flow_height(self) -> typing.Any:
+        """
+        flow working height; 0 = aspect ratio
+        """
+    @flow_height.setter
+    def flow_height(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def flow_width(self) -> typing.Any:
+        """
+        flow working width; 0 = native (paper)
+        """
+    @flow_width.setter
+    def flow_width(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def frames_per_cell(self) -> typing.Any:
+        """
+        frame pairs per temporal cell (IDT: 15 / 3 = 5)
+        """
+    @frames_per_cell.setter
+    def frames_per_cell(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def gaussian_window(self) -> typing.Any:
+        """
+        Farneback Gaussian window
+        """
+    @gaussian_window.setter
+    def gaussian_window(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def grid_cols(self) -> typing.Any:
+        """
+        spatial cells across (IDT: 2)
+        """
+    @grid_cols.setter
+    def grid_cols(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def grid_rows(self) -> typing.Any:
+        """
+        spatial cells down (IDT: 2)
+        """
+    @grid_rows.setter
+    def grid_rows(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def hof(self) -> typing.Any:
+        """
+        histogram of flow
+        """
+    @hof.setter
+    def hof(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def iterations(self) -> typing.Any:
+        """
+        Farneback iterations per level
+        """
+    @iterations.setter
+    def iterations(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def levels(self) -> typing.Any:
+        """
+        Farneback pyramid levels
+        """
+    @levels.setter
+    def levels(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def mbhx(self) -> typing.Any:
+        """
+        motion boundary histogram of the flow's x component
+        """
+    @mbhx.setter
+    def mbhx(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def mbhy(self) -> typing.Any:
+        """
+        motion boundary histogram of the flow's y component
+        """
+    @mbhy.setter
+    def mbhy(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def min_flow(self) -> typing.Any:
+        """
+        zero-motion bin threshold in flow pixels (IDT: 0.4)
+        """
+    @min_flow.setter
+    def min_flow(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def normalization(self) -> typing.Any:
+        """
+        root_l1 (RootSIFT, IDT), l2 or none (root_l1, l2, none)
+        """
+    @normalization.setter
+    def normalization(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def num_regions(self) -> typing.Any:
+        """
+        region slots when regions are pushed (1 = the whole frame)
+        """
+    @num_regions.setter
+    def num_regions(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def poly_n(self) -> typing.Any:
+        """
+        Farneback polynomial neighbourhood (5 or 7)
+        """
+    @poly_n.setter
+    def poly_n(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def poly_sigma(self) -> typing.Any:
+        """
+        Farneback polynomial sigma
+        """
+    @poly_sigma.setter
+    def poly_sigma(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def pyr_scale(self) -> typing.Any:
+        """
+        Farneback pyramid scale
+        """
+    @pyr_scale.setter
+    def pyr_scale(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def temporal_cells(self) -> typing.Any:
+        """
+        trailing temporal cells (IDT: 3)
+        """
+    @temporal_cells.setter
+    def temporal_cells(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def winsize(self) -> typing.Any:
+        """
+        Farneback window size
+        """
+    @winsize.setter
+    def winsize(self, arg1: typing.Any) -> None:
+        ...
+class SeqslamDescriptorOptions:
+    """
+    SeqSLAM baseline descriptor (--features.seqslam.*).
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> SeqslamDescriptorOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> SeqslamDescriptorOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> SeqslamDescriptorOptions:
+        ...
+    def __eq__(self, arg0: SeqslamDescriptorOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def gray_weights(self) -> typing.Any:
+        """
+        colour to gray: Matlab rgb2gray or OpenCV weights (matlab, opencv)
+        """
+    @gray_weights.setter
+    def gray_weights(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def height(self) -> typing.Any:
+        """
+        down-sampled height (OpenSeqSLAM: 32)
+        """
+    @height.setter
+    def height(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def patch_size(self) -> typing.Any:
+        """
+        patch normalisation side (OpenSeqSLAM: 8)
+        """
+    @patch_size.setter
+    def patch_size(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def resize(self) -> typing.Any:
+        """
+        down-sampling interpolation (area, lanczos)
+        """
+    @resize.setter
+    def resize(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def round_gray(self) -> typing.Any:
+        """
+        round the gray image to 8 bits (Matlab uint8)
+        """
+    @round_gray.setter
+    def round_gray(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def round_output(self) -> typing.Any:
+        """
+        round the normalised patches to 8 bits (OpenSeqSLAM)
+        """
+    @round_output.setter
+    def round_output(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def width(self) -> typing.Any:
+        """
+        down-sampled width (OpenSeqSLAM: 64)
+        """
+    @width.setter
+    def width(self, arg1: typing.Any) -> None:
+        ...
+class ExtractorOptions:
+    """
+    A frame-feature method and its options.
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> ExtractorOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> ExtractorOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> ExtractorOptions:
+        ...
+    def __eq__(self, arg0: ExtractorOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def fhdof(self) -> FhdofOptions:
+        """
+        the fhdof options
+        """
+    @fhdof.setter
+    def fhdof(self, arg1: FhdofOptions) -> None:
+        ...
+    @property
+    def method(self) -> typing.Any:
+        """
+        registered feature method (fhdof, seqslam, cnn, hofmbh, stack, hands, ...)
+        """
+    @method.setter
+    def method(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def method_options_json(self) -> typing.Any:
+        """
+        options of any other method as a flat JSON object ({} = its defaults)
+        """
+    @method_options_json.setter
+    def method_options_json(self, arg1: typing.Any) -> None:
+        ...
+class OnlineRecognizerOptions:
+    """
+    The on-line recognizer (--online.*; the tracker: --track.*).
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> OnlineRecognizerOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> OnlineRecognizerOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> OnlineRecognizerOptions:
+        ...
+    def __eq__(self, arg0: OnlineRecognizerOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def cnn(self) -> CnnFeatureOptions:
+        """
+        the cnn options
+        """
+    @cnn.setter
+    def cnn(self, arg1: CnnFeatureOptions) -> None:
+        ...
+    @property
+    def consistency(self) -> TemporalConsistencyOptions:
+        """
+        the consistency options
+        """
+    @consistency.setter
+    def consistency(self, arg1: TemporalConsistencyOptions) -> None:
+        ...
+    @property
+    def difference(self) -> DifferenceMatrixOptions:
+        """
+        the difference options
+        """
+    @difference.setter
+    def difference(self, arg1: DifferenceMatrixOptions) -> None:
+        ...
+    @property
+    def enhancement(self) -> ContrastEnhancementOptions:
+        """
+        the enhancement options
+        """
+    @enhancement.setter
+    def enhancement(self, arg1: ContrastEnhancementOptions) -> None:
+        ...
+    @property
+    def extractor(self) -> ExtractorOptions:
+        """
+        the extractor options
+        """
+    @extractor.setter
+    def extractor(self, arg1: ExtractorOptions) -> None:
+        ...
+    @property
+    def fps(self) -> typing.Any:
+        """
+        observation frame rate (0: seconds are NaN)
+        """
+    @fps.setter
+    def fps(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def hysteresis_frames(self) -> typing.Any:
+        """
+        consecutive frames a new segment must be seen to become current
+        """
+    @hysteresis_frames.setter
+    def hysteresis_frames(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def max_speed(self) -> typing.Any:
+        """
+        speed clamp (reference frames per observation frame)
+        """
+    @max_speed.setter
+    def max_speed(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def method(self) -> typing.Any:
+        """
+        matcher (fhdof, seqslam, tpdf, track)
+        """
+    @method.setter
+    def method(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def min_confidence(self) -> typing.Any:
+        """
+        frames below this confidence neither change nor announce
+        """
+    @min_confidence.setter
+    def min_confidence(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def min_speed(self) -> typing.Any:
+        """
+        speed clamp (reference frames per observation frame)
+        """
+    @min_speed.setter
+    def min_speed(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def next_action_rule(self) -> typing.Any:
+        """
+        next-action rule (first_pending, reference_successor)
+        """
+    @next_action_rule.setter
+    def next_action_rule(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def num_threads(self) -> typing.Any:
+        """
+        threads of the per-frame reference products (0 = OpenMP's)
+        """
+    @num_threads.setter
+    def num_threads(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def pooling(self) -> RankPoolingOptions:
+        """
+        the pooling options
+        """
+    @pooling.setter
+    def pooling(self, arg1: RankPoolingOptions) -> None:
+        ...
+    @property
+    def reference_precision(self) -> typing.Any:
+        """
+        storage of the reference for the per-frame products (float32, float16)
+        """
+    @reference_precision.setter
+    def reference_precision(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def search(self) -> SeqslamSearchOptions:
+        """
+        the search options
+        """
+    @search.setter
+    def search(self, arg1: SeqslamSearchOptions) -> None:
+        ...
+    @property
+    def seqslam(self) -> SeqslamBaselineOptions:
+        """
+        the seqslam options
+        """
+    @seqslam.setter
+    def seqslam(self, arg1: SeqslamBaselineOptions) -> None:
+        ...
+    @property
+    def similarity(self) -> CosineSimilarityOptions:
+        """
+        the similarity options
+        """
+    @similarity.setter
+    def similarity(self, arg1: CosineSimilarityOptions) -> None:
+        ...
+    @property
+    def speed_window(self) -> typing.Any:
+        """
+        frames over which the observed speed is estimated
+        """
+    @speed_window.setter
+    def speed_window(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def track_features(self) -> ExtractorOptions:
+        """
+        the track_features options
+        """
+    @track_features.setter
+    def track_features(self, arg1: ExtractorOptions) -> None:
+        ...
+    @property
+    def tracker(self) -> StepTrackerOptions:
+        """
+        the tracker options
+        """
+    @tracker.setter
+    def tracker(self, arg1: StepTrackerOptions) -> None:
+        ...
+    @property
+    def visit_fraction(self) -> typing.Any:
+        """
+        a segment is visited once current on this fraction of its reference length
+        """
+    @visit_fraction.setter
+    def visit_fraction(self, arg1: typing.Any) -> None:
         ...
 class CausalTemporalConsistency:
     """
