@@ -16,6 +16,7 @@
 #include "artis/features/extractor.h"
 #include "artis/io/video_source.h"
 #include "artis/matching/matcher.h"
+#include "artis/util/enum_names.h"
 
 namespace artis::pipeline {
 
@@ -24,9 +25,22 @@ enum class PairMode {
   kFirstAsReference,  ///< Run 0 as reference, every other run observed.
 };
 
-/// "all", "first-as-reference"; throws std::invalid_argument otherwise.
-PairMode PairModeFromString(const std::string& name);
-std::string PairModeToString(PairMode mode);
+/// The one name table of PairMode (util/enum_names.h).
+inline constexpr util::EnumName<PairMode> kPairModeNames[] = {
+    {PairMode::kAll, "all"},
+    {PairMode::kFirstAsReference, "first-as-reference"}};
+constexpr util::EnumNameTable<PairMode> EnumNames(PairMode) {
+  return kPairModeNames;
+}
+
+/// "all", "first-as-reference"; throws std::invalid_argument otherwise
+/// (naming the nearest name).
+inline PairMode PairModeFromString(const std::string& name) {
+  return util::EnumFromString<PairMode>(name, "pair mode");
+}
+inline std::string PairModeToString(PairMode mode) {
+  return util::EnumToString(mode);
+}
 
 struct EvaluateOptions {
   /// Dataset root (folder of task folders) or one task folder.

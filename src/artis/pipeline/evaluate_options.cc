@@ -10,17 +10,6 @@
 
 namespace artis::pipeline {
 
-PairMode PairModeFromString(const std::string& name) {
-  if (name == "all") return PairMode::kAll;
-  if (name == "first-as-reference") return PairMode::kFirstAsReference;
-  throw std::invalid_argument("unknown pair mode '" + name +
-                              "' (expected all or first-as-reference)");
-}
-
-std::string PairModeToString(PairMode mode) {
-  return mode == PairMode::kAll ? "all" : "first-as-reference";
-}
-
 bool EvaluateOptions::Check(std::string* why) const {
   ARTIS_CHECK_OPTION(!dataset.empty(), dataset, "must name a dataset folder");
   ARTIS_CHECK_OPTION(!out_dir.empty(), out_dir, "must name an output folder");
