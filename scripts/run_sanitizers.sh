@@ -135,7 +135,12 @@ run_tsan() {
   # second_deadlock_stack: both stacks of a lock-order report. The
   # suppressions (tests/sanitizers/tsan.supp) cover the uninstrumented
   # OpenMP / OpenBLAS / TBB runtimes only; see the comments there.
-  TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$SUPP/tsan.supp" \
+  # history_size=7: TSan keeps enough of each thread's history to restore
+  # the earlier access's stack; with the default (2) an OpenMP worker's read
+  # comes back as "[failed to restore the stack]", the libgomp line of
+  # tsan.supp cannot match it, and the race that libgomp's own barrier rules
+  # out is reported (online_recognizer HalfFloatReferenceAgrees, 3 of 3 runs).
+  TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:history_size=7:suppressions=$SUPP/tsan.supp" \
     ARTIS_NO_SHARED=1 OMP_NUM_THREADS=2 OPENBLAS_NUM_THREADS=2 ARTIS_CV_THREADS=1 \
     timed "tsan ctest" ctest --test-dir "$TSAN_DIR" --output-on-failure -j "$JOBS" \
     --timeout 900 -R '^(online/online_recognizer|features/extractor|util/atomic_file)\.' \
