@@ -8,20 +8,29 @@
 //     (matching::kTrackFeatureMethod), Push(frame) (goal: >= 15 fps), when
 //     the CNN model is present (models/).
 // Usage: tracker_bench [frames=500] [e2e_frames=30] [dim=1580]
-// [feature_options_json] (merged into the end-to-end features' options, e.g.
-// '{"hofmbh": {"flow_width": 160}}' for the default stack). Thread CPU
-// times (process CPU time end to end, where the CNN may use several
-// threads): on a shared machine wall times include waiting for a core.
+// [feature_options_json ...] (each merged into the end-to-end features'
+// options and measured in turn, e.g. '{}' for the defaults,
+// '{"hofmbh": {"flow_width": 160}}' or '{"cnn": {"frame_stride": 2}}' for the
+// default stack; none: the defaults only). The step is measured with the
+// reference stored as float32 and as float16
+// (FrameEmissionOptions::reference_precision). Thread CPU times for the step;
+// end to end the process CPU time (all threads: the CNN may use several) and
+// the wall time: on a shared machine wall times include waiting for a core,
+// so the CPU time per frame is the figure that says what 2 free cores allow.
+// End to end the figures are means over the frames (with a CNN stride
+// frames alternate between a full and a cheap one).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <exception>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "artis/deep/cnn_frame_features.h"
 #include "artis/online/online_recognizer.h"
+#include "artis/util/reference_precision.h"
 
 namespace {
 
@@ -84,64 +93,106 @@ int main(int argc, char** argv) {
   const Descriptors obs = Random(frames, d, 2);
   OnlineRecognizerOptions o;
   o.method = OnlineMethod::kTrack;
-  OnlineRecognizer r(ref, Labels(m, 40), {}, o);
-  std::vector<double> cpu, wall;
-  for (int t = 0; t < frames; ++t) {
-    const double c0 = ThreadCpuMs(), w0 = WallMs();
-    r.Push(obs.row(t));
-    cpu.push_back(ThreadCpuMs() - c0);
-    wall.push_back(WallMs() - w0);
+  const artis::ReferencePrecision default_precision =
+      o.tracker.emission.reference_precision;
+  for (const artis::ReferencePrecision precision :
+       {artis::ReferencePrecision::kFloat32,
+        artis::ReferencePrecision::kFloat16}) {
+    OnlineRecognizerOptions op = o;
+    op.tracker.emission.reference_precision = precision;
+    OnlineRecognizer r(ref, Labels(m, 40), {}, op);
+    std::vector<double> cpu, wall;
+    for (int t = 0; t < frames; ++t) {
+      const double c0 = ThreadCpuMs(), w0 = WallMs();
+      r.Push(obs.row(t));
+      cpu.push_back(ThreadCpuMs() - c0);
+      wall.push_back(WallMs() - w0);
+    }
+    const double p99 = Pct(cpu, 0.99);
+    std::printf(
+        "track step, reference %d x %d stored as %s%s, %d frames: thread "
+        "CPU p50 %.3f ms, p99 %.3f ms (goal p99 <= 2 ms: %s); wall p50 %.3f "
+        "ms, p99 %.3f ms\n",
+        m,
+        d,
+        artis::ReferencePrecisionToString(precision).c_str(),
+        precision == default_precision ? " (the default)" : "",
+        frames,
+        Pct(cpu, 0.5),
+        p99,
+        p99 <= 2.0 ? "met" : "MISSED",
+        Pct(wall, 0.5),
+        Pct(wall, 0.99));
   }
-  std::printf(
-      "track step, reference %d x %d, %d frames: CPU p50 %.3f ms, p99 %.3f "
-      "ms (goal <= 2 ms); wall p50 %.3f ms, p99 %.3f ms\n",
-      m,
-      d,
-      frames,
-      Pct(cpu, 0.5),
-      Pct(cpu, 0.99),
-      Pct(wall, 0.5),
-      Pct(wall, 0.99));
 
   if (e2e_frames <= 0) return 0;
-  // End to end with the default features at 640x480.
-  try {
-    std::mt19937 rng(3);
-    cv::Mat frame(480, 640, CV_8UC3);
-    cv::randu(frame, 0, 255);
-    OnlineRecognizerOptions e = o;
-    if (argc > 4) artis::features::ApplyOptionsJson(argv[4], &e.track_features);
-    artis::deep::RegisterCnnFrameFeatures();
-    // The reference: the default features of a few frames (their dimension).
-    auto extractor =
-        artis::features::FrameFeatureExtractor::Create(e.track_features);
-    Descriptors small(200, extractor->dim());
-    Eigen::RowVectorXf row(extractor->dim());
-    extractor->Push(frame, row.data());
-    for (int i = 0; i < small.rows(); ++i)
-      small.row(i) = row + 0.01f * Random(1, extractor->dim(), i).row(0);
-    OnlineRecognizer rr(small, Labels(200, 4), {}, e);
-    std::vector<double> ms, cpu_ms;
-    for (int t = 0; t < e2e_frames; ++t) {
+  // End to end with the default features at 640x480 (and the variants).
+  std::vector<std::string> variants;
+  for (int i = 4; i < argc; ++i) variants.push_back(argv[i]);
+  if (variants.empty()) variants.push_back("");
+  for (const std::string& variant : variants) {
+    try {
+      cv::Mat frame(480, 640, CV_8UC3);
       cv::randu(frame, 0, 255);
-      const double w0 = WallMs(), c0 = ProcessCpuMs();
-      rr.Push(frame);
-      ms.push_back(WallMs() - w0);
-      cpu_ms.push_back(ProcessCpuMs() - c0);
+      OnlineRecognizerOptions e = o;
+      if (!variant.empty())
+        artis::features::ApplyOptionsJson(variant, &e.track_features);
+      artis::deep::RegisterCnnFrameFeatures();
+      // The reference: the features of a few frames (their dimension).
+      auto extractor =
+          artis::features::FrameFeatureExtractor::Create(e.track_features);
+      Descriptors small(200, extractor->dim());
+      Eigen::RowVectorXf row(extractor->dim());
+      extractor->Push(frame, row.data());
+      for (int i = 0; i < small.rows(); ++i)
+        small.row(i) = row + 0.01f * Random(1, extractor->dim(), i).row(0);
+      OnlineRecognizer rr(small, Labels(200, 4), {}, e);
+      std::vector<double> ms, cpu_ms;
+      for (int t = 0; t < e2e_frames; ++t) {
+        cv::randu(frame, 0, 255);
+        const double w0 = WallMs(), c0 = ProcessCpuMs();
+        rr.Push(frame);
+        ms.push_back(WallMs() - w0);
+        cpu_ms.push_back(ProcessCpuMs() - c0);
+      }
+      double wall_sum = 0.0, cpu_sum = 0.0;
+      for (size_t t = 0; t < ms.size(); ++t) {
+        wall_sum += ms[t];
+        cpu_sum += cpu_ms[t];
+      }
+      const double wall_mean = wall_sum / e2e_frames;
+      const double cpu_mean = cpu_sum / e2e_frames;
+      const double fps = 1000.0 / wall_mean;
+      // What the CPU time allows: on 2 free cores when a frame's work spreads
+      // over both (an upper bound: the CNN's layers use several threads, the
+      // flow and the step one), and on one free core (the other one busy
+      // with other work: the margin the goal needs on a loaded machine).
+      const double fps_two = 2000.0 / cpu_mean;
+      const double fps_one = 1000.0 / cpu_mean;
+      std::printf(
+          "track end to end 640x480, features \"%s\" %s (%d-d), %d frames: "
+          "wall mean %.1f ms/frame = %.1f fps (goal >= 15 fps: %s here; wall "
+          "p50 %.1f ms); process CPU mean %.1f ms/frame (p50 %.1f) = at most "
+          "%.1f fps on 2 free cores, %.1f fps on one (>= 15 fps with one core "
+          "busy elsewhere: %s)\n",
+          e.track_features.method.c_str(),
+          variant.empty() ? "(defaults)" : variant.c_str(),
+          static_cast<int>(extractor->dim()),
+          e2e_frames,
+          wall_mean,
+          fps,
+          fps >= 15.0 ? "met" : "MISSED",
+          Pct(ms, 0.5),
+          cpu_mean,
+          Pct(cpu_ms, 0.5),
+          fps_two,
+          fps_one,
+          fps_one >= 15.0 ? "met" : "MISSED");
+    } catch (const std::exception& ex) {
+      std::printf("track end to end %s skipped: %s\n",
+                  variant.empty() ? "(defaults)" : variant.c_str(),
+                  ex.what());
     }
-    const double p50 = Pct(ms, 0.5);
-    std::printf(
-        "track end to end 640x480, features \"%s\" %s (%d-d): wall p50 %.1f "
-        "ms/frame = %.1f fps (goal >= 15 fps); process CPU p50 %.1f "
-        "ms/frame\n",
-        e.track_features.method.c_str(),
-        argc > 4 ? argv[4] : "(defaults)",
-        static_cast<int>(extractor->dim()),
-        p50,
-        1000.0 / p50,
-        Pct(cpu_ms, 0.5));
-  } catch (const std::exception& ex) {
-    std::printf("track end to end skipped: %s\n", ex.what());
   }
   return 0;
 }

@@ -444,6 +444,14 @@ class CnnFeatureOptions:
     def convolution(self, arg1: typing.Any) -> None:
         ...
     @property
+    def frame_stride(self) -> typing.Any:
+        """
+        run the network on every k-th frame of a sequence and hold the last descriptor in between (1 = every frame)
+        """
+    @frame_stride.setter
+    def frame_stride(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def framework(self) -> typing.Any:
         """
         onnx, caffe, tensorflow, darknet, torch, or empty: from the file extensions
@@ -1287,6 +1295,14 @@ class FrameEmissionOptions:
         """
     @obs_mean_prior.setter
     def obs_mean_prior(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def reference_precision(self) -> typing.Any:
+        """
+        storage of the normalised reference for the per-frame GEMV (float16: half the memory traffic) (float32, float16)
+        """
+    @reference_precision.setter
+    def reference_precision(self, arg1: typing.Any) -> None:
         ...
     @property
     def smooth_window(self) -> typing.Any:

@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <vector>
 
 #include "artis/features/extractor.h"
 #include "artis/io/video_source.h"
@@ -108,6 +111,68 @@ TEST(CnnFrameFeatures, PipelineEqualsBatchedExtraction) {
   net.ExtractSource(again.get(), &batched);
   ASSERT_EQ(piped.rows(), 4);
   EXPECT_LT((piped - batched).cwiseAbs().maxCoeff(), 1e-4f);
+}
+
+// frame_stride 3 on frames of constant grey levels 0, 10, ..., 60 through the
+// mean net (feature = the frame's grey level): the network runs on frames 0,
+// 3, 6 and their value is held on the frames after them, in the frame method
+// (also after Reset), ExtractBatch and ExtractSource alike.
+TEST(CnnFrameFeatures, FrameStrideHoldsTheLastComputedDescriptor) {
+  const std::string dir = test::TempDir();
+  CnnFeatureOptions o;
+  o.model_path = WriteMeanNet(dir);
+  o.mean = cv::Scalar::all(0);
+  o.std = cv::Scalar::all(1);
+  o.frame_stride = 3;
+  o.batch_size = 2;
+  std::vector<cv::Mat> frames;
+  const fs::path folder = fs::path(dir) / "stride_frames";
+  fs::create_directories(folder);
+  for (int t = 0; t < 7; ++t) {
+    frames.emplace_back(40, 50, CV_8UC3, cv::Scalar::all(10 * t));
+    char name[32];
+    std::snprintf(name, sizeof(name), "frame_%03d.png", t);
+    ASSERT_TRUE(cv::imwrite((folder / name).string(), frames.back()));
+  }
+  const float expected[7] = {0, 0, 0, 30, 30, 30, 60};
+
+  RegisterCnnFrameFeatures();
+  features::ExtractorOptions eo;
+  eo.method = "cnn";
+  eo.method_options_json = CnnOptionsToJson(o);
+  auto extractor = features::FrameFeatureExtractor::Create(eo);
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int t = 0; t < 7; ++t) {
+      const Eigen::RowVectorXf f = extractor->Push(frames[t]);
+      EXPECT_NEAR(f[0], expected[t], 1e-4) << "pass " << pass << " frame " << t;
+      EXPECT_NEAR(f[2], expected[t], 1e-4) << "pass " << pass << " frame " << t;
+    }
+    extractor->Reset();  // the next pass starts at a computed frame again
+  }
+
+  CnnFeatureExtractor net(o);
+  Descriptors batched, streamed;
+  net.ExtractBatch(frames, &batched);
+  auto source = io::VideoSource::Open(folder.string());
+  net.ExtractSource(source.get(), &streamed);
+  ASSERT_EQ(batched.rows(), 7);
+  ASSERT_EQ(streamed.rows(), 7);
+  for (int t = 0; t < 7; ++t) {
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(batched(t, c), expected[t], 1e-4) << "frame " << t;
+      EXPECT_NEAR(streamed(t, c), expected[t], 1e-4) << "frame " << t;
+    }
+  }
+
+  // Stride 1 computes every frame (the default).
+  o.frame_stride = 1;
+  CnnFeatureExtractor every(o);
+  every.ExtractBatch(frames, &batched);
+  for (int t = 0; t < 7; ++t) EXPECT_NEAR(batched(t, 0), 10.0f * t, 1e-4);
+  o.frame_stride = 0;
+  std::string why;
+  EXPECT_FALSE(o.Check(&why));
+  EXPECT_NE(why.find("frame_stride"), std::string::npos) << why;
 }
 
 }  // namespace

@@ -22,6 +22,7 @@ TEST(FrameEmission, HubTermIsMeanOfNearestOutsideTheNeighbourhood) {
   o.hub_k = 3;
   o.hub_exclusion = 2;
   o.zscore = ZScore::kRow;
+  o.reference_precision = ReferencePrecision::kFloat32;  // exact values
   FrameEmission e(ref, o);
   // Brute force: centre, normalise, cosine, top 3 outside |i - j| <= 2.
   Descriptors r = ref;
@@ -117,6 +118,7 @@ TEST(FrameEmission, ObservationCentredOnItsOwnRunningMean) {
   o.zscore = ZScore::kNone;
   o.obs_mean_frames = 1000;
   o.obs_mean_prior = 0.0;
+  o.reference_precision = ReferencePrecision::kFloat32;  // exact values
   FrameEmission e(ref, o);
   Descriptors r = ref;
   for (int i = 0; i < r.rows(); ++i) r.row(i).normalize();
@@ -167,6 +169,41 @@ TEST(FrameEmission, ObservationCentredOnItsOwnRunningMean) {
   };
   EXPECT_GE(hits(1000), 8);
   EXPECT_LE(hits(0), 5);
+}
+
+// float16 storage: every stored value of the unit-length reference row is
+// rounded with a relative error <= 2^-11, so a cosine to a unit-length
+// observation moves by at most 2^-11 sum_k |r_k x_k| <= 2^-11 (Cauchy-Schwarz)
+// plus float32 rounding; with d = 333 (not a multiple of 8: the kernels' tail)
+// and m = 37 (not a multiple of 4: the single-row loop). The hub and row
+// statistics are computed on the rounded values.
+TEST(FrameEmission, Float16ReferenceAgreesWithinItsRounding) {
+  const Descriptors ref = Random(37, 333, 7);
+  const Descriptors obs = Random(5, 333, 8);
+  for (ZScore zs : {ZScore::kNone, ZScore::kColumn, ZScore::kRow}) {
+    FrameEmissionOptions o32;
+    o32.reference_precision = ReferencePrecision::kFloat32;
+    o32.zscore = zs;
+    o32.hub_k = zs == ZScore::kRow ? 3 : 0;
+    FrameEmissionOptions o16 = o32;
+    o16.reference_precision = ReferencePrecision::kFloat16;
+    FrameEmission e32(ref, o32), e16(ref, o16);
+    EXPECT_EQ(e16.reference_frames(), 37);
+    EXPECT_EQ(e16.dim(), 333);
+    for (int t = 0; t < obs.rows(); ++t) {
+      Eigen::VectorXf z32, z16;
+      e32.Score(obs.row(t), &z32);
+      e16.Score(obs.row(t), &z16);
+      ASSERT_EQ(z16.size(), 37);
+      // kNone: the cosine itself; z-scored: divided by a spread of about
+      // 1/sqrt(d) here (random directions), so about 20x the cosine's bound.
+      const float tol = zs == ZScore::kNone ? 4.9e-4f + 1e-5f : 2e-2f;
+      EXPECT_LT((z32 - z16).cwiseAbs().maxCoeff(), tol)
+          << ZScoreToString(zs) << " frame " << t;
+      EXPECT_GT((z32 - z16).cwiseAbs().maxCoeff(), 0.0f)
+          << "float16 storage rounds: the values cannot all agree exactly";
+    }
+  }
 }
 
 }  // namespace

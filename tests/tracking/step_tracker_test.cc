@@ -188,6 +188,39 @@ TEST_F(StepTrackerTest, OfflinePathEqualsTheGeneratorsAlignment) {
   }
 }
 
+// The reference stored as float16 (half the memory traffic of the per-frame
+// GEMV): the same known answers as float32, on line and off line, and the
+// same positions as the float32 tracker on all but a few frames, within one
+// reference frame.
+TEST_F(StepTrackerTest, Float16ReferenceFollowsTheSamePath) {
+  const ObsRun run = MakeObservation(task, 0);
+  StepTrackerOptions o32;
+  o32.emission.reference_precision = ReferencePrecision::kFloat32;
+  StepTrackerOptions o16 = o32;
+  o16.emission.reference_precision = ReferencePrecision::kFloat16;
+  TrackResult r32, r16;
+  TrackSequence(reference, run.x, labels, kSteps, o32, &r32);
+  TrackSequence(reference, run.x, labels, kSteps, o16, &r16);
+  const int n = static_cast<int>(run.x.rows());
+  std::vector<int> on16, off16;
+  int same_online = 0, same_offline = 0, same_action = 0;
+  for (int t = 0; t < n; ++t) {
+    on16.push_back(r16.online[t].ref_frame);
+    off16.push_back(r16.matches[t].ref_frame);
+    same_online +=
+        std::abs(r16.online[t].ref_frame - r32.online[t].ref_frame) <= 1;
+    same_offline +=
+        std::abs(r16.matches[t].ref_frame - r32.matches[t].ref_frame) <= 1;
+    same_action += r16.online[t].action_id == r32.online[t].action_id;
+  }
+  EXPECT_GE(PositionAccuracy(on16, run, 5, 6), 0.9);
+  EXPECT_GE(PositionAccuracy(off16, run, 3, 0), 0.95);
+  EXPECT_GE(same_online, n - 2) << "of " << n;
+  EXPECT_GE(same_offline, n - 2) << "of " << n;
+  EXPECT_GE(same_action, n - 1) << "of " << n;
+  EXPECT_LT((r16.posterior - r32.posterior).cwiseAbs().maxCoeff(), 0.05f);
+}
+
 TEST_F(StepTrackerTest, NoneStateTakesForeignFrames) {
   // "Like no reference frame" needs absolute similarities: z against each
   // reference frame's own distribution (kRow). With the default per-column

@@ -16,7 +16,9 @@
 //  * default model EfficientNet-Lite0 instead of ResNet-152 (model_path,
 //    output_layer, mean/std/swap_rb: use CnnFeatureOptions::ResNet152Caffe()
 //    or ResNet152Torchvision() for the paper's network);
-//  * batched inference (batch_size) for throughput; results equal batch 1.
+//  * batched inference (batch_size) for throughput; results equal batch 1;
+//  * optionally the network on every k-th frame only (frame_stride), the
+//    last descriptor held in between (for speed; off by default).
 
 #include <memory>
 #include <opencv2/core.hpp>
@@ -101,6 +103,14 @@ struct CnnFeatureOptions {
   /// ResNet-152 about 1.5–2x faster (bench/cnn_bench.cc) and leaves Lite0
   /// about unchanged ("auto" keeps Lite0's small layers on OpenCV's path).
   std::string convolution = "auto";
+  /// Runs the network on frames 0, k, 2k, ... of a sequence (k =
+  /// frame_stride) and repeats the last computed descriptor on the frames in
+  /// between: causal (a row depends on no later frame), k times less CNN
+  /// work. Applies to sequences: the "cnn" frame method (and the "stack"
+  /// block), ExtractBatch() and ExtractSource(); Extract() of one frame
+  /// always computes. 1 = every frame (the default). A departure for speed,
+  /// measured in docs/TRACKER.md ("Speed").
+  int frame_stride = 1;
 
   /// The one description of every field (util/options_visit.h).
   template <class V>
@@ -158,6 +168,10 @@ struct CnnFeatureOptions {
     v.Field("convolution",
             &CnnFeatureOptions::convolution,
             "convolution arithmetic: opencv, blas (OpenBLAS sgemm), auto");
+    v.Field("frame_stride",
+            &CnnFeatureOptions::frame_stride,
+            "run the network on every k-th frame of a sequence and hold the "
+            "last descriptor in between (1 = every frame)");
   }
 
   /// Preset for the embedded EfficientNet-Lite0 (= the defaults).

@@ -120,6 +120,7 @@
 #include "artis/similarity/difference_matrix.h"
 #include "artis/tracking/step_tracker.h"
 #include "artis/util/enum_names.h"
+#include "artis/util/reference_precision.h"
 #include "artis/util/types.h"
 
 namespace artis::online {
@@ -170,28 +171,11 @@ inline std::string NextActionRuleToString(NextActionRule rule) {
 
 /// Storage of the reference rows for the per-frame products (fhdof,
 /// seqslam). The per-frame step reads the whole reference (4000 x 2304
-/// floats = 37 MB), so it is bound by memory bandwidth.
-enum class ReferencePrecision {
-  kFloat32,  ///< Exact: the same values as the off-line matcher (default).
-  kFloat16,  ///< IEEE half floats: half the traffic; every reference value
-             ///< is rounded (relative error <= 2^-11). A departure for speed.
-};
-/// The one name table of ReferencePrecision (util/enum_names.h).
-inline constexpr util::EnumName<ReferencePrecision> kReferencePrecisionNames[] =
-    {{ReferencePrecision::kFloat32, "float32"},
-     {ReferencePrecision::kFloat16, "float16"}};
-constexpr util::EnumNameTable<ReferencePrecision> EnumNames(
-    ReferencePrecision) {
-  return kReferencePrecisionNames;
-}
-/// "float32" / "float16".
-inline ReferencePrecision ReferencePrecisionFromString(
-    const std::string& name) {
-  return util::EnumFromString<ReferencePrecision>(name, "reference precision");
-}
-inline std::string ReferencePrecisionToString(ReferencePrecision precision) {
-  return util::EnumToString(precision);
-}
+/// floats = 37 MB), so it is bound by memory bandwidth
+/// (util/reference_precision.h).
+using artis::ReferencePrecision;
+using artis::ReferencePrecisionFromString;
+using artis::ReferencePrecisionToString;
 
 struct OnlineRecognizerOptions {
   /// Matcher.

@@ -26,10 +26,12 @@
 // constant beta · none_z (Drop-DTW's drop cost, in z units).
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "artis/util/enum_names.h"
+#include "artis/util/reference_precision.h"
 #include "artis/util/types.h"
 
 namespace artis::tracking {
@@ -79,6 +81,17 @@ struct FrameEmissionOptions {
   /// where every reference frame is 2 std below the column mean, rare with
   /// kColumn: use kRow and about 0.5 to drop foreign frames).
   double none_z = -2.0;
+  /// Storage of the normalised reference for step 3's GEMV, which reads all
+  /// m x d values every frame and is bound by memory bandwidth: float16
+  /// halves the traffic (AVX2/F16C kernels where the CPU has them,
+  /// util/dot_kernels.h; a portable loop elsewhere); every stored value is
+  /// rounded (relative error <= 2^-11, a cosine moves by <= 2^-11) and the
+  /// precomputed statistics use the rounded values. Default float16 (a
+  /// departure for speed): the step's CPU p99 against a 4000 x 1580
+  /// reference 1.4-1.9 ms against 2.3-2.9 ms with float32, and the same
+  /// on-line and off-line accuracy on every ordered pair of gestures and
+  /// pskus (docs/TRACKER.md, "Speed"). float32: the exact values.
+  ReferencePrecision reference_precision = ReferencePrecision::kFloat16;
 
   /// The one description of every field (util/options_visit.h).
   template <class V>
@@ -116,6 +129,10 @@ struct FrameEmissionOptions {
     v.Field("none_z",
             &FrameEmissionOptions::none_z,
             "constant z of the none state (drop cost)");
+    v.Field("reference_precision",
+            &FrameEmissionOptions::reference_precision,
+            "storage of the normalised reference for the per-frame GEMV "
+            "(float16: half the memory traffic)");
   }
 
   bool Check(std::string* why = nullptr) const;
@@ -133,8 +150,8 @@ class FrameEmission {
   /// Forgets the causal window.
   void Reset();
 
-  int reference_frames() const { return static_cast<int>(rows_.rows()); }
-  int dim() const { return static_cast<int>(rows_.cols()); }
+  int reference_frames() const { return m_; }
+  int dim() const { return d_; }
   const Eigen::VectorXf& hubs() const { return hubs_; }
   const FrameEmissionOptions& options() const { return options_; }
 
@@ -143,7 +160,10 @@ class FrameEmission {
                  Eigen::RowVectorXf* out);
 
   FrameEmissionOptions options_;
-  Descriptors rows_;             // normalised, centred reference (m x d)
+  int m_ = 0, d_ = 0;
+  Descriptors rows_;             // normalised, centred reference (m x d;
+                                 // released once stored as float16)
+  std::vector<uint16_t> half_;   // the same as half floats (float16)
   Eigen::RowVectorXf mean_;      // reference mean after block normalisation
   Eigen::RowVectorXf obs_mean_;  // running observation mean (obs_mean_frames)
   Eigen::VectorXf hubs_;         // r_i (m)

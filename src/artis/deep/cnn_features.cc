@@ -225,6 +225,7 @@ bool CnnFeatureOptions::Check(std::string* why) const {
                      target,
                      "must be one of " + Keys(Targets()));
   ARTIS_CHECK_OPTION_GE(threads, 0);
+  ARTIS_CHECK_OPTION_GE(frame_stride, 1);
   ARTIS_CHECK_OPTION(
       convolution == "auto" || convolution == "opencv" || convolution == "blas",
       convolution,
@@ -595,17 +596,48 @@ void CnnFeatureExtractor::ExtractInput(const cv::Mat& input, float* out) {
   impl_->ForwardInto(out, input.size[0]);
 }
 
+namespace {
+
+// Rows of a sequence of `n` frames from the rows computed on frames 0, k,
+// 2k, ... (k = stride): row t is computed row t / k.
+void HoldRows(const float* computed, int n, int stride, int d, float* out) {
+  for (int t = n - 1; t >= 0; --t) {
+    const float* src = computed + static_cast<size_t>(t / stride) * d;
+    float* dst = out + static_cast<size_t>(t) * d;
+    if (src != dst) std::copy(src, src + d, dst);
+  }
+}
+
+}  // namespace
+
 void CnnFeatureExtractor::ExtractBatch(const std::vector<cv::Mat>& frames,
                                        Descriptors* features) {
   ARTIS_THROW_CHECK(features != nullptr,
                     "CnnFeatureExtractor::ExtractBatch: features is null");
+  const int stride = impl_->options.frame_stride;
+  std::vector<cv::Mat> strided;
+  const std::vector<cv::Mat>* run = &frames;
+  if (stride > 1) {
+    for (size_t t = 0; t < frames.size(); t += stride)
+      strided.push_back(frames[t]);
+    run = &strided;
+  }
   features->resize(static_cast<Eigen::Index>(frames.size()), impl_->dim);
   const size_t batch = static_cast<size_t>(impl_->options.batch_size);
-  for (size_t begin = 0; begin < frames.size(); begin += batch) {
-    const size_t end = std::min(frames.size(), begin + batch);
-    impl_->MakeBlob(frames, begin, end);
+  for (size_t begin = 0; begin < run->size(); begin += batch) {
+    const size_t end = std::min(run->size(), begin + batch);
+    impl_->MakeBlob(*run, begin, end);
     impl_->ForwardInto(features->data() + begin * impl_->dim,
                        static_cast<int>(end - begin));
+  }
+  // The computed rows are the first ones; spread them (back to front, so
+  // that no row is overwritten before it is read).
+  if (stride > 1) {
+    HoldRows(features->data(),
+             static_cast<int>(frames.size()),
+             stride,
+             impl_->dim,
+             features->data());
   }
 }
 
@@ -620,11 +652,12 @@ void CnnFeatureExtractor::ExtractSource(io::VideoSource* source,
   Progress progress("cnn features", std::max(expected, 0), show_progress);
   const size_t batch = static_cast<size_t>(impl_->options.batch_size);
   const size_t d = static_cast<size_t>(impl_->dim);
-  std::vector<float> rows;
-  if (expected > 0) rows.reserve(static_cast<size_t>(expected) * d);
+  const size_t stride = static_cast<size_t>(impl_->options.frame_stride);
+  std::vector<float> rows;  // the computed rows (frames 0, k, 2k, ...)
+  if (expected > 0) rows.reserve((expected + stride - 1) / stride * d);
   std::vector<cv::Mat> frames;
   frames.reserve(batch);
-  size_t done = 0;
+  size_t read = 0, computed = 0;
   bool more = true;
   while (more) {
     frames.clear();
@@ -634,18 +667,25 @@ void CnnFeatureExtractor::ExtractSource(io::VideoSource* source,
         more = false;
         break;
       }
-      frames.push_back(std::move(frame));
+      if (read++ % stride == 0) frames.push_back(std::move(frame));
     }
     if (frames.empty()) break;
     impl_->MakeBlob(frames, 0, frames.size());
-    rows.resize((done + frames.size()) * d);
-    impl_->ForwardInto(rows.data() + done * d, static_cast<int>(frames.size()));
-    done += frames.size();
-    progress.Update(static_cast<int64_t>(done));
+    rows.resize((computed + frames.size()) * d);
+    impl_->ForwardInto(rows.data() + computed * d,
+                       static_cast<int>(frames.size()));
+    computed += frames.size();
+    progress.Update(static_cast<int64_t>(read));
   }
   progress.Finish();
-  features->resize(static_cast<Eigen::Index>(done), impl_->dim);
-  std::copy(rows.begin(), rows.end(), features->data());
+  features->resize(static_cast<Eigen::Index>(read), impl_->dim);
+  if (read > 0) {
+    HoldRows(rows.data(),
+             static_cast<int>(read),
+             static_cast<int>(stride),
+             impl_->dim,
+             features->data());
+  }
 }
 
 int CnnFeatureExtractor::dim() const { return impl_->dim; }

@@ -1,5 +1,7 @@
 #include "artis/deep/cnn_frame_features.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -39,14 +41,25 @@ class CnnFrameFeatureExtractor : public features::FrameFeatureExtractor {
                     float* out) override {
     ARTIS_THROW_CHECK(prepared.images.size() == 1,
                       "cnn: PushPrepared needs a frame from Prepare()");
-    net_.ExtractInput(prepared.images[0], out);
+    // frame_stride: the network on frames 0, k, 2k, ...; the last
+    // descriptor held in between.
+    const int stride = effective_.frame_stride;
+    if (stride > 1 && frame_ % stride != 0) {
+      std::copy(held_.begin(), held_.end(), out);
+    } else {
+      net_.ExtractInput(prepared.images[0], out);
+      if (stride > 1) held_.assign(out, out + net_.dim());
+    }
+    ++frame_;
   }
 
-  void Reset() override {}
+  void Reset() override { frame_ = 0; }
 
  private:
   CnnFeatureExtractor net_;
   CnnFeatureOptions effective_;
+  int64_t frame_ = 0;        // frames pushed since Reset()
+  std::vector<float> held_;  // the last computed descriptor (frame_stride)
 };
 
 }  // namespace

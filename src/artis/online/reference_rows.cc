@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <utility>
 
-#include "dot_kernels.h"
+#include "artis/util/dot_kernels.h"
 
 namespace artis::online::internal {
 
@@ -13,8 +13,8 @@ ReferenceRows::ReferenceRows(Descriptors rows, bool half, int num_threads)
     : rows_(std::move(rows)), num_threads_(num_threads) {
   if (half) {
     half_.resize(static_cast<size_t>(rows_.size()));
-    FloatToHalf(rows_.data(), rows_.size(), half_.data());
-    HalfToFloat(half_.data(), rows_.size(), rows_.data());
+    util::FloatToHalf(rows_.data(), rows_.size(), half_.data());
+    util::HalfToFloat(half_.data(), rows_.size(), rows_.data());
   }
 }
 
@@ -27,13 +27,13 @@ void ReferenceRows::Products(const Eigen::Ref<const Eigen::RowVectorXf>& x,
   const bool half = !half_.empty();
   auto run = [&](int r0, int r1) {
     if (sad && half) {
-      SadRowsF16(half_.data(), D, xc.data(), r0, r1, y);
+      util::SadRowsF16(half_.data(), D, xc.data(), r0, r1, y);
     } else if (sad) {
-      SadRowsF32(rows_.data(), D, xc.data(), r0, r1, y);
+      util::SadRowsF32(rows_.data(), D, xc.data(), r0, r1, y);
     } else if (half) {
-      DotRowsF16(half_.data(), D, xc.data(), r0, r1, y);
+      util::DotRowsF16(half_.data(), D, xc.data(), r0, r1, y);
     } else {
-      DotRowsF32(rows_.data(), D, xc.data(), r0, r1, y);
+      util::DotRowsF32(rows_.data(), D, xc.data(), r0, r1, y);
     }
   };
   const int threads = num_threads_ > 0 ? num_threads_ : omp_get_max_threads();

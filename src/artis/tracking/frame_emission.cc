@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "artis/util/check.h"
+#include "artis/util/dot_kernels.h"
 #include "artis/util/finite.h"
 
 namespace artis::tracking {
@@ -68,6 +69,8 @@ FrameEmission::FrameEmission(const Descriptors& reference,
                           << reference.cols());
   }
   const int m = static_cast<int>(reference.rows());
+  m_ = m;
+  d_ = static_cast<int>(reference.cols());
   rows_ = reference;
   for (int i = 0; i < m; ++i) NormaliseBlocks(options_.blocks, rows_.row(i));
   mean_ = rows_.colwise().mean();
@@ -76,6 +79,14 @@ FrameEmission::FrameEmission(const Descriptors& reference,
     rows_.row(i) -= mean_;
     const float n = rows_.row(i).norm();
     if (n > 0.0f) rows_.row(i) /= n;
+  }
+  const bool half =
+      options_.reference_precision == ReferencePrecision::kFloat16;
+  if (half) {
+    // The statistics below are computed on the values the GEMV reads.
+    half_.resize(static_cast<size_t>(rows_.size()));
+    util::FloatToHalf(rows_.data(), rows_.size(), half_.data());
+    util::HalfToFloat(half_.data(), rows_.size(), rows_.data());
   }
   hubs_.setZero(m);
   row_mean_.setZero(m);
@@ -124,6 +135,7 @@ FrameEmission::FrameEmission(const Descriptors& reference,
   }
   ring_.setZero(m, options_.smooth_window);
   obs_mean_ = mean_;
+  if (half) rows_ = Descriptors();  // the GEMV reads half_
 }
 
 void FrameEmission::Normalise(const Eigen::Ref<const Eigen::RowVectorXf>& x,
@@ -148,13 +160,17 @@ void FrameEmission::Normalise(const Eigen::Ref<const Eigen::RowVectorXf>& x,
 
 void FrameEmission::Score(const Eigen::Ref<const Eigen::RowVectorXf>& x,
                           Eigen::VectorXf* z) {
-  ARTIS_THROW_CHECK(x.size() == rows_.cols(),
+  ARTIS_THROW_CHECK(x.size() == d_,
                     "FrameEmission: descriptor has "
-                        << x.size() << " values, the reference "
-                        << rows_.cols());
+                        << x.size() << " values, the reference " << d_);
   Normalise(x, &scratch_);
   const int m = reference_frames();
-  z->noalias() = rows_ * scratch_.transpose();
+  if (!half_.empty()) {
+    z->resize(m);
+    util::DotRowsF16(half_.data(), d_, scratch_.data(), 0, m, z->data());
+  } else {
+    z->noalias() = rows_ * scratch_.transpose();
+  }
   if (options_.zscore == ZScore::kRow) {
     // Against the reference frame's own distribution (the hub term is its
     // top of that distribution: with kRow, hub removal is the shift of the

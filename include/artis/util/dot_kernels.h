@@ -1,15 +1,15 @@
 #pragma once
 
-// Private: the per-frame "reference rows · observation" products of the
-// on-line matcher, y_i = R_i · x for all rows i of a row-major reference, in
-// float32 or with the reference stored as IEEE half floats (halving the
-// memory traffic that bounds this step). AVX2/FMA/F16C kernels are compiled
-// with target attributes and chosen at run time; without those instructions a
-// portable loop (float32: Eigen) is used.
+// The per-frame "reference rows · observation" products of the on-line
+// matchers and the step tracker (internal to the library), y_i = R_i · x for
+// all rows i of a row-major reference, in float32 or with the reference stored
+// as IEEE half floats (halving the memory traffic that bounds this step).
+// AVX2/FMA/F16C kernels are compiled with target attributes and chosen at run
+// time; without those instructions a portable loop (float32: Eigen) is used.
 
 #include <cstdint>
 
-namespace artis::online::internal {
+namespace artis::util {
 
 /// True when the AVX2 + FMA + F16C kernels run on this CPU.
 bool HaveSimdKernels();
@@ -47,4 +47,4 @@ void SadRowsF16(const uint16_t* R,
 void FloatToHalf(const float* in, int64_t n, uint16_t* out);
 void HalfToFloat(const uint16_t* in, int64_t n, float* out);
 
-}  // namespace artis::online::internal
+}  // namespace artis::util

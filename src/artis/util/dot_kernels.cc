@@ -1,4 +1,4 @@
-#include "dot_kernels.h"
+#include "artis/util/dot_kernels.h"
 
 #include <cpuid.h>
 #include <immintrin.h>
@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstring>
 
-namespace artis::online::internal {
+namespace artis::util {
 namespace {
 
 // Portable IEEE binary16 conversions (round to nearest even).
@@ -90,30 +90,82 @@ __attribute__((target("avx2,fma"))) void DotRowsF32Simd(
   }
 }
 
+// One row's sum, the order every kernel below keeps per row (two
+// accumulators over alternate 8-blocks, then the tail): four rows are
+// interleaved only to keep eight independent FMA chains in flight, so a row's
+// value does not depend on how many rows are done together.
+__attribute__((target("avx2,fma,f16c"))) inline __m256 LoadHalf8(
+    const uint16_t* p) {
+  return _mm256_cvtph_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
+}
+
+__attribute__((target("avx2,fma,f16c"))) float DotRowF16(const uint16_t* row,
+                                                         int d,
+                                                         const float* x) {
+  const int d8 = d / 8 * 8;
+  __m256 a0 = _mm256_setzero_ps(), a1 = _mm256_setzero_ps();
+  int k = 0;
+  for (; k + 16 <= d8; k += 16) {
+    a0 = _mm256_fmadd_ps(LoadHalf8(row + k), _mm256_loadu_ps(x + k), a0);
+    a1 =
+        _mm256_fmadd_ps(LoadHalf8(row + k + 8), _mm256_loadu_ps(x + k + 8), a1);
+  }
+  for (; k < d8; k += 8)
+    a0 = _mm256_fmadd_ps(LoadHalf8(row + k), _mm256_loadu_ps(x + k), a0);
+  float s = HSum(_mm256_add_ps(a0, a1));
+  for (; k < d; ++k) s += FromHalf(row[k]) * x[k];
+  return s;
+}
+
 __attribute__((target("avx2,fma,f16c"))) void DotRowsF16Simd(
     const uint16_t* R, int d, const float* x, int r0, int r1, float* y) {
   const int d8 = d / 8 * 8;
-  for (int i = r0; i < r1; ++i) {
-    const uint16_t* row = R + static_cast<int64_t>(i) * d;
-    __m256 a0 = _mm256_setzero_ps(), a1 = _mm256_setzero_ps();
+  int i = r0;
+  for (; i + 4 <= r1; i += 4) {
+    const uint16_t* p0 = R + static_cast<int64_t>(i) * d;
+    const uint16_t* p1 = p0 + d;
+    const uint16_t* p2 = p1 + d;
+    const uint16_t* p3 = p2 + d;
+    __m256 a00 = _mm256_setzero_ps(), a01 = _mm256_setzero_ps();
+    __m256 a10 = _mm256_setzero_ps(), a11 = _mm256_setzero_ps();
+    __m256 a20 = _mm256_setzero_ps(), a21 = _mm256_setzero_ps();
+    __m256 a30 = _mm256_setzero_ps(), a31 = _mm256_setzero_ps();
     int k = 0;
     for (; k + 16 <= d8; k += 16) {
-      const __m256 r0v = _mm256_cvtph_ps(
-          _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + k)));
-      const __m256 r1v = _mm256_cvtph_ps(
-          _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + k + 8)));
-      a0 = _mm256_fmadd_ps(r0v, _mm256_loadu_ps(x + k), a0);
-      a1 = _mm256_fmadd_ps(r1v, _mm256_loadu_ps(x + k + 8), a1);
+      const __m256 x0 = _mm256_loadu_ps(x + k);
+      const __m256 x1 = _mm256_loadu_ps(x + k + 8);
+      a00 = _mm256_fmadd_ps(LoadHalf8(p0 + k), x0, a00);
+      a01 = _mm256_fmadd_ps(LoadHalf8(p0 + k + 8), x1, a01);
+      a10 = _mm256_fmadd_ps(LoadHalf8(p1 + k), x0, a10);
+      a11 = _mm256_fmadd_ps(LoadHalf8(p1 + k + 8), x1, a11);
+      a20 = _mm256_fmadd_ps(LoadHalf8(p2 + k), x0, a20);
+      a21 = _mm256_fmadd_ps(LoadHalf8(p2 + k + 8), x1, a21);
+      a30 = _mm256_fmadd_ps(LoadHalf8(p3 + k), x0, a30);
+      a31 = _mm256_fmadd_ps(LoadHalf8(p3 + k + 8), x1, a31);
     }
     for (; k < d8; k += 8) {
-      const __m256 rv = _mm256_cvtph_ps(
-          _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + k)));
-      a0 = _mm256_fmadd_ps(rv, _mm256_loadu_ps(x + k), a0);
+      const __m256 x0 = _mm256_loadu_ps(x + k);
+      a00 = _mm256_fmadd_ps(LoadHalf8(p0 + k), x0, a00);
+      a10 = _mm256_fmadd_ps(LoadHalf8(p1 + k), x0, a10);
+      a20 = _mm256_fmadd_ps(LoadHalf8(p2 + k), x0, a20);
+      a30 = _mm256_fmadd_ps(LoadHalf8(p3 + k), x0, a30);
     }
-    float s = HSum(_mm256_add_ps(a0, a1));
-    for (; k < d; ++k) s += FromHalf(row[k]) * x[k];
-    y[i] = s;
+    float s0 = HSum(_mm256_add_ps(a00, a01));
+    float s1 = HSum(_mm256_add_ps(a10, a11));
+    float s2 = HSum(_mm256_add_ps(a20, a21));
+    float s3 = HSum(_mm256_add_ps(a30, a31));
+    for (; k < d; ++k) {
+      s0 += FromHalf(p0[k]) * x[k];
+      s1 += FromHalf(p1[k]) * x[k];
+      s2 += FromHalf(p2[k]) * x[k];
+      s3 += FromHalf(p3[k]) * x[k];
+    }
+    y[i] = s0;
+    y[i + 1] = s1;
+    y[i + 2] = s2;
+    y[i + 3] = s3;
   }
+  for (; i < r1; ++i) y[i] = DotRowF16(R + static_cast<int64_t>(i) * d, d, x);
 }
 
 __attribute__((target("avx2,fma"))) void SadRowsF32Simd(
@@ -251,4 +303,4 @@ void HalfToFloat(const uint16_t* in, int64_t n, float* out) {
   for (int64_t i = 0; i < n; ++i) out[i] = FromHalf(in[i]);
 }
 
-}  // namespace artis::online::internal
+}  // namespace artis::util
