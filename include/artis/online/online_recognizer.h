@@ -241,7 +241,9 @@ struct OnlineRecognizerOptions {
   /// default). 1 by default: the product is bound by memory bandwidth, and a
   /// robot's other processes need the cores.
   int num_threads = 1;
-  /// Storage of the reference for the per-frame products (fhdof, seqslam).
+  /// Storage of the reference for the per-frame products (fhdof, seqslam;
+  /// the tracker's is tracker.emission.reference_precision, float16 by
+  /// default).
   ReferencePrecision reference_precision = ReferencePrecision::kFloat32;
 
   /// The one description of every field (util/options_visit.h).
