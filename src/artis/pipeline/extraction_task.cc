@@ -21,25 +21,17 @@ void RunExtractionTask(const ExtractionTask& task,
   features::LoadOrExtractFeatures(task.video, ext, cache);
 }
 
+// The JSON form is nlohmann's own (de)serialisation of the fields, by name.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(
+    ExtractionTask, task, run, video, method, cache_path)
+
 std::string ExtractionTaskToJson(const ExtractionTask& task) {
-  return json{{"task", task.task},
-              {"run", task.run},
-              {"video", task.video},
-              {"method", task.method},
-              {"cache_path", task.cache_path}}
-      .dump();
+  return json(task).dump();
 }
 
 ExtractionTask ExtractionTaskFromJson(const std::string& text) {
   try {
-    const json j = json::parse(text);
-    ExtractionTask task;
-    task.task = j.at("task").get<std::string>();
-    task.run = j.at("run").get<std::string>();
-    task.video = j.at("video").get<std::string>();
-    task.method = j.at("method").get<std::string>();
-    task.cache_path = j.at("cache_path").get<std::string>();
-    return task;
+    return json::parse(text).get<ExtractionTask>();
   } catch (const json::exception& e) {
     throw std::invalid_argument("extraction task JSON: " +
                                 std::string(e.what()));

@@ -16,6 +16,12 @@
 #include "artis/vis/plots.h"
 #include "internal.h"
 
+namespace artis::io {
+// JSON of the task folder inside a PairTask (by field name).
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TaskRun, name, video, labels_path)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TaskDataset, name, dir, actions, runs)
+}  // namespace artis::io
+
 namespace artis::pipeline {
 namespace {
 
@@ -161,61 +167,29 @@ PairResult RunPairTask(const PairTask& task, const EvaluateOptions& options) {
   return rec;
 }
 
-std::string PairTaskToJson(const PairTask& task) {
-  json runs = json::array();
-  for (const auto& r : task.task.runs)
-    runs.push_back(
-        {{"name", r.name}, {"video", r.video}, {"labels_path", r.labels_path}});
-  return json{{"task",
-               {{"name", task.task.name},
-                {"dir", task.task.dir},
-                {"actions", task.task.actions},
-                {"runs", runs}}},
-              {"reference", task.reference},
-              {"observation", task.observation},
-              {"pair_index", task.pair_index},
-              {"method", task.method},
-              {"ref_cache_path", task.ref_cache_path},
-              {"obs_cache_path", task.obs_cache_path},
-              {"ref_align_path", task.ref_align_path},
-              {"obs_align_path", task.obs_align_path},
-              {"task_has_alignment", task.task_has_alignment},
-              {"json_path", task.json_path},
-              {"png_path", task.png_path},
-              {"figure", task.figure},
-              {"key", task.key}}
-      .dump();
-}
+// The JSON form is nlohmann's own (de)serialisation of the fields, by name
+// (the task folder's runs and actions included).
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(PairTask,
+                                   task,
+                                   reference,
+                                   observation,
+                                   pair_index,
+                                   method,
+                                   ref_cache_path,
+                                   obs_cache_path,
+                                   ref_align_path,
+                                   obs_align_path,
+                                   task_has_alignment,
+                                   json_path,
+                                   png_path,
+                                   figure,
+                                   key)
+
+std::string PairTaskToJson(const PairTask& task) { return json(task).dump(); }
 
 PairTask PairTaskFromJson(const std::string& text) {
   try {
-    const json j = json::parse(text);
-    PairTask task;
-    const json& t = j.at("task");
-    task.task.name = t.at("name").get<std::string>();
-    task.task.dir = t.at("dir").get<std::string>();
-    task.task.actions = t.at("actions").get<std::vector<std::string>>();
-    for (const auto& r : t.at("runs")) {
-      io::TaskRun run;
-      run.name = r.at("name").get<std::string>();
-      run.video = r.at("video").get<std::string>();
-      run.labels_path = r.at("labels_path").get<std::string>();
-      task.task.runs.push_back(run);
-    }
-    task.reference = j.at("reference").get<int>();
-    task.observation = j.at("observation").get<int>();
-    task.pair_index = j.at("pair_index").get<int>();
-    task.method = j.at("method").get<std::string>();
-    task.ref_cache_path = j.at("ref_cache_path").get<std::string>();
-    task.obs_cache_path = j.at("obs_cache_path").get<std::string>();
-    task.ref_align_path = j.at("ref_align_path").get<std::string>();
-    task.obs_align_path = j.at("obs_align_path").get<std::string>();
-    task.task_has_alignment = j.at("task_has_alignment").get<bool>();
-    task.json_path = j.at("json_path").get<std::string>();
-    task.png_path = j.at("png_path").get<std::string>();
-    task.figure = j.at("figure").get<bool>();
-    task.key = j.at("key").get<std::string>();
-    return task;
+    return json::parse(text).get<PairTask>();
   } catch (const json::exception& e) {
     throw std::invalid_argument("pair task JSON: " + std::string(e.what()));
   }
