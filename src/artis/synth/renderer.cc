@@ -327,6 +327,12 @@ void SyntheticTaskRenderer::Render(int position,
     const double half = base ? base->width / 2 + 0.1 : 1.0;
     return Vec{centre.x, centre.y + dy * half};
   };
+  // Moves centre, angle and length scale from a to b (u in [0, 1]).
+  auto blend = [](const Pose& a, const Pose& b, double u, Pose* out) {
+    out->centre = Lerp(a.centre, b.centre, u);
+    out->angle = a.angle + (b.angle - a.angle) * u;
+    out->length_scale = a.length_scale + (b.length_scale - a.length_scale) * u;
+  };
   auto pick_and_return = [&](const Pose& rest,
                              const Pose& work,
                              double reach_end,
@@ -340,21 +346,13 @@ void SyntheticTaskRenderer::Render(int position,
       hand = Lerp(home, rest.centre, Ease(Seg(q, 0, reach_end)));
       *out = rest;
     } else if (q < go_end) {
-      const double u = Ease(Seg(q, reach_end, go_end));
-      out->centre = Lerp(rest.centre, work.centre, u);
-      out->angle = rest.angle + (work.angle - rest.angle) * u;
-      out->length_scale =
-          rest.length_scale + (work.length_scale - rest.length_scale) * u;
+      blend(rest, work, Ease(Seg(q, reach_end, go_end)), out);
       hand = out->centre;
     } else if (q < work_end) {
       *out = work;
       hand = work.centre;
     } else if (q < back_end) {
-      const double u = Ease(Seg(q, work_end, back_end));
-      out->centre = Lerp(work.centre, rest.centre, u);
-      out->angle = work.angle + (rest.angle - work.angle) * u;
-      out->length_scale =
-          work.length_scale + (rest.length_scale - work.length_scale) * u;
+      blend(work, rest, Ease(Seg(q, work_end, back_end)), out);
       hand = out->centre;
     } else {
       *out = rest;
