@@ -77,6 +77,7 @@ def main():
         m = d["mean"]
         print(f"chosen on {name[src]} ({s['mean'][a.metric]:.3f}): {combos[best]} -> {name[dst]}: "
               f"online {m['online']:.3f} offline {m['offline']:.3f} next {m['next_announced']:.3f} "
+              f"(linear {m['next_linear']:.3f}) "
               f"linear {m['linear']:.3f} random {m['random']:.3f} conf>=0.9 {d['frames_conf_ge_0_9']:.2f} "
               f"right {d['accuracy_conf_ge_0_9']:.3f} ece {d['ece']:.3f}")
     a.out.parent.mkdir(parents=True, exist_ok=True)

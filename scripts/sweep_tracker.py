@@ -67,7 +67,31 @@ def features(feat_dir, run, descriptor):
     return np.hstack([p[:n] for p in parts]), blocks
 
 
-def evaluate(dataset, feat_dir, descriptor, overlay, cache, bins=10):
+def successor_actions(labels, actions, m):
+    """Per reference frame: the action of the next reference segment whose
+    action differs (-1 after the last): what a linear time warp announces."""
+    out = np.full(m, -1, dtype=int)
+    segs = sorted(labels, key=lambda s: s[1])
+    for k, (a, s, e) in enumerate(segs):
+        nxt = next((actions.index(b) for b, _, _ in segs[k + 1:] if b != a), -1)
+        out[s : min(e, m - 1) + 1] = nxt
+    return out
+
+
+def reliability(conf, ok, bins=10):
+    edges = np.linspace(0, 1, bins + 1)
+    table = []
+    for b in range(bins):
+        sel = (conf >= edges[b]) & ((conf < edges[b + 1]) | (b == bins - 1))
+        table.append(dict(lo=float(edges[b]), hi=float(edges[b + 1]), frames=int(sel.sum()),
+                          accuracy=float(ok[sel].mean()) if sel.any() else float("nan"),
+                          mean_confidence=float(conf[sel].mean()) if sel.any() else float("nan")))
+    ece = float(sum(t["frames"] * abs(t["accuracy"] - t["mean_confidence"]) for t in table if t["frames"]) / len(conf))
+    hi = conf >= 0.9
+    return table, ece, float(hi.mean()), float(ok[hi].mean()) if hi.any() else float("nan")
+
+
+def evaluate(dataset, feat_dir, descriptor, overlay, cache, bins=10, keep_frames=False):
     actions, runs = load_runs(dataset)
     data = {}
     for r in runs:
@@ -81,6 +105,7 @@ def evaluate(dataset, feat_dir, descriptor, overlay, cache, bins=10):
     rng = np.random.default_rng(0)
     rows = []
     conf_all, ok_all = [], []
+    frames = []
     for i, j in itertools.permutations(runs, 2):
         xr, blocks, lr, ar = data[i]
         xo, _, lo, ao = data[j]
@@ -103,32 +128,37 @@ def evaluate(dataset, feat_dir, descriptor, overlay, cache, bins=10):
         linear_acc = float(np.mean(ar[lin][lab] == ao[lab]))
         rnd = rng.integers(0, mm, size=n)
         random_acc = float(np.mean(ar[rnd][lab] == ao[lab]))
-        # Next action announced on the frame before each transition.
+        # Next action announced on the frame before each transition; the
+        # linear warp announces the reference successor of its frame's
+        # segment, random a uniform action (seed 0).
         trans = [t for t in range(1, n) if ao[t] >= 0 and ao[t - 1] >= 0 and ao[t] != ao[t - 1]]
         ann = [int(on["next_action_id"][t - 1] == ao[t]) for t in trans]
+        succ = successor_actions(lr, actions, mm)
+        ann_lin = [int(succ[lin[t - 1]] == ao[t]) for t in trans]
+        ann_rnd = [int(rng.integers(0, len(actions)) == ao[t]) for t in trans]
+        nanmean = lambda v: float(np.mean(v)) if v else float("nan")  # noqa: E731
         rows.append(
             dict(ref=i, obs=j, online=online_acc, offline=offline_acc, linear=linear_acc,
-                 random=random_acc, next_announced=float(np.mean(ann)) if ann else float("nan"))
+                 random=random_acc, next_announced=nanmean(ann), next_linear=nanmean(ann_lin),
+                 next_random=nanmean(ann_rnd), transitions=len(trans), announced=int(sum(ann)))
         )
+        if keep_frames:
+            frames.append(dict(ref=i, obs=j, truth=ao, online={k: np.asarray(v) for k, v in on.items()},
+                               trans=trans))
         conf_all.append(on["confidence"][lab])
         ok_all.append(cur[lab] == ao[lab])
     conf = np.concatenate(conf_all)
     ok = np.concatenate(ok_all)
-    edges = np.linspace(0, 1, bins + 1)
-    table = []
-    for b in range(bins):
-        sel = (conf >= edges[b]) & ((conf < edges[b + 1]) | (b == bins - 1))
-        table.append(dict(lo=float(edges[b]), hi=float(edges[b + 1]), frames=int(sel.sum()),
-                          accuracy=float(ok[sel].mean()) if sel.any() else float("nan"),
-                          mean_confidence=float(conf[sel].mean()) if sel.any() else float("nan")))
-    hi = conf >= 0.9
+    table, ece, frac_hi, right_hi = reliability(conf, ok, bins)
     mean = {k: float(np.nanmean([r[k] for r in rows])) for k in
-            ("online", "offline", "linear", "random", "next_announced")}
-    # Expected calibration error.
-    ece = float(sum(t["frames"] * abs(t["accuracy"] - t["mean_confidence"]) for t in table if t["frames"]) / len(conf))
-    return dict(descriptor=descriptor, overlay=overlay, pairs=len(rows), mean=mean, ece=ece,
-                frames_conf_ge_0_9=float(hi.mean()), accuracy_conf_ge_0_9=float(ok[hi].mean()) if hi.any() else float("nan"),
-                reliability=table, rows=rows)
+            ("online", "offline", "linear", "random", "next_announced", "next_linear", "next_random")}
+    # Pooled over transitions (every transition counts once).
+    mean["next_pooled"] = float(sum(r["announced"] for r in rows) / max(1, sum(r["transitions"] for r in rows)))
+    out = dict(descriptor=descriptor, overlay=overlay, pairs=len(rows), mean=mean, ece=ece,
+               frames_conf_ge_0_9=frac_hi, accuracy_conf_ge_0_9=right_hi, reliability=table, rows=rows)
+    if keep_frames:
+        out["frames"] = frames
+    return out
 
 
 def main():
@@ -150,7 +180,7 @@ def main():
             results.append(r)
             mm = r["mean"]
             print(f"{d:20s} {name:24s} online {mm['online']:.3f} offline {mm['offline']:.3f} "
-                  f"next {mm['next_announced']:.3f} linear {mm['linear']:.3f} random {mm['random']:.3f} "
+                  f"next {mm['next_announced']:.3f} (linear {mm['next_linear']:.3f}, random {mm['next_random']:.3f}) linear {mm['linear']:.3f} random {mm['random']:.3f} "
                   f"ece {r['ece']:.3f} conf>=0.9: {r['frames_conf_ge_0_9']:.2f} of frames, "
                   f"{r['accuracy_conf_ge_0_9']:.3f} right", flush=True)
     a.out.parent.mkdir(parents=True, exist_ok=True)

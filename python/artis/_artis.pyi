@@ -1447,6 +1447,22 @@ class StepTrackerOptions:
         Every field as nested JSON text (what --config and the *_json arguments read).
         """
     @property
+    def agreement_frames(self) -> typing.Any:
+        """
+        agreement confidence: time constant of the running mean (frames)
+        """
+    @agreement_frames.setter
+    def agreement_frames(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def confidence(self) -> typing.Any:
+        """
+        confidence: the action posterior, or it times the running agreement of the frame's own evidence with the current action (posterior, agreement)
+        """
+    @confidence.setter
+    def confidence(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def done_fraction(self) -> typing.Any:
         """
         a segment is done once its summed posterior reaches this x its length
@@ -1525,6 +1541,22 @@ class StepTrackerOptions:
         """
     @min_tempo.setter
     def min_tempo(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def next_order_decay(self) -> typing.Any:
+        """
+        order_prior: weight per reference segment between the current one and a candidate
+        """
+    @next_order_decay.setter
+    def next_order_decay(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def next_rule(self) -> typing.Any:
+        """
+        next action: first pending, first pending after the current one, or the reference-order prior over the posterior (first_pending, after_current, order_prior)
+        """
+    @next_rule.setter
+    def next_rule(self, arg1: typing.Any) -> None:
         ...
     @property
     def offline_path(self) -> typing.Any:
@@ -3699,7 +3731,8 @@ def track_sequence(reference: numpy.ndarray, observation: numpy.ndarray, ref_lab
     score, ratio] on the off-line path, posterior (m, n) smoothed, none_posterior
     (1, n), online (the causal filter per frame: ref_frame, action_id,
     next_action_id, segment, confidence, none_probability, tempo,
-    frames_to_next, action_probabilities (n, actions)), actions, options.
+    frames_to_next, action_probabilities (n, actions), evidence_action_id,
+    evidence_margin), actions, options.
     Releases the GIL.
     """
 def write_labels(path: str, segments: list[tuple[str, int, int]]) -> None:

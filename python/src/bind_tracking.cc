@@ -66,7 +66,9 @@ void BindTracking(py::module_& m) {
         }
         const int n = static_cast<int>(r.online.size());
         const int a = static_cast<int>(actions.size());
-        py::array_t<int> ref_frame(n), action(n), next(n), segment(n);
+        py::array_t<int> ref_frame(n), action(n), next(n), segment(n),
+            evidence(n);
+        py::array_t<double> margin(n);
         py::array_t<double> conf(n), none(n), tempo(n), to_next(n);
         py::array_t<double> probs({n, a});
         auto rf = ref_frame.mutable_unchecked<1>();
@@ -78,6 +80,8 @@ void BindTracking(py::module_& m) {
         auto tp = tempo.mutable_unchecked<1>();
         auto tn = to_next.mutable_unchecked<1>();
         auto pr = probs.mutable_unchecked<2>();
+        auto ev = evidence.mutable_unchecked<1>();
+        auto mg = margin.mutable_unchecked<1>();
         for (int t = 0; t < n; ++t) {
           const auto& e = r.online[t];
           rf(t) = e.ref_frame;
@@ -88,6 +92,8 @@ void BindTracking(py::module_& m) {
           no(t) = e.none_probability;
           tp(t) = e.tempo;
           tn(t) = e.frames_to_next;
+          ev(t) = e.evidence_action_id;
+          mg(t) = e.evidence_margin;
           for (int k = 0; k < a; ++k)
             pr(t, k) = k < static_cast<int>(e.action_probabilities.size())
                            ? e.action_probabilities[k]
@@ -103,6 +109,8 @@ void BindTracking(py::module_& m) {
         online["tempo"] = tempo;
         online["frames_to_next"] = to_next;
         online["action_probabilities"] = probs;
+        online["evidence_action_id"] = evidence;
+        online["evidence_margin"] = margin;
         py::dict out;
         out["matches"] = MatchesToNumpy(r.matches);
         out["posterior"] = ToNumpy(r.posterior);
@@ -128,7 +136,8 @@ JSON, the tracker's under "track", e.g. '{"track": {"emission": {"beta":
 score, ratio] on the off-line path, posterior (m, n) smoothed, none_posterior
 (1, n), online (the causal filter per frame: ref_frame, action_id,
 next_action_id, segment, confidence, none_probability, tempo,
-frames_to_next, action_probabilities (n, actions)), actions, options.
+frames_to_next, action_probabilities (n, actions), evidence_action_id,
+evidence_margin), actions, options.
 Releases the GIL.)doc");
 }
 

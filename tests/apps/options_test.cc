@@ -147,7 +147,7 @@ TEST(Options, EveryFieldRoundTripsThroughJsonYamlAndFlags) {
   EXPECT_EQ(CheckStruct<features::HofMbhOptions>("features.hofmbh."), 22);
   EXPECT_EQ(
       CheckStruct<features::SeqslamDescriptorOptions>("features.seqslam."), 7);
-  EXPECT_EQ(CheckStruct<tracking::StepTrackerOptions>("track."), 32);
+  EXPECT_EQ(CheckStruct<tracking::StepTrackerOptions>("track."), 38);
   EXPECT_EQ(CheckStruct<deep::CnnFeatureOptions>("features.cnn."), 16);
   EXPECT_GT(CheckStruct<online::OnlineRecognizerOptions>("online."), 150);
 }

@@ -41,10 +41,19 @@ TEST(OnlineTrack, FollowsAnotherOrderWithActionProbabilities) {
 
   OnlineRecognizerOptions o;
   o.method = OnlineMethodFromString("track");
-  OnlineRecognizer r(reference, ref_labels, names, o);
+  // The default confidence (posterior x the evidence's running agreement) is
+  // at most the posterior; with kPosterior it is the posterior.
+  OnlineRecognizerOptions op = o;
+  op.tracker.confidence = tracking::ConfidenceMode::kPosterior;
+  OnlineRecognizer r(reference, ref_labels, names, op);
+  OnlineRecognizer rd(reference, ref_labels, names, o);
   int ok = 0;
   for (int t = 0; t < observation.rows(); ++t) {
     const Estimate e = r.Push(observation.row(t));
+    const Estimate d = rd.Push(observation.row(t));
+    EXPECT_EQ(d.action_id, e.action_id);
+    EXPECT_LE(d.confidence, e.confidence + 1e-6);
+    EXPECT_GT(d.confidence, 0.0);
     ok += e.action_id == truth[t];
     ASSERT_EQ(e.action_probabilities.size(), names.size());
     double sum = 0.0;

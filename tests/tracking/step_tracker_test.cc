@@ -286,6 +286,154 @@ TEST_F(StepTrackerTest, SegmentEvidenceIsAddedPerSegment) {
   }
 }
 
+// The reference's own rows of the given steps, one whole segment after the
+// other (exact matches: the tracker's state is certain at each stint's end);
+// returns the estimate on the last frame of each stint.
+std::vector<StepEstimate> PlayStints(StepTracker* tracker,
+                                     const Descriptors& reference,
+                                     const std::vector<int>& steps) {
+  std::vector<StepEstimate> last;
+  for (int k : steps) {
+    StepEstimate e;
+    for (int f = RefStart(k); f < RefStart(k) + kRefLength[k]; ++f)
+      e = tracker->Step(reference.row(f));
+    last.push_back(e);
+  }
+  return last;
+}
+
+TEST_F(StepTrackerTest, NextRulesByHand) {
+  // Stints A, D, E, B (A..F = 0..5). At each stint's end the current step
+  // is that stint's and it is done. Hand-worked:
+  //   first_pending (first not done, reference order): B, B, B, C;
+  //   after_current (first not done after the current one, cyclic): B, E,
+  //   F, C.
+  const std::vector<int> stints = {0, 3, 4, 1};
+  StepTrackerOptions first;
+  first.next_rule = NextRule::kFirstPending;
+  StepTrackerOptions after;
+  after.next_rule = NextRule::kAfterCurrent;
+  StepTracker a(reference, labels, kSteps, first);
+  StepTracker b(reference, labels, kSteps, after);
+  const std::vector<StepEstimate> ea = PlayStints(&a, reference, stints);
+  const std::vector<StepEstimate> eb = PlayStints(&b, reference, stints);
+  const std::vector<int> want_first = {1, 1, 1, 2}, want_after = {1, 4, 5, 2};
+  for (size_t s = 0; s < stints.size(); ++s) {
+    EXPECT_EQ(ea[s].action_id, stints[s]) << s;
+    EXPECT_EQ(eb[s].action_id, stints[s]) << s;
+    EXPECT_EQ(ea[s].next_action_id, want_first[s]) << s;
+    EXPECT_EQ(eb[s].next_action_id, want_after[s]) << s;
+  }
+}
+
+TEST_F(StepTrackerTest, NextHysteresisDebouncesTheAnnouncement) {
+  // Stints A, D (after_current). next_hysteresis 5: D has held far longer
+  // than 5 frames at its end, so the next action is taken from D: E. 1000:
+  // D has not held long enough, the announcement is still A's: B — while
+  // the current action is D in both.
+  for (const auto& [h, want] :
+       std::vector<std::pair<int, int>>{{1, 4}, {5, 4}, {1000, 1}}) {
+    StepTrackerOptions o;
+    o.next_rule = NextRule::kAfterCurrent;
+    o.next_hysteresis = h;
+    StepTracker t(reference, labels, kSteps, o);
+    const std::vector<StepEstimate> e = PlayStints(&t, reference, {0, 3});
+    EXPECT_EQ(e.back().action_id, 3) << h;
+    EXPECT_EQ(e.back().next_action_id, want) << h;
+  }
+}
+
+TEST_F(StepTrackerTest, OrderPriorWeighsDoneAgainstDistance) {
+  // Stints A, C, B: at B's end, done = {A, B, C}; from B (posterior ~ all on
+  // B) the cyclic candidates are C (1 step on, done: weight 0.1), D (2 steps:
+  // decay), E (decay^2), F (decay^3), A (done, 0.1 decay^4). decay 0.5: D
+  // (0.5 > 0.1) is next; decay 0.05: C (0.1 > 0.05), the done successor.
+  for (const auto& [decay, want] :
+       std::vector<std::pair<double, int>>{{0.5, 3}, {0.05, 2}}) {
+    StepTrackerOptions o;
+    o.next_rule = NextRule::kOrderPrior;
+    o.next_order_decay = decay;
+    o.jump_done_weight = 0.1;
+    StepTracker t(reference, labels, kSteps, o);
+    const std::vector<StepEstimate> e = PlayStints(&t, reference, {0, 2, 1});
+    EXPECT_EQ(e.back().action_id, 1);
+    EXPECT_EQ(e.back().next_action_id, want) << "decay " << decay;
+  }
+}
+
+TEST_F(StepTrackerTest, LandingOrderByHand) {
+  // After stint A (current A, done {A}), jump_order_decay 0.5, no uniform
+  // part: segment k's start frames (jump_spread 5) hold w_k / 5 / sum w with
+  // w = B 1, C 0.5, D 0.25, E 0.125, F 0.0625, A (a whole cycle away, done)
+  // 0.5^5 x 0.1; with decay 1 every pending start alike (B = C = ... = F).
+  StepTrackerOptions o;
+  o.jump_order_decay = 0.5;
+  o.jump_uniform = 0.0;
+  o.jump_done_weight = 0.1;
+  StepTracker t(reference, labels, kSteps, o);
+  PlayStints(&t, reference, {0});
+  const double w[kSteps] = {
+      0.1 * std::pow(0.5, 5), 1, 0.5, 0.25, 0.125, 0.0625};
+  double sum = 0.0;
+  for (double v : w) sum += v;
+  for (int k = 0; k < kSteps; ++k) {
+    EXPECT_NEAR(t.landing()[RefStart(k)], w[k] / 5 / sum, 1e-12) << k;
+    EXPECT_NEAR(t.landing()[RefStart(k) + 5], 0.0, 1e-12) << k;
+  }
+  o.jump_order_decay = 1.0;
+  StepTracker flat(reference, labels, kSteps, o);
+  PlayStints(&flat, reference, {0});
+  for (int k = 2; k < kSteps; ++k)
+    EXPECT_NEAR(
+        flat.landing()[RefStart(k)], flat.landing()[RefStart(1)], 1e-12);
+  EXPECT_NEAR(flat.landing()[0], 0.1 * flat.landing()[RefStart(1)], 1e-12);
+}
+
+TEST_F(StepTrackerTest, AgreementConfidenceByHand) {
+  // confidence = posterior of the current action x a, a_0 = 0.5,
+  // a += (1[evidence action == current] - a) / agreement_frames per frame;
+  // on the reference played back the evidence always agrees, so a after n
+  // frames = 1 - 0.5 (1 - 1/T)^n.
+  StepTrackerOptions o;
+  o.confidence = ConfidenceMode::kAgreement;
+  o.agreement_frames = 10.0;
+  StepTrackerOptions p = o;
+  p.confidence = ConfidenceMode::kPosterior;
+  StepTracker agree(reference, labels, kSteps, o);
+  StepTracker post(reference, labels, kSteps, p);
+  double a = 0.5;
+  for (int t = 0; t < 60; ++t) {
+    const StepEstimate e = agree.Step(reference.row(t));
+    const StepEstimate q = post.Step(reference.row(t));
+    ASSERT_EQ(e.evidence_action_id, t < kRefLength[0] ? 0 : 1) << t;
+    EXPECT_GT(e.evidence_margin, 0.0) << t;
+    a += ((e.evidence_action_id == e.action_id ? 1.0 : 0.0) - a) / 10.0;
+    EXPECT_NEAR(q.confidence, q.action_probabilities[q.action_id], 1e-12);
+    EXPECT_NEAR(e.confidence, q.confidence * a, 1e-9) << t;
+    if (e.action_id == e.evidence_action_id && t < kRefLength[0]) {
+      EXPECT_NEAR(a, 1.0 - 0.5 * std::pow(0.9, t + 1), 1e-12) << t;
+    }
+  }
+  // Frames whose evidence points elsewhere than the current step lower it:
+  // B's frames while the tracker (hysteresis) still holds A.
+  StepTrackerOptions slow = o;
+  slow.hysteresis = 1000;
+  StepTracker held(reference, labels, kSteps, slow);
+  double before = 0.0, after = 0.0;
+  for (int t = 0; t < kRefLength[0] + 20; ++t) {
+    const StepEstimate e = held.Step(reference.row(t));
+    if (t == kRefLength[0] - 1)
+      before = e.confidence / e.action_probabilities[0];
+    if (t == kRefLength[0] + 19) {
+      EXPECT_EQ(e.action_id, 0);
+      EXPECT_EQ(e.evidence_action_id, 1);
+      after = e.confidence / e.action_probabilities[0];
+    }
+  }
+  // 20 disagreeing frames: a -> a (1 - 1/10)^20.
+  EXPECT_NEAR(after, before * std::pow(0.9, 20), 1e-9);
+}
+
 TEST(StepTrackerOptions, CheckNamesTheField) {
   StepTrackerOptions o;
   o.emission.beta = 0.0;
@@ -307,6 +455,28 @@ TEST(StepTrackerOptions, CheckNamesTheField) {
   why.clear();
   EXPECT_FALSE(o.Check(&why));
   EXPECT_NE(why.find("obs_mean_frames"), std::string::npos) << why;
+  o = StepTrackerOptions();
+  o.next_order_decay = 0.0;
+  why.clear();
+  EXPECT_FALSE(o.Check(&why));
+  EXPECT_NE(why.find("next_order_decay"), std::string::npos) << why;
+  o = StepTrackerOptions();
+  o.next_hysteresis = 0;
+  why.clear();
+  EXPECT_FALSE(o.Check(&why));
+  EXPECT_NE(why.find("next_hysteresis"), std::string::npos) << why;
+  o = StepTrackerOptions();
+  o.jump_order_decay = 1.5;
+  why.clear();
+  EXPECT_FALSE(o.Check(&why));
+  EXPECT_NE(why.find("jump_order_decay"), std::string::npos) << why;
+  o = StepTrackerOptions();
+  o.agreement_frames = 0.5;
+  why.clear();
+  EXPECT_FALSE(o.Check(&why));
+  EXPECT_NE(why.find("agreement_frames"), std::string::npos) << why;
+  EXPECT_EQ(NextRuleFromString("order_prior"), NextRule::kOrderPrior);
+  EXPECT_EQ(ConfidenceModeFromString("posterior"), ConfidenceMode::kPosterior);
   EXPECT_EQ(OfflinePathFromString("posterior"), OfflinePath::kPosterior);
   EXPECT_THROW(OfflinePathFromString("x"), std::invalid_argument);
 }

@@ -31,7 +31,9 @@
 //     reference frames per observation frame, a running mean of the matched
 //     position's local advance) and the expected frames to the next action
 //     (reference frames left in the segment / tempo), confidence = the
-//     posterior of the reported action.
+//     posterior of the reported action (ConfidenceMode::kPosterior) or it
+//     times the running agreement of the frame's own evidence with it
+//     (kAgreement, the default).
 //
 // Off-line (TrackSequence): the same model over the whole observation; the
 // landing distributions are the filter's (the done set as it was at each
@@ -72,6 +74,59 @@ inline std::string OfflinePathToString(OfflinePath path) {
   return util::EnumToString(path);
 }
 
+/// How the next action is predicted (docs/TRACKER.md, "Next step").
+enum class NextRule {
+  /// The first pending segment in reference order whose action differs
+  /// from the current one (OnlineRecognizer's kFirstPending).
+  kFirstPending,
+  /// The first pending segment after the current one in reference order,
+  /// wrapping round to the start.
+  kAfterCurrent,
+  /// BaGLM-style: the action most probable next under a transition prior
+  /// from the reference order alone (a pending segment j after segment k
+  /// weighted next_order_decay^(steps from k to j in reference order, minus
+  /// one, cyclic), a done one also times jump_done_weight), marginalised
+  /// over the filter's posterior of the current segment.
+  kOrderPrior,
+};
+/// The one name table of NextRule (util/enum_names.h).
+inline constexpr util::EnumName<NextRule> kNextRuleNames[] = {
+    {NextRule::kFirstPending, "first_pending"},
+    {NextRule::kAfterCurrent, "after_current"},
+    {NextRule::kOrderPrior, "order_prior"}};
+constexpr util::EnumNameTable<NextRule> EnumNames(NextRule) {
+  return kNextRuleNames;
+}
+inline NextRule NextRuleFromString(const std::string& name) {
+  return util::EnumFromString<NextRule>(name, "next rule");
+}
+inline std::string NextRuleToString(NextRule rule) {
+  return util::EnumToString(rule);
+}
+
+/// What the reported confidence is (docs/TRACKER.md, "Confidence").
+enum class ConfidenceMode {
+  /// The filtered posterior of the current action.
+  kPosterior,
+  /// The posterior times the running agreement of the frame's own evidence
+  /// (StepEstimate::evidence_action_id) with the current action: an
+  /// exponential mean over `agreement_frames` frames, started at 0.5.
+  kAgreement,
+};
+/// The one name table of ConfidenceMode (util/enum_names.h).
+inline constexpr util::EnumName<ConfidenceMode> kConfidenceModeNames[] = {
+    {ConfidenceMode::kPosterior, "posterior"},
+    {ConfidenceMode::kAgreement, "agreement"}};
+constexpr util::EnumNameTable<ConfidenceMode> EnumNames(ConfidenceMode) {
+  return kConfidenceModeNames;
+}
+inline ConfidenceMode ConfidenceModeFromString(const std::string& name) {
+  return util::EnumFromString<ConfidenceMode>(name, "confidence mode");
+}
+inline std::string ConfidenceModeToString(ConfidenceMode mode) {
+  return util::EnumToString(mode);
+}
+
 struct StepTrackerOptions {
   /// Similarity -> likelihood.
   FrameEmissionOptions emission;
@@ -98,6 +153,11 @@ struct StepTrackerOptions {
   int jump_spread = 5;
   double jump_done_weight = 0.1;
   double jump_uniform = 0.1;
+  /// Order in the landing (BaGLM's transition prior from the reference
+  /// order): a segment d steps after the current one in reference order
+  /// (cyclic) is weighted jump_order_decay^(d - 1) besides its done weight;
+  /// 1 = off (every pending start alike).
+  double jump_order_decay = 1.0;
   /// A segment is done once its summed posterior reaches this fraction of
   /// its reference length.
   double done_fraction = 0.5;
@@ -105,6 +165,20 @@ struct StepTrackerOptions {
   int hysteresis = 1;
   /// While "none" dominates, keep reporting the last action.
   bool hold_on_none = true;
+  /// Next action (see NextRule); next_order_decay: kOrderPrior's weight
+  /// per reference segment between the current one and a candidate.
+  /// Default kAfterCurrent: better than kFirstPending on both real datasets
+  /// with no parameter (docs/TRACKER.md).
+  NextRule next_rule = NextRule::kAfterCurrent;
+  double next_order_decay = 0.5;
+  /// Frames a new current segment must hold before the next action is
+  /// taken from it (1 = from the current segment at once): the
+  /// announcement is debounced, the current action is not.
+  int next_hysteresis = 1;
+  /// Confidence (see ConfidenceMode); agreement_frames: the time constant of
+  /// kAgreement's running mean, a priori 30 frames (1 s at 30 fps).
+  ConfidenceMode confidence = ConfidenceMode::kAgreement;
+  double agreement_frames = 30.0;
   /// Tempo: running-mean rate and clamp (reference frames per frame).
   double tempo_rate = 0.05;
   double min_tempo = 0.25;
@@ -137,6 +211,10 @@ struct StepTrackerOptions {
     v.Field("jump_uniform",
             &StepTrackerOptions::jump_uniform,
             "fraction of the jump mass spread over all reference frames");
+    v.Field("jump_order_decay",
+            &StepTrackerOptions::jump_order_decay,
+            "landing weight per reference segment between the current one and "
+            "a jump's target (1 = off)");
     v.Field("done_fraction",
             &StepTrackerOptions::done_fraction,
             "a segment is done once its summed posterior reaches this x its "
@@ -147,6 +225,25 @@ struct StepTrackerOptions {
     v.Field("hold_on_none",
             &StepTrackerOptions::hold_on_none,
             "keep the last action while none leads");
+    v.Field("next_rule",
+            &StepTrackerOptions::next_rule,
+            "next action: first pending, first pending after the current "
+            "one, or the reference-order prior over the posterior");
+    v.Field("next_order_decay",
+            &StepTrackerOptions::next_order_decay,
+            "order_prior: weight per reference segment between the current "
+            "one and a candidate");
+    v.Field("next_hysteresis",
+            &StepTrackerOptions::next_hysteresis,
+            "frames a new current segment must hold before the next action "
+            "is taken from it");
+    v.Field("confidence",
+            &StepTrackerOptions::confidence,
+            "confidence: the action posterior, or it times the running "
+            "agreement of the frame's own evidence with the current action");
+    v.Field("agreement_frames",
+            &StepTrackerOptions::agreement_frames,
+            "agreement confidence: time constant of the running mean (frames)");
     v.Field("tempo_rate",
             &StepTrackerOptions::tempo_rate,
             "running-mean rate of the tempo");
@@ -180,10 +277,16 @@ struct StepEstimate {
   /// Current action (-1 before the first) and its reference segment.
   int action_id = -1;
   int segment = -1;
-  /// Posterior of the current action.
+  /// How sure the tracker is of action_id (ConfidenceMode; by default the
+  /// posterior times the evidence's running agreement).
   double confidence = 0.0;
   /// Predicted next action (-1: none after the last).
   int next_action_id = -1;
+  /// This frame's evidence alone (no filter): the action whose best
+  /// reference segment (pooled z; the best frame's z without segment
+  /// pooling) leads, and its lead over the best other action (z units).
+  int evidence_action_id = -1;
+  double evidence_margin = 0.0;
   /// Progress through the labelled reference in [0, 1].
   double progress = 0.0;
   /// Observed tempo (reference frames per observation frame).
@@ -224,6 +327,10 @@ class StepTracker {
   void UpdateLanding();
   void PoolSegments();
   void Outputs(StepEstimate* e);
+  void Evidence();
+  int NextAction(const std::vector<double>& seg_mass,
+                 int from,
+                 bool revisit) const;
 
   StepTrackerOptions options_;
   FrameEmission emission_;
@@ -234,6 +341,12 @@ class StepTracker {
   std::vector<int> segment_of_frame_;
   int labelled_total_ = 0;
   std::vector<float> pool_scratch_, pooled_;
+  std::vector<float> evidence_;  // per action, this frame
+  int evidence_action_ = -1;
+  double evidence_margin_ = 0.0;
+  double agreement_ = 0.5;
+  int announce_seg_ = -1, announce_candidate_ = -1, announce_count_ = 0;
+  bool announce_revisit_ = false;
 
   Eigen::VectorXd alpha_, pred_, landing_;
   double alpha_none_ = 0.0;

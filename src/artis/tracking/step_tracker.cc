@@ -25,6 +25,15 @@ bool StepTrackerOptions::Check(std::string* why) const {
   ARTIS_CHECK_OPTION_LE(jump_uniform, 1.0);
   ARTIS_CHECK_OPTION_GT(done_fraction, 0.0);
   ARTIS_CHECK_OPTION_GE(hysteresis, 1);
+  ARTIS_CHECK_OPTION_GE(next_hysteresis, 1);
+  ARTIS_CHECK_OPTION_GT(next_order_decay, 0.0);
+  ARTIS_CHECK_OPTION_LE(next_order_decay, 1.0);
+  ARTIS_CHECK_OPTION_GT(jump_order_decay, 0.0);
+  ARTIS_CHECK_OPTION_LE(jump_order_decay, 1.0);
+  ARTIS_CHECK_OPTION_GE(agreement_frames, 1.0);
+  ARTIS_CHECK_OPTION(std::isfinite(agreement_frames),
+                     agreement_frames,
+                     "(agreement_frames) must be finite");
   ARTIS_CHECK_OPTION_GT(tempo_rate, 0.0);
   ARTIS_CHECK_OPTION_LE(tempo_rate, 1.0);
   ARTIS_CHECK_OPTION_GT(min_tempo, 0.0);
@@ -86,6 +95,11 @@ void StepTracker::Reset() {
   revisit_ = false;
   last_pos_ = -1;
   tempo_ = 1.0;
+  agreement_ = 0.5;
+  announce_seg_ = -1;
+  announce_candidate_ = -1;
+  announce_count_ = 0;
+  announce_revisit_ = false;
 }
 
 void StepTracker::UpdateLanding() {
@@ -94,9 +108,17 @@ void StepTracker::UpdateLanding() {
     landing_.setConstant(1.0 / m_);
     return;
   }
-  for (size_t k = 0; k < labels_.segments.size(); ++k) {
+  const int num_segs = static_cast<int>(labels_.segments.size());
+  const double decay = options_.jump_order_decay;
+  for (int k = 0; k < num_segs; ++k) {
     const io::Segment& s = labels_.segments[k];
-    const double w = done_[k] ? options_.jump_done_weight : 1.0;
+    double w = done_[k] ? options_.jump_done_weight : 1.0;
+    if (decay < 1.0 && current_ >= 0) {
+      // Steps from the current segment to k in reference order (cyclic; the
+      // current segment itself is a whole cycle away).
+      const int d = (k - current_ + num_segs) % num_segs;
+      w *= std::pow(decay, (d == 0 ? num_segs : d) - 1);
+    }
     const int spread = std::min(options_.jump_spread, s.length());
     for (int f = s.start; f < s.start + spread; ++f) landing_[f] += w / spread;
   }
@@ -116,6 +138,7 @@ StepEstimate StepTracker::Step(
                     "StepTracker::Step: descriptor holds NaN or infinity");
   emission_.Score(descriptor, &z_);
   PoolSegments();
+  Evidence();
   double pred_none = 0.0;
   if (frames_ == 0) {
     pred_ = alpha_;
@@ -154,8 +177,11 @@ StepEstimate StepTracker::Step(
   }
   StepEstimate e;
   e.frame = frames_;
+  const int segment_before = current_;
   Outputs(&e);
-  if (changed) UpdateLanding();
+  if (changed ||
+      (options_.jump_order_decay < 1.0 && current_ != segment_before))
+    UpdateLanding();
   ++frames_;
   return e;
 }
@@ -190,6 +216,86 @@ void StepTracker::PoolSegments() {
     const float add = wf * (pooled_[k] - best);
     for (int f = s.start; f <= s.end; ++f) z_[f] = keep * z_[f] + add;
   }
+}
+
+void StepTracker::Evidence() {
+  evidence_action_ = -1;
+  evidence_margin_ = 0.0;
+  if (num_actions_ == 0 || labels_.segments.empty()) return;
+  const bool pooled = options_.segment_pool_weight > 0.0 &&
+                      pooled_.size() == labels_.segments.size();
+  evidence_.assign(num_actions_, -std::numeric_limits<float>::infinity());
+  for (size_t k = 0; k < labels_.segments.size(); ++k) {
+    const io::Segment& s = labels_.segments[k];
+    const float p =
+        pooled ? pooled_[k] : z_.segment(s.start, s.length()).maxCoeff();
+    evidence_[s.action_id] = std::max(evidence_[s.action_id], p);
+  }
+  float best = -std::numeric_limits<float>::infinity(), second = best;
+  for (int a = 0; a < num_actions_; ++a) {
+    if (evidence_[a] > best) {
+      second = best;
+      best = evidence_[a];
+      evidence_action_ = a;
+    } else if (evidence_[a] > second) {
+      second = evidence_[a];
+    }
+  }
+  // One action in the reference: no other to lead.
+  evidence_margin_ = std::isfinite(second) ? best - second : 0.0;
+}
+
+int StepTracker::NextAction(const std::vector<double>& seg_mass,
+                            int from,
+                            bool revisit) const {
+  const auto& segs = labels_.segments;
+  const int num_segs = static_cast<int>(segs.size());
+  const int cur_action = segs[from].action_id;
+  if (!revisit && options_.next_rule == NextRule::kFirstPending) {
+    for (int k = 0; k < num_segs; ++k)
+      if (!done_[k] && segs[k].action_id != cur_action)
+        return segs[k].action_id;
+  } else if (!revisit && options_.next_rule == NextRule::kAfterCurrent) {
+    for (int d = 1; d < num_segs; ++d) {
+      const int k = (from + d) % num_segs;
+      if (!done_[k] && segs[k].action_id != cur_action)
+        return segs[k].action_id;
+    }
+  } else if (options_.next_rule == NextRule::kOrderPrior) {
+    // P(next = b) = sum_k q_k sum_{j: action b != action of k} T(k -> j),
+    // T(k -> j) proportional to w_j decay^(cyclic steps from k to j - 1),
+    // w_j = 1 pending, jump_done_weight done; the current action excluded.
+    double total = 0.0;
+    for (int k = 0; k < num_segs; ++k) total += seg_mass[k];
+    std::vector<double> next(num_actions_, 0.0);
+    const double decay = options_.next_order_decay;
+    for (int k = 0; k < num_segs; ++k) {
+      const double q = total > 0.0 ? seg_mass[k] / total : (k == from);
+      if (!(q > 0.0)) continue;
+      double norm = 0.0, w = 1.0;
+      // Two passes: the normaliser, then the spread (O(K) each).
+      for (int pass = 0; pass < 2; ++pass) {
+        w = 1.0;
+        for (int d = 1; d < num_segs; ++d, w *= decay) {
+          const int j = (k + d) % num_segs;
+          if (segs[j].action_id == segs[k].action_id) continue;
+          const double t = w * (done_[j] ? options_.jump_done_weight : 1.0);
+          if (pass == 0)
+            norm += t;
+          else if (norm > 0.0)
+            next[segs[j].action_id] += q * t / norm;
+        }
+      }
+    }
+    int best = -1;
+    for (int a = 0; a < num_actions_; ++a) {
+      if (a == cur_action || !(next[a] > 0.0)) continue;
+      if (best < 0 || next[a] > next[best]) best = a;
+    }
+    if (best >= 0) return best;
+  }
+  const int succ = from + 1;
+  return succ < num_segs ? segs[succ].action_id : -1;
 }
 
 void StepTracker::Outputs(StepEstimate* e) {
@@ -274,28 +380,45 @@ void StepTracker::Outputs(StepEstimate* e) {
   }
   e->action_id = current_action_;
   e->segment = current_;
+  if (current_action_ >= 0 && evidence_action_ >= 0) {
+    agreement_ +=
+        ((evidence_action_ == current_action_ ? 1.0 : 0.0) - agreement_) /
+        options_.agreement_frames;
+  }
   e->confidence =
       current_action_ >= 0 ? e->action_probabilities[current_action_] : 0.0;
+  if (options_.confidence == ConfidenceMode::kAgreement)
+    e->confidence *= agreement_;
 
-  // Next action (OnlineRecognizer's kFirstPending rule).
+  e->evidence_action_id = evidence_action_;
+  e->evidence_margin = evidence_margin_;
+
+  // Next action (NextRule; kFirstPending = OnlineRecognizer's rule).
   e->next_action_id = -1;
   if (current_ < 0) {
     e->next_action_id = labels_.segments[0].action_id;
   } else {
-    const int cur_action = labels_.segments[current_].action_id;
-    if (!revisit_) {
-      for (size_t k = 0; k < labels_.segments.size(); ++k) {
-        if (!done_[k] && labels_.segments[k].action_id != cur_action) {
-          e->next_action_id = labels_.segments[k].action_id;
-          break;
-        }
+    // The segment the announcement is taken from: the current one once it
+    // has held next_hysteresis frames.
+    if (current_ != announce_seg_) {
+      if (current_ == announce_candidate_) {
+        ++announce_count_;
+      } else {
+        announce_candidate_ = current_;
+        announce_count_ = 1;
       }
+      if (announce_count_ >= options_.next_hysteresis || announce_seg_ < 0) {
+        announce_seg_ = current_;
+        announce_revisit_ = revisit_;
+        announce_candidate_ = -1;
+        announce_count_ = 0;
+      }
+    } else {
+      announce_candidate_ = -1;
+      announce_count_ = 0;
+      announce_revisit_ = revisit_;
     }
-    if (e->next_action_id < 0) {
-      const size_t next = static_cast<size_t>(current_) + 1;
-      if (next < labels_.segments.size())
-        e->next_action_id = labels_.segments[next].action_id;
-    }
+    e->next_action_id = NextAction(seg_mass, announce_seg_, announce_revisit_);
     const io::Segment& s = labels_.segments[current_];
     const int at = pos >= s.start && pos <= s.end ? pos : s.start;
     int done_frames = 0;
