@@ -1511,6 +1511,14 @@ class StepTrackerOptions:
     def jump_done_weight(self, arg1: typing.Any) -> None:
         ...
     @property
+    def jump_order_decay(self) -> typing.Any:
+        """
+        landing weight per reference segment between the current one and a jump's target (1 = off)
+        """
+    @jump_order_decay.setter
+    def jump_order_decay(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def jump_spread(self) -> typing.Any:
         """
         jumps land on the first frames of a segment
@@ -1541,6 +1549,14 @@ class StepTrackerOptions:
         """
     @min_tempo.setter
     def min_tempo(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def next_hysteresis(self) -> typing.Any:
+        """
+        frames a new current segment must hold before the next action is taken from it
+        """
+    @next_hysteresis.setter
+    def next_hysteresis(self, arg1: typing.Any) -> None:
         ...
     @property
     def next_order_decay(self) -> typing.Any:

@@ -24,10 +24,11 @@
 //  4. outputs: the action posterior (sum of alpha over the action's
 //     segments), current action = argmax (held `hysteresis` frames before it
 //     changes), matched position = argmax of alpha (kNoMatch when "none" holds
-//     more mass than every action), next action (the first pending segment
-//     in reference order whose action differs from the current one; the
-//     reference successor when none is pending or the current segment is a
-//     revisit — OnlineRecognizer's kFirstPending rule), tempo (Antescofo:
+//     more mass than every action), next action (NextRule; by default the
+//     first pending segment after the current one in reference order,
+//     cyclic, whose action differs; the reference successor when none is
+//     pending or the current segment is a revisit; taken from a segment
+//     once it has been current next_hysteresis frames), tempo (Antescofo:
 //     reference frames per observation frame, a running mean of the matched
 //     position's local advance) and the expected frames to the next action
 //     (reference frames left in the segment / tempo), confidence = the
@@ -173,8 +174,10 @@ struct StepTrackerOptions {
   double next_order_decay = 0.5;
   /// Frames a new current segment must hold before the next action is
   /// taken from it (1 = from the current segment at once): the
-  /// announcement is debounced, the current action is not.
-  int next_hysteresis = 1;
+  /// announcement is debounced, the current action is not; for the first
+  /// frames of a new step the announcement still names it. Default 10:
+  /// chosen leave-one-dataset-out (docs/TRACKER.md, "Next step").
+  int next_hysteresis = 10;
   /// Confidence (see ConfidenceMode); agreement_frames: the time constant of
   /// kAgreement's running mean, a priori 30 frames (1 s at 30 fps).
   ConfidenceMode confidence = ConfidenceMode::kAgreement;
