@@ -325,5 +325,39 @@ TEST(HandCrop, RegisteredMethodOnAClip) {
   }
 }
 
+// Both tracked methods share one Prepare/PushPrepared skeleton
+// (tracked_frame_extractor.h): the frame and a side image, and a refusal that
+// names the method when the layout is wrong.
+TEST(HandCrop, TrackedMethodsShareThePreparedLayout) {
+  REQUIRE_MODELS();
+  RegisterHandFrameFeatures();
+  const cv::Mat frame(120, 160, CV_8UC3, cv::Scalar(40, 90, 160));
+  for (const std::string method : {"cnn_hands", "hofmbh_hands"}) {
+    features::ExtractorOptions options;
+    options.method = method;
+    auto extractor = features::FrameFeatureExtractor::Create(options);
+    EXPECT_EQ(extractor->method(), method);
+    features::PreparedFrame prepared;
+    extractor->Prepare(frame, &prepared);
+    ASSERT_EQ(prepared.images.size(), 2u) << method;
+    EXPECT_EQ(prepared.input_size, frame.size()) << method;
+    EXPECT_EQ(prepared.images[0].data, frame.data) << method;  // not a copy
+    EXPECT_FALSE(prepared.images[1].empty()) << method;
+    EXPECT_EQ(prepared.images[1].channels(), 1) << method;  // a gray image
+    std::vector<float> out(extractor->dim());
+    extractor->PushPrepared(prepared, out.data());
+    prepared.images.resize(1);
+    try {
+      extractor->PushPrepared(prepared, out.data());
+      ADD_FAILURE() << method << ": a one-image frame was accepted";
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find(method + ": prepared frame must "
+                                                    "hold 2 images, got 1"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace artis::hands

@@ -11,6 +11,7 @@
 #include "artis/features/extractor.h"
 #include "artis/hands/hand_motion_features.h"
 #include "artis/hands/hand_pose_features.h"
+#include "artis/hands/tracked_frame_extractor.h"
 #include "artis/util/check.h"
 
 namespace artis::hands {
@@ -41,51 +42,40 @@ T GetValue(const Json& v, const std::string& key) {
   }
 }
 
-class HandCropFrameExtractor : public features::FrameFeatureExtractor {
+class HandCropFrameExtractor : public internal::TrackedFrameExtractor {
  public:
   explicit HandCropFrameExtractor(const HandCropOptions& options)
-      : options_(options),
-        tracker_(options.tracker),
+      : TrackedFrameExtractor("cnn_hands", options.tracker),
+        options_(options),
         cnn_(options.cnn),
         selector_(options) {}
 
   int dim() const override { return HandCropDimension(cnn_.dim()); }
-  std::string method() const override { return "cnn_hands"; }
   std::string OptionsJson() const override {
     return HandCropOptionsToJson(options_);
   }
-  // images[0]: the decoded frame, images[1]: the motion gray.
-  void Prepare(const cv::Mat& frame,
-               features::PreparedFrame* prepared) const override {
-    prepared->images.resize(2);
-    prepared->images[0] = frame;
-    selector_.Prepare(frame, &prepared->images[1]);
-    prepared->input_size = frame.size();
+
+ protected:
+  // The side image: the motion gray.
+  void PrepareSide(const cv::Mat& frame, cv::Mat* side) const override {
+    selector_.Prepare(frame, side);
   }
-  void PushPrepared(const features::PreparedFrame& prepared,
-                    float* out) override {
-    ARTIS_THROW_CHECK(prepared.images.size() == 2,
-                      "cnn_hands: prepared frame must hold 2 images, got "
-                          << prepared.images.size());
-    const cv::Mat& frame = prepared.images[0];
-    const std::vector<Hand> hands = tracker_.Track(frame);
+  void PushTracked(const cv::Mat& frame,
+                   const std::vector<Hand>& hands,
+                   const cv::Mat& side,
+                   float* out) override {
     const std::array<int, 2> slot = AssignHandSlots(hands);
     HandCropSource source = HandCropSource::kFrame;
-    const cv::Rect crop =
-        selector_.Next(hands, frame.size(), prepared.images[1], &source);
+    const cv::Rect crop = selector_.Next(hands, frame.size(), side, &source);
     out[0] = slot[0] >= 0 ? 1.0f : 0.0f;
     out[1] = slot[1] >= 0 ? 1.0f : 0.0f;
     out[2] = static_cast<float>(source) / 3.0f;
     cnn_.Extract(frame(crop).clone(), out + 3);
   }
-  void Reset() override {
-    tracker_.Reset();
-    selector_.Reset();
-  }
+  void ResetSide() override { selector_.Reset(); }
 
  private:
   HandCropOptions options_;
-  HandTracker tracker_;
   deep::CnnFeatureExtractor cnn_;
   HandCropSelector selector_;
 };

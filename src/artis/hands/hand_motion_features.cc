@@ -9,6 +9,7 @@
 #include "artis/features/extractor.h"
 #include "artis/features/hofmbh_features.h"
 #include "artis/hands/hand_pose_features.h"
+#include "artis/hands/tracked_frame_extractor.h"
 #include "artis/util/check.h"
 
 namespace artis::hands {
@@ -35,42 +36,33 @@ features::HofMbhOptions InnerMotionOptions(const HandMotionOptions& o) {
   return m;
 }
 
-class HandMotionFrameExtractor : public features::FrameFeatureExtractor {
+class HandMotionFrameExtractor : public internal::TrackedFrameExtractor {
  public:
   explicit HandMotionFrameExtractor(const HandMotionOptions& options)
-      : options_(options), tracker_(options.tracker), descriptor_(options) {}
+      : TrackedFrameExtractor("hofmbh_hands", options.tracker),
+        options_(options),
+        descriptor_(options) {}
 
   int dim() const override { return descriptor_.dim(); }
-  std::string method() const override { return "hofmbh_hands"; }
   std::string OptionsJson() const override {
     return HandMotionOptionsToJson(options_);
   }
-  // images[0]: the decoded frame (for the tracker), images[1]: the flow's
-  // gray.
-  void Prepare(const cv::Mat& frame,
-               features::PreparedFrame* prepared) const override {
-    prepared->images.resize(2);
-    prepared->images[0] = frame;
-    descriptor_.Prepare(frame, &prepared->images[1]);
-    prepared->input_size = frame.size();
+
+ protected:
+  // The side image: the flow's gray.
+  void PrepareSide(const cv::Mat& frame, cv::Mat* side) const override {
+    descriptor_.Prepare(frame, side);
   }
-  void PushPrepared(const features::PreparedFrame& prepared,
-                    float* out) override {
-    ARTIS_THROW_CHECK(prepared.images.size() == 2,
-                      "hofmbh_hands: prepared frame must hold 2 images, got "
-                          << prepared.images.size());
-    const cv::Mat& frame = prepared.images[0];
-    descriptor_.PushPrepared(
-        prepared.images[1], frame.size(), tracker_.Track(frame), out);
+  void PushTracked(const cv::Mat& frame,
+                   const std::vector<Hand>& hands,
+                   const cv::Mat& side,
+                   float* out) override {
+    descriptor_.PushPrepared(side, frame.size(), hands, out);
   }
-  void Reset() override {
-    tracker_.Reset();
-    descriptor_.Reset();
-  }
+  void ResetSide() override { descriptor_.Reset(); }
 
  private:
   HandMotionOptions options_;
-  HandTracker tracker_;
   HandMotionDescriptor descriptor_;
 };
 
