@@ -492,6 +492,38 @@ class CnnFeatureOptions:
     def output_layer(self, arg1: typing.Any) -> None:
         ...
     @property
+    def pool_cell_l2(self) -> typing.Any:
+        """
+        L2-normalise each cell (each counts equally); with pool_grids
+        """
+    @pool_cell_l2.setter
+    def pool_cell_l2(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def pool_grids(self) -> typing.Any:
+        """
+        spatial pooling grids of the feature map (e.g. [2]: 2 x 2 cells); empty: the output layer as it is (global pool)
+        """
+    @pool_grids.setter
+    def pool_grids(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def pool_p(self) -> typing.Any:
+        """
+        generalised-mean exponent per cell (1 = average); with pool_grids
+        """
+    @pool_p.setter
+    def pool_p(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def pool_power(self) -> typing.Any:
+        """
+        signed power of each pooled value (1 = none, 0.5 = signed sqrt); with pool_grids
+        """
+    @pool_power.setter
+    def pool_power(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def scale(self) -> typing.Any:
         """
         multiplier after mean subtraction and std division

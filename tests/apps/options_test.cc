@@ -148,7 +148,7 @@ TEST(Options, EveryFieldRoundTripsThroughJsonYamlAndFlags) {
   EXPECT_EQ(
       CheckStruct<features::SeqslamDescriptorOptions>("features.seqslam."), 7);
   EXPECT_EQ(CheckStruct<tracking::StepTrackerOptions>("track."), 32);
-  EXPECT_EQ(CheckStruct<deep::CnnFeatureOptions>("features.cnn."), 16);
+  EXPECT_EQ(CheckStruct<deep::CnnFeatureOptions>("features.cnn."), 20);
   EXPECT_GT(CheckStruct<online::OnlineRecognizerOptions>("online."), 150);
 }
 

@@ -101,6 +101,23 @@ struct CnnFeatureOptions {
   /// ResNet-152 about 1.5–2x faster (bench/cnn_bench.cc) and leaves Lite0
   /// about unchanged ("auto" keeps Lite0's small layers on OpenCV's path).
   std::string convolution = "auto";
+  /// Spatial pooling of a feature map (deep/feature_map_pooling.h). Empty
+  /// (default): the output layer's values as they are (the embedded
+  /// network's global average pool). Grid sizes, e.g. {2} (2 x 2 cells) or
+  /// {1, 2} (the whole map, then 2 x 2): the map of output_layer — or, when
+  /// output_layer is empty, the map that feeds the global pool — is pooled on
+  /// each g x g grid and the cells concatenated (C * sum(g^2) floats). Keeps
+  /// where in the frame things are (docs/FEATURES.md, "Spatial pooling").
+  std::vector<int> pool_grids;
+  /// Generalised-mean exponent per cell (>= 1; 1 = average). Only with
+  /// pool_grids.
+  double pool_p = 1.0;
+  /// Signed power of each pooled value (> 0; 1 = none, 0.5 = signed square
+  /// root). Only with pool_grids.
+  double pool_power = 1.0;
+  /// L2-normalise each cell (then scale by 1/sqrt(cells)). Only with
+  /// pool_grids.
+  bool pool_cell_l2 = true;
 
   /// The one description of every field (util/options_visit.h).
   template <class V>
@@ -158,6 +175,21 @@ struct CnnFeatureOptions {
     v.Field("convolution",
             &CnnFeatureOptions::convolution,
             "convolution arithmetic: opencv, blas (OpenBLAS sgemm), auto");
+    v.Field("pool_grids",
+            &CnnFeatureOptions::pool_grids,
+            "spatial pooling grids of the feature map (e.g. [2]: 2 x 2 "
+            "cells); empty: the output layer as it is (global pool)");
+    v.Field("pool_p",
+            &CnnFeatureOptions::pool_p,
+            "generalised-mean exponent per cell (1 = average); with "
+            "pool_grids");
+    v.Field("pool_power",
+            &CnnFeatureOptions::pool_power,
+            "signed power of each pooled value (1 = none, 0.5 = signed "
+            "sqrt); with pool_grids");
+    v.Field("pool_cell_l2",
+            &CnnFeatureOptions::pool_cell_l2,
+            "L2-normalise each cell (each counts equally); with pool_grids");
   }
 
   /// Preset for the embedded EfficientNet-Lite0 (= the defaults).

@@ -1,5 +1,6 @@
 artis_add_library(NAME deep
   SRCS blas_convolution.cc cnn_features.cc cnn_frame_features.cc rank_pooling.cc
+       feature_map_pooling.cc
   PUBLIC_LINK artis::util artis::io opencv_core
   PRIVATE_LINK artis::features opencv_imgproc opencv_dnn Ceres::ceres
                OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json artis_blas)

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <utility>
 
+#include "artis/deep/feature_map_pooling.h"
 #include "artis/io/video_source.h"
 #include "artis/util/blas.h"
 #include "artis/util/check.h"
@@ -225,6 +226,16 @@ bool CnnFeatureOptions::Check(std::string* why) const {
                      target,
                      "must be one of " + Keys(Targets()));
   ARTIS_CHECK_OPTION_GE(threads, 0);
+  for (const int g : pool_grids) {
+    ARTIS_CHECK_OPTION(
+        g >= 1 && g <= 64, g, "(in pool_grids) must be in [1, 64]");
+  }
+  ARTIS_CHECK_OPTION(std::isfinite(pool_p) && pool_p >= 1.0,
+                     pool_p,
+                     "must be finite and >= 1");
+  ARTIS_CHECK_OPTION(std::isfinite(pool_power) && pool_power > 0.0,
+                     pool_power,
+                     "must be finite and > 0");
   ARTIS_CHECK_OPTION(
       convolution == "auto" || convolution == "opencv" || convolution == "blas",
       convolution,
@@ -392,6 +403,10 @@ struct CnnFeatureExtractor::Impl {
   int dim = 0;
   int blas_layers = 0;  // convolution layers on the BLAS path
   cv::Mat blob;         // the current network input
+  // Spatial pooling of the layer's C x H x W map (pool_grids non-empty).
+  bool pooled = false;
+  FeatureMapPooling pooling;
+  int map_channels = 0, map_height = 0, map_width = 0;
 
   void MakeBlob(const std::vector<cv::Mat>& frames, size_t begin, size_t end) {
     blob = MakeInputBlob(options, frames, begin, end);
@@ -413,12 +428,31 @@ struct CnnFeatureExtractor::Impl {
           "CnnFeatureExtractor: forward of " + model_path + " to layer \"" +
           layer + "\" failed for input " + ShapeString(blob) + ": " + e.what());
     }
+    cv::Mat flat = result.isContinuous() ? result : result.clone();
+    if (pooled) {
+      const size_t map =
+          static_cast<size_t>(map_channels) * map_height * map_width;
+      ARTIS_THROW_CHECK(result.size[0] == n && result.total() == n * map,
+                        "CnnFeatureExtractor: layer \""
+                            << layer << "\" gave shape " << ShapeString(result)
+                            << " for " << n << " frames; expected " << n
+                            << " x " << map_channels << " x " << map_height
+                            << " x " << map_width);
+      for (int i = 0; i < n; ++i) {
+        PoolFeatureMap(flat.ptr<float>() + i * map,
+                       map_channels,
+                       map_height,
+                       map_width,
+                       pooling,
+                       out + static_cast<size_t>(i) * dim);
+      }
+      return;
+    }
     ARTIS_THROW_CHECK(
         result.size[0] == n && static_cast<int>(result.total()) == n * dim,
         "CnnFeatureExtractor: layer \""
             << layer << "\" gave shape " << ShapeString(result) << " for " << n
             << " frames; expected " << n << " x " << dim);
-    cv::Mat flat = result.isContinuous() ? result : result.clone();
     std::copy(flat.ptr<float>(),
               flat.ptr<float>() + static_cast<size_t>(n) * dim,
               out);
@@ -517,6 +551,17 @@ CnnFeatureExtractor::CnnFeatureExtractor(const CnnFeatureOptions& options)
           "set CnnFeatureOptions.output_layer. The network has " +
           SummariseLayers(names, ""));
     }
+    if (!options.pool_grids.empty()) {
+      // Spatial pooling replaces the global pool: its input map.
+      const auto inputs = m.net.getLayerInputs(m.net.getLayerId(m.layer));
+      ARTIS_THROW_CHECK(inputs.size() == 1 && inputs[0] != nullptr,
+                        "CnnFeatureExtractor: the global pool \""
+                            << m.layer << "\" of " << m.model_path << " has "
+                            << inputs.size()
+                            << " inputs; set CnnFeatureOptions.output_layer "
+                               "to the map to pool");
+      m.layer = inputs[0]->name;
+    }
   } else {
     m.layer = options.output_layer;
     auto has = [&](const std::string& name) {
@@ -549,6 +594,29 @@ CnnFeatureExtractor::CnnFeatureExtractor(const CnnFeatureOptions& options)
       out.depth() == CV_32F,
       "CnnFeatureExtractor: layer \"" << m.layer << "\" output is not float32");
   m.dim = static_cast<int>(out.total());
+  if (!options.pool_grids.empty()) {
+    ARTIS_THROW_CHECK(
+        out.dims == 4,
+        "CnnFeatureOptions.pool_grids needs a C x H x W map, but layer \""
+            << m.layer << "\" of " << m.model_path << " gives "
+            << ShapeString(out));
+    m.pooled = true;
+    m.pooling.grids = options.pool_grids;
+    m.pooling.p = options.pool_p;
+    m.pooling.power = options.pool_power;
+    m.pooling.cell_l2 = options.pool_cell_l2;
+    m.map_channels = out.size[1];
+    m.map_height = out.size[2];
+    m.map_width = out.size[3];
+    m.dim = m.map_channels * PoolingCells(m.pooling.grids);
+    for (const int g : m.pooling.grids) {
+      ARTIS_THROW_CHECK(g <= m.map_height && g <= m.map_width,
+                        "CnnFeatureOptions.pool_grids: a "
+                            << g << " x " << g << " grid needs a map of at "
+                            << "least " << g << " x " << g << ", but layer \""
+                            << m.layer << "\" gives " << ShapeString(out));
+    }
+  }
   blas_conv.reset();
   m.blas_layers = internal::CountBlasConvolutions(m.net);
 }

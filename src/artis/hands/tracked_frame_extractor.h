@@ -23,8 +23,7 @@ namespace artis::hands::internal {
 
 class TrackedFrameExtractor : public features::FrameFeatureExtractor {
  public:
-  TrackedFrameExtractor(std::string method,
-                        const HandTrackerOptions& tracker)
+  TrackedFrameExtractor(std::string method, const HandTrackerOptions& tracker)
       : method_(std::move(method)), tracker_(tracker) {}
 
   std::string method() const final { return method_; }
@@ -37,8 +36,7 @@ class TrackedFrameExtractor : public features::FrameFeatureExtractor {
     prepared->input_size = frame.size();
   }
 
-  void PushPrepared(const features::PreparedFrame& prepared,
-                    float* out) final {
+  void PushPrepared(const features::PreparedFrame& prepared, float* out) final {
     ARTIS_THROW_CHECK(prepared.images.size() == 2,
                       method_ << ": prepared frame must hold 2 images, got "
                               << prepared.images.size());
