@@ -35,8 +35,8 @@ std::vector<float> Pool(const FeatureMapPooling& p) {
 TEST(FeatureMapPooling, GlobalAverageWorkedByHand) {
   const std::vector<float> out = Pool({});
   ASSERT_EQ(out.size(), 2u);
-  EXPECT_FLOAT_EQ(out[0], 5.5f);               // (0 + ... + 11) / 12
-  EXPECT_FLOAT_EQ(out[1], 8.0f / 12.0f);       // (-7 + 5 + 10) / 12
+  EXPECT_FLOAT_EQ(out[0], 5.5f);          // (0 + ... + 11) / 12
+  EXPECT_FLOAT_EQ(out[1], 8.0f / 12.0f);  // (-7 + 5 + 10) / 12
 }
 
 // 2 x 2 grid on 3 x 4: rows [0, 2) and [1, 3) (adaptive bounds overlap on
@@ -46,10 +46,14 @@ TEST(FeatureMapPooling, GridCellsWorkedByHand) {
   p.grids = {2};
   const std::vector<float> out = Pool(p);
   ASSERT_EQ(out.size(), 8u);
-  const float expect[8] = {2.5f, -1.0f,   // rows 0-1, cols 0-1: 0 1 4 5
-                           4.5f, 1.0f,    // rows 0-1, cols 2-3: 2 3 6 7
-                           6.5f, 1.0f,    // rows 1-2, cols 0-1: 4 5 8 9
-                           8.5f, 2.0f};   // rows 1-2, cols 2-3: 6 7 10 11
+  const float expect[8] = {2.5f,
+                           -1.0f,  // rows 0-1, cols 0-1: 0 1 4 5
+                           4.5f,
+                           1.0f,  // rows 0-1, cols 2-3: 2 3 6 7
+                           6.5f,
+                           1.0f,  // rows 1-2, cols 0-1: 4 5 8 9
+                           8.5f,
+                           2.0f};  // rows 1-2, cols 2-3: 6 7 10 11
   for (int i = 0; i < 8; ++i) EXPECT_FLOAT_EQ(out[i], expect[i]) << i;
   EXPECT_EQ(PoolingCells({1, 2, 3}), 14);
 }
@@ -139,7 +143,8 @@ bool HaveLite0() {
 
 #define REQUIRE_LITE0() \
   if (!HaveLite0())     \
-  GTEST_SKIP() << "efficientnet_lite0.onnx absent (run scripts/export_models.py)"
+  GTEST_SKIP()          \
+      << "efficientnet_lite0.onnx absent (run scripts/export_models.py)"
 
 // A mid-grey 224 x 224 frame (no crop, no resize) with a textured 80 x 80
 // block whose top-left corner is at `at`.

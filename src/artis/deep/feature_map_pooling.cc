@@ -11,9 +11,11 @@ namespace artis::deep {
 bool FeatureMapPooling::Check(std::string* why) const {
   ARTIS_CHECK_OPTION(!grids.empty(), grids.size(), "grids must not be empty");
   for (const int g : grids) {
-    ARTIS_CHECK_OPTION(g >= 1 && g <= 64, g, "(a grid size) must be in [1, 64]");
+    ARTIS_CHECK_OPTION(
+        g >= 1 && g <= 64, g, "(a grid size) must be in [1, 64]");
   }
-  ARTIS_CHECK_OPTION(std::isfinite(p) && p >= 1.0, p, "must be finite and >= 1");
+  ARTIS_CHECK_OPTION(
+      std::isfinite(p) && p >= 1.0, p, "must be finite and >= 1");
   ARTIS_CHECK_OPTION(
       std::isfinite(power) && power > 0.0, power, "must be finite and > 0");
   return true;
@@ -36,14 +38,13 @@ void PoolFeatureMap(const float* map,
                     "PoolFeatureMap: map or out is null");
   ARTIS_THROW_CHECK(channels >= 1 && height >= 1 && width >= 1,
                     "PoolFeatureMap: map of " << channels << " x " << height
-                                              << " x " << width
-                                              << " is empty");
+                                              << " x " << width << " is empty");
   for (const int g : pooling.grids) {
     ARTIS_THROW_CHECK(g <= height && g <= width,
-                      "PoolFeatureMap: a " << g << " x " << g
-                                           << " grid needs a map of at least "
-                                           << g << " x " << g << ", got "
-                                           << height << " x " << width);
+                      "PoolFeatureMap: a "
+                          << g << " x " << g << " grid needs a map of at least "
+                          << g << " x " << g << ", got " << height << " x "
+                          << width);
   }
   const size_t plane = static_cast<size_t>(height) * width;
   const bool gem = pooling.p != 1.0;
