@@ -83,6 +83,54 @@ TEST(CnnFrameFeatures, RegisteredAsCnnMethod) {
       << extractor->OptionsJson();
 }
 
+// A weightless Caffe net whose global pool reads an identity map of the
+// input: pooling the map on a grid gives each cell's mean colour exactly.
+std::string WriteIdentityMapNet(const std::string& dir) {
+  const std::string path = (fs::path(dir) / "identity_map.prototxt").string();
+  std::ofstream(path) << R"(name: "identity_map"
+input: "data"
+input_shape { dim: 1 dim: 3 dim: 224 dim: 224 }
+layer { name: "map" type: "Power" bottom: "data" top: "map"
+        power_param { power: 1 scale: 1 shift: 0 } }
+layer { name: "gap" type: "Pooling" bottom: "map" top: "gap"
+        pooling_param { pool: AVE global_pooling: true } }
+)";
+  return path;
+}
+
+// pool_grids through the registered method: with output_layer empty the map
+// under the global pool is pooled on the grid; a block painted into one
+// quadrant shows in that cell only, with its exact colour.
+TEST(CnnFrameFeatures, GridPoolingOfTheMapUnderTheGlobalPool) {
+  RegisterCnnFrameFeatures();
+  features::ExtractorOptions options;
+  options.method = "cnn";
+  options.method_options_json =
+      R"({"model_path": ")" + WriteIdentityMapNet(test::TempDir()) +
+      R"(", "mean": 0, "std": 1, "center_crop": false, "pool_grids": [1, 2],
+          "pool_cell_l2": false})";
+  auto extractor = features::FrameFeatureExtractor::Create(options);
+  ASSERT_EQ(extractor->dim(), 3 * 5);  // the whole map, then 2 x 2 cells
+  EXPECT_NE(extractor->OptionsJson().find(R"("output_layer":"map")"),
+            std::string::npos)
+      << extractor->OptionsJson();
+  // Grey 224 x 224 (BGR 100) with the top-right quadrant BGR (10, 20, 30):
+  // cell 1 in row-major order (cell 2 if the order were column-major).
+  cv::Mat frame(224, 224, CV_8UC3, cv::Scalar::all(100));
+  frame(cv::Rect(112, 0, 112, 112)).setTo(cv::Scalar(10, 20, 30));
+  const Eigen::RowVectorXf f = extractor->Push(frame);
+  // Whole map: 3/4 grey + 1/4 block, RGB order.
+  EXPECT_NEAR(f[0], 0.75 * 100 + 0.25 * 30, 1e-3);
+  EXPECT_NEAR(f[2], 0.75 * 100 + 0.25 * 10, 1e-3);
+  for (const int cell : {0, 2, 3}) {  // top-left, bottom-left, bottom-right
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(f[3 + 3 * cell + c], 100, 1e-3) << cell << " " << c;
+  }
+  EXPECT_NEAR(f[6], 30, 1e-3);  // top-right: R
+  EXPECT_NEAR(f[7], 20, 1e-3);  // G
+  EXPECT_NEAR(f[8], 10, 1e-3);  // B
+}
+
 TEST(CnnFrameFeatures, PipelineEqualsBatchedExtraction) {
   std::string model;
   try {
