@@ -116,6 +116,11 @@ class JsonYamlConfig : public CLI::Config {
            "\n";
   }
 
+  // A JSON scalar as the text a flag takes.
+  static std::string ScalarText(const nlohmann::json& v) {
+    return JsonScalarToString(v);
+  }
+
   // "12" -> 12, "true" -> true, other text stays a string.
   static nlohmann::json TypedValue(const std::string& text) {
     if (text == "true") return true;
@@ -399,18 +404,41 @@ void AddConfigFileOption(CLI::App* app) {
                   "",
                   "Read options from a JSON or YAML file (keys = long flag "
                   "names, nested or dotted); unknown keys are errors");
-  // --print-config: the effective configuration (every option, given or
-  // default) as JSON, which --config reads back to reproduce the run.
+  // --print-config[=json|yaml]: the effective configuration (every option,
+  // given or default), which --config reads back to reproduce the run.
+  auto format = std::make_shared<std::string>();
   CLI::Option* print = app->add_flag(
-      "--print-config",
-      "Print the effective configuration (JSON; pass it back with --config) "
-      "and exit");
-  print->configurable(false);
-  app->final_callback([app, print] {
+      "--print-config{json}",
+      *format,
+      "Print the effective configuration and exit: JSON (default) or YAML "
+      "(--print-config=yaml); pass it back with --config");
+  print->configurable(false)->check(CLI::IsMember({"json", "yaml"}));
+  app->final_callback([app, print, format] {
     if (print->count() == 0) return;
-    std::fputs(app->config_to_str(true, false).c_str(), stdout);
+    const std::string json = app->config_to_str(true, false);
+    std::fputs(
+        *format == "yaml" ? ConfigJsonToYaml(json).c_str() : json.c_str(),
+        stdout);
     throw CLI::Success();
   });
+}
+
+std::string ConfigJsonToYaml(const std::string& json_text) {
+  const nlohmann::json j = nlohmann::json::parse(json_text);
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    out << YAML::Key << it.key() << YAML::Value;
+    if (it->is_array()) {
+      out << YAML::Flow << YAML::BeginSeq;
+      for (const auto& x : *it) out << JsonYamlConfig::ScalarText(x);
+      out << YAML::EndSeq;
+    } else {
+      out << JsonYamlConfig::ScalarText(*it);
+    }
+  }
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
 }
 
 bool HandleListMethods(CLI::App* app, int argc, char** argv) {

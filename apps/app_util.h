@@ -23,10 +23,15 @@ void AddVersionFlag(CLI::App* app);
 /// 2 for every other parse error (bad options).
 int ParseErrorExit(const CLI::App& app, const CLI::ParseError& error);
 
-/// Adds `--config FILE` to `app`: a JSON (.json) or YAML-like flat "key: value"
-/// file (.yaml/.yml) whose keys are long option names (without "--"); values
-/// from the file apply where the flag is not given on the command line.
+/// Adds `--config FILE` to `app`: a JSON object or a YAML mapping whose keys
+/// are long option names (without "--"), nested or dotted; values from the
+/// file apply where the flag is not given on the command line. Adds
+/// `--print-config[=json|yaml]`, which prints the effective configuration
+/// (what --config reads back to reproduce the run) and exits.
 void AddConfigFileOption(CLI::App* app);
+
+/// The flat JSON object of --print-config as YAML ("key: value" lines).
+std::string ConfigJsonToYaml(const std::string& json_text);
 
 /// An output of an app: the flag that names it and the path.
 struct OutputPath {

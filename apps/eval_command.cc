@@ -25,6 +25,7 @@
 #include "artis/matching/matcher_options_json.h"
 #include "artis/pipeline/evaluate_dataset.h"
 #include "artis/util/atomic_file.h"
+#include "artis/util/options_cli.h"
 #include "commands.h"
 #include "feature_flags.h"
 #include "matcher_flags.h"
@@ -38,87 +39,62 @@ int RunEval(int argc, char** argv) {
         "frame-based P/R/F1, Table II analogue, P/R curves, match plots)",
         "artis_eval"};
     pipeline::EvaluateOptions o;
-    std::string methods = "fhdof,tpdf,seqslam";
-    std::string pairs = "all";
     std::string seqslam_features, cnn_features;
     std::string matcher_json;
     bool no_progress = false, quiet = false;
-    std::string area_mode = eval::AreaModeName(o.coverage.area_mode);
 
     app.add_option("DATASET", o.dataset, "Dataset root or one task folder")
         ->required();
-    app.add_option("--out,-o", o.out_dir, "Output folder")->required();
-    app.add_option("--methods",
-                   methods,
-                   "Comma-separated matchers: fhdof, tpdf, seqslam, track")
-        ->capture_default_str();
-    app.add_option(
-           "--pairs", pairs, "all (every ordered pair) or first-as-reference")
-        ->capture_default_str();
-    app.add_option(
-        "--cache", o.cache_dir, "Feature cache folder (default OUT/cache)");
+    // Every option of the evaluation by its path (--eval.coverage.
+    // fixed_threshold), from EvaluateOptions' description; the short names
+    // of earlier versions stay. Features, video, pipeline and matcher: their
+    // own flags below (--features.*, --video.*, --pipeline.*, --fhdof.*).
+    const std::vector<util::OptionFlag> eval_flags = util::AddOptionFlags(
+        &app,
+        &o,
+        "eval.",
+        "Evaluation",
+        {"dataset", "features.", "video.", "pipeline.", "matcher."},
+        {{"out_dir", "--out,-o"},
+         {"cache_dir", "--cache"},
+         {"methods", "--methods"},
+         {"pairs", "--pairs"},
+         {"figures", "--figures"},
+         {"coverage.fixed_threshold", "--fixed-threshold"},
+         {"coverage.area_mode", "--area-mode"},
+         {"frames.frame_tolerance", "--frame-tolerance"},
+         {"frames.count_unmatchable_frames", "--count-unmatchable-frames"},
+         {"random_baseline.seeds", "--random-seeds"},
+         {"calibration.high_confidence", "--high-confidence"}});
+    for (const auto& f : eval_flags)
+      if (f.path == "out_dir") f.option->required();
+    bool online_flag = false;
     app.add_flag(
         "--online",
-        o.online,
+        online_flag,
         "Also run each pair through the on-line recognizer and report its "
         "anticipation metrics (current-action accuracy, next action announced "
-        "before each transition, frames early) in pairs.csv");
-    app.add_option("--figures",
-                   o.figures,
-                   "Match plots per task and method (first N pairs; -1 = all)")
-        ->capture_default_str();
-    app.add_option(
-           "--fixed-threshold",
-           o.coverage.fixed_threshold,
-           "Class-coverage threshold of summary.csv (hit: coverage > it)")
-        ->capture_default_str()
-        ->group("Evaluation");
-    app.add_option(
-           "--area-mode", area_mode, "class-union (paper) or segment-pairs")
-        ->capture_default_str()
-        ->group("Evaluation");
-    app.add_option("--frame-tolerance",
-                   o.frames.frame_tolerance,
-                   "Frames within which an aligned match counts as close")
-        ->capture_default_str()
-        ->group("Evaluation");
-    app.add_option("--random-seeds",
-                   o.random_baseline.seeds,
-                   "Seeds the random-alignment baseline is averaged over "
-                   "(counts summed; seeds 1..N)")
-        ->capture_default_str()
-        ->group("Evaluation");
-    app.add_option("--high-confidence",
-                   o.calibration.high_confidence,
-                   "On-line calibration: the share of frames reported with "
-                   "at least this confidence, and how many of them are right")
-        ->capture_default_str()
-        ->group("Evaluation");
-    app.add_option(
-           "--count-unmatchable-frames",
-           o.frames.count_unmatchable_frames,
-           "Frame recall also counts frames of actions the reference lacks")
-        ->capture_default_str()
-        ->group("Evaluation");
+        "before each transition, frames early) in pairs.csv (= --eval.online "
+        "true)");
     app.add_option("--seqslam-features",
                    seqslam_features,
-                   "SeqSLAM descriptor options as a flat JSON object")
+                   "SeqSLAM descriptor options as a JSON object, over "
+                   "--features.seqslam.*")
         ->group("Features");
-    app.add_option(
-           "--cnn-features",
-           cnn_features,
-           "CNN (TPDF) frame-feature options as a flat JSON object, applied "
-           "after --cnn-preset/--cnn-model/--cnn-layer, e.g. "
-           "{\"model_path\": \"efficientnet_lite0.onnx\"}")
+    app.add_option("--cnn-features",
+                   cnn_features,
+                   "CNN (TPDF) frame-feature options as a JSON object, over "
+                   "--cnn-preset and --features.cnn.*, e.g. "
+                   "{\"model_path\": \"efficientnet_lite0.onnx\"}")
         ->group("Features");
     app.add_option("--matcher-json",
                    matcher_json,
                    "Matcher options file (nested JSON as "
                    "matching/matcher_options_json.h); flags override it")
         ->group("Matcher");
-    // Every FHDOF feature option (--features.fhdof.flow_width 0 = the paper's
-    // full resolution, --feature-options JSON for FHDOF), the video source and
-    // pipeline; every matcher option by its dotted path (--fhdof.search.ds).
+    // Every feature option (--features.fhdof.flow_width 0 = the paper's
+    // full resolution), the video source and pipeline; every matcher option
+    // by its dotted path (--fhdof.search.ds).
     FeatureFlags features;
     features.Add(&app);
     MatcherFlags matcher;
@@ -141,59 +117,19 @@ int RunEval(int argc, char** argv) {
     CheckFolderCreatable("--out", o.out_dir);
     if (!o.cache_dir.empty()) CheckFolderCreatable("--cache", o.cache_dir);
 
-    o.methods.clear();
-    std::string item;
-    for (size_t b = 0; b <= methods.size();) {
-      const size_t e = std::min(methods.find(',', b), methods.size());
-      item = methods.substr(b, e - b);
-      if (!item.empty()) o.methods.push_back(item);
-      b = e + 1;
-    }
-    o.pairs = pipeline::PairModeFromString(pairs);
-    if (area_mode == "class-union") {
-      o.coverage.area_mode = eval::AreaMode::kClassUnion;
-    } else if (area_mode == "segment-pairs") {
-      o.coverage.area_mode = eval::AreaMode::kSegmentPairs;
-    } else {
-      throw std::invalid_argument("--area-mode: unknown mode '" + area_mode +
-                                  "' (class-union, segment-pairs)");
-    }
     features.Apply();
-    o.fhdof = features.options.fhdof;
+    o.features.fhdof = features.options.fhdof;
+    o.features.seqslam = features.seqslam;
+    o.features.cnn = features.Cnn();
     o.video = features.source;
     o.pipeline = features.pipeline;
-    // SeqSLAM features: the --features.seqslam.* flags, then
-    // --seqslam-features on top.
-    {
-      FeatureFlags seq = features;
-      seq.options.method = "seqslam";
-      seq.feature_options = seqslam_features.empty() ? "{}" : seqslam_features;
-      seq.Apply();
-      if (seq.options.method_options_json != "{}")
-        o.feature_options_json["seqslam"] = seq.options.method_options_json;
+    if (!seqslam_features.empty()) {
+      util::ApplyOptionsJsonText(
+          seqslam_features, &o.features.seqslam, "--seqslam-features");
     }
-    // CNN features (TPDF): the --cnn-preset/--cnn-model/--cnn-layer flags,
-    // then --cnn-features on top.
-    {
-      FeatureFlags cnn = features;
-      cnn.options.method = "cnn";
-      cnn.feature_options = "{}";
-      cnn.Apply();
-      nlohmann::json j = nlohmann::json::parse(cnn.options.method_options_json);
-      if (!cnn_features.empty()) {
-        nlohmann::json extra;
-        try {
-          extra = nlohmann::json::parse(cnn_features);
-        } catch (const nlohmann::json::parse_error& e) {
-          throw std::invalid_argument("--cnn-features: not valid JSON: " +
-                                      std::string(e.what()));
-        }
-        if (!extra.is_object()) {
-          throw std::invalid_argument("--cnn-features must be a JSON object");
-        }
-        j.update(extra);
-      }
-      o.feature_options_json["cnn"] = j.dump();
+    if (!cnn_features.empty()) {
+      util::ApplyOptionsJsonText(
+          cnn_features, &o.features.cnn, "--cnn-features");
     }
     if (!matcher_json.empty()) {
       matching::ApplyMatcherOptionsJson(ReadFileToString(matcher_json),
@@ -201,7 +137,8 @@ int RunEval(int argc, char** argv) {
     }
     matcher.Apply();
     o.matcher = matcher.options;
-    o.progress = !no_progress && !quiet;
+    o.progress = o.progress && !no_progress && !quiet;
+    o.online = o.online || online_flag;
 
     const pipeline::EvaluationReport report = pipeline::EvaluateDataset(o);
     if (quiet) return 0;

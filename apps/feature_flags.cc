@@ -1,5 +1,6 @@
 #include "feature_flags.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "artis/deep/cnn_frame_features.h"
@@ -23,16 +24,6 @@ void FeatureFlags::Add(CLI::App* app) {
       ->capture_default_str()
       ->check(CLI::IsMember({"lite0", "resnet152", "resnet152-caffe"}))
       ->group("CNN (tpdf)");
-  app->add_option(
-         "--cnn-model", cnn_model, "CNN model file (.onnx, .caffemodel, .pb)")
-      ->group("CNN (tpdf)");
-  app->add_option(
-         "--cnn-config", cnn_config, "CNN config file (.prototxt, .pbtxt)")
-      ->group("CNN (tpdf)");
-  app->add_option("--cnn-layer",
-                  cnn_layer,
-                  "CNN output layer (default: the global pool)")
-      ->group("CNN (tpdf)");
   // Every option of the feature methods, from their Visit descriptions:
   // --features.fhdof.grid_cols, --features.hofmbh.bins,
   // --features.seqslam.round_gray (keys as in a feature file's `options`).
@@ -44,57 +35,54 @@ void FeatureFlags::Add(CLI::App* app) {
       app, &seqslam, "features.seqslam.", "Features: seqslam");
   // The CNN ("cnn", the tpdf matcher's and the stack's block): on top of
   // the --cnn-preset / --cnn-model / --cnn-layer choice.
-  cnn_flags_ = util::AddOptionFlags(
-      app, &cnn_, "features.cnn.", "Features: cnn (over --cnn-preset)");
+  cnn_flags_ = util::AddOptionFlags(app,
+                                    &cnn_,
+                                    "features.cnn.",
+                                    "Features: cnn (over --cnn-preset)",
+                                    {},
+                                    {{"model_path", "--cnn-model"},
+                                     {"config_path", "--cnn-config"},
+                                     {"output_layer", "--cnn-layer"}});
   // Stack ("stack"; see include/artis/features/stacked_features.h).
-  app->add_option("--stack-methods",
-                  stack_methods,
-                  "Methods of the stack, comma-separated (default cnn,hofmbh)")
-      ->group("Stack (stack)");
-  app->add_option("--stack-weights",
-                  stack_weights,
-                  "Block weights, comma-separated (default all 1)")
-      ->group("Stack (stack)");
-  // Source.
-  app->add_option("--start-frame", source.start_frame, "First frame")
-      ->capture_default_str()
-      ->group("Source");
-  app->add_option(
-         "--end-frame", source.end_frame, "One past the last frame; -1 = end")
-      ->capture_default_str()
-      ->group("Source");
-  app->add_option("--stride", source.stride, "Use every stride-th frame")
-      ->capture_default_str()
-      ->group("Source");
-  app->add_option("--allow-truncated",
-                  source.allow_truncated,
-                  "Read what a truncated video holds instead of failing")
-      ->capture_default_str()
-      ->group("Source");
-
-  app->add_option("--threaded", pipeline.threaded, "Decode on a second thread")
-      ->capture_default_str()
-      ->group("Pipeline");
-  app->add_option("--queue-size", pipeline.queue_size, "Frames decoded ahead")
-      ->capture_default_str()
-      ->group("Pipeline");
+  stack_flags_ = util::AddOptionFlags(
+      app,
+      &stack,
+      "features.stack.",
+      "Features: stack",
+      {},
+      {{"methods", "--stack-methods"}, {"weights", "--stack-weights"}});
+  // How the video is read and the decode pipeline (their Visit
+  // descriptions; the short names of earlier versions stay).
+  util::AddOptionFlags(app,
+                       &source,
+                       "video.",
+                       "Source",
+                       {},
+                       {{"start_frame", "--start-frame"},
+                        {"end_frame", "--end-frame"},
+                        {"stride", "--stride"},
+                        {"allow_truncated", "--allow-truncated"}});
+  util::AddOptionFlags(
+      app,
+      &pipeline,
+      "pipeline.",
+      "Pipeline",
+      {},
+      {{"threaded", "--threaded"}, {"queue_size", "--queue-size"}});
 }
 
 deep::CnnFeatureOptions FeatureFlags::Cnn() const {
+  const nlohmann::json given = util::GivenOptionsJson(cnn_flags_, cnn_);
   deep::CnnFeatureOptions cnn = deep::CnnFeatureOptions::Lite0();
   if (cnn_preset == "resnet152") {
-    cnn = cnn_model.empty()
-              ? deep::CnnFeatureOptions::ResNet152Torchvision()
-              : deep::CnnFeatureOptions::ResNet152Torchvision(cnn_model);
+    cnn = given.contains("model_path")
+              ? deep::CnnFeatureOptions::ResNet152Torchvision(cnn_.model_path)
+              : deep::CnnFeatureOptions::ResNet152Torchvision();
   } else if (cnn_preset == "resnet152-caffe") {
     cnn = deep::CnnFeatureOptions::ResNet152Caffe();
   }
-  if (!cnn_model.empty()) cnn.model_path = cnn_model;
-  if (!cnn_config.empty()) cnn.config_path = cnn_config;
-  if (!cnn_layer.empty()) cnn.output_layer = cnn_layer;
-  // --features.cnn.* on top of the preset.
-  util::ApplyOptionsJson(
-      util::GivenOptionsJson(cnn_flags_, cnn_), &cnn, "--features.cnn");
+  // --features.cnn.* (and --cnn-model, ...) on top of the preset.
+  util::ApplyOptionsJson(given, &cnn, "--features.cnn");
   return cnn;
 }
 
@@ -110,16 +98,13 @@ void FeatureFlags::Apply() {
   if (options.method == "hofmbh" && !hj.empty())
     features::ApplyOptionsJson(hj.dump(), &options);
   if (options.method == "stack") {
-    nlohmann::json sj = nlohmann::json::object();
-    if (!stack_methods.empty()) sj["methods"] = stack_methods;
-    if (!stack_weights.empty()) sj["weights"] = stack_weights;
+    nlohmann::json sj = util::GivenOptionsJson(stack_flags_, stack);
     if (!hj.empty()) sj["hofmbh"] = hj;
     // The CNN flags go to the stack's cnn block (the default stack has one).
     const bool has_cnn =
-        stack_methods.empty() ||
-        ("," + stack_methods + ",").find(",cnn,") != std::string::npos;
-    if (has_cnn && (cnn_preset != "lite0" || !cnn_model.empty() ||
-                    !cnn_config.empty() || !cnn_layer.empty() ||
+        std::find(stack.methods.begin(), stack.methods.end(), "cnn") !=
+        stack.methods.end();
+    if (has_cnn && (cnn_preset != "lite0" ||
                     !util::GivenOptionsJson(cnn_flags_, cnn_).empty())) {
       sj["cnn"] = nlohmann::json::parse(deep::CnnOptionsToJson(Cnn()));
     }

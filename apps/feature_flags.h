@@ -12,6 +12,7 @@
 #include "artis/features/extractor.h"
 #include "artis/features/feature_cache.h"
 #include "artis/features/motion_histograms.h"
+#include "artis/features/stacked_features.h"
 #include "artis/io/video_source.h"
 #include "artis/util/options_cli.h"
 
@@ -33,25 +34,26 @@ class FeatureFlags {
   features::PipelineOptions pipeline;
   /// Flat JSON object of extra options of the feature method.
   std::string feature_options = "{}";
-  /// CNN ("cnn" method, TPDF): preset lite0 | resnet152 | resnet152-caffe,
-  /// model file(s) and output layer; empty = the preset's.
-  std::string cnn_preset = "lite0", cnn_model, cnn_config, cnn_layer;
+  /// CNN ("cnn" method, TPDF): preset lite0 | resnet152 | resnet152-caffe;
+  /// --cnn-model, --cnn-config, --cnn-layer are other names of
+  /// --features.cnn.model_path, config_path, output_layer.
+  std::string cnn_preset = "lite0";
   /// "hofmbh" (and the hofmbh block of "stack") and "seqslam": their
   /// options (--features.hofmbh.*, --features.seqslam.*); the flags given
   /// are written into the method's JSON.
   features::HofMbhOptions hofmbh;
   features::SeqslamDescriptorOptions seqslam;
-  /// "stack": comma-separated methods and weights (empty = the defaults).
-  std::string stack_methods, stack_weights;
+  /// "stack": its methods and weights (--features.stack.*, also
+  /// --stack-methods, --stack-weights).
+  features::StackOptions stack;
 
- private:
-  /// The CNN options: the preset, the model/config/layer flags, then the
-  /// --features.cnn.* flags given.
+  /// The CNN options: the preset, then the --features.cnn.* flags given.
   deep::CnnFeatureOptions Cnn() const;
 
+ private:
   deep::CnnFeatureOptions cnn_ = deep::CnnFeatureOptions::Lite0();
   std::vector<util::OptionFlag> fhdof_flags_, hofmbh_flags_, seqslam_flags_,
-      cnn_flags_;
+      cnn_flags_, stack_flags_;
 };
 
 }  // namespace artis::apps

@@ -54,8 +54,14 @@ std::vector<std::string> ResolveActions(const std::string& actions_path,
   return actions;
 }
 
-std::string MatchesCsv(const Matches& matches) {
+// The matches as CSV, after a comment line that records what reproduces
+// them: "# artis <version> config: <--print-config's JSON on one line>"
+// (readers skip lines starting with '#').
+std::string MatchesCsv(const Matches& matches, const nlohmann::json& config) {
   std::ostringstream out;
+  out << "# artis " << Version() << " config: "
+      << config.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)
+      << "\n";
   out << "obs_frame,ref_frame,score\n";
   out.precision(7);
   for (const Match& m : matches) {
@@ -276,7 +282,8 @@ int RunMatch(int argc, char** argv) {
                           {"f1", frames.f1}};
     }
 
-    if (!out.empty()) WriteStringAtomically(out, MatchesCsv(result.matches));
+    if (!out.empty())
+      WriteStringAtomically(out, MatchesCsv(result.matches, report["config"]));
     if (!matrix_path.empty()) {
       nlohmann::json attrs = {{"method", method},
                               {"rows", "reference"},
@@ -287,7 +294,8 @@ int RunMatch(int argc, char** argv) {
                               {"reference", reference},
                               {"observation", observation},
                               {"artis_version", Version()},
-                              {"options", report["options"]}};
+                              {"options", report["options"]},
+                              {"config", report["config"]}};
       io::WriteMatrixFile(matrix_path, result.matrix, attrs.dump());
     }
     if (!plot_path.empty()) {
@@ -306,7 +314,7 @@ int RunMatch(int argc, char** argv) {
     if (json) {
       std::cout << report.dump() << std::endl;
     } else if (out.empty()) {
-      std::cout << MatchesCsv(result.matches);
+      std::cout << MatchesCsv(result.matches, report["config"]);
     }
     return 0;
   });

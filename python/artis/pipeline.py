@@ -16,6 +16,7 @@ serial run, so the summary is the same.
 
 import csv
 import io
+import json
 import tempfile
 from typing import Any, Dict, Mapping, Optional, Sequence
 
@@ -32,17 +33,9 @@ _TABLES = ("summary", "pairs", "classes")
 
 
 def _options(settings: Mapping[str, Any]) -> "_artis.EvaluateOptions":
-    """EvaluateOptions from the plain settings dict that evaluate_dataset
-    builds (plain, so that it pickles to Dask workers)."""
-    o = _artis.EvaluateOptions()
-    for name, value in settings.items():
-        if name == "feature_options_json":
-            merged = dict(o.feature_options_json)
-            merged.update(value)
-            o.feature_options_json = merged
-        else:
-            setattr(o, name, value)
-    return o
+    """EvaluateOptions from the plain nested dict of EvaluateOptions.to_dict()
+    (plain, so that it pickles to Dask workers)."""
+    return _artis.EvaluateOptions.from_dict(dict(settings))
 
 
 def _run_extraction(settings: Mapping[str, Any], task: str) -> None:
@@ -127,20 +120,31 @@ def evaluate_dataset(
         "out_dir": str(out_dir),
         "progress": bool(progress),
     }
+    # The keyword arguments by their place in EvaluateOptions (its fields:
+    # EvaluateOptions.fields(); docs/OPTIONS.md).
     given = {
         "pairs": pairs,
         "cache_dir": cache_dir,
         "figures": figures,
         "online": online,
-        "fixed_threshold": fixed_threshold,
-        "random_seeds": random_seeds,
-        "frame_tolerance": frame_tolerance,
-        "matcher_json": matcher_json,
-        "feature_options_json": dict(feature_options_json) if feature_options_json else None,
+        "coverage.fixed_threshold": fixed_threshold,
+        "random_baseline.seeds": random_seeds,
+        "frames.frame_tolerance": frame_tolerance,
     }
     settings.update({k: v for k, v in given.items() if v is not None})
+    if matcher_json is not None:
+        settings["matcher"] = json.loads(matcher_json)
+    for method, text in (feature_options_json or {}).items():
+        if method not in ("seqslam", "cnn"):
+            raise ValueError(
+                f"feature_options_json: '{method}' takes no options here (seqslam, cnn; "
+                "FHDOF: features.fhdof of EvaluateOptions)")
+        settings[f"features.{method}"] = json.loads(text) if isinstance(text, str) else dict(text)
     options = _options(settings)
-    options.check()
+    ok, why = options.check()
+    if not ok:
+        raise ValueError(f"EvaluateOptions: {why}")
+    settings = options.to_dict()  # every field, plain: pickles to workers
     if client is None:
         report = _artis.run_evaluation(options)
     else:

@@ -118,11 +118,7 @@ io::RunLabels LabelsFromPython(const py::object& obj, const char* name) {
 }
 
 AreaMode AreaModeFromString(const std::string& mode) {
-  if (mode == "class-union") return AreaMode::kClassUnion;
-  if (mode == "segment-pairs") return AreaMode::kSegmentPairs;
-  throw std::invalid_argument(
-      "area_mode = \"" + mode +
-      "\" must be \"class-union\" or \"segment-pairs\"");
+  return util::EnumFromString<AreaMode>(mode, "area_mode");
 }
 
 py::dict CountsDict(const CoverageCounts& c) {

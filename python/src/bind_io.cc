@@ -6,6 +6,7 @@
 #include "artis/io/task_dataset.h"
 #include "artis/io/video_source.h"
 #include "bindings.h"
+#include "options_class.h"
 
 namespace artis::python {
 
@@ -23,47 +24,12 @@ py::list SegmentsToList(const io::RunLabels& labels) {
 }  // namespace
 
 void BindIo(py::module_& m) {
-  py::class_<io::VideoSourceOptions>(
+  // From VideoSourceOptions' description (options_class.h).
+  BindOptionsClass<io::VideoSourceOptions>(
       m,
       "VideoSourceOptions",
-      "Options of VideoSource (working size, range, stride, gray).")
-      .def(py::init<>())
-      .def_readwrite(
-          "width",
-          &io::VideoSourceOptions::width,
-          "Working width; 0 keeps native (or follows the aspect ratio).")
-      .def_readwrite(
-          "height",
-          &io::VideoSourceOptions::height,
-          "Working height; 0 keeps native (or follows the aspect ratio).")
-      .def_readwrite(
-          "start_frame", &io::VideoSourceOptions::start_frame, "First frame.")
-      .def_readwrite("end_frame",
-                     &io::VideoSourceOptions::end_frame,
-                     "One past the last frame; -1 = to the end.")
-      .def_readwrite("stride",
-                     &io::VideoSourceOptions::stride,
-                     "Return every stride-th frame.")
-      .def_readwrite("grayscale",
-                     &io::VideoSourceOptions::grayscale,
-                     "Return 8-bit gray frames.")
-      .def_readwrite("allow_truncated",
-                     &io::VideoSourceOptions::allow_truncated,
-                     "Read what a truncated video holds instead of raising.")
-      .def("check",
-           [](const io::VideoSourceOptions& o) {
-             std::string why;
-             const bool ok = o.Check(&why);
-             return py::make_tuple(ok, why);
-           })
-      .def("__repr__", [](const io::VideoSourceOptions& o) {
-        return "VideoSourceOptions(width=" + std::to_string(o.width) +
-               ", height=" + std::to_string(o.height) +
-               ", start_frame=" + std::to_string(o.start_frame) +
-               ", end_frame=" + std::to_string(o.end_frame) +
-               ", stride=" + std::to_string(o.stride) +
-               ", grayscale=" + (o.grayscale ? "True" : "False") + ")";
-      });
+      "Options of VideoSource (working size, range, stride, gray; the "
+      "--video.* flags).");
 
   py::class_<io::VideoSource>(
       m,

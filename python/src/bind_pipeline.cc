@@ -13,6 +13,7 @@
 #include "artis/pipeline/evaluation_plan.h"
 #include "artis/pipeline/evaluation_report.h"
 #include "bindings.h"
+#include "options_class.h"
 
 namespace artis::python {
 namespace {
@@ -21,76 +22,38 @@ using pipeline::EvaluateOptions;
 using pipeline::EvaluationPlan;
 using pipeline::EvaluationReport;
 
-EvaluateOptions NewEvaluateOptions() {
-  EvaluateOptions o;
-  // As artis_eval: the TPDF features are the --cnn-preset default (Lite0).
-  o.feature_options_json["cnn"] =
-      deep::CnnOptionsToJson(deep::CnnFeatureOptions::Lite0());
-  return o;
-}
-
 }  // namespace
 
 void BindPipeline(py::module_& m) {
-  py::class_<EvaluateOptions>(
+  // From the options' descriptions (options_class.h): the --eval.* flags
+  // of artis_eval and their nested groups.
+  BindOptionsClass<eval::ClassCoverageOptions>(
+      m,
+      "ClassCoverageOptions",
+      "Class-coverage evaluation (--eval.coverage.*).");
+  BindOptionsClass<eval::FrameEvaluationOptions>(
+      m, "FrameEvaluationOptions", "Frame-based evaluation (--eval.frames.*).");
+  BindOptionsClass<eval::RandomBaselineOptions>(
+      m,
+      "RandomBaselineOptions",
+      "The random-alignment baseline (--eval.random_baseline.*).");
+  BindOptionsClass<eval::CalibrationOptions>(
+      m,
+      "CalibrationOptions",
+      "Calibration of the on-line confidence (--eval.calibration.*).");
+  BindOptionsClass<features::PipelineOptions>(
+      m, "PipelineOptions", "The decode pipeline (--pipeline.*).");
+  BindOptionsClass<pipeline::EvaluationFeatureOptions>(
+      m,
+      "EvaluationFeatureOptions",
+      "Frame features of the evaluation (--features.fhdof.*, "
+      "--features.seqslam.*, --features.cnn.*).");
+  BindOptionsClass<EvaluateOptions>(
       m,
       "EvaluateOptions",
-      "Options of the dataset evaluation (pipeline/evaluate_options.h); "
-      "defaults are artis_eval's.")
-      .def(py::init(&NewEvaluateOptions))
-      .def_readwrite("dataset", &EvaluateOptions::dataset)
-      .def_readwrite("methods", &EvaluateOptions::methods)
-      .def_readwrite("out_dir", &EvaluateOptions::out_dir)
-      .def_readwrite("cache_dir",
-                     &EvaluateOptions::cache_dir,
-                     "Feature cache folder; empty = <out_dir>/cache")
-      .def_readwrite("figures",
-                     &EvaluateOptions::figures,
-                     "Match plots per task and method (first N pairs; -1 = "
-                     "all, 0 = none)")
-      .def_readwrite("progress", &EvaluateOptions::progress)
-      .def_readwrite("online", &EvaluateOptions::online)
-      .def_property(
-          "pairs",
-          [](const EvaluateOptions& o) {
-            return pipeline::PairModeToString(o.pairs);
-          },
-          [](EvaluateOptions& o, const std::string& s) {
-            o.pairs = pipeline::PairModeFromString(s);
-          },
-          "'all' or 'first-as-reference'")
-      .def_property(
-          "fixed_threshold",
-          [](const EvaluateOptions& o) { return o.coverage.fixed_threshold; },
-          [](EvaluateOptions& o, double v) { o.coverage.fixed_threshold = v; })
-      .def_property(
-          "random_seeds",
-          [](const EvaluateOptions& o) { return o.random_baseline.seeds; },
-          [](EvaluateOptions& o, int v) { o.random_baseline.seeds = v; })
-      .def_property(
-          "frame_tolerance",
-          [](const EvaluateOptions& o) { return o.frames.frame_tolerance; },
-          [](EvaluateOptions& o, int v) { o.frames.frame_tolerance = v; })
-      .def_property(
-          "matcher_json",
-          [](const EvaluateOptions& o) {
-            return matching::MatcherOptionsToJson(o.matcher);
-          },
-          [](EvaluateOptions& o, const std::string& text) {
-            matching::ApplyMatcherOptionsJson(text, &o.matcher);
-          },
-          "Matcher options as nested JSON (matching/"
-          "matcher_options_json.h); setting applies the given keys")
-      .def_readwrite("feature_options_json",
-                     &EvaluateOptions::feature_options_json,
-                     "Per feature method ('seqslam', 'cnn'): a flat JSON "
-                     "object of its options")
-      .def(
-          "check",
-          [](const EvaluateOptions& o) {
-            ThrowIfInvalid(o, "EvaluateOptions");
-          },
-          "Raises ValueError naming the bad field and value");
+      "Options of the dataset evaluation (pipeline/evaluate_options.h; the "
+      "--eval.* flags of artis_eval, matcher = its matcher flags); defaults "
+      "are artis_eval's.");
 
   py::class_<EvaluationPlan>(
       m,

@@ -65,6 +65,13 @@ target_link_libraries(test_apps_options PRIVATE artis_test_util artis_apps)
 artis_set_warnings(test_apps_options)
 add_test(NAME apps/options COMMAND test_apps_options)
 
+# --print-config (JSON and YAML) fed back with --config prints the same
+# configuration again, for every app (issue 13).
+add_test(NAME apps/print_config
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/print_config_test.sh
+                 $<TARGET_FILE_DIR:artis_features_app>
+                 ${CMAKE_CURRENT_BINARY_DIR}/print_config_work)
+
 # docs/OPTIONS.md is generated from the options descriptions; the test fails
 # when it is not current (regenerate: build/tests/apps/artis_options_doc >
 # docs/OPTIONS.md).

@@ -45,6 +45,17 @@ struct RandomBaselineOptions {
   /// The seeds in order.
   std::vector<uint64_t> Seeds() const;
   bool Check(std::string* why = nullptr) const;
+
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    v.Field("seeds",
+            &RandomBaselineOptions::seeds,
+            "seeds the random-alignment baseline is averaged over");
+    v.Field("first_seed",
+            &RandomBaselineOptions::first_seed,
+            "the seeds are first_seed, first_seed + 1, ...");
+  }
 };
 
 /// Method names the baselines carry in artis_eval's outputs.

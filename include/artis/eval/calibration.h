@@ -32,6 +32,16 @@ struct CalibrationOptions {
   int bins = 10;
 
   bool Check(std::string* why = nullptr) const;
+
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    v.Field("high_confidence",
+            &CalibrationOptions::high_confidence,
+            "on-line calibration: share and accuracy of the frames reported "
+            "with at least this confidence");
+    v.Field("bins", &CalibrationOptions::bins, "bins of the reliability table");
+  }
 };
 
 struct CalibrationBin {

@@ -57,6 +57,7 @@
 #include <vector>
 
 #include "artis/io/labels.h"
+#include "artis/util/enum_names.h"
 #include "artis/util/types.h"
 
 namespace artis::eval {
@@ -71,6 +72,15 @@ enum class AreaMode {
   kSegmentPairs,
 };
 
+/// The one name table of AreaMode (util/enum_names.h).
+inline constexpr util::EnumName<AreaMode> kAreaModeNames[] = {
+    {AreaMode::kClassUnion, "class-union"},
+    {AreaMode::kSegmentPairs, "segment-pairs"}};
+constexpr util::EnumNameTable<AreaMode> EnumNames(AreaMode) {
+  return kAreaModeNames;
+}
+
+/// "class-union" or "segment-pairs" (from kAreaModeNames).
 const char* AreaModeName(AreaMode mode);
 
 struct ClassCoverageOptions {
@@ -84,6 +94,20 @@ struct ClassCoverageOptions {
 
   static std::vector<double> DefaultSweepThresholds();
   bool Check(std::string* why = nullptr) const;
+
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    v.Field("area_mode",
+            &ClassCoverageOptions::area_mode,
+            "areas of repeated classes: class-union (paper) or segment-pairs");
+    v.Field("fixed_threshold",
+            &ClassCoverageOptions::fixed_threshold,
+            "threshold of the reported operating point (hit: coverage > it)");
+    v.Field("sweep_thresholds",
+            &ClassCoverageOptions::sweep_thresholds,
+            "thresholds of the P/R sweep, increasing (0, 0.05, ..., 1)");
+  }
 };
 
 /// One rectangle of frame pairs, all bounds inclusive.

@@ -40,6 +40,17 @@ struct FrameEvaluationOptions {
   int frame_tolerance = 5;
 
   bool Check(std::string* why = nullptr) const;
+
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    v.Field("count_unmatchable_frames",
+            &FrameEvaluationOptions::count_unmatchable_frames,
+            "frame recall also counts frames of actions the reference lacks");
+    v.Field("frame_tolerance",
+            &FrameEvaluationOptions::frame_tolerance,
+            "frames within which an aligned match counts as close");
+  }
 };
 
 struct FrameEvaluationResult {

@@ -146,6 +146,17 @@ struct PipelineOptions {
   int queue_size = 3;
 
   bool Check(std::string* why = nullptr) const;
+
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    v.Field("threaded",
+            &PipelineOptions::threaded,
+            "decode (and prepare) frames on a second thread");
+    v.Field("queue_size",
+            &PipelineOptions::queue_size,
+            "frames decoded ahead of the feature computation");
+  }
 };
 
 /// Called after every frame with (frames done, frames expected or -1).

@@ -42,6 +42,20 @@ struct StackOptions {
   std::vector<ExtractorOptions> blocks;
 
   bool Check(std::string* why = nullptr) const;
+
+  /// The description of the stack's own fields (util/options_visit.h); the
+  /// blocks' options are keyed by method name and described by their own
+  /// methods.
+  template <class V>
+  static void Visit(V& v) {
+    v.Field(
+        "methods",
+        &StackOptions::methods,
+        "the blocks' methods, in order (registered, no repeats, not stack)");
+    v.Field("weights",
+            &StackOptions::weights,
+            "block weights, one per method (empty = all 1)");
+  }
 };
 
 /// Parses the "stack" options; `outer` gives the FHDOF options a "fhdof"

@@ -30,6 +30,32 @@ struct VideoSourceOptions {
   bool allow_truncated = false;
 
   bool Check(std::string* why = nullptr) const;
+
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    v.Field("width",
+            &VideoSourceOptions::width,
+            "working width in pixels (0 = native, or the aspect ratio)");
+    v.Field("height",
+            &VideoSourceOptions::height,
+            "working height in pixels (0 = native, or the aspect ratio)");
+    v.Field("start_frame",
+            &VideoSourceOptions::start_frame,
+            "first frame (the source's own numbering)");
+    v.Field("end_frame",
+            &VideoSourceOptions::end_frame,
+            "one past the last frame; -1 = to the end");
+    v.Field("stride",
+            &VideoSourceOptions::stride,
+            "use every stride-th frame from start_frame on");
+    v.Field("grayscale",
+            &VideoSourceOptions::grayscale,
+            "convert frames to 8-bit gray");
+    v.Field("allow_truncated",
+            &VideoSourceOptions::allow_truncated,
+            "read what a truncated video holds instead of failing");
+  }
 };
 
 /// Streams frames one at a time from

@@ -5,15 +5,16 @@
 // and the options of every stage (features, matcher, evaluation). Defaults
 // are artis_eval's.
 
-#include <map>
 #include <string>
 #include <vector>
 
+#include "artis/deep/cnn_features.h"
 #include "artis/eval/baselines.h"
 #include "artis/eval/calibration.h"
 #include "artis/eval/class_coverage.h"
 #include "artis/eval/frame_evaluation.h"
 #include "artis/features/extractor.h"
+#include "artis/features/seqslam_descriptor.h"
 #include "artis/io/video_source.h"
 #include "artis/matching/matcher.h"
 #include "artis/util/enum_names.h"
@@ -42,6 +43,25 @@ inline std::string PairModeToString(PairMode mode) {
   return util::EnumToString(mode);
 }
 
+/// The frame-feature options of the methods the matchers run on (the
+/// --features.* flags of artis_eval).
+struct EvaluationFeatureOptions {
+  /// "fhdof" (the fhdof matcher's; defaults: fhdof.h).
+  features::FhdofOptions fhdof;
+  /// "seqslam" (the SeqSLAM baseline's descriptor).
+  features::SeqslamDescriptorOptions seqslam;
+  /// "cnn" (the tpdf matcher's; default: the embedded EfficientNet-Lite0).
+  deep::CnnFeatureOptions cnn = deep::CnnFeatureOptions::Lite0();
+
+  /// The one description of every field (util/options_visit.h).
+  template <class V>
+  static void Visit(V& v) {
+    v.Nested("fhdof", &EvaluationFeatureOptions::fhdof);
+    v.Nested("seqslam", &EvaluationFeatureOptions::seqslam);
+    v.Nested("cnn", &EvaluationFeatureOptions::cnn);
+  }
+};
+
 struct EvaluateOptions {
   /// Dataset root (folder of task folders) or one task folder.
   std::string dataset;
@@ -57,12 +77,8 @@ struct EvaluateOptions {
   /// Per-pair match plots per task and method: the first N pairs in pair
   /// order; -1 = all pairs, 0 = none.
   int figures = 3;
-  /// Options of the "fhdof" frame features (defaults: fhdof.h).
-  features::FhdofOptions fhdof;
-  /// Options of the other frame-feature methods ("seqslam", "cnn"), each a
-  /// flat JSON object as features::ApplyOptionsJson reads (absent or "{}" =
-  /// the method's defaults).
-  std::map<std::string, std::string> feature_options_json;
+  /// Options of the frame features ("fhdof", "seqslam", "cnn").
+  EvaluationFeatureOptions features;
   /// How the videos are read (range, stride) and decoded.
   io::VideoSourceOptions video;
   features::PipelineOptions pipeline;
@@ -84,12 +100,51 @@ struct EvaluateOptions {
   bool online = false;
 
   bool Check(std::string* why = nullptr) const;
+
+  /// The one description of every field (util/options_visit.h): the
+  /// --eval.* flags of artis_eval (dataset, methods, ... coverage.*, ...),
+  /// its --video.*, --pipeline.* and --features.* flags, and the matcher's
+  /// (matcher.* here; on the command line without the prefix).
+  template <class V>
+  static void Visit(V& v) {
+    v.Field("dataset",
+            &EvaluateOptions::dataset,
+            "dataset root (folder of task folders) or one task folder");
+    v.Field("methods",
+            &EvaluateOptions::methods,
+            "matchers: fhdof, tpdf, seqslam, track");
+    v.Field("pairs",
+            &EvaluateOptions::pairs,
+            "pairs of runs: all (every ordered pair) or first-as-reference");
+    v.Field("out_dir", &EvaluateOptions::out_dir, "output folder (created)");
+    v.Field("cache_dir",
+            &EvaluateOptions::cache_dir,
+            "feature cache folder (empty = OUT/cache)");
+    v.Field("figures",
+            &EvaluateOptions::figures,
+            "match plots per task and method: the first N pairs (-1 = all)");
+    v.Field("progress",
+            &EvaluateOptions::progress,
+            "progress of pairs and extraction on stderr");
+    v.Field("online",
+            &EvaluateOptions::online,
+            "also run each pair through the on-line recognizer (anticipation "
+            "metrics in pairs.csv)");
+    v.Nested("coverage", &EvaluateOptions::coverage);
+    v.Nested("frames", &EvaluateOptions::frames);
+    v.Nested("random_baseline", &EvaluateOptions::random_baseline);
+    v.Nested("calibration", &EvaluateOptions::calibration);
+    v.Nested("video", &EvaluateOptions::video);
+    v.Nested("pipeline", &EvaluateOptions::pipeline);
+    v.Nested("features", &EvaluateOptions::features);
+    v.Nested("matcher", &EvaluateOptions::matcher);
+  }
 };
 
 /// The frame-feature options of `method` (one of options.methods): the
-/// feature method the matcher needs, with options.fhdof and
-/// options.feature_options_json applied (registers the cnn and hands
-/// extractors where needed). Throws std::invalid_argument on bad options.
+/// feature method the matcher needs, with options.features applied
+/// (registers the cnn and hands extractors where needed). Throws
+/// std::invalid_argument on bad options.
 features::ExtractorOptions ExtractorOptionsFor(const EvaluateOptions& options,
                                                const std::string& method);
 

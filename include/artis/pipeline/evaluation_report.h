@@ -12,6 +12,10 @@
 //                        docs/EVALUATION.md)
 //   OUT/classes.csv      per task, method and action: the per-class scores
 //   OUT/summary.md       the same as Markdown tables
+//   OUT/summary.json     {"artis_version", "config": the EvaluateOptions
+//                        of the run (its Visit JSON; EvaluateOptions.
+//                        from_dict reads it back), "tasks", "pairs_total",
+//                        "summary": summary.csv's rows as objects}
 //   OUT/<task>/pr_curves.png  P/R curves of the methods and baselines
 //
 // Every task's tables hold the two trivial baselines of eval/baselines.h
@@ -53,5 +57,7 @@ std::string SummaryCsv(const EvaluationReport& report);
 std::string ClassesCsv(const EvaluationReport& report);
 std::string SummaryMarkdown(const EvaluationReport& report,
                             const EvaluateOptions& options);
+std::string SummaryJson(const EvaluationReport& report,
+                        const EvaluateOptions& options);
 
 }  // namespace artis::pipeline

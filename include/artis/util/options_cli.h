@@ -9,6 +9,7 @@
 // name the file in its errors.
 
 #include <CLI/CLI.hpp>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -28,23 +29,30 @@ struct OptionFlag {
 
 /// Adds a flag per leaf of `*options` (which must outlive the parse); a given
 /// flag sets its field during the parse. Returns the flags in Visit order.
-/// `skip` leaves out the leaves whose path starts with one of its entries.
+/// `skip` leaves out the leaves whose path starts with one of its entries
+/// (a whole path, or a group ending in '.'); `aliases` gives a leaf further
+/// names ({"start_frame", "--start-frame"}, {"out_dir", "--out,-o"}), which
+/// the flag and config files accept beside its dotted name.
 template <class T>
 std::vector<OptionFlag> AddOptionFlags(
     CLI::App* app,
     T* options,
     const std::string& prefix,
     const std::string& group,
-    const std::vector<std::string>& skip = {}) {
+    const std::vector<std::string>& skip = {},
+    const std::map<std::string, std::string>& aliases = {}) {
   std::vector<OptionFlag> flags;
   for (const auto& leaf : OptionLeaves<T>()) {
     bool skipped = false;
-    for (const auto& s : skip) skipped |= leaf.path.rfind(s, 0) == 0;
+    for (const auto& s : skip) {
+      skipped |= s.back() == '.' ? leaf.path.rfind(s, 0) == 0 : leaf.path == s;
+    }
     if (skipped) continue;
     const std::string name = "--" + prefix + leaf.path;
     const std::string path = leaf.path;
+    const auto alias = aliases.find(leaf.path);
     CLI::Option* opt = app->add_option_function<std::string>(
-        name,
+        alias == aliases.end() ? name : name + "," + alias->second,
         [options, path, name](const std::string& text) {
           SetOptionText(path, text, options, name);
         },

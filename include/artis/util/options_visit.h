@@ -23,12 +23,13 @@
 // util::Element for an array element) where the public name is flat.
 // Defaults are the struct's own: a default-constructed instance.
 //
-// Field types: bool, int, float, double, std::string, enums with a name
-// table (enum_names.h), and std::vector / std::array of int, float, double
+// Field types: bool, int, uint64_t, float, double, std::string, enums with a
+// name table (enum_names.h), and std::vector / std::array of int, float, double
 // or std::string.
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -107,6 +108,26 @@ struct OptionCodec<int> {
       }
     }
     throw std::invalid_argument("expected an integer");
+  }
+};
+template <>
+struct OptionCodec<uint64_t> {
+  static constexpr OptionKind kKind = OptionKind::kInt;
+  static std::vector<std::string> Choices() { return {}; }
+  static nlohmann::json ToJson(uint64_t v) { return v; }
+  static void FromJson(const nlohmann::json& j, uint64_t* v) {
+    if (j.is_number_unsigned()) {
+      *v = j.get<uint64_t>();
+      return;
+    }
+    if (j.is_number()) {
+      const double d = j.get<double>();
+      if (d == std::floor(d) && d >= 0 && d < 9007199254740992.0) {
+        *v = static_cast<uint64_t>(d);
+        return;
+      }
+    }
+    throw std::invalid_argument("expected a non-negative integer");
   }
 };
 template <>

@@ -142,12 +142,8 @@ AreaTable BuildAreas(const internal::PairLabels& labels, AreaMode mode) {
 }  // namespace
 
 const char* AreaModeName(AreaMode mode) {
-  switch (mode) {
-    case AreaMode::kClassUnion:
-      return "class-union";
-    case AreaMode::kSegmentPairs:
-      return "segment-pairs";
-  }
+  for (const auto& n : EnumNames(mode))
+    if (n.value == mode && !n.alias) return n.name;
   return "unknown";
 }
 

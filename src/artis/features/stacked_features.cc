@@ -3,26 +3,15 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 
 #include "artis/util/check.h"
+#include "artis/util/nearest.h"
+#include "artis/util/options_json.h"
 
 namespace artis::features {
 namespace {
 
 using Json = nlohmann::json;
-
-std::vector<std::string> SplitComma(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    const auto b = item.find_first_not_of(" \t");
-    const auto e = item.find_last_not_of(" \t");
-    if (b != std::string::npos) out.push_back(item.substr(b, e - b + 1));
-  }
-  return out;
-}
 
 class StackFrameExtractor : public FrameFeatureExtractor {
  public:
@@ -182,57 +171,32 @@ StackOptions StackOptionsFromJson(const std::string& text,
   }
   ARTIS_THROW_CHECK(j.is_object(),
                     "stack options must be a JSON object, got " << j.dump());
+  // methods and weights by their description (lists, or comma-separated
+  // text as a flag gives them).
   StackOptions o;
-  if (j.contains("methods")) {
-    const Json& v = j["methods"];
-    if (v.is_string()) {
-      o.methods = SplitComma(v.get<std::string>());
-    } else {
-      ARTIS_THROW_CHECK(v.is_array(),
-                        "stack option \"methods\" must be a list or a comma-"
-                        "separated string, got "
-                            << v.dump());
-      o.methods.clear();
-      for (const auto& m : v) {
-        ARTIS_THROW_CHECK(m.is_string(),
-                          "stack option \"methods\": not a name: " << m.dump());
-        o.methods.push_back(m.get<std::string>());
-      }
-    }
+  Json own = Json::object();
+  for (const char* key : {"methods", "weights"}) {
+    if (!j.contains(key)) continue;
+    const Json& v = j[key];
+    own[key] = v.is_string()
+                   ? util::OptionTextToJson(
+                         util::FindOptionLeaf<StackOptions>(key)->kind,
+                         v.get<std::string>())
+                   : v;
   }
-  if (j.contains("weights")) {
-    const Json& v = j["weights"];
-    if (v.is_string()) {
-      for (const auto& s : SplitComma(v.get<std::string>())) {
-        try {
-          o.weights.push_back(std::stod(s));
-        } catch (const std::exception&) {
-          throw std::invalid_argument(
-              "stack option \"weights\": not a number: " + s);
-        }
-      }
-    } else {
-      ARTIS_THROW_CHECK(v.is_array(),
-                        "stack option \"weights\" must be a list or a comma-"
-                        "separated string, got "
-                            << v.dump());
-      for (const auto& w : v) {
-        ARTIS_THROW_CHECK(
-            w.is_number(),
-            "stack option \"weights\": not a number: " << w.dump());
-        o.weights.push_back(w.get<double>());
-      }
-    }
-  }
+  util::ApplyOptionsJson(own, &o, "stack options");
   const std::set<std::string> listed(o.methods.begin(), o.methods.end());
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string& k = it.key();
     if (k == "methods" || k == "weights" || k == "blocks") continue;
-    ARTIS_THROW_CHECK(listed.count(k) == 1,
-                      "Unknown stack option \""
-                          << k
-                          << "\"; valid: methods, weights, blocks and the "
-                             "name of a listed method (its options)");
+    if (listed.count(k) == 0) {
+      std::vector<std::string> keys = {"methods", "weights", "blocks"};
+      keys.insert(keys.end(), o.methods.begin(), o.methods.end());
+      throw std::invalid_argument(
+          "stack options: unknown key '" + k +
+          "' (valid: methods, weights, blocks and a listed method's name)" +
+          util::DidYouMean(k, keys));
+    }
     ARTIS_THROW_CHECK(it.value().is_object(),
                       "stack option \"" << k << "\" must be a JSON object, got "
                                         << it.value().dump());

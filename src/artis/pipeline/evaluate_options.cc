@@ -7,6 +7,7 @@
 #include "artis/deep/cnn_frame_features.h"
 #include "artis/hands/hand_pose_features.h"
 #include "artis/util/check.h"
+#include "artis/util/options_json.h"
 
 namespace artis::pipeline {
 
@@ -44,6 +45,12 @@ bool EvaluateOptions::Check(std::string* why) const {
   if (!frames.Check(&sub)) {
     ARTIS_CHECK_OPTION(false, sub, "(frame-evaluation options)");
   }
+  if (!video.Check(&sub)) {
+    ARTIS_CHECK_OPTION(false, sub, "(video options)");
+  }
+  if (!pipeline.Check(&sub)) {
+    ARTIS_CHECK_OPTION(false, sub, "(pipeline options)");
+  }
   return true;
 }
 
@@ -52,15 +59,17 @@ features::ExtractorOptions ExtractorOptionsFor(const EvaluateOptions& options,
   features::ExtractorOptions ext;
   ext.method =
       matching::FeatureMethodFor(matching::MatchMethodFromString(method));
-  ext.fhdof = options.fhdof;
+  ext.fhdof = options.features.fhdof;
   // A stack's blocks may be cnn or hands features.
   if (ext.method == "cnn" || ext.method == "stack")
     deep::RegisterCnnFrameFeatures();
   if (ext.method == "hands" || ext.method == "stack")
     hands::RegisterHandFrameFeatures();
-  const auto it = options.feature_options_json.find(ext.method);
-  if (it != options.feature_options_json.end())
-    features::ApplyOptionsJson(it->second, &ext);
+  if (ext.method == "seqslam")
+    ext.method_options_json =
+        util::OptionsToJson(options.features.seqslam).dump();
+  if (ext.method == "cnn")
+    ext.method_options_json = deep::CnnOptionsToJson(options.features.cnn);
   return ext;
 }
 

@@ -84,15 +84,6 @@ EvaluationPlan MakeEvaluationPlan(const EvaluateOptions& options) {
     features::FrameFeatureExtractor::Create(ext);
     extractors[m] = ext;
   }
-  for (const auto& [method, json_text] : options.feature_options_json) {
-    (void)json_text;
-    const bool known = method == "seqslam" || method == "cnn";
-    ARTIS_THROW_CHECK(known,
-                      "feature options JSON given for '"
-                          << method
-                          << "'; only seqslam and cnn take them (FHDOF "
-                             "options are EvaluateOptions::fhdof)");
-  }
   features::FeatureCacheOptions cache;
   cache.cache_dir = CacheDirOf(options);
   cache.video = options.video;

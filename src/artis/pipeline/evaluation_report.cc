@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <filesystem>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "artis/eval/baselines.h"
 #include "artis/pipeline/alignment.h"
 #include "artis/util/atomic_file.h"
 #include "artis/util/check.h"
+#include "artis/util/options_json.h"
+#include "artis/util/version.h"
 #include "artis/vis/plots.h"
 #include "internal.h"
 
@@ -146,7 +149,57 @@ EvaluationReport ReduceEvaluation(const EvaluationPlan& plan,
   WriteStringAtomically(out / "summary.csv", SummaryCsv(report));
   WriteStringAtomically(out / "classes.csv", ClassesCsv(report));
   WriteStringAtomically(out / "summary.md", SummaryMarkdown(report, options));
+  WriteStringAtomically(out / "summary.json", SummaryJson(report, options));
   return report;
+}
+
+std::string SummaryJson(const EvaluationReport& report,
+                        const EvaluateOptions& options) {
+  using nlohmann::json;
+  json j;
+  j["artis_version"] = Version();
+  j["config"] = util::OptionsToJson(options);
+  j["tasks"] = report.tasks;
+  j["pairs_total"] = report.pairs_total;
+  // summary.csv's rows, numbers as numbers (empty cells as null).
+  std::istringstream csv(SummaryCsv(report));
+  std::string line;
+  std::vector<std::string> header;
+  json rows = json::array();
+  auto split = [](const std::string& l) {
+    std::vector<std::string> cells;
+    std::string cell;
+    std::istringstream ls(l);
+    while (std::getline(ls, cell, ',')) cells.push_back(cell);
+    if (!l.empty() && l.back() == ',') cells.emplace_back();
+    return cells;
+  };
+  while (std::getline(csv, line)) {
+    if (header.empty()) {
+      header = split(line);
+      continue;
+    }
+    const std::vector<std::string> cells = split(line);
+    json row = json::object();
+    for (size_t c = 0; c < header.size() && c < cells.size(); ++c) {
+      const std::string& v = cells[c];
+      json value = v;
+      if (v.empty()) {
+        value = nullptr;
+      } else {
+        try {
+          size_t used = 0;
+          const double x = std::stod(v, &used);
+          if (used == v.size()) value = util::FloatToJson(x);
+        } catch (const std::exception&) {
+        }
+      }
+      row[header[c]] = value;
+    }
+    rows.push_back(row);
+  }
+  j["summary"] = rows;
+  return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 std::string PairsCsv(const EvaluationReport& report) {
