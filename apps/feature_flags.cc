@@ -43,6 +43,8 @@ void FeatureFlags::Add(CLI::App* app) {
                                     {{"model_path", "--cnn-model"},
                                      {"config_path", "--cnn-config"},
                                      {"output_layer", "--cnn-layer"}});
+  hands_flags_ =
+      util::AddOptionFlags(app, &hands, "features.hands.", "Features: hands");
   // Stack ("stack"; see include/artis/features/stacked_features.h).
   stack_flags_ = util::AddOptionFlags(
       app,
@@ -93,6 +95,9 @@ void FeatureFlags::Apply() {
   // Method flags: only those given on the command line (or in --config).
   const nlohmann::json hj = util::GivenOptionsJson(hofmbh_flags_, hofmbh);
   const nlohmann::json qj = util::GivenOptionsJson(seqslam_flags_, seqslam);
+  const nlohmann::json aj = util::GivenOptionsJson(hands_flags_, hands);
+  if (options.method == "hands" && !aj.empty())
+    features::ApplyOptionsJson(aj.dump(), &options);
   if (options.method == "seqslam" && !qj.empty())
     features::ApplyOptionsJson(qj.dump(), &options);
   if (options.method == "hofmbh" && !hj.empty())

@@ -13,6 +13,7 @@
 #include "artis/features/feature_cache.h"
 #include "artis/features/motion_histograms.h"
 #include "artis/features/stacked_features.h"
+#include "artis/hands/hand_pose_features.h"
 #include "artis/io/video_source.h"
 #include "artis/util/options_cli.h"
 
@@ -43,6 +44,8 @@ class FeatureFlags {
   /// are written into the method's JSON.
   features::HofMbhOptions hofmbh;
   features::SeqslamDescriptorOptions seqslam;
+  /// "hands" (MediaPipe Hands pose features): --features.hands.*.
+  hands::HandFeatureOptions hands;
   /// "stack": its methods and weights (--features.stack.*, also
   /// --stack-methods, --stack-weights).
   features::StackOptions stack;
@@ -53,7 +56,7 @@ class FeatureFlags {
  private:
   deep::CnnFeatureOptions cnn_ = deep::CnnFeatureOptions::Lite0();
   std::vector<util::OptionFlag> fhdof_flags_, hofmbh_flags_, seqslam_flags_,
-      cnn_flags_, stack_flags_;
+      cnn_flags_, stack_flags_, hands_flags_;
 };
 
 }  // namespace artis::apps

@@ -8,6 +8,7 @@
 #include "artis/features/fhdof.h"
 #include "artis/features/motion_histograms.h"
 #include "artis/features/seqslam_descriptor.h"
+#include "artis/hands/hand_pose_features.h"
 #include "artis/matching/matcher.h"
 #include "artis/online/online_recognizer.h"
 #include "artis/tracking/step_tracker.h"
@@ -108,6 +109,10 @@ void BindOptions(py::module_& m) {
       m,
       "SeqslamDescriptorOptions",
       "SeqSLAM baseline descriptor (--features.seqslam.*).");
+  BindOptionsClass<hands::HandFeatureOptions>(
+      m,
+      "HandFeatureOptions",
+      "MediaPipe Hands pose features, method 'hands' (--features.hands.*).");
   // CnnFeatureOptions: bound with its presets in bind_deep.cc.
   BindOptionsClass<features::ExtractorOptions>(
       m, "ExtractorOptions", "A frame-feature method and its options.");

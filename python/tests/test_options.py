@@ -21,7 +21,32 @@ CLASSES = {
     "StepTrackerOptions": ("track.", lambda: json.loads(artis.matcher_options())["track"]),
     "CnnFeatureOptions": ("features.cnn.", None),
     "OnlineRecognizerOptions": ("online.", None),
+    "HandFeatureOptions": ("features.hands.", None),
+    "VideoSourceOptions": ("video.", None),
+    "PipelineOptions": ("pipeline.", None),
+    "ClassCoverageOptions": ("eval.coverage.", None),
+    "FrameEvaluationOptions": ("eval.frames.", None),
+    "RandomBaselineOptions": ("eval.random_baseline.", None),
+    "CalibrationOptions": ("eval.calibration.", None),
+    "EvaluationFeatureOptions": ("features.", None),
+    "EvaluateOptions": ("eval.", None),
 }
+
+
+def flag_of(cls_name, prefix, path):
+    """The apps' flag of a field (None: no flag, e.g. a positional)."""
+    if cls_name == "OnlineRecognizerOptions" and (path == "method" or path.startswith("tracker.")):
+        return None
+    if cls_name == "EvaluateOptions":
+        # Its groups have their own flags; the dataset is artis_eval's
+        # positional argument.
+        if path == "dataset":
+            return None
+        if path.startswith("matcher."):
+            return "--" + path[len("matcher."):]
+        if path.split(".")[0] in ("features", "video", "pipeline"):
+            return "--" + path
+    return f"--{prefix}{path}"
 DOCS = pathlib.Path(__file__).resolve().parents[2] / "docs" / "OPTIONS.md"
 
 
@@ -44,6 +69,8 @@ def changed(value, types, path):
     if isinstance(value, float):
         return 2.5 if math.isinf(value) else value * 2 + 0.5
     if isinstance(value, list):
+        if types[path] == "string list":
+            return ["a", "b"]
         return [4, 5] if not value else [7] * len(value)
     if isinstance(value, str):
         if types[path] == "string":
@@ -84,9 +111,9 @@ def test_every_field_has_the_cpp_name_default_and_round_trips(cls_name):
         assert same(getattr(owner, name), default), path
         assert getattr(type(owner), name).__doc__, path
         # The same name as the apps' flag (docs/OPTIONS.md lists them).
-        if cls_name != "OnlineRecognizerOptions" or not (
-                path == "method" or path.startswith("tracker.")):
-            assert f"`--{prefix}{path}`" in docs, path
+        flag = flag_of(cls_name, prefix, path)
+        if flag is not None:
+            assert f"`{flag}`" in docs, path
         # Attribute, to_dict, from_dict, keyword construction.
         value = changed(default, types, path)
         p = cls()
@@ -101,6 +128,17 @@ def test_every_field_has_the_cpp_name_default_and_round_trips(cls_name):
         for other, v in flatten(p.to_dict()).items():
             if other != path:
                 assert same(v, d[other]), (path, other)
+
+
+def test_evaluate_options_errors_name_the_key_and_the_nearest_one():
+    with pytest.raises(ValueError, match=r"coverage\.fixed_treshold.*did you mean 'coverage\.fixed_threshold'"):
+        artis.EvaluateOptions.from_dict({"coverage": {"fixed_treshold": 0.3}})
+    with pytest.raises(ValueError, match="did you mean 'first-as-reference'"):
+        artis.EvaluateOptions(pairs="first-as-ref")
+    with pytest.raises(ValueError, match=r"video\.strid.*did you mean 'video\.stride'"):
+        artis.EvaluateOptions.from_dict({"video.strid": 2})
+    ok, why = artis.VideoSourceOptions(stride=0).check()
+    assert not ok and "stride" in why
 
 
 def test_errors_name_the_key_and_the_nearest_one():

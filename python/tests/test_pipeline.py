@@ -83,6 +83,25 @@ def test_rerun_reuses_every_pair_and_numpy_without_pandas(serial):
     assert set(pairs["method"]) == {"fhdof", "seqslam", "linear", "random"}
 
 
+def test_summary_json_records_the_run_and_reproduces_it(serial):
+    """summary.json holds the version and the EvaluateOptions of the run; fed
+    back, they give the same pairs (every one reused: same features, matcher
+    and evaluation keys) and the same summary."""
+    import json
+    out, _summary = serial
+    record = json.loads((out / "summary.json").read_text())
+    assert record["artis_version"] == artis.library_version()
+    config = record["config"]
+    assert config["methods"] == ["fhdof", "seqslam"] and config["online"] is True
+    assert config["figures"] == 0 and config["out_dir"] == str(out)
+    assert record["pairs_total"] == 4 and len(record["summary"]) == 4
+    o = artis.EvaluateOptions.from_dict(config)
+    assert o.to_dict() == config
+    report = artis.run_evaluation(o)
+    assert report.pairs_reused == report.pairs_total == 4
+    assert report.summary_csv() == (EXPECTED / "summary.csv").read_text()
+
+
 def test_bad_options_name_field_and_value(tmp_path):
     with pytest.raises(ValueError, match="nope"):
         artis.evaluate_dataset(str(DEMO), methods=["nope"], out_dir=str(tmp_path))

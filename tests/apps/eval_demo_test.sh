@@ -45,6 +45,12 @@ compare summary.md "$(mask_md "$expected/summary.md")" "$(mask_md "$work/out/sum
 compare stdout "$(cat "$expected/stdout.txt")" "$(sed "s#$work/out#OUT#g" "$work/first.stdout")"
 # The masks keep the check able to fail: the frame table has its 4 rows.
 [ "$(mask_md "$work/out/summary.md" | grep -c '| T |$')" = 4 ] || fail "summary.md mask"
+# summary.json records the version and the run's options.
+version=$("$evalapp" --version) || fail "--version"
+grep -qF "\"artis_version\": \"$version\"" "$work/out/summary.json" \
+  || fail "summary.json lacks the version $version"
+grep -qF '"online": true' "$work/out/summary.json" || fail "summary.json lacks the options"
+grep -qF '"figures": 0' "$work/out/summary.json" || fail "summary.json lacks the options"
 
 run rerun
 grep -q "computed 0, reused 4 pairs" "$work/rerun.stdout" || fail "rerun: $(cat "$work/rerun.stdout")"

@@ -7,11 +7,16 @@
 #include <string>
 
 #include "artis/deep/cnn_features.h"
+#include "artis/features/extractor.h"
 #include "artis/features/fhdof.h"
 #include "artis/features/motion_histograms.h"
 #include "artis/features/seqslam_descriptor.h"
+#include "artis/features/stacked_features.h"
+#include "artis/hands/hand_pose_features.h"
+#include "artis/io/video_source.h"
 #include "artis/matching/matcher.h"
 #include "artis/online/online_recognizer.h"
+#include "artis/pipeline/evaluate_options.h"
 #include "artis/util/options_doc.h"
 
 int main() {
@@ -29,7 +34,15 @@ int main() {
       "or `fhdof.search.ds: 12`), and an attribute of the Python classes "
       "(`artis.MatcherOptions().fhdof.search.ds`,\n"
       "`artis.FhdofOptions().grid_cols`). `--print-config` prints the "
-      "effective configuration of a run.\n\n";
+      "effective configuration of a run\n"
+      "(JSON; `--print-config=yaml` as YAML), which `--config` reads back to "
+      "reproduce it; the outputs record it with\n"
+      "the version: the first line of a matches CSV (`# artis <version> "
+      "config: {...}`), `artis_match --json` and\n"
+      "`--matrix` (`config`, `artis_version`), a feature file (`options`, "
+      "`artis_version`) and `artis_eval`'s\n"
+      "`summary.json` (`config`: the `artis.EvaluateOptions` of the run, "
+      "`artis_version`).\n\n";
   s += "## Matchers (`artis.MatcherOptions`)\n\n";
   s += OptionsMarkdownTable<artis::matching::MatcherOptions>("");
   s += "\n## Feature method `fhdof` (`artis.FhdofOptions`; the keys of a "
@@ -43,6 +56,27 @@ int main() {
   s += "\n## Feature method `cnn` (`artis.CnnFeatureOptions`; over "
        "`--cnn-preset`)\n\n";
   s += OptionsMarkdownTable<artis::deep::CnnFeatureOptions>("features.cnn.");
+  s += "\n## Feature method `hands` (`artis.HandFeatureOptions`)\n\n";
+  s +=
+      OptionsMarkdownTable<artis::hands::HandFeatureOptions>("features.hands.");
+  s += "\n## Feature method `stack` (`--features.stack.*`; the blocks' "
+       "options: their methods' rows)\n\n";
+  s += OptionsMarkdownTable<artis::features::StackOptions>("features.stack.");
+  s += "\n## Video source (`artis.VideoSourceOptions`; also `--start-frame`, "
+       "`--end-frame`, `--stride`, `--allow-truncated`)\n\n";
+  s += OptionsMarkdownTable<artis::io::VideoSourceOptions>("video.");
+  s += "\n## Decode pipeline (`artis.PipelineOptions`; also `--threaded`, "
+       "`--queue-size`)\n\n";
+  s += OptionsMarkdownTable<artis::features::PipelineOptions>("pipeline.");
+  s += "\n## Dataset evaluation (`artis_eval`; `artis.EvaluateOptions`; its "
+       "`features`, `video`, `pipeline` and `matcher`: the rows above)\n\n"
+       "Other names: `--out`/`-o`, `--cache`, `--methods`, `--pairs`, "
+       "`--figures`, `--fixed-threshold`, `--area-mode`,\n"
+       "`--frame-tolerance`, `--count-unmatchable-frames`, `--random-seeds`, "
+       "`--high-confidence`; the dataset is the\n"
+       "positional argument.\n\n";
+  s += OptionsMarkdownTable<artis::pipeline::EvaluateOptions>(
+      "eval.", {"dataset", "features.", "video.", "pipeline.", "matcher."});
   s += "\n## On-line recognizer (`artis_online`; "
        "`artis.OnlineRecognizerOptions`; its tracker: the `--track.*` "
        "rows above)\n\n";

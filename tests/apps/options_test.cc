@@ -17,8 +17,10 @@
 #include "artis/features/extractor.h"
 #include "artis/features/hofmbh_features.h"
 #include "artis/features/motion_histograms.h"
+#include "artis/hands/hand_pose_features.h"
 #include "artis/matching/matcher.h"
 #include "artis/online/online_recognizer.h"
+#include "artis/pipeline/evaluate_options.h"
 #include "artis/util/options_cli.h"
 #include "artis/util/options_json.h"
 #include "artis/util/options_yaml.h"
@@ -150,6 +152,66 @@ TEST(Options, EveryFieldRoundTripsThroughJsonYamlAndFlags) {
   EXPECT_EQ(CheckStruct<tracking::StepTrackerOptions>("track."), 32);
   EXPECT_EQ(CheckStruct<deep::CnnFeatureOptions>("features.cnn."), 16);
   EXPECT_GT(CheckStruct<online::OnlineRecognizerOptions>("online."), 150);
+  EXPECT_EQ(CheckStruct<hands::HandFeatureOptions>("features.hands."), 10);
+  EXPECT_EQ(CheckStruct<io::VideoSourceOptions>("video."), 7);
+  EXPECT_EQ(CheckStruct<features::PipelineOptions>("pipeline."), 2);
+  EXPECT_EQ(CheckStruct<features::StackOptions>("features.stack."), 2);
+  EXPECT_EQ(CheckStruct<eval::ClassCoverageOptions>("eval.coverage."), 3);
+  EXPECT_EQ(CheckStruct<eval::FrameEvaluationOptions>("eval.frames."), 2);
+  EXPECT_EQ(CheckStruct<eval::RandomBaselineOptions>("eval.random_baseline."),
+            2);
+  EXPECT_EQ(CheckStruct<eval::CalibrationOptions>("eval.calibration."), 2);
+  // 8 own fields, 9 of the evaluation, 7 video, 2 pipeline, the features
+  // (27 fhdof + 7 seqslam + 16 cnn) and the matcher's.
+  const int eval_fields = CheckStruct<pipeline::EvaluateOptions>("eval.");
+  EXPECT_EQ(eval_fields,
+            8 + 9 + 7 + 2 + 27 + 7 + 16 +
+                static_cast<int>(
+                    util::OptionLeaves<matching::MatcherOptions>().size()));
+}
+
+// The --eval.* flags of artis_eval: the evaluation's own leaves (not the
+// features, video, pipeline and matcher, which have their own flags), and
+// the short names of earlier versions as other names of the same flag.
+TEST(Options, EvalFlagsAndTheirOtherNames) {
+  pipeline::EvaluateOptions o;
+  CLI::App app;
+  const auto flags = util::AddOptionFlags(
+      &app,
+      &o,
+      "eval.",
+      "test",
+      {"dataset", "features.", "video.", "pipeline.", "matcher."},
+      {{"out_dir", "--out,-o"},
+       {"coverage.fixed_threshold", "--fixed-threshold"}});
+  EXPECT_EQ(flags.size(), 7u + 9u);
+  EXPECT_EQ(app.get_option_no_throw("--eval.dataset"), nullptr);
+  EXPECT_EQ(app.get_option_no_throw("--eval.video.stride"), nullptr);
+  app.parse(std::vector<std::string>{"0.25",
+                                     "--fixed-threshold",
+                                     "segment-pairs",
+                                     "--eval.coverage.area_mode",
+                                     "x",
+                                     "-o",
+                                     "fhdof,track",
+                                     "--eval.methods"});
+  EXPECT_EQ(o.coverage.fixed_threshold, 0.25);
+  EXPECT_EQ(o.coverage.area_mode, eval::AreaMode::kSegmentPairs);
+  EXPECT_EQ(o.out_dir, "x");
+  EXPECT_EQ(o.methods, (std::vector<std::string>{"fhdof", "track"}));
+  // A bad enum name: the flag, the value and the nearest name.
+  pipeline::EvaluateOptions p;
+  CLI::App bad;
+  util::AddOptionFlags(&bad, &p, "eval.", "test");
+  try {
+    bad.parse(std::vector<std::string>{"first-as-ref", "--eval.pairs"});
+    ADD_FAILURE() << "no error";
+  } catch (const CLI::ParseError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("--eval.pairs"), std::string::npos) << what;
+    EXPECT_NE(what.find("did you mean 'first-as-reference'"), std::string::npos)
+        << what;
+  }
 }
 
 // The feature-file `options` attribute is the description's JSON: the same
@@ -163,6 +225,9 @@ TEST(Options, FeatureFileOptionsAreTheDescription) {
   auto hofmbh = features::FrameFeatureExtractor::Create(o);
   EXPECT_EQ(json::parse(hofmbh->OptionsJson()),
             util::OptionsToJson(features::HofMbhOptions()));
+  // (The "hands" extractor loads its models: its JSON is checked by name.)
+  EXPECT_EQ(json::parse(hands::HandOptionsToJson(hands::HandFeatureOptions())),
+            util::OptionsToJson(hands::HandFeatureOptions()));
   o.method = "seqslam";
   auto seqslam = features::FrameFeatureExtractor::Create(o);
   EXPECT_EQ(json::parse(seqslam->OptionsJson()),
@@ -231,6 +296,41 @@ TEST(Options, AppFlagsAndYamlConfigAgree) {
   }
 }
 
+// The stack's methods and weights by their new and their old names, and the
+// video source's.
+TEST(Options, StackAndVideoFlags) {
+  AppFlags a;
+  a.features.options.method = "stack";
+  a.app.parse(std::vector<std::string>{"2,1",
+                                       "--features.stack.weights",
+                                       "fhdof,hofmbh",
+                                       "--stack-methods",
+                                       "4",
+                                       "--start-frame",
+                                       "3",
+                                       "--video.stride"});
+  a.features.Apply();
+  const json j = json::parse(a.features.options.method_options_json);
+  EXPECT_EQ(j["methods"], json({"fhdof", "hofmbh"}));
+  EXPECT_EQ(j["weights"], json({2.0, 1.0}));
+  EXPECT_EQ(a.features.source.start_frame, 4);
+  EXPECT_EQ(a.features.source.stride, 3);
+  auto stack = features::FrameFeatureExtractor::Create(a.features.options);
+  EXPECT_EQ(json::parse(stack->OptionsJson())["weights"], json({2.0, 1.0}));
+  // A misspelt key of the stack's JSON: the key and the nearest one.
+  features::ExtractorOptions bad;
+  bad.method = "stack";
+  bad.method_options_json = R"({"methds": ["fhdof"]})";
+  try {
+    features::FrameFeatureExtractor::Create(bad);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean 'methods'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 std::string ConfigError(const std::string& name, const std::string& text) {
   AppFlags f;
   const std::string file = WriteFile(name, text);
@@ -254,6 +354,13 @@ TEST(Options, ConfigErrorsNameFileKeyAndNearestKey) {
   e = ConfigError("enum.yaml", "features.fhdof.flow: disk\n");
   EXPECT_NE(e.find("enum.yaml"), std::string::npos) << e;
   EXPECT_NE(e.find("did you mean 'dis'"), std::string::npos) << e;
+  e = ConfigError("video.yaml", "video:\n  strid: 2\n");
+  EXPECT_NE(e.find("video.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'video.stride'"), std::string::npos) << e;
+  e = ConfigError("queue.json", R"({"pipeline": {"queue_size": "deep"}})");
+  EXPECT_NE(e.find("queue.json"), std::string::npos) << e;
+  EXPECT_NE(e.find("pipeline.queue_size"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected an integer"), std::string::npos) << e;
   e = ConfigError("syntax.yaml", "fhdof: [unclosed\n");
   EXPECT_NE(e.find("syntax.yaml"), std::string::npos) << e;
   EXPECT_EQ(ConfigError("ok.yaml", "fhdof.search.ds: 12\n"), "");

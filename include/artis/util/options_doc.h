@@ -12,7 +12,8 @@
 namespace artis::util {
 
 /// "| `--<prefix>path` | type | default | doc |" rows under a header,
-/// leaving out the paths that start with an entry of `skip`.
+/// leaving out the paths in `skip` (a whole path, or a group ending in '.',
+/// as AddOptionFlags).
 template <class T>
 std::string OptionsMarkdownTable(const std::string& prefix,
                                  const std::vector<std::string>& skip = {}) {
@@ -21,7 +22,9 @@ std::string OptionsMarkdownTable(const std::string& prefix,
   s += "|---|---|---|---|\n";
   for (const auto& leaf : OptionLeaves<T>()) {
     bool skipped = false;
-    for (const auto& k : skip) skipped |= leaf.path.rfind(k, 0) == 0;
+    for (const auto& k : skip) {
+      skipped |= k.back() == '.' ? leaf.path.rfind(k, 0) == 0 : leaf.path == k;
+    }
     if (skipped) continue;
     std::string doc = leaf.doc;
     std::string type = OptionTypeName(leaf);

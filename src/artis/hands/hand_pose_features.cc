@@ -3,17 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
-#include <nlohmann/json.hpp>
 
 #include "artis/features/extractor.h"
 #include "artis/hands/hand_crop_features.h"
 #include "artis/hands/hand_motion_features.h"
 #include "artis/util/check.h"
+#include "artis/util/options_json.h"
 
 namespace artis::hands {
 namespace {
 
-using Json = nlohmann::json;
 constexpr float kPi = 3.14159265358979323846f;
 
 float WrapAngle(float a) {
@@ -28,16 +27,6 @@ float HandAngle(const std::array<cv::Point3f, 21>& l) {
 
 float HandSize(const std::array<cv::Point3f, 21>& l) {
   return std::hypot(l[9].x - l[0].x, l[9].y - l[0].y);
-}
-
-template <typename T>
-T Get(const Json& v, const std::string& key) {
-  try {
-    return v.get<T>();
-  } catch (const Json::exception&) {
-    throw std::invalid_argument("hands options: \"" + key +
-                                "\" has the wrong type: " + v.dump());
-  }
 }
 
 class HandFrameFeatureExtractor : public features::FrameFeatureExtractor {
@@ -189,61 +178,13 @@ void ApplyHandOptionsJson(const std::string& json,
                           HandFeatureOptions* options) {
   ARTIS_THROW_CHECK(options != nullptr,
                     "ApplyHandOptionsJson: options is null");
-  Json j;
-  try {
-    j = Json::parse(json.empty() ? "{}" : json);
-  } catch (const Json::exception& e) {
-    throw std::invalid_argument("hands options: malformed JSON " + json + ": " +
-                                e.what());
-  }
-  ARTIS_THROW_CHECK(j.is_object(),
-                    "hands options: expected a JSON object, got " << json);
-  HandTrackerOptions& t = options->tracker;
-  for (const auto& [key, v] : j.items()) {
-    if (key == "palm_model") {
-      t.palm_model = Get<std::string>(v, key);
-    } else if (key == "landmark_model") {
-      t.landmark_model = Get<std::string>(v, key);
-    } else if (key == "max_num_hands") {
-      t.max_num_hands = Get<int>(v, key);
-    } else if (key == "min_detection_confidence") {
-      t.min_detection_confidence = Get<float>(v, key);
-    } else if (key == "min_tracking_confidence") {
-      t.min_tracking_confidence = Get<float>(v, key);
-    } else if (key == "static_image_mode") {
-      t.static_image_mode = Get<bool>(v, key);
-    } else if (key == "threads") {
-      t.threads = Get<int>(v, key);
-    } else if (key == "palm_tiles") {
-      t.palm_tiles = Get<int>(v, key);
-    } else if (key == "palm_tile_overlap") {
-      t.palm_tile_overlap = Get<float>(v, key);
-    } else if (key == "velocity_window") {
-      options->pose.velocity_window = Get<int>(v, key);
-    } else {
-      throw std::invalid_argument(
-          "hands options: unknown key \"" + key +
-          "\" (valid: palm_model, landmark_model, max_num_hands, "
-          "min_detection_confidence, min_tracking_confidence, "
-          "static_image_mode, threads, palm_tiles, palm_tile_overlap, "
-          "velocity_window)");
-    }
-  }
+  // By the description (HandFeatureOptions::Visit): an unknown key names
+  // the nearest one.
+  util::ApplyOptionsJsonText(json, options, "hands options");
 }
 
 std::string HandOptionsToJson(const HandFeatureOptions& o) {
-  Json j;
-  j["palm_model"] = o.tracker.palm_model;
-  j["landmark_model"] = o.tracker.landmark_model;
-  j["max_num_hands"] = o.tracker.max_num_hands;
-  j["min_detection_confidence"] = o.tracker.min_detection_confidence;
-  j["min_tracking_confidence"] = o.tracker.min_tracking_confidence;
-  j["static_image_mode"] = o.tracker.static_image_mode;
-  j["threads"] = o.tracker.threads;
-  j["palm_tiles"] = o.tracker.palm_tiles;
-  j["palm_tile_overlap"] = o.tracker.palm_tile_overlap;
-  j["velocity_window"] = o.pose.velocity_window;
-  return j.dump();
+  return util::OptionsToJson(o).dump();
 }
 
 void RegisterHandFrameFeatures() {
