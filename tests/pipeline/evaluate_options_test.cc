@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 namespace artis::pipeline {
@@ -64,6 +65,30 @@ TEST(EvaluateOptions, CheckNamesFieldAndValue) {
   why.clear();
   EXPECT_FALSE(o.Check(&why));
   EXPECT_NE(why.find("out_dir"), std::string::npos) << why;
+}
+
+// The typed feature options reach the extractor of each matcher: the
+// seqslam descriptor's and the CNN's (tpdf) as their method JSON, FHDOF's as
+// ExtractorOptions::fhdof; the video source's Check is part of the whole.
+TEST(EvaluateOptions, FeatureOptionsReachTheExtractors) {
+  EvaluateOptions o;
+  o.features.seqslam.width = 32;
+  o.features.cnn.input_width = 160;
+  o.features.fhdof.histogram.normalize = true;
+  const features::ExtractorOptions s = ExtractorOptionsFor(o, "seqslam");
+  EXPECT_EQ(s.method, "seqslam");
+  EXPECT_EQ(nlohmann::json::parse(s.method_options_json)["width"], 32);
+  const features::ExtractorOptions c = ExtractorOptionsFor(o, "tpdf");
+  EXPECT_EQ(c.method, "cnn");
+  EXPECT_EQ(nlohmann::json::parse(c.method_options_json)["input_width"], 160);
+  EXPECT_TRUE(ExtractorOptionsFor(o, "fhdof").fhdof.histogram.normalize);
+  o.dataset = "d";
+  o.out_dir = "o";
+  EXPECT_TRUE(o.Check());
+  o.video.stride = 0;
+  std::string why;
+  EXPECT_FALSE(o.Check(&why));
+  EXPECT_NE(why.find("stride"), std::string::npos) << why;
 }
 
 }  // namespace

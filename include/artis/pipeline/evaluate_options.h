@@ -53,6 +53,8 @@ struct EvaluationFeatureOptions {
   /// "cnn" (the tpdf matcher's; default: the embedded EfficientNet-Lite0).
   deep::CnnFeatureOptions cnn = deep::CnnFeatureOptions::Lite0();
 
+  bool Check(std::string* why = nullptr) const;
+
   /// The one description of every field (util/options_visit.h).
   template <class V>
   static void Visit(V& v) {

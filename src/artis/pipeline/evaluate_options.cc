@@ -11,6 +11,10 @@
 
 namespace artis::pipeline {
 
+bool EvaluationFeatureOptions::Check(std::string* why) const {
+  return fhdof.Check(why) && seqslam.Check(why) && cnn.Check(why);
+}
+
 bool EvaluateOptions::Check(std::string* why) const {
   ARTIS_CHECK_OPTION(!dataset.empty(), dataset, "must name a dataset folder");
   ARTIS_CHECK_OPTION(!out_dir.empty(), out_dir, "must name an output folder");
@@ -44,6 +48,9 @@ bool EvaluateOptions::Check(std::string* why) const {
   }
   if (!frames.Check(&sub)) {
     ARTIS_CHECK_OPTION(false, sub, "(frame-evaluation options)");
+  }
+  if (!features.Check(&sub)) {
+    ARTIS_CHECK_OPTION(false, sub, "(feature options)");
   }
   if (!video.Check(&sub)) {
     ARTIS_CHECK_OPTION(false, sub, "(video options)");
