@@ -4,74 +4,107 @@ ARTiS: one-shot action recognition in task space (C++ core).
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['CalibrationResult', 'CausalTemporalConsistency', 'ClassCoverageResult', 'ClassStepScore', 'CnnFeatureOptions', 'ContrastEnhancementOptions', 'CosineSimilarityOptions', 'CoverageArea', 'CoverageCounts', 'CoverageSummary', 'DifferenceMatrixOptions', 'EvaluateOptions', 'EvaluationPlan', 'EvaluationReport', 'ExtractorOptions', 'FeatureExtractor', 'FhdofMatchOptions', 'FhdofOptions', 'FrameEmissionOptions', 'FrameEvaluationResult', 'HofMbhOptions', 'IoError', 'LINEAR_BASELINE', 'MatcherOptions', 'NO_MATCH', 'OnlineRecognizer', 'OnlineRecognizerOptions', 'OverlayRenderer', 'RANDOM_BASELINE', 'RankPoolingOptions', 'SeqslamBaselineOptions', 'SeqslamDescriptorOptions', 'SeqslamSearchOptions', 'StepAccuracyResult', 'StepTrackerOptions', 'SyntheticTaskOptions', 'TemporalConsistencyOptions', 'TpdfMatchOptions', 'TransitionParams', 'VideoSource', 'VideoSourceOptions', 'action_correctness', 'approximate_rank_pooling_weights', 'blas_info', 'cnn_features', 'cnn_layers', 'cosine_similarity', 'coverage_areas', 'detect_keypoints', 'detect_surf', 'difference_matrix', 'enhance_contrast', 'evaluate_anticipation', 'evaluate_calibration', 'evaluate_class_coverage', 'evaluate_frames', 'evaluate_step_accuracy', 'extract_features', 'feature_histogram', 'feature_method_for', 'feature_methods', 'frame_actions', 'generate_task', 'have_opencv_surf', 'library_version', 'linear_time_warp_matches', 'list_images', 'load_features', 'load_task', 'match_sequences', 'matcher_options', 'model_dir', 'plan_evaluation', 'random_matches', 'rank_pool', 'rank_pool_preprocess', 'rank_pool_sequence', 'rank_svr', 'read_actions', 'read_labels', 'reduce_evaluation', 'render_synthetic_frames', 'resolve_model_path', 'run_evaluation', 'run_extraction_task', 'run_pair_task', 'save_features', 'seqslam_baseline', 'seqslam_descriptor', 'seqslam_search', 'summarize_class_coverage', 'synthetic_task_actions', 'synthetic_tasks', 'temporal_consistency_search', 'track_matches', 'track_sequence', 'write_labels']
+__all__: list[str] = ['CalibrationOptions', 'CalibrationResult', 'CausalTemporalConsistency', 'ClassCoverageOptions', 'ClassCoverageResult', 'ClassStepScore', 'CnnFeatureOptions', 'ContrastEnhancementOptions', 'CosineSimilarityOptions', 'CoverageArea', 'CoverageCounts', 'CoverageSummary', 'DifferenceMatrixOptions', 'EvaluateOptions', 'EvaluationFeatureOptions', 'EvaluationPlan', 'EvaluationReport', 'ExtractorOptions', 'FeatureExtractor', 'FhdofMatchOptions', 'FhdofOptions', 'FrameEmissionOptions', 'FrameEvaluationOptions', 'FrameEvaluationResult', 'HandFeatureOptions', 'HofMbhOptions', 'IoError', 'LINEAR_BASELINE', 'MatcherOptions', 'NO_MATCH', 'OnlineRecognizer', 'OnlineRecognizerOptions', 'OverlayRenderer', 'PipelineOptions', 'RANDOM_BASELINE', 'RandomBaselineOptions', 'RankPoolingOptions', 'SeqslamBaselineOptions', 'SeqslamDescriptorOptions', 'SeqslamSearchOptions', 'StepAccuracyResult', 'StepTrackerOptions', 'SyntheticTaskOptions', 'TemporalConsistencyOptions', 'TpdfMatchOptions', 'TransitionParams', 'VideoSource', 'VideoSourceOptions', 'action_correctness', 'approximate_rank_pooling_weights', 'blas_info', 'cnn_features', 'cnn_layers', 'cosine_similarity', 'coverage_areas', 'detect_keypoints', 'detect_surf', 'difference_matrix', 'enhance_contrast', 'evaluate_anticipation', 'evaluate_calibration', 'evaluate_class_coverage', 'evaluate_frames', 'evaluate_step_accuracy', 'extract_features', 'feature_histogram', 'feature_method_for', 'feature_methods', 'frame_actions', 'generate_task', 'have_opencv_surf', 'library_version', 'linear_time_warp_matches', 'list_images', 'load_features', 'load_task', 'match_sequences', 'matcher_options', 'model_dir', 'plan_evaluation', 'random_matches', 'rank_pool', 'rank_pool_preprocess', 'rank_pool_sequence', 'rank_svr', 'read_actions', 'read_labels', 'reduce_evaluation', 'render_synthetic_frames', 'resolve_model_path', 'run_evaluation', 'run_extraction_task', 'run_pair_task', 'save_features', 'seqslam_baseline', 'seqslam_descriptor', 'seqslam_search', 'summarize_class_coverage', 'synthetic_task_actions', 'synthetic_tasks', 'temporal_consistency_search', 'track_matches', 'track_sequence', 'write_labels']
 class IoError(OSError):
     pass
 class VideoSourceOptions:
     """
-    Options of VideoSource (working size, range, stride, gray).
+    Options of VideoSource (working size, range, stride, gray; the --video.* flags).
     """
-    def __init__(self) -> None:
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> VideoSourceOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> VideoSourceOptions:
         ...
+    def __deepcopy__(self, arg0: dict) -> VideoSourceOptions:
+        ...
+    def __eq__(self, arg0: VideoSourceOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
     def __repr__(self) -> str:
         ...
-    def check(self) -> tuple:
+    def __setstate__(self, arg0: str) -> None:
         ...
-    @property
-    def allow_truncated(self) -> bool:
+    def check(self) -> tuple:
         """
-        Read what a truncated video holds instead of raising.
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def allow_truncated(self) -> typing.Any:
+        """
+        read what a truncated video holds instead of failing
         """
     @allow_truncated.setter
-    def allow_truncated(self, arg0: bool) -> None:
+    def allow_truncated(self, arg1: typing.Any) -> None:
         ...
     @property
-    def end_frame(self) -> int:
+    def end_frame(self) -> typing.Any:
         """
-        One past the last frame; -1 = to the end.
+        one past the last frame; -1 = to the end
         """
     @end_frame.setter
-    def end_frame(self, arg0: int) -> None:
+    def end_frame(self, arg1: typing.Any) -> None:
         ...
     @property
-    def grayscale(self) -> bool:
+    def grayscale(self) -> typing.Any:
         """
-        Return 8-bit gray frames.
+        convert frames to 8-bit gray
         """
     @grayscale.setter
-    def grayscale(self, arg0: bool) -> None:
+    def grayscale(self, arg1: typing.Any) -> None:
         ...
     @property
-    def height(self) -> int:
+    def height(self) -> typing.Any:
         """
-        Working height; 0 keeps native (or follows the aspect ratio).
+        working height in pixels (0 = native, or the aspect ratio)
         """
     @height.setter
-    def height(self, arg0: int) -> None:
+    def height(self, arg1: typing.Any) -> None:
         ...
     @property
-    def start_frame(self) -> int:
+    def start_frame(self) -> typing.Any:
         """
-        First frame.
+        first frame (the source's own numbering)
         """
     @start_frame.setter
-    def start_frame(self, arg0: int) -> None:
+    def start_frame(self, arg1: typing.Any) -> None:
         ...
     @property
-    def stride(self) -> int:
+    def stride(self) -> typing.Any:
         """
-        Return every stride-th frame.
+        use every stride-th frame from start_frame on
         """
     @stride.setter
-    def stride(self, arg0: int) -> None:
+    def stride(self, arg1: typing.Any) -> None:
         ...
     @property
-    def width(self) -> int:
+    def width(self) -> typing.Any:
         """
-        Working width; 0 keeps native (or follows the aspect ratio).
+        working width in pixels (0 = native, or the aspect ratio)
         """
     @width.setter
-    def width(self, arg0: int) -> None:
+    def width(self, arg1: typing.Any) -> None:
         ...
 class VideoSource:
     """
@@ -2443,6 +2476,129 @@ class SeqslamDescriptorOptions:
     @width.setter
     def width(self, arg1: typing.Any) -> None:
         ...
+class HandFeatureOptions:
+    """
+    MediaPipe Hands pose features, method 'hands' (--features.hands.*).
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> HandFeatureOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> HandFeatureOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> HandFeatureOptions:
+        ...
+    def __eq__(self, arg0: HandFeatureOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def landmark_model(self) -> typing.Any:
+        """
+        hand landmark ONNX model (MediaPipe's lite: 0.6x the full's time)
+        """
+    @landmark_model.setter
+    def landmark_model(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def max_num_hands(self) -> typing.Any:
+        """
+        hands tracked at most (MediaPipe: 2)
+        """
+    @max_num_hands.setter
+    def max_num_hands(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def min_detection_confidence(self) -> typing.Any:
+        """
+        palm detection score threshold (MediaPipe: 0.5)
+        """
+    @min_detection_confidence.setter
+    def min_detection_confidence(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def min_tracking_confidence(self) -> typing.Any:
+        """
+        landmark presence below this drops the track (MediaPipe: 0.5)
+        """
+    @min_tracking_confidence.setter
+    def min_tracking_confidence(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def palm_model(self) -> typing.Any:
+        """
+        palm detector ONNX model (a path or a name in the model folder)
+        """
+    @palm_model.setter
+    def palm_model(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def palm_tile_overlap(self) -> typing.Any:
+        """
+        overlap of neighbouring tiles (fraction of a tile)
+        """
+    @palm_tile_overlap.setter
+    def palm_tile_overlap(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def palm_tiles(self) -> typing.Any:
+        """
+        palm detection also on a tiles x tiles grid (1 = MediaPipe's whole frame only)
+        """
+    @palm_tiles.setter
+    def palm_tiles(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def static_image_mode(self) -> typing.Any:
+        """
+        palm detection on every frame (MediaPipe's static_image_mode)
+        """
+    @static_image_mode.setter
+    def static_image_mode(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def threads(self) -> typing.Any:
+        """
+        OpenCV threads before each forward (0 = unchanged)
+        """
+    @threads.setter
+    def threads(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def velocity_window(self) -> typing.Any:
+        """
+        frames between the two samples of a velocity
+        """
+    @velocity_window.setter
+    def velocity_window(self, arg1: typing.Any) -> None:
+        ...
 class ExtractorOptions:
     """
     A frame-feature method and its options.
@@ -3231,63 +3387,546 @@ class OverlayRenderer:
         """
     def reset(self) -> None:
         ...
+class ClassCoverageOptions:
+    """
+    Class-coverage evaluation (--eval.coverage.*).
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> ClassCoverageOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> ClassCoverageOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> ClassCoverageOptions:
+        ...
+    def __eq__(self, arg0: ClassCoverageOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def area_mode(self) -> typing.Any:
+        """
+        areas of repeated classes: class-union (paper) or segment-pairs (class-union, segment-pairs)
+        """
+    @area_mode.setter
+    def area_mode(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def fixed_threshold(self) -> typing.Any:
+        """
+        threshold of the reported operating point (hit: coverage > it)
+        """
+    @fixed_threshold.setter
+    def fixed_threshold(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def sweep_thresholds(self) -> typing.Any:
+        """
+        thresholds of the P/R sweep, increasing (0, 0.05, ..., 1)
+        """
+    @sweep_thresholds.setter
+    def sweep_thresholds(self, arg1: typing.Any) -> None:
+        ...
+class FrameEvaluationOptions:
+    """
+    Frame-based evaluation (--eval.frames.*).
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> FrameEvaluationOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> FrameEvaluationOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> FrameEvaluationOptions:
+        ...
+    def __eq__(self, arg0: FrameEvaluationOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def count_unmatchable_frames(self) -> typing.Any:
+        """
+        frame recall also counts frames of actions the reference lacks
+        """
+    @count_unmatchable_frames.setter
+    def count_unmatchable_frames(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def frame_tolerance(self) -> typing.Any:
+        """
+        frames within which an aligned match counts as close
+        """
+    @frame_tolerance.setter
+    def frame_tolerance(self, arg1: typing.Any) -> None:
+        ...
+class RandomBaselineOptions:
+    """
+    The random-alignment baseline (--eval.random_baseline.*).
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> RandomBaselineOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> RandomBaselineOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> RandomBaselineOptions:
+        ...
+    def __eq__(self, arg0: RandomBaselineOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def first_seed(self) -> typing.Any:
+        """
+        the seeds are first_seed, first_seed + 1, ...
+        """
+    @first_seed.setter
+    def first_seed(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def seeds(self) -> typing.Any:
+        """
+        seeds the random-alignment baseline is averaged over
+        """
+    @seeds.setter
+    def seeds(self, arg1: typing.Any) -> None:
+        ...
+class CalibrationOptions:
+    """
+    Calibration of the on-line confidence (--eval.calibration.*).
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> CalibrationOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> CalibrationOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> CalibrationOptions:
+        ...
+    def __eq__(self, arg0: CalibrationOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def bins(self) -> typing.Any:
+        """
+        bins of the reliability table
+        """
+    @bins.setter
+    def bins(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def high_confidence(self) -> typing.Any:
+        """
+        on-line calibration: share and accuracy of the frames reported with at least this confidence
+        """
+    @high_confidence.setter
+    def high_confidence(self, arg1: typing.Any) -> None:
+        ...
+class PipelineOptions:
+    """
+    The decode pipeline (--pipeline.*).
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> PipelineOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> PipelineOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> PipelineOptions:
+        ...
+    def __eq__(self, arg0: PipelineOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def queue_size(self) -> typing.Any:
+        """
+        frames decoded ahead of the feature computation
+        """
+    @queue_size.setter
+    def queue_size(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def threaded(self) -> typing.Any:
+        """
+        decode (and prepare) frames on a second thread
+        """
+    @threaded.setter
+    def threaded(self, arg1: typing.Any) -> None:
+        ...
+class EvaluationFeatureOptions:
+    """
+    Frame features of the evaluation (--features.fhdof.*, --features.seqslam.*, --features.cnn.*).
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> EvaluationFeatureOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> EvaluationFeatureOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> EvaluationFeatureOptions:
+        ...
+    def __eq__(self, arg0: EvaluationFeatureOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def cnn(self) -> CnnFeatureOptions:
+        """
+        the cnn options
+        """
+    @cnn.setter
+    def cnn(self, arg1: CnnFeatureOptions) -> None:
+        ...
+    @property
+    def fhdof(self) -> FhdofOptions:
+        """
+        the fhdof options
+        """
+    @fhdof.setter
+    def fhdof(self, arg1: FhdofOptions) -> None:
+        ...
+    @property
+    def seqslam(self) -> SeqslamDescriptorOptions:
+        """
+        the seqslam options
+        """
+    @seqslam.setter
+    def seqslam(self, arg1: SeqslamDescriptorOptions) -> None:
+        ...
 class EvaluateOptions:
     """
-    Options of the dataset evaluation (pipeline/evaluate_options.h); defaults are artis_eval's.
+    Options of the dataset evaluation (pipeline/evaluate_options.h; the --eval.* flags of artis_eval, matcher = its matcher flags); defaults are artis_eval's.
     """
-    dataset: str
-    fixed_threshold: float
-    frame_tolerance: int
-    methods: list[str]
-    online: bool
-    out_dir: str
-    progress: bool
-    random_seeds: int
-    def __init__(self) -> None:
-        ...
-    def check(self) -> None:
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
         """
-        Raises ValueError naming the bad field and value
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> EvaluateOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> EvaluateOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> EvaluateOptions:
+        ...
+    def __eq__(self, arg0: EvaluateOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
         """
     @property
-    def cache_dir(self) -> str:
+    def cache_dir(self) -> typing.Any:
         """
-        Feature cache folder; empty = <out_dir>/cache
+        feature cache folder (empty = OUT/cache)
         """
     @cache_dir.setter
-    def cache_dir(self, arg0: str) -> None:
+    def cache_dir(self, arg1: typing.Any) -> None:
         ...
     @property
-    def feature_options_json(self) -> dict[str, str]:
+    def calibration(self) -> CalibrationOptions:
         """
-        Per feature method ('seqslam', 'cnn'): a flat JSON object of its options
+        the calibration options
         """
-    @feature_options_json.setter
-    def feature_options_json(self, arg0: dict[str, str]) -> None:
+    @calibration.setter
+    def calibration(self, arg1: CalibrationOptions) -> None:
         ...
     @property
-    def figures(self) -> int:
+    def coverage(self) -> ClassCoverageOptions:
         """
-        Match plots per task and method (first N pairs; -1 = all, 0 = none)
+        the coverage options
+        """
+    @coverage.setter
+    def coverage(self, arg1: ClassCoverageOptions) -> None:
+        ...
+    @property
+    def dataset(self) -> typing.Any:
+        """
+        dataset root (folder of task folders) or one task folder
+        """
+    @dataset.setter
+    def dataset(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def features(self) -> EvaluationFeatureOptions:
+        """
+        the features options
+        """
+    @features.setter
+    def features(self, arg1: EvaluationFeatureOptions) -> None:
+        ...
+    @property
+    def figures(self) -> typing.Any:
+        """
+        match plots per task and method: the first N pairs (-1 = all)
         """
     @figures.setter
-    def figures(self, arg0: int) -> None:
+    def figures(self, arg1: typing.Any) -> None:
         ...
     @property
-    def matcher_json(self) -> str:
+    def frames(self) -> FrameEvaluationOptions:
         """
-        Matcher options as nested JSON (matching/matcher_options_json.h); setting applies the given keys
+        the frames options
         """
-    @matcher_json.setter
-    def matcher_json(self, arg1: str) -> None:
+    @frames.setter
+    def frames(self, arg1: FrameEvaluationOptions) -> None:
         ...
     @property
-    def pairs(self) -> str:
+    def matcher(self) -> MatcherOptions:
         """
-        'all' or 'first-as-reference'
+        the matcher options
+        """
+    @matcher.setter
+    def matcher(self, arg1: MatcherOptions) -> None:
+        ...
+    @property
+    def methods(self) -> typing.Any:
+        """
+        matchers: fhdof, tpdf, seqslam, track
+        """
+    @methods.setter
+    def methods(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def online(self) -> typing.Any:
+        """
+        also run each pair through the on-line recognizer (anticipation metrics in pairs.csv)
+        """
+    @online.setter
+    def online(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def out_dir(self) -> typing.Any:
+        """
+        output folder (created)
+        """
+    @out_dir.setter
+    def out_dir(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def pairs(self) -> typing.Any:
+        """
+        pairs of runs: all (every ordered pair) or first-as-reference (all, first-as-reference)
         """
     @pairs.setter
-    def pairs(self, arg1: str) -> None:
+    def pairs(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def pipeline(self) -> PipelineOptions:
+        """
+        the pipeline options
+        """
+    @pipeline.setter
+    def pipeline(self, arg1: PipelineOptions) -> None:
+        ...
+    @property
+    def progress(self) -> typing.Any:
+        """
+        progress of pairs and extraction on stderr
+        """
+    @progress.setter
+    def progress(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def random_baseline(self) -> RandomBaselineOptions:
+        """
+        the random_baseline options
+        """
+    @random_baseline.setter
+    def random_baseline(self, arg1: RandomBaselineOptions) -> None:
+        ...
+    @property
+    def video(self) -> VideoSourceOptions:
+        """
+        the video options
+        """
+    @video.setter
+    def video(self, arg1: VideoSourceOptions) -> None:
         ...
 class EvaluationPlan:
     """

@@ -96,7 +96,7 @@ def test_summary_json_records_the_run_and_reproduces_it(serial):
     assert config["figures"] == 0 and config["out_dir"] == str(out)
     assert record["pairs_total"] == 4 and len(record["summary"]) == 4
     o = artis.EvaluateOptions.from_dict(config)
-    assert o.to_dict() == config
+    assert json.loads(o.to_json()) == config  # (to_dict: inf as a float)
     report = artis.run_evaluation(o)
     assert report.pairs_reused == report.pairs_total == 4
     assert report.summary_csv() == (EXPECTED / "summary.csv").read_text()
