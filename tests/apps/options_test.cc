@@ -162,10 +162,10 @@ TEST(Options, EveryFieldRoundTripsThroughJsonYamlAndFlags) {
             2);
   EXPECT_EQ(CheckStruct<eval::CalibrationOptions>("eval.calibration."), 2);
   // 8 own fields, 9 of the evaluation, 7 video, 2 pipeline, the features
-  // (27 fhdof + 7 seqslam + 16 cnn) and the matcher's.
+  // (27 fhdof + 7 seqslam + 21 cnn) and the matcher's.
   const int eval_fields = CheckStruct<pipeline::EvaluateOptions>("eval.");
   EXPECT_EQ(eval_fields,
-            8 + 9 + 7 + 2 + 27 + 7 + 16 +
+            8 + 9 + 7 + 2 + 27 + 7 + 21 +
                 static_cast<int>(
                     util::OptionLeaves<matching::MatcherOptions>().size()));
 }
