@@ -26,6 +26,7 @@
 #include "artis/util/options_yaml.h"
 #include "feature_flags.h"
 #include "matcher_flags.h"
+#include "test_util/test_util.h"
 
 namespace artis {
 namespace {
@@ -61,9 +62,9 @@ json Changed(const util::OptionLeaf<T>& leaf, const json& def) {
 
 // Writes `text` to a file in the test's temporary folder.
 std::string WriteFile(const std::string& name, const std::string& text) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / "artis_options_test";
-  std::filesystem::create_directories(dir);
+  // One fresh folder per process: a fixed /tmp name was shared by every
+  // checkout's concurrent run of this test.
+  static const std::filesystem::path dir = artis::test::TempDir();
   const std::string path = (dir / name).string();
   std::ofstream(path) << text;
   return path;

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "artis/util/check.h"
+#include "test_util/test_util.h"
 
 namespace artis::pipeline {
 namespace {
@@ -44,9 +45,7 @@ TEST(ComposeAlignment, UnknownWithoutFiles) {
 }
 
 TEST(ReadAlignmentFile, ParsesAndRejects) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / "artis_pipeline_alignment_test";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = artis::test::TempDir();
   const auto good = dir / "a.align.csv";
   std::ofstream(good) << "frame,ref_frame\n0,-1\n1,0\n3,2\n";
   EXPECT_EQ(ReadAlignmentFile(good.string()), (std::vector<int>{-1, 0, -1, 2}));
