@@ -47,6 +47,14 @@ add_test(NAME apps/long_run
                  $<TARGET_FILE_DIR:artis_features_app>
                  ${CMAKE_CURRENT_BINARY_DIR}/long_run_work 100000 ${long_run_python})
 set_tests_properties(apps/long_run PROPERTIES TIMEOUT 600)
+if(ARTIS_ASAN)
+  # Under ASan, RSS also holds the allocator's quarantine of freed blocks
+  # (256 MB by default), recycled at times that depend on the load: 0 to 21 MB
+  # of "growth" over 75 000 frames in the same build. 64 MB still tells a
+  # flat run from one that holds its descriptors (~600 MB); the 16 MB limit
+  # holds in the plain build (2.5 MB measured).
+  set_tests_properties(apps/long_run PROPERTIES ENVIRONMENT MAX_GROWTH_KB=65536)
+endif()
 
 # artis_hands (MediaPipe Hands) on video-samples/cup.mp4; skips without the
 # shared data or the hand models.
