@@ -15,6 +15,7 @@
 // (see artis/pipeline/evaluate_dataset.h for the files and rules).
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -117,10 +118,16 @@ int RunEval(int argc, char** argv) {
     CheckFolderCreatable("--out", o.out_dir);
     if (!o.cache_dir.empty()) CheckFolderCreatable("--cache", o.cache_dir);
 
-    features.Apply();
-    o.features.fhdof = features.options.fhdof;
-    o.features.seqslam = features.seqslam;
-    o.features.cnn = features.Cnn();
+    // Each matcher's features take their options from the typed flags
+    // (a stack's blocks too); a flat JSON for one method has no meaning
+    // when several run.
+    if (features.feature_options != "{}") {
+      throw std::invalid_argument(
+          "--feature-options = " + features.feature_options +
+          ": artis_eval takes the typed --features.<method>.* flags (and "
+          "--seqslam-features, --cnn-features), not --feature-options");
+    }
+    o.features = features.Typed();
     o.video = features.source;
     o.pipeline = features.pipeline;
     if (!seqslam_features.empty()) {
@@ -141,6 +148,16 @@ int RunEval(int argc, char** argv) {
     o.online = o.online || online_flag;
 
     const pipeline::EvaluationReport report = pipeline::EvaluateDataset(o);
+    // summary.json also records the run in this app's own form (what
+    // --print-config prints; pass it back with --config), beside the
+    // library's (EvaluateOptions' JSON, which Python reads back).
+    const std::filesystem::path summary =
+        std::filesystem::path(o.out_dir) / "summary.json";
+    nlohmann::json s = nlohmann::json::parse(ReadFileToString(summary));
+    s["command_config"] = nlohmann::json::parse(app.config_to_str(true, false));
+    WriteStringAtomically(
+        summary,
+        s.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
     if (quiet) return 0;
     std::printf(
         "artis_eval: %d task(s), %d pairs: computed %d, reused %d pairs -> "

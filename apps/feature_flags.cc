@@ -1,6 +1,5 @@
 #include "feature_flags.h"
 
-#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "artis/deep/cnn_frame_features.h"
@@ -88,33 +87,21 @@ deep::CnnFeatureOptions FeatureFlags::Cnn() const {
   return cnn;
 }
 
+pipeline::EvaluationFeatureOptions FeatureFlags::Typed() const {
+  pipeline::EvaluationFeatureOptions f;
+  f.fhdof = options.fhdof;
+  f.hofmbh = hofmbh;
+  f.seqslam = seqslam;
+  f.cnn = Cnn();
+  f.hands = hands;
+  f.stack = stack;
+  return f;
+}
+
 void FeatureFlags::Apply() {
-  if (options.method == "cnn") {
-    options.method_options_json = deep::CnnOptionsToJson(Cnn());
-  }
-  // Method flags: only those given on the command line (or in --config).
-  const nlohmann::json hj = util::GivenOptionsJson(hofmbh_flags_, hofmbh);
-  const nlohmann::json qj = util::GivenOptionsJson(seqslam_flags_, seqslam);
-  const nlohmann::json aj = util::GivenOptionsJson(hands_flags_, hands);
-  if (options.method == "hands" && !aj.empty())
-    features::ApplyOptionsJson(aj.dump(), &options);
-  if (options.method == "seqslam" && !qj.empty())
-    features::ApplyOptionsJson(qj.dump(), &options);
-  if (options.method == "hofmbh" && !hj.empty())
-    features::ApplyOptionsJson(hj.dump(), &options);
-  if (options.method == "stack") {
-    nlohmann::json sj = util::GivenOptionsJson(stack_flags_, stack);
-    if (!hj.empty()) sj["hofmbh"] = hj;
-    // The CNN flags go to the stack's cnn block (the default stack has one).
-    const bool has_cnn =
-        std::find(stack.methods.begin(), stack.methods.end(), "cnn") !=
-        stack.methods.end();
-    if (has_cnn && (cnn_preset != "lite0" ||
-                    !util::GivenOptionsJson(cnn_flags_, cnn_).empty())) {
-      sj["cnn"] = nlohmann::json::parse(deep::CnnOptionsToJson(Cnn()));
-    }
-    if (!sj.empty()) features::ApplyOptionsJson(sj.dump(), &options);
-  }
+  // The method's options JSON: the typed options' changed fields (a stack's
+  // blocks included), then --feature-options over them.
+  options = pipeline::FeatureExtractorOptions(Typed(), options.method);
   features::ApplyOptionsJson(feature_options, &options);
 }
 

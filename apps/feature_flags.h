@@ -15,6 +15,7 @@
 #include "artis/features/stacked_features.h"
 #include "artis/hands/hand_pose_features.h"
 #include "artis/io/video_source.h"
+#include "artis/pipeline/evaluate_options.h"
 #include "artis/util/options_cli.h"
 
 namespace artis::apps {
@@ -23,9 +24,13 @@ class FeatureFlags {
  public:
   /// Adds the flags to `app`; values land in the public members.
   void Add(CLI::App* app);
-  /// After parsing: converts enum names and applies --feature-options.
+  /// After parsing, once options.method is the feature method: sets the
+  /// method's options from the typed flags (pipeline::
+  /// FeatureExtractorOptions) and applies --feature-options over them.
   /// Throws std::invalid_argument on bad names or JSON.
   void Apply();
+  /// The typed options of every feature method, as the flags set them.
+  pipeline::EvaluationFeatureOptions Typed() const;
   /// The cache options (cache folder `cache_dir`, video, pipeline, progress).
   features::FeatureCacheOptions CacheOptions(const std::string& cache_dir,
                                              bool progress) const;
@@ -39,9 +44,8 @@ class FeatureFlags {
   /// --cnn-model, --cnn-config, --cnn-layer are other names of
   /// --features.cnn.model_path, config_path, output_layer.
   std::string cnn_preset = "lite0";
-  /// "hofmbh" (and the hofmbh block of "stack") and "seqslam": their
-  /// options (--features.hofmbh.*, --features.seqslam.*); the flags given
-  /// are written into the method's JSON.
+  /// "hofmbh" and "seqslam" (also as blocks of "stack"): their options
+  /// (--features.hofmbh.*, --features.seqslam.*).
   features::HofMbhOptions hofmbh;
   features::SeqslamDescriptorOptions seqslam;
   /// "hands" (MediaPipe Hands pose features): --features.hands.*.

@@ -160,15 +160,16 @@ int RunMatch(int argc, char** argv) {
              ? std::string()
              : (fs::path(ref_labels_path).parent_path() / "actions.txt")
                    .string()});
-    // The method's flags (--hofmbh-*, --stack-*) apply to --feature-method.
-    if (!feature_method.empty()) features.options.method = feature_method;
-    features.Apply();
     matcher.Apply();
     matcher.options.method = matching::MatchMethodFromString(method);
+    // The feature flags apply to the method the matcher runs on (or
+    // --feature-method): --features.stack.* and --features.hofmbh.* to the
+    // track matcher's stack, --cnn-preset to tpdf's cnn.
     features.options.method =
         feature_method.empty()
             ? matching::FeatureMethodFor(matcher.options.method)
             : feature_method;
+    features.Apply();
     artis::ThrowIfInvalid(matcher.options, "matcher options");
 
     // Labels are read (and validated) before the long work starts.

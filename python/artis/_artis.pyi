@@ -4,7 +4,7 @@ ARTiS: one-shot action recognition in task space (C++ core).
 from __future__ import annotations
 import numpy
 import typing
-__all__: list[str] = ['CalibrationOptions', 'CalibrationResult', 'CausalTemporalConsistency', 'ClassCoverageOptions', 'ClassCoverageResult', 'ClassStepScore', 'CnnFeatureOptions', 'ContrastEnhancementOptions', 'CosineSimilarityOptions', 'CoverageArea', 'CoverageCounts', 'CoverageSummary', 'DifferenceMatrixOptions', 'EvaluateOptions', 'EvaluationFeatureOptions', 'EvaluationPlan', 'EvaluationReport', 'ExtractorOptions', 'FeatureExtractor', 'FhdofMatchOptions', 'FhdofOptions', 'FrameEmissionOptions', 'FrameEvaluationOptions', 'FrameEvaluationResult', 'HandFeatureOptions', 'HofMbhOptions', 'IoError', 'LINEAR_BASELINE', 'MatcherOptions', 'NO_MATCH', 'OnlineRecognizer', 'OnlineRecognizerOptions', 'OverlayRenderer', 'PipelineOptions', 'RANDOM_BASELINE', 'RandomBaselineOptions', 'RankPoolingOptions', 'SeqslamBaselineOptions', 'SeqslamDescriptorOptions', 'SeqslamSearchOptions', 'StepAccuracyResult', 'StepTrackerOptions', 'SyntheticTaskOptions', 'TemporalConsistencyOptions', 'TpdfMatchOptions', 'TransitionParams', 'VideoSource', 'VideoSourceOptions', 'action_correctness', 'approximate_rank_pooling_weights', 'blas_info', 'cnn_features', 'cnn_layers', 'cosine_similarity', 'coverage_areas', 'detect_keypoints', 'detect_surf', 'difference_matrix', 'enhance_contrast', 'evaluate_anticipation', 'evaluate_calibration', 'evaluate_class_coverage', 'evaluate_frames', 'evaluate_step_accuracy', 'extract_features', 'feature_histogram', 'feature_method_for', 'feature_methods', 'frame_actions', 'generate_task', 'have_opencv_surf', 'library_version', 'linear_time_warp_matches', 'list_images', 'load_features', 'load_task', 'match_sequences', 'matcher_options', 'model_dir', 'plan_evaluation', 'random_matches', 'rank_pool', 'rank_pool_preprocess', 'rank_pool_sequence', 'rank_svr', 'read_actions', 'read_labels', 'reduce_evaluation', 'render_synthetic_frames', 'resolve_model_path', 'run_evaluation', 'run_extraction_task', 'run_pair_task', 'save_features', 'seqslam_baseline', 'seqslam_descriptor', 'seqslam_search', 'summarize_class_coverage', 'synthetic_task_actions', 'synthetic_tasks', 'temporal_consistency_search', 'track_matches', 'track_sequence', 'write_labels']
+__all__: list[str] = ['CalibrationOptions', 'CalibrationResult', 'CausalTemporalConsistency', 'ClassCoverageOptions', 'ClassCoverageResult', 'ClassStepScore', 'CnnFeatureOptions', 'ContrastEnhancementOptions', 'CosineSimilarityOptions', 'CoverageArea', 'CoverageCounts', 'CoverageSummary', 'DifferenceMatrixOptions', 'EvaluateOptions', 'EvaluationFeatureOptions', 'EvaluationPlan', 'EvaluationReport', 'ExtractorOptions', 'FeatureExtractor', 'FhdofMatchOptions', 'FhdofOptions', 'FrameEmissionOptions', 'FrameEvaluationOptions', 'FrameEvaluationResult', 'HandCropOptions', 'HandFeatureOptions', 'HandMotionOptions', 'HofMbhOptions', 'IoError', 'LINEAR_BASELINE', 'MatcherOptions', 'NO_MATCH', 'OnlineRecognizer', 'OnlineRecognizerOptions', 'OverlayRenderer', 'PipelineOptions', 'RANDOM_BASELINE', 'RandomBaselineOptions', 'RankPoolingOptions', 'SeqslamBaselineOptions', 'SeqslamDescriptorOptions', 'SeqslamSearchOptions', 'StackOptions', 'StepAccuracyResult', 'StepTrackerOptions', 'SyntheticTaskOptions', 'TemporalConsistencyOptions', 'TpdfMatchOptions', 'TransitionParams', 'VideoSource', 'VideoSourceOptions', 'action_correctness', 'approximate_rank_pooling_weights', 'blas_info', 'cnn_features', 'cnn_layers', 'cosine_similarity', 'coverage_areas', 'detect_keypoints', 'detect_surf', 'difference_matrix', 'enhance_contrast', 'evaluate_anticipation', 'evaluate_calibration', 'evaluate_class_coverage', 'evaluate_frames', 'evaluate_step_accuracy', 'extract_features', 'feature_histogram', 'feature_method_for', 'feature_methods', 'frame_actions', 'generate_task', 'have_opencv_surf', 'library_version', 'linear_time_warp_matches', 'list_images', 'load_features', 'load_task', 'match_sequences', 'matcher_options', 'model_dir', 'plan_evaluation', 'random_matches', 'rank_pool', 'rank_pool_preprocess', 'rank_pool_sequence', 'rank_svr', 'read_actions', 'read_labels', 'reduce_evaluation', 'render_synthetic_frames', 'resolve_model_path', 'run_evaluation', 'run_extraction_task', 'run_pair_task', 'save_features', 'seqslam_baseline', 'seqslam_descriptor', 'seqslam_search', 'summarize_class_coverage', 'synthetic_task_actions', 'synthetic_tasks', 'temporal_consistency_search', 'track_matches', 'track_sequence', 'write_labels']
 class IoError(OSError):
     pass
 class VideoSourceOptions:
@@ -2616,12 +2616,36 @@ class HandFeatureOptions:
         Every field as nested JSON text (what --config and the *_json arguments read).
         """
     @property
+    def association_iou(self) -> typing.Any:
+        """
+        IoU above which a palm crop is a tracked hand's (MediaPipe: 0.5)
+        """
+    @association_iou.setter
+    def association_iou(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def landmark_model(self) -> typing.Any:
         """
         hand landmark ONNX model (MediaPipe's lite: 0.6x the full's time)
         """
     @landmark_model.setter
     def landmark_model(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def landmark_scale(self) -> typing.Any:
+        """
+        landmarks -> next frame's crop scale (MediaPipe: 2.0)
+        """
+    @landmark_scale.setter
+    def landmark_scale(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def landmark_shift_y(self) -> typing.Any:
+        """
+        landmarks -> next frame's crop shift, in box heights (MediaPipe: -0.1)
+        """
+    @landmark_shift_y.setter
+    def landmark_shift_y(self, arg1: typing.Any) -> None:
         ...
     @property
     def max_num_hands(self) -> typing.Any:
@@ -2648,12 +2672,36 @@ class HandFeatureOptions:
     def min_tracking_confidence(self, arg1: typing.Any) -> None:
         ...
     @property
+    def nms_threshold(self) -> typing.Any:
+        """
+        IoU of the palm detector's weighted NMS (MediaPipe: 0.3)
+        """
+    @nms_threshold.setter
+    def nms_threshold(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def palm_model(self) -> typing.Any:
         """
         palm detector ONNX model (a path or a name in the model folder)
         """
     @palm_model.setter
     def palm_model(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def palm_scale(self) -> typing.Any:
+        """
+        palm box -> hand crop scale (MediaPipe: 2.6)
+        """
+    @palm_scale.setter
+    def palm_scale(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def palm_shift_y(self) -> typing.Any:
+        """
+        palm box -> hand crop shift along the hand, in box heights (MediaPipe: -0.5)
+        """
+    @palm_shift_y.setter
+    def palm_shift_y(self, arg1: typing.Any) -> None:
         ...
     @property
     def palm_tile_overlap(self) -> typing.Any:
@@ -2694,6 +2742,655 @@ class HandFeatureOptions:
         """
     @velocity_window.setter
     def velocity_window(self, arg1: typing.Any) -> None:
+        ...
+class StackOptions:
+    """
+    The stack method's blocks and weights (--features.stack.*).
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> StackOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> StackOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> StackOptions:
+        ...
+    def __eq__(self, arg0: StackOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def methods(self) -> typing.Any:
+        """
+        the blocks' methods, in order (registered, no repeats, not stack)
+        """
+    @methods.setter
+    def methods(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def weights(self) -> typing.Any:
+        """
+        block weights, one per method (empty = all 1)
+        """
+    @weights.setter
+    def weights(self, arg1: typing.Any) -> None:
+        ...
+class HandCropOptions:
+    """
+    CNN features of the hands' crop, method 'cnn_hands' (keys of its options JSON; the CNN's under 'cnn').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> HandCropOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> HandCropOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> HandCropOptions:
+        ...
+    def __eq__(self, arg0: HandCropOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def association_iou(self) -> typing.Any:
+        """
+        IoU above which a palm crop is a tracked hand's (MediaPipe: 0.5)
+        """
+    @association_iou.setter
+    def association_iou(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def box_scale(self) -> typing.Any:
+        """
+        scale of each hand's crop about its centre before the union (1 = MediaPipe's crop)
+        """
+    @box_scale.setter
+    def box_scale(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def cnn(self) -> CnnFeatureOptions:
+        """
+        the cnn options
+        """
+    @cnn.setter
+    def cnn(self, arg1: CnnFeatureOptions) -> None:
+        ...
+    @property
+    def hold_frames(self) -> typing.Any:
+        """
+        frames a lost hands' crop is held before the motion region (0 = never)
+        """
+    @hold_frames.setter
+    def hold_frames(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def landmark_model(self) -> typing.Any:
+        """
+        hand landmark ONNX model (MediaPipe's lite: 0.6x the full's time)
+        """
+    @landmark_model.setter
+    def landmark_model(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def landmark_scale(self) -> typing.Any:
+        """
+        landmarks -> next frame's crop scale (MediaPipe: 2.0)
+        """
+    @landmark_scale.setter
+    def landmark_scale(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def landmark_shift_y(self) -> typing.Any:
+        """
+        landmarks -> next frame's crop shift, in box heights (MediaPipe: -0.1)
+        """
+    @landmark_shift_y.setter
+    def landmark_shift_y(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def max_num_hands(self) -> typing.Any:
+        """
+        hands tracked at most (MediaPipe: 2)
+        """
+    @max_num_hands.setter
+    def max_num_hands(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def min_detection_confidence(self) -> typing.Any:
+        """
+        palm detection score threshold (MediaPipe: 0.5)
+        """
+    @min_detection_confidence.setter
+    def min_detection_confidence(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def min_motion_fraction(self) -> typing.Any:
+        """
+        fraction of moving pixels the motion region needs (else the whole frame)
+        """
+    @min_motion_fraction.setter
+    def min_motion_fraction(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def min_side(self) -> typing.Any:
+        """
+        the square crop's side: at least this fraction of the frame's shorter side
+        """
+    @min_side.setter
+    def min_side(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def min_tracking_confidence(self) -> typing.Any:
+        """
+        landmark presence below this drops the track (MediaPipe: 0.5)
+        """
+    @min_tracking_confidence.setter
+    def min_tracking_confidence(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def motion_fallback(self) -> typing.Any:
+        """
+        the region that moved where no hand is found (false: the whole frame)
+        """
+    @motion_fallback.setter
+    def motion_fallback(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def motion_quantile(self) -> typing.Any:
+        """
+        the motion region: quantiles (q, 1 - q) of the moving pixels' x and y
+        """
+    @motion_quantile.setter
+    def motion_quantile(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def motion_threshold(self) -> typing.Any:
+        """
+        gray difference (0-255) of a moving pixel
+        """
+    @motion_threshold.setter
+    def motion_threshold(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def motion_width(self) -> typing.Any:
+        """
+        width of the gray image the motion is measured on
+        """
+    @motion_width.setter
+    def motion_width(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def nms_threshold(self) -> typing.Any:
+        """
+        IoU of the palm detector's weighted NMS (MediaPipe: 0.3)
+        """
+    @nms_threshold.setter
+    def nms_threshold(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def palm_model(self) -> typing.Any:
+        """
+        palm detector ONNX model (a path or a name in the model folder)
+        """
+    @palm_model.setter
+    def palm_model(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def palm_scale(self) -> typing.Any:
+        """
+        palm box -> hand crop scale (MediaPipe: 2.6)
+        """
+    @palm_scale.setter
+    def palm_scale(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def palm_shift_y(self) -> typing.Any:
+        """
+        palm box -> hand crop shift along the hand, in box heights (MediaPipe: -0.5)
+        """
+    @palm_shift_y.setter
+    def palm_shift_y(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def palm_tile_overlap(self) -> typing.Any:
+        """
+        overlap of neighbouring tiles (fraction of a tile)
+        """
+    @palm_tile_overlap.setter
+    def palm_tile_overlap(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def palm_tiles(self) -> typing.Any:
+        """
+        palm detection also on a tiles x tiles grid (1 = MediaPipe's whole frame only)
+        """
+    @palm_tiles.setter
+    def palm_tiles(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def static_image_mode(self) -> typing.Any:
+        """
+        palm detection on every frame (MediaPipe's static_image_mode)
+        """
+    @static_image_mode.setter
+    def static_image_mode(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def threads(self) -> typing.Any:
+        """
+        OpenCV threads before each forward (0 = unchanged)
+        """
+    @threads.setter
+    def threads(self, arg1: typing.Any) -> None:
+        ...
+class HandMotionOptions:
+    """
+    HOF/MBH in the hand regions, method 'hofmbh_hands' (keys of its options JSON).
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Every field as (dotted path, type, documentation); type is int, float, bool, string, 'a|b|c' (the names of an enum) or '... list'.
+        """
+    @staticmethod
+    def from_dict(d: dict) -> HandMotionOptions:
+        """
+        Defaults overlaid with a (partial, nested or dotted) dict; unknown keys, wrong types and bad enum names raise ValueError.
+        """
+    def __copy__(self) -> HandMotionOptions:
+        ...
+    def __deepcopy__(self, arg0: dict) -> HandMotionOptions:
+        ...
+    def __eq__(self, arg0: HandMotionOptions) -> bool:
+        ...
+    def __getstate__(self) -> str:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults, with the given fields (keyword = field name) set.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: str) -> None:
+        ...
+    def check(self) -> tuple:
+        """
+        (ok, why): whether the options are valid, and why not.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        Every field as a nested dict (the keys of the JSON / YAML configs).
+        """
+    def to_json(self) -> str:
+        """
+        Every field as nested JSON text (what --config and the *_json arguments read).
+        """
+    @property
+    def association_iou(self) -> typing.Any:
+        """
+        IoU above which a palm crop is a tracked hand's (MediaPipe: 0.5)
+        """
+    @association_iou.setter
+    def association_iou(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def bins(self) -> typing.Any:
+        """
+        orientation bins over 360 degrees (IDT: 8)
+        """
+    @bins.setter
+    def bins(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def box_scale(self) -> typing.Any:
+        """
+        scale of the hand crop about its centre before its box is taken (1 = MediaPipe's crop)
+        """
+    @box_scale.setter
+    def box_scale(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def dis_preset(self) -> typing.Any:
+        """
+        DIS preset (ultrafast, fast, medium)
+        """
+    @dis_preset.setter
+    def dis_preset(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def flow(self) -> typing.Any:
+        """
+        dense flow: farneback (paper) or dis (farneback, dis)
+        """
+    @flow.setter
+    def flow(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def flow_height(self) -> typing.Any:
+        """
+        flow working height; 0 = aspect ratio
+        """
+    @flow_height.setter
+    def flow_height(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def flow_width(self) -> typing.Any:
+        """
+        flow working width; 0 = native (paper)
+        """
+    @flow_width.setter
+    def flow_width(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def frames_per_cell(self) -> typing.Any:
+        """
+        frame pairs per temporal cell (IDT: 15 / 3 = 5)
+        """
+    @frames_per_cell.setter
+    def frames_per_cell(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def gaussian_window(self) -> typing.Any:
+        """
+        Farneback Gaussian window
+        """
+    @gaussian_window.setter
+    def gaussian_window(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def grid_cols(self) -> typing.Any:
+        """
+        spatial cells across (IDT: 2)
+        """
+    @grid_cols.setter
+    def grid_cols(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def grid_rows(self) -> typing.Any:
+        """
+        spatial cells down (IDT: 2)
+        """
+    @grid_rows.setter
+    def grid_rows(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def hof(self) -> typing.Any:
+        """
+        histogram of flow
+        """
+    @hof.setter
+    def hof(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def iterations(self) -> typing.Any:
+        """
+        Farneback iterations per level
+        """
+    @iterations.setter
+    def iterations(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def landmark_model(self) -> typing.Any:
+        """
+        hand landmark ONNX model (MediaPipe's lite: 0.6x the full's time)
+        """
+    @landmark_model.setter
+    def landmark_model(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def landmark_scale(self) -> typing.Any:
+        """
+        landmarks -> next frame's crop scale (MediaPipe: 2.0)
+        """
+    @landmark_scale.setter
+    def landmark_scale(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def landmark_shift_y(self) -> typing.Any:
+        """
+        landmarks -> next frame's crop shift, in box heights (MediaPipe: -0.1)
+        """
+    @landmark_shift_y.setter
+    def landmark_shift_y(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def levels(self) -> typing.Any:
+        """
+        Farneback pyramid levels
+        """
+    @levels.setter
+    def levels(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def max_num_hands(self) -> typing.Any:
+        """
+        hands tracked at most (MediaPipe: 2)
+        """
+    @max_num_hands.setter
+    def max_num_hands(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def mbhx(self) -> typing.Any:
+        """
+        motion boundary histogram of the flow's x component
+        """
+    @mbhx.setter
+    def mbhx(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def mbhy(self) -> typing.Any:
+        """
+        motion boundary histogram of the flow's y component
+        """
+    @mbhy.setter
+    def mbhy(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def min_detection_confidence(self) -> typing.Any:
+        """
+        palm detection score threshold (MediaPipe: 0.5)
+        """
+    @min_detection_confidence.setter
+    def min_detection_confidence(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def min_flow(self) -> typing.Any:
+        """
+        zero-motion bin threshold in flow pixels (IDT: 0.4)
+        """
+    @min_flow.setter
+    def min_flow(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def min_tracking_confidence(self) -> typing.Any:
+        """
+        landmark presence below this drops the track (MediaPipe: 0.5)
+        """
+    @min_tracking_confidence.setter
+    def min_tracking_confidence(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def nms_threshold(self) -> typing.Any:
+        """
+        IoU of the palm detector's weighted NMS (MediaPipe: 0.3)
+        """
+    @nms_threshold.setter
+    def nms_threshold(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def normalization(self) -> typing.Any:
+        """
+        root_l1 (RootSIFT, IDT), l2 or none (root_l1, l2, none)
+        """
+    @normalization.setter
+    def normalization(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def num_regions(self) -> typing.Any:
+        """
+        region slots when regions are pushed (1 = the whole frame)
+        """
+    @num_regions.setter
+    def num_regions(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def palm_model(self) -> typing.Any:
+        """
+        palm detector ONNX model (a path or a name in the model folder)
+        """
+    @palm_model.setter
+    def palm_model(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def palm_scale(self) -> typing.Any:
+        """
+        palm box -> hand crop scale (MediaPipe: 2.6)
+        """
+    @palm_scale.setter
+    def palm_scale(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def palm_shift_y(self) -> typing.Any:
+        """
+        palm box -> hand crop shift along the hand, in box heights (MediaPipe: -0.5)
+        """
+    @palm_shift_y.setter
+    def palm_shift_y(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def palm_tile_overlap(self) -> typing.Any:
+        """
+        overlap of neighbouring tiles (fraction of a tile)
+        """
+    @palm_tile_overlap.setter
+    def palm_tile_overlap(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def palm_tiles(self) -> typing.Any:
+        """
+        palm detection also on a tiles x tiles grid (1 = MediaPipe's whole frame only)
+        """
+    @palm_tiles.setter
+    def palm_tiles(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def poly_n(self) -> typing.Any:
+        """
+        Farneback polynomial neighbourhood (5 or 7)
+        """
+    @poly_n.setter
+    def poly_n(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def poly_sigma(self) -> typing.Any:
+        """
+        Farneback polynomial sigma
+        """
+    @poly_sigma.setter
+    def poly_sigma(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def pyr_scale(self) -> typing.Any:
+        """
+        Farneback pyramid scale
+        """
+    @pyr_scale.setter
+    def pyr_scale(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def static_image_mode(self) -> typing.Any:
+        """
+        palm detection on every frame (MediaPipe's static_image_mode)
+        """
+    @static_image_mode.setter
+    def static_image_mode(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def temporal_cells(self) -> typing.Any:
+        """
+        trailing temporal cells (IDT: 3)
+        """
+    @temporal_cells.setter
+    def temporal_cells(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def threads(self) -> typing.Any:
+        """
+        OpenCV threads before each forward (0 = unchanged)
+        """
+    @threads.setter
+    def threads(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def whole_frame(self) -> typing.Any:
+        """
+        prepend the whole-frame grid descriptor (shares the flow)
+        """
+    @whole_frame.setter
+    def whole_frame(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def winsize(self) -> typing.Any:
+        """
+        Farneback window size
+        """
+    @winsize.setter
+    def winsize(self, arg1: typing.Any) -> None:
         ...
 class ExtractorOptions:
     """
@@ -3788,7 +4485,7 @@ class PipelineOptions:
         ...
 class EvaluationFeatureOptions:
     """
-    Frame features of the evaluation (--features.fhdof.*, --features.seqslam.*, --features.cnn.*).
+    Frame features of every method (--features.fhdof.*, --features.hofmbh.*, --features.seqslam.*, --features.cnn.*, --features.hands.*, --features.stack.*).
     """
     __hash__: typing.ClassVar[None] = None
     @staticmethod
@@ -3846,12 +4543,36 @@ class EvaluationFeatureOptions:
     def fhdof(self, arg1: FhdofOptions) -> None:
         ...
     @property
+    def hands(self) -> HandFeatureOptions:
+        """
+        the hands options
+        """
+    @hands.setter
+    def hands(self, arg1: HandFeatureOptions) -> None:
+        ...
+    @property
+    def hofmbh(self) -> HofMbhOptions:
+        """
+        the hofmbh options
+        """
+    @hofmbh.setter
+    def hofmbh(self, arg1: HofMbhOptions) -> None:
+        ...
+    @property
     def seqslam(self) -> SeqslamDescriptorOptions:
         """
         the seqslam options
         """
     @seqslam.setter
     def seqslam(self, arg1: SeqslamDescriptorOptions) -> None:
+        ...
+    @property
+    def stack(self) -> StackOptions:
+        """
+        the stack options
+        """
+    @stack.setter
+    def stack(self, arg1: StackOptions) -> None:
         ...
 class EvaluateOptions:
     """

@@ -8,6 +8,9 @@
 #include "artis/features/fhdof.h"
 #include "artis/features/motion_histograms.h"
 #include "artis/features/seqslam_descriptor.h"
+#include "artis/features/stacked_features.h"
+#include "artis/hands/hand_crop_features.h"
+#include "artis/hands/hand_motion_features.h"
 #include "artis/hands/hand_pose_features.h"
 #include "artis/matching/matcher.h"
 #include "artis/online/online_recognizer.h"
@@ -113,6 +116,20 @@ void BindOptions(py::module_& m) {
       m,
       "HandFeatureOptions",
       "MediaPipe Hands pose features, method 'hands' (--features.hands.*).");
+  BindOptionsClass<features::StackOptions>(
+      m,
+      "StackOptions",
+      "The stack method's blocks and weights (--features.stack.*).");
+  BindOptionsClass<hands::HandCropOptions>(
+      m,
+      "HandCropOptions",
+      "CNN features of the hands' crop, method 'cnn_hands' (keys of its "
+      "options JSON; the CNN's under 'cnn').");
+  BindOptionsClass<hands::HandMotionOptions>(
+      m,
+      "HandMotionOptions",
+      "HOF/MBH in the hand regions, method 'hofmbh_hands' (keys of its "
+      "options JSON).");
   // CnnFeatureOptions: bound with its presets in bind_deep.cc.
   BindOptionsClass<features::ExtractorOptions>(
       m, "ExtractorOptions", "A frame-feature method and its options.");

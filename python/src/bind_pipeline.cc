@@ -46,8 +46,9 @@ void BindPipeline(py::module_& m) {
   BindOptionsClass<pipeline::EvaluationFeatureOptions>(
       m,
       "EvaluationFeatureOptions",
-      "Frame features of the evaluation (--features.fhdof.*, "
-      "--features.seqslam.*, --features.cnn.*).");
+      "Frame features of every method (--features.fhdof.*, "
+      "--features.hofmbh.*, --features.seqslam.*, --features.cnn.*, "
+      "--features.hands.*, --features.stack.*).");
   BindOptionsClass<EvaluateOptions>(
       m,
       "EvaluateOptions",

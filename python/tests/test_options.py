@@ -22,6 +22,10 @@ CLASSES = {
     "CnnFeatureOptions": ("features.cnn.", None),
     "OnlineRecognizerOptions": ("online.", None),
     "HandFeatureOptions": ("features.hands.", None),
+    "StackOptions": ("features.stack.", None),
+    # Keys of a method's options JSON only (no flags).
+    "HandCropOptions": (None, None),
+    "HandMotionOptions": (None, None),
     "VideoSourceOptions": ("video.", None),
     "PipelineOptions": ("pipeline.", None),
     "ClassCoverageOptions": ("eval.coverage.", None),
@@ -35,6 +39,8 @@ CLASSES = {
 
 def flag_of(cls_name, prefix, path):
     """The apps' flag of a field (None: no flag, e.g. a positional)."""
+    if prefix is None:
+        return None
     if cls_name == "OnlineRecognizerOptions" and (path == "method" or path.startswith("tracker.")):
         return None
     if cls_name == "EvaluateOptions":
@@ -67,7 +73,9 @@ def changed(value, types, path):
     if isinstance(value, int):
         return value + 3
     if isinstance(value, float):
-        return 2.5 if math.isinf(value) else value * 2 + 0.5
+        if math.isinf(value):
+            return 2.5
+        return value * 2 + 0.5 if value * 2 + 0.5 != value else value + 1  # (-0.5)
     if isinstance(value, list):
         if types[path] == "string list":
             return ["a", "b"]

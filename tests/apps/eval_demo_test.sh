@@ -52,6 +52,15 @@ grep -qF "\"artis_version\": \"$version\"" "$work/out/summary.json" \
 grep -qF '"online": true' "$work/out/summary.json" || fail "summary.json lacks the options"
 grep -qF '"figures": 0' "$work/out/summary.json" || fail "summary.json lacks the options"
 
+# ... and in artis_eval's own form, which --config reads back: the same
+# run (every pair reused: their keys hold every option).
+python3 -c 'import json, sys; json.dump(json.load(open(sys.argv[1]))["command_config"], open(sys.argv[2], "w"))' \
+  "$work/out/summary.json" "$work/config.json" || fail "summary.json lacks command_config"
+grep -qF '"eval.methods": "fhdof,seqslam"' "$work/config.json" || fail "command_config lacks the methods"
+"$evalapp" "$src/data/demo" --config "$work/config.json" > "$work/config.stdout" 2> "$work/config.stderr" \
+  || fail "artis_eval --config command_config failed: $(cat "$work/config.stderr")"
+grep -q "computed 0, reused 4 pairs" "$work/config.stdout" || fail "--config command_config: $(cat "$work/config.stdout")"
+
 run rerun
 grep -q "computed 0, reused 4 pairs" "$work/rerun.stdout" || fail "rerun: $(cat "$work/rerun.stdout")"
 compare "rerun summary.csv" "$(cat "$expected/summary.csv")" "$(cat "$work/out/summary.csv")"

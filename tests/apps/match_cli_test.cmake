@@ -94,6 +94,25 @@ if(NOT ds EQUAL 8)
   message(FATAL_ERROR "flag did not override the config: ds = ${ds}")
 endif()
 
+# The feature flags reach the features of the matcher's method: the track
+# matcher's stack takes --features.stack.weights (a second stack file in the
+# feature cache, whose key holds the stack's options; once they were
+# ignored unless --feature-method stack was given).
+foreach(weights "" "1,3")
+  set(extra)
+  if(weights)
+    set(extra --features.stack.weights ${weights})
+  endif()
+  run(TRUE ${REF} ${OBS} --method track --video.end_frame 12 --cache ${OUT}/stack_cache
+      ${extra} --no-progress --out ${OUT}/track.csv)
+endforeach()
+file(GLOB stacks ${OUT}/stack_cache/run00.stack.*.h5)
+list(LENGTH stacks n)
+if(NOT n EQUAL 2)
+  message(FATAL_ERROR "--features.stack.weights did not reach the track matcher's stack: "
+                      "${n} cached stack file(s) of run00 for two weights")
+endif()
+
 # Bad inputs: non-zero exit and a message naming the problem.
 run(FALSE ${DATA}/missing.mp4 ${OBS} --method seqslam --no-progress)
 if(NOT last_err MATCHES "missing.mp4")

@@ -12,7 +12,10 @@
 #include "artis/features/motion_histograms.h"
 #include "artis/features/seqslam_descriptor.h"
 #include "artis/features/stacked_features.h"
+#include "artis/hands/hand_crop_features.h"
+#include "artis/hands/hand_motion_features.h"
 #include "artis/hands/hand_pose_features.h"
+#include "artis/hands/palm_decoding.h"
 #include "artis/io/video_source.h"
 #include "artis/matching/matcher.h"
 #include "artis/online/online_recognizer.h"
@@ -41,8 +44,9 @@ int main() {
       "config: {...}`), `artis_match --json` and\n"
       "`--matrix` (`config`, `artis_version`), a feature file (`options`, "
       "`artis_version`) and `artis_eval`'s\n"
-      "`summary.json` (`config`: the `artis.EvaluateOptions` of the run, "
-      "`artis_version`).\n\n";
+      "`summary.json` (`config`: the `artis.EvaluateOptions` of the run; "
+      "`command_config`: the run as `--config`\n"
+      "reads it; `artis_version`).\n\n";
   s += "## Matchers (`artis.MatcherOptions`)\n\n";
   s += OptionsMarkdownTable<artis::matching::MatcherOptions>("");
   s += "\n## Feature method `fhdof` (`artis.FhdofOptions`; the keys of a "
@@ -59,6 +63,24 @@ int main() {
   s += "\n## Feature method `hands` (`artis.HandFeatureOptions`)\n\n";
   s +=
       OptionsMarkdownTable<artis::hands::HandFeatureOptions>("features.hands.");
+  s += "\n## Feature method `cnn_hands` (`artis.HandCropOptions`; keys of "
+       "its `--feature-options` JSON or its stack block, no flags)\n\n";
+  s += OptionsMarkdownTable<artis::hands::HandCropOptions>("", {}, false);
+  s += "\n## Feature method `hofmbh_hands` (`artis.HandMotionOptions`; keys "
+       "of its `--feature-options` JSON or its stack block, no flags)\n\n";
+  s += OptionsMarkdownTable<artis::hands::HandMotionOptions>("", {}, false);
+  s += "\n## Palm detector post-processing (`hands::SsdAnchorOptions`, "
+       "`hands::PalmDecodingOptions`)\n\n"
+       "MediaPipe's palm_detection_cpu.pbtxt values, fixed by the palm model: "
+       "described here, not settable from\n"
+       "the apps (the tracker's `min_detection_confidence` and "
+       "`nms_threshold` set `min_score_thresh` and\n"
+       "`min_suppression_threshold`).\n\n";
+  s += OptionsMarkdownTable<artis::hands::SsdAnchorOptions>(
+      "anchors.", {}, false);
+  s += "\n";
+  s += OptionsMarkdownTable<artis::hands::PalmDecodingOptions>(
+      "decoding.", {}, false);
   s += "\n## Feature method `stack` (`--features.stack.*`; the blocks' "
        "options: their methods' rows)\n\n";
   s += OptionsMarkdownTable<artis::features::StackOptions>("features.stack.");

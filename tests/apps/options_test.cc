@@ -17,7 +17,10 @@
 #include "artis/features/extractor.h"
 #include "artis/features/hofmbh_features.h"
 #include "artis/features/motion_histograms.h"
+#include "artis/hands/hand_crop_features.h"
+#include "artis/hands/hand_motion_features.h"
 #include "artis/hands/hand_pose_features.h"
+#include "artis/hands/palm_decoding.h"
 #include "artis/matching/matcher.h"
 #include "artis/online/online_recognizer.h"
 #include "artis/pipeline/evaluate_options.h"
@@ -42,8 +45,11 @@ json Changed(const util::OptionLeaf<T>& leaf, const json& def) {
       return !def.get<bool>();
     case OptionKind::kInt:
       return def.get<int>() + 3;
-    case OptionKind::kFloat:
-      return def.is_string() ? json(2.5) : json(def.get<double>() * 2 + 0.5);
+    case OptionKind::kFloat: {
+      if (def.is_string()) return 2.5;
+      const double d = def.get<double>();
+      return d * 2 + 0.5 != d ? d * 2 + 0.5 : d + 1;  // (-0.5 * 2 + 0.5)
+    }
     case OptionKind::kString:
       return def.get<std::string>() + "x";
     case OptionKind::kEnum:
@@ -153,7 +159,16 @@ TEST(Options, EveryFieldRoundTripsThroughJsonYamlAndFlags) {
   EXPECT_EQ(CheckStruct<tracking::StepTrackerOptions>("track."), 39);
   EXPECT_EQ(CheckStruct<deep::CnnFeatureOptions>("features.cnn."), 21);
   EXPECT_GT(CheckStruct<online::OnlineRecognizerOptions>("online."), 150);
-  EXPECT_EQ(CheckStruct<hands::HandFeatureOptions>("features.hands."), 10);
+  // The tracker's 15 fields (MediaPipe's constants included) + 1 pose.
+  EXPECT_EQ(CheckStruct<hands::HandFeatureOptions>("features.hands."), 16);
+  EXPECT_EQ(CheckStruct<hands::HandTrackerOptions>("tracker."), 15);
+  // cnn_hands: the tracker's 15, the CNN's 21 under "cnn", 8 of its own.
+  EXPECT_EQ(CheckStruct<hands::HandCropOptions>("cnn_hands."), 15 + 21 + 8);
+  // hofmbh_hands: the tracker's 15, hofmbh's 22, 2 of its own.
+  EXPECT_EQ(CheckStruct<hands::HandMotionOptions>("hofmbh_hands."),
+            15 + 22 + 2);
+  EXPECT_EQ(CheckStruct<hands::SsdAnchorOptions>("anchors."), 8);
+  EXPECT_EQ(CheckStruct<hands::PalmDecodingOptions>("palm."), 9);
   EXPECT_EQ(CheckStruct<io::VideoSourceOptions>("video."), 7);
   EXPECT_EQ(CheckStruct<features::PipelineOptions>("pipeline."), 2);
   EXPECT_EQ(CheckStruct<features::StackOptions>("features.stack."), 2);
@@ -162,11 +177,14 @@ TEST(Options, EveryFieldRoundTripsThroughJsonYamlAndFlags) {
   EXPECT_EQ(CheckStruct<eval::RandomBaselineOptions>("eval.random_baseline."),
             2);
   EXPECT_EQ(CheckStruct<eval::CalibrationOptions>("eval.calibration."), 2);
+  EXPECT_EQ(CheckStruct<pipeline::EvaluationFeatureOptions>("features."),
+            27 + 22 + 7 + 21 + 16 + 2);
   // 8 own fields, 9 of the evaluation, 7 video, 2 pipeline, the features
-  // (27 fhdof + 7 seqslam + 21 cnn) and the matcher's.
+  // (27 fhdof + 22 hofmbh + 7 seqslam + 21 cnn + 16 hands + 2 stack) and the
+  // matcher's.
   const int eval_fields = CheckStruct<pipeline::EvaluateOptions>("eval.");
   EXPECT_EQ(eval_fields,
-            8 + 9 + 7 + 2 + 27 + 7 + 21 +
+            8 + 9 + 7 + 2 + 27 + 22 + 7 + 21 + 16 + 2 +
                 static_cast<int>(
                     util::OptionLeaves<matching::MatcherOptions>().size()));
 }
@@ -316,6 +334,10 @@ TEST(Options, StackAndVideoFlags) {
   EXPECT_EQ(j["weights"], json({2.0, 1.0}));
   EXPECT_EQ(a.features.source.start_frame, 4);
   EXPECT_EQ(a.features.source.stride, 3);
+  // artis_eval's typed feature options (its stack blocks' source).
+  EXPECT_EQ(a.features.Typed().stack.weights, (std::vector<double>{2.0, 1.0}));
+  EXPECT_EQ(a.features.Typed().stack.methods,
+            (std::vector<std::string>{"fhdof", "hofmbh"}));
   auto stack = features::FrameFeatureExtractor::Create(a.features.options);
   EXPECT_EQ(json::parse(stack->OptionsJson())["weights"], json({2.0, 1.0}));
   // A misspelt key of the stack's JSON: the key and the nearest one.

@@ -259,8 +259,12 @@ TEST(HandCrop, SelectorHoldsThenFollowsMotionThenTheFrame) {
 TEST(HandCrop, OptionsJson) {
   const HandCropOptions o = HandCropOptionsFromJson(
       R"({"palm_tiles": 3, "hold_frames": 5, "motion_fallback": false,
-          "output_layer": "pool", "min_side": 0.5})");
+          "cnn": {"output_layer": "pool"}, "min_side": 0.5,
+          "threads": 1, "cnn.threads": 2})");
   EXPECT_EQ(o.tracker.palm_tiles, 3);
+  // The tracker's and the CNN's "threads" are two fields.
+  EXPECT_EQ(o.tracker.threads, 1);
+  EXPECT_EQ(o.cnn.threads, 2);
   EXPECT_EQ(o.hold_frames, 5);
   EXPECT_FALSE(o.motion_fallback);
   EXPECT_EQ(o.cnn.output_layer, "pool");
@@ -270,6 +274,21 @@ TEST(HandCrop, OptionsJson) {
   EXPECT_EQ(back.tracker.palm_tiles, 3);
   EXPECT_EQ(back.hold_frames, 5);
   EXPECT_FALSE(back.motion_fallback);
+  EXPECT_EQ(back.cnn.output_layer, "pool");
+  EXPECT_EQ(back.cnn.threads, 2);
+  EXPECT_EQ(HandCropOptionsToJson(back), HandCropOptionsToJson(o));
+  // An unknown key names the options and the nearest key.
+  try {
+    HandCropOptionsFromJson(R"({"hold_frame": 1})");
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("cnn_hands options"), std::string::npos) << what;
+    EXPECT_NE(what.find("'hold_frames'"), std::string::npos) << what;
+  }
+  // The CNN's keys live under "cnn" (a flat one is unknown).
+  EXPECT_THROW(HandCropOptionsFromJson(R"({"output_layer": "pool"})"),
+               std::invalid_argument);
   EXPECT_THROW(HandCropOptionsFromJson(R"({"no_such_key": 1})"),
                std::invalid_argument);
   EXPECT_THROW(HandCropOptionsFromJson(R"({"hold_frames": -1})"),

@@ -91,5 +91,48 @@ TEST(EvaluateOptions, FeatureOptionsReachTheExtractors) {
   EXPECT_NE(why.find("stride"), std::string::npos) << why;
 }
 
+// The track matcher's stack takes the typed options of its blocks and its
+// own methods and weights: as the JSON of the fields that differ from their
+// defaults ({} with every default, so the feature cache key stays).
+TEST(EvaluateOptions, StackBlocksTakeTheTypedOptions) {
+  EvaluateOptions o;
+  features::ExtractorOptions t = ExtractorOptionsFor(o, "track");
+  EXPECT_EQ(t.method, "stack");
+  EXPECT_EQ(t.method_options_json, "{}");
+  o.features.hofmbh.histograms.bins = 12;
+  o.features.cnn.pool_p = 3.0;
+  o.features.seqslam.width = 32;  // not a block of the default stack
+  o.features.stack.weights = {2.0, 1.0};
+  t = ExtractorOptionsFor(o, "track");
+  EXPECT_EQ(nlohmann::json::parse(t.method_options_json),
+            nlohmann::json::parse(
+                R"({"weights": [2.0, 1.0], "hofmbh": {"bins": 12},
+                    "cnn": {"pool_p": 3.0}})"));
+  // The stack reads them back into its blocks.
+  const features::StackOptions s =
+      features::StackOptionsFromJson(t.method_options_json, t);
+  ASSERT_EQ(s.blocks.size(), 2u);
+  EXPECT_EQ(s.blocks[0].method, "cnn");
+  EXPECT_EQ(nlohmann::json::parse(s.blocks[0].method_options_json)["pool_p"],
+            3.0);
+  EXPECT_EQ(nlohmann::json::parse(s.blocks[1].method_options_json)["bins"], 12);
+  // Another method list: the seqslam and hands blocks get theirs.
+  o.features.stack.methods = {"seqslam", "hands"};
+  o.features.stack.weights.clear();
+  o.features.hands.tracker.max_num_hands = 1;
+  t = ExtractorOptionsFor(o, "track");
+  EXPECT_EQ(nlohmann::json::parse(t.method_options_json),
+            nlohmann::json::parse(
+                R"({"methods": ["seqslam", "hands"], "seqslam": {"width": 32},
+                    "hands": {"max_num_hands": 1}})"));
+  // A bad stack is an error of the whole that names the field.
+  o.dataset = "d";
+  o.out_dir = "o";
+  o.features.stack.weights = {1.0};
+  std::string why;
+  EXPECT_FALSE(o.Check(&why));
+  EXPECT_NE(why.find("weights"), std::string::npos) << why;
+}
+
 }  // namespace
 }  // namespace artis::pipeline

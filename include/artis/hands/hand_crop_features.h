@@ -60,6 +60,46 @@ struct HandCropOptions {
   float motion_quantile = 0.05f;
 
   bool Check(std::string* why = nullptr) const;
+
+  /// The one description of every field (util/options_visit.h): the
+  /// tracker's keys flat (as in the "hands" method), the CNN's under "cnn"
+  /// (both have a "threads").
+  template <class V>
+  static void Visit(V& v) {
+    using T = HandCropOptions;
+    v.Nested("", &T::tracker);
+    v.Nested("cnn", &T::cnn);
+    v.Field("box_scale",
+            &T::box_scale,
+            "scale of each hand's crop about its centre before the union (1 "
+            "= MediaPipe's crop)");
+    v.Field("min_side",
+            &T::min_side,
+            "the square crop's side: at least this fraction of the frame's "
+            "shorter side");
+    v.Field("hold_frames",
+            &T::hold_frames,
+            "frames a lost hands' crop is held before the motion region (0 = "
+            "never)");
+    v.Field("motion_fallback",
+            &T::motion_fallback,
+            "the region that moved where no hand is found (false: the whole "
+            "frame)");
+    v.Field("motion_width",
+            &T::motion_width,
+            "width of the gray image the motion is measured on");
+    v.Field("motion_threshold",
+            &T::motion_threshold,
+            "gray difference (0-255) of a moving pixel");
+    v.Field("min_motion_fraction",
+            &T::min_motion_fraction,
+            "fraction of moving pixels the motion region needs (else the "
+            "whole frame)");
+    v.Field("motion_quantile",
+            &T::motion_quantile,
+            "the motion region: quantiles (q, 1 - q) of the moving pixels' x "
+            "and y");
+  }
 };
 
 /// Floats of the descriptor for a CNN of `cnn_dim` floats.
@@ -109,14 +149,13 @@ class HandCropSelector {
   int held_for_ = 0;
 };
 
-/// Reads the "cnn_hands" options: a flat JSON object with the tracker's keys
-/// of the "hands" method (palm_model, landmark_model, max_num_hands,
-/// min_detection_confidence, min_tracking_confidence, static_image_mode,
-/// threads, palm_tiles, palm_tile_overlap), the "cnn" method's keys
-/// (model_path, output_layer, ...; deep/cnn_frame_features.h) and box_scale,
+/// Reads the "cnn_hands" options (HandCropOptions::Visit): a JSON object
+/// with the tracker's keys of the "hands" method (palm_model,
+/// landmark_model, max_num_hands, ...), the "cnn" method's keys under "cnn"
+/// ({"cnn": {"output_layer": ...}} or "cnn.output_layer") and box_scale,
 /// min_side, hold_frames, motion_fallback, motion_width, motion_threshold,
 /// min_motion_fraction, motion_quantile. Throws std::invalid_argument on
-/// unknown keys and bad values.
+/// unknown keys (naming the nearest) and bad values.
 HandCropOptions HandCropOptionsFromJson(const std::string& json);
 std::string HandCropOptionsToJson(const HandCropOptions& options);
 

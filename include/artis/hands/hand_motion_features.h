@@ -46,6 +46,22 @@ struct HandMotionOptions {
   float box_scale = 1.0f;
 
   bool Check(std::string* why = nullptr) const;
+
+  /// The one description of every field (util/options_visit.h), flat: the
+  /// tracker's keys (as in the "hands" method), the "hofmbh" method's keys
+  /// (num_regions must stay 1), whole_frame and box_scale.
+  template <class V>
+  static void Visit(V& v) {
+    v.Nested("", &HandMotionOptions::tracker);
+    v.Nested("", &HandMotionOptions::motion);
+    v.Field("whole_frame",
+            &HandMotionOptions::whole_frame,
+            "prepend the whole-frame grid descriptor (shares the flow)");
+    v.Field("box_scale",
+            &HandMotionOptions::box_scale,
+            "scale of the hand crop about its centre before its box is taken "
+            "(1 = MediaPipe's crop)");
+  }
 };
 
 /// Floats of the descriptor.
@@ -91,11 +107,10 @@ class HandMotionDescriptor {
   std::vector<float> scratch_;
 };
 
-/// Reads the "hofmbh_hands" options: a flat JSON object with the tracker's
-/// keys of the "hands" method (palm_model, landmark_model, max_num_hands,
-/// min_detection_confidence, min_tracking_confidence, static_image_mode,
-/// threads), the "hofmbh" method's keys except num_regions, and whole_frame,
-/// box_scale. Throws std::invalid_argument on unknown keys and bad values.
+/// Reads the "hofmbh_hands" options (HandMotionOptions::Visit): a flat JSON
+/// object with the tracker's keys of the "hands" method, the "hofmbh"
+/// method's keys (num_regions must be 1) and whole_frame, box_scale. Throws
+/// std::invalid_argument on unknown keys (naming the nearest) and bad values.
 HandMotionOptions HandMotionOptionsFromJson(const std::string& json);
 std::string HandMotionOptionsToJson(const HandMotionOptions& options);
 

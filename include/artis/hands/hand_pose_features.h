@@ -82,48 +82,16 @@ struct HandFeatureOptions {
   /// a feature file's `options` (util/options_visit.h).
   template <class V>
   static void Visit(V& v) {
-    using T = HandTrackerOptions;
-    using util::Member;
-    auto tracker = &HandFeatureOptions::tracker;
-    v.Field("palm_model",
-            Member(tracker, &T::palm_model),
-            "palm detector ONNX model (a path or a name in the model folder)");
-    v.Field(
-        "landmark_model",
-        Member(tracker, &T::landmark_model),
-        "hand landmark ONNX model (MediaPipe's lite: 0.6x the full's time)");
-    v.Field("max_num_hands",
-            Member(tracker, &T::max_num_hands),
-            "hands tracked at most (MediaPipe: 2)");
-    v.Field("min_detection_confidence",
-            Member(tracker, &T::min_detection_confidence),
-            "palm detection score threshold (MediaPipe: 0.5)");
-    v.Field("min_tracking_confidence",
-            Member(tracker, &T::min_tracking_confidence),
-            "landmark presence below this drops the track (MediaPipe: 0.5)");
-    v.Field("static_image_mode",
-            Member(tracker, &T::static_image_mode),
-            "palm detection on every frame (MediaPipe's static_image_mode)");
-    v.Field("threads",
-            Member(tracker, &T::threads),
-            "OpenCV threads before each forward (0 = unchanged)");
-    v.Field("palm_tiles",
-            Member(tracker, &T::palm_tiles),
-            "palm detection also on a tiles x tiles grid (1 = MediaPipe's "
-            "whole frame only)");
-    v.Field("palm_tile_overlap",
-            Member(tracker, &T::palm_tile_overlap),
-            "overlap of neighbouring tiles (fraction of a tile)");
-    v.Field(
-        "velocity_window",
-        Member(&HandFeatureOptions::pose, &HandPoseOptions::velocity_window),
-        "frames between the two samples of a velocity");
+    v.Nested("", &HandFeatureOptions::tracker);
+    v.Field("velocity_window",
+            util::Member(&HandFeatureOptions::pose,
+                         &HandPoseOptions::velocity_window),
+            "frames between the two samples of a velocity");
   }
 };
 
-/// Reads the "hands" method options (flat JSON: palm_model, landmark_model,
-/// max_num_hands, min_detection_confidence, min_tracking_confidence,
-/// static_image_mode, threads, velocity_window); throws on unknown keys.
+/// Reads the "hands" method options (flat JSON: the tracker's keys,
+/// HandTrackerOptions::Visit, and velocity_window); throws on unknown keys.
 void ApplyHandOptionsJson(const std::string& json, HandFeatureOptions* options);
 std::string HandOptionsToJson(const HandFeatureOptions& options);
 

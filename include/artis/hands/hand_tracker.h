@@ -98,6 +98,63 @@ struct HandTrackerOptions {
   float palm_tile_overlap = 0.25f;
 
   bool Check(std::string* why = nullptr) const;
+
+  /// The one description of every field (util/options_visit.h); flat names
+  /// as in the hands methods' options.
+  template <class V>
+  static void Visit(V& v) {
+    using T = HandTrackerOptions;
+    v.Field("palm_model",
+            &T::palm_model,
+            "palm detector ONNX model (a path or a name in the model folder)");
+    v.Field(
+        "landmark_model",
+        &T::landmark_model,
+        "hand landmark ONNX model (MediaPipe's lite: 0.6x the full's time)");
+    v.Field("max_num_hands",
+            &T::max_num_hands,
+            "hands tracked at most (MediaPipe: 2)");
+    v.Field("min_detection_confidence",
+            &T::min_detection_confidence,
+            "palm detection score threshold (MediaPipe: 0.5)");
+    v.Field("min_tracking_confidence",
+            &T::min_tracking_confidence,
+            "landmark presence below this drops the track (MediaPipe: 0.5)");
+    v.Field("static_image_mode",
+            &T::static_image_mode,
+            "palm detection on every frame (MediaPipe's static_image_mode)");
+    v.Field("nms_threshold",
+            &T::nms_threshold,
+            "IoU of the palm detector's weighted NMS (MediaPipe: 0.3)");
+    v.Field("association_iou",
+            &T::association_iou,
+            "IoU above which a palm crop is a tracked hand's (MediaPipe: "
+            "0.5)");
+    v.Field("palm_scale",
+            &T::palm_scale,
+            "palm box -> hand crop scale (MediaPipe: 2.6)");
+    v.Field("palm_shift_y",
+            &T::palm_shift_y,
+            "palm box -> hand crop shift along the hand, in box heights "
+            "(MediaPipe: -0.5)");
+    v.Field("landmark_scale",
+            &T::landmark_scale,
+            "landmarks -> next frame's crop scale (MediaPipe: 2.0)");
+    v.Field("landmark_shift_y",
+            &T::landmark_shift_y,
+            "landmarks -> next frame's crop shift, in box heights (MediaPipe: "
+            "-0.1)");
+    v.Field("threads",
+            &T::threads,
+            "OpenCV threads before each forward (0 = unchanged)");
+    v.Field("palm_tiles",
+            &T::palm_tiles,
+            "palm detection also on a tiles x tiles grid (1 = MediaPipe's "
+            "whole frame only)");
+    v.Field("palm_tile_overlap",
+            &T::palm_tile_overlap,
+            "overlap of neighbouring tiles (fraction of a tile)");
+  }
 };
 
 /// Resolves a model name with deep::ResolveModelPath (an existing path, else

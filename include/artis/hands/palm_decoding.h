@@ -27,6 +27,27 @@ struct SsdAnchorOptions {
   double interpolated_scale_aspect_ratio = 1.0;
 
   bool Check(std::string* why = nullptr) const;
+
+  /// The one description of every field (util/options_visit.h); the
+  /// defaults are palm_detection_cpu.pbtxt's.
+  template <class V>
+  static void Visit(V& v) {
+    using T = SsdAnchorOptions;
+    v.Field("input_size_width", &T::input_size_width, "model input width");
+    v.Field("input_size_height", &T::input_size_height, "model input height");
+    v.Field("min_scale", &T::min_scale, "smallest anchor scale");
+    v.Field("max_scale", &T::max_scale, "largest anchor scale");
+    v.Field("anchor_offset_x",
+            &T::anchor_offset_x,
+            "anchor centre offset in a cell (x, cells)");
+    v.Field("anchor_offset_y",
+            &T::anchor_offset_y,
+            "anchor centre offset in a cell (y, cells)");
+    v.Field("strides", &T::strides, "stride of each feature layer");
+    v.Field("interpolated_scale_aspect_ratio",
+            &T::interpolated_scale_aspect_ratio,
+            "aspect ratio of the interpolated anchor");
+  }
 };
 
 struct Anchor {
@@ -56,6 +77,31 @@ struct PalmDecodingOptions {
   float min_suppression_threshold = 0.3f;
 
   bool Check(std::string* why = nullptr) const;
+
+  /// The one description of every field (util/options_visit.h); the
+  /// defaults are palm_detection_cpu.pbtxt's.
+  template <class V>
+  static void Visit(V& v) {
+    using T = PalmDecodingOptions;
+    v.Field("num_coords",
+            &T::num_coords,
+            "regressor values per anchor (box 4 + 2 per keypoint)");
+    v.Field("num_keypoints", &T::num_keypoints, "keypoints per palm");
+    v.Field("x_scale", &T::x_scale, "divisor of the x offsets (input width)");
+    v.Field("y_scale", &T::y_scale, "divisor of the y offsets (input height)");
+    v.Field("w_scale", &T::w_scale, "divisor of the box widths");
+    v.Field("h_scale", &T::h_scale, "divisor of the box heights");
+    v.Field("score_clipping_thresh",
+            &T::score_clipping_thresh,
+            "logits are clipped to +-this before the sigmoid");
+    v.Field("min_score_thresh",
+            &T::min_score_thresh,
+            "score a detection needs (MediaPipe Hands' "
+            "min_detection_confidence)");
+    v.Field("min_suppression_threshold",
+            &T::min_suppression_threshold,
+            "IoU above which the weighted NMS merges two detections");
+  }
 };
 
 /// Decodes raw regressors (anchors x num_coords) and logits (anchors) into

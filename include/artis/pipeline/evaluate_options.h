@@ -14,7 +14,10 @@
 #include "artis/eval/class_coverage.h"
 #include "artis/eval/frame_evaluation.h"
 #include "artis/features/extractor.h"
+#include "artis/features/motion_histograms.h"
 #include "artis/features/seqslam_descriptor.h"
+#include "artis/features/stacked_features.h"
+#include "artis/hands/hand_pose_features.h"
 #include "artis/io/video_source.h"
 #include "artis/matching/matcher.h"
 #include "artis/util/enum_names.h"
@@ -43,15 +46,23 @@ inline std::string PairModeToString(PairMode mode) {
   return util::EnumToString(mode);
 }
 
-/// The frame-feature options of the methods the matchers run on (the
-/// --features.* flags of artis_eval).
+/// The typed options of the frame-feature methods (the --features.* flags
+/// of every app; artis_eval's matchers run on them). A stack's blocks take
+/// the options of their methods from here too.
 struct EvaluationFeatureOptions {
   /// "fhdof" (the fhdof matcher's; defaults: fhdof.h).
   features::FhdofOptions fhdof;
+  /// "hofmbh" (HOF/MBH, the default stack's motion block).
+  features::HofMbhOptions hofmbh;
   /// "seqslam" (the SeqSLAM baseline's descriptor).
   features::SeqslamDescriptorOptions seqslam;
-  /// "cnn" (the tpdf matcher's; default: the embedded EfficientNet-Lite0).
+  /// "cnn" (the tpdf matcher's and the default stack's; default: the
+  /// embedded EfficientNet-Lite0).
   deep::CnnFeatureOptions cnn = deep::CnnFeatureOptions::Lite0();
+  /// "hands" (MediaPipe Hands pose features).
+  hands::HandFeatureOptions hands;
+  /// "stack" (the track matcher's): its methods and weights.
+  features::StackOptions stack;
 
   bool Check(std::string* why = nullptr) const;
 
@@ -59,10 +70,25 @@ struct EvaluationFeatureOptions {
   template <class V>
   static void Visit(V& v) {
     v.Nested("fhdof", &EvaluationFeatureOptions::fhdof);
+    v.Nested("hofmbh", &EvaluationFeatureOptions::hofmbh);
     v.Nested("seqslam", &EvaluationFeatureOptions::seqslam);
     v.Nested("cnn", &EvaluationFeatureOptions::cnn);
+    v.Nested("hands", &EvaluationFeatureOptions::hands);
+    v.Nested("stack", &EvaluationFeatureOptions::stack);
   }
 };
+
+/// The extractor options of the frame-feature method `method` ("fhdof",
+/// "hofmbh", "seqslam", "cnn", "hands", "stack" or any other registered
+/// method) from the typed options: ExtractorOptions::fhdof always, and as
+/// the method's JSON the fields that differ from their defaults
+/// (util::ChangedOptionsJson; {} = the method's defaults). A stack gets its
+/// methods and weights and, per block among hofmbh, seqslam, cnn and hands,
+/// that block's changed fields (a fhdof block starts from
+/// ExtractorOptions::fhdof). Registers the cnn and hands extractors where
+/// the method needs them.
+features::ExtractorOptions FeatureExtractorOptions(
+    const EvaluationFeatureOptions& features, const std::string& method);
 
 struct EvaluateOptions {
   /// Dataset root (folder of task folders) or one task folder.
@@ -79,7 +105,8 @@ struct EvaluateOptions {
   /// Per-pair match plots per task and method: the first N pairs in pair
   /// order; -1 = all pairs, 0 = none.
   int figures = 3;
-  /// Options of the frame features ("fhdof", "seqslam", "cnn").
+  /// Options of the frame features (fhdof, hofmbh, seqslam, cnn, hands,
+  /// stack).
   EvaluationFeatureOptions features;
   /// How the videos are read (range, stride) and decoded.
   io::VideoSourceOptions video;
@@ -143,10 +170,9 @@ struct EvaluateOptions {
   }
 };
 
-/// The frame-feature options of `method` (one of options.methods): the
-/// feature method the matcher needs, with options.features applied
-/// (registers the cnn and hands extractors where needed). Throws
-/// std::invalid_argument on bad options.
+/// The frame-feature options of matcher `method` (one of options.methods):
+/// FeatureExtractorOptions(options.features, the feature method the
+/// matcher needs). Throws std::invalid_argument on bad options.
 features::ExtractorOptions ExtractorOptionsFor(const EvaluateOptions& options,
                                                const std::string& method);
 

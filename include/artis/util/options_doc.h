@@ -13,10 +13,12 @@ namespace artis::util {
 
 /// "| `--<prefix>path` | type | default | doc |" rows under a header,
 /// leaving out the paths in `skip` (a whole path, or a group ending in '.',
-/// as AddOptionFlags).
+/// as AddOptionFlags). With `as_flags` false the first column is the key
+/// itself ("`<prefix>path`"), for options that are keys of a JSON only.
 template <class T>
 std::string OptionsMarkdownTable(const std::string& prefix,
-                                 const std::vector<std::string>& skip = {}) {
+                                 const std::vector<std::string>& skip = {},
+                                 bool as_flags = true) {
   const T defaults;
   std::string s = "| flag / key | type | default | description |\n";
   s += "|---|---|---|---|\n";
@@ -34,8 +36,9 @@ std::string OptionsMarkdownTable(const std::string& prefix,
         escaped += c == '|' ? std::string("\\|") : std::string(1, c);
       *t = escaped;
     }
-    s += "| `--" + prefix + leaf.path + "` | " + type + " | `" +
-         OptionJsonToText(leaf.get(defaults)) + "` | " + doc + " |\n";
+    s += "| `" + std::string(as_flags ? "--" : "") + prefix + leaf.path +
+         "` | " + type + " | `" + OptionJsonToText(leaf.get(defaults)) +
+         "` | " + doc + " |\n";
   }
   return s;
 }

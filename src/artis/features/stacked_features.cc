@@ -154,9 +154,12 @@ bool StackOptions::Check(std::string* why) const {
   }
   ARTIS_CHECK_OPTION(
       weights.empty() || total > 0.0, total, "weights must not all be 0");
-  ARTIS_CHECK_OPTION(blocks.size() == methods.size(),
+  // Empty blocks: not yet read (the apps' typed options, whose blocks take
+  // their methods' options: pipeline/evaluate_options.h).
+  ARTIS_CHECK_OPTION(blocks.empty() || blocks.size() == methods.size(),
                      blocks.size(),
-                     "must hold one ExtractorOptions per method");
+                     "must be empty (not yet read) or hold one "
+                     "ExtractorOptions per method");
   return true;
 }
 

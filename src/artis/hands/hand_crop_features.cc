@@ -3,9 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
-#include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
-#include <set>
 
 #include "artis/deep/cnn_frame_features.h"
 #include "artis/features/extractor.h"
@@ -13,34 +11,10 @@
 #include "artis/hands/hand_pose_features.h"
 #include "artis/hands/tracked_frame_extractor.h"
 #include "artis/util/check.h"
+#include "artis/util/options_json.h"
 
 namespace artis::hands {
 namespace {
-
-using Json = nlohmann::json;
-
-const std::set<std::string>& TrackerKeys() {
-  static const std::set<std::string> keys = {"palm_model",
-                                             "landmark_model",
-                                             "max_num_hands",
-                                             "min_detection_confidence",
-                                             "min_tracking_confidence",
-                                             "static_image_mode",
-                                             "threads",
-                                             "palm_tiles",
-                                             "palm_tile_overlap"};
-  return keys;
-}
-
-template <typename T>
-T GetValue(const Json& v, const std::string& key) {
-  try {
-    return v.get<T>();
-  } catch (const Json::exception&) {
-    throw std::invalid_argument("cnn_hands option \"" + key +
-                                "\" has the wrong type: " + v.dump());
-  }
-}
 
 class HandCropFrameExtractor : public internal::TrackedFrameExtractor {
  public:
@@ -235,78 +209,14 @@ void HandCropSelector::Reset() {
 }
 
 HandCropOptions HandCropOptionsFromJson(const std::string& json) {
-  Json j;
-  try {
-    j = Json::parse(json.empty() ? "{}" : json);
-  } catch (const Json::exception& e) {
-    throw std::invalid_argument("cnn_hands options: malformed JSON " + json +
-                                ": " + e.what());
-  }
-  ARTIS_THROW_CHECK(j.is_object(),
-                    "cnn_hands options: expected a JSON object, got " << json);
   HandCropOptions o;
-  Json tracker = Json::object(), cnn = Json::object();
-  for (const auto& [key, v] : j.items()) {
-    if (TrackerKeys().count(key) != 0) {
-      tracker[key] = v;
-    } else if (key == "box_scale") {
-      o.box_scale = GetValue<float>(v, key);
-    } else if (key == "min_side") {
-      o.min_side = GetValue<float>(v, key);
-    } else if (key == "hold_frames") {
-      o.hold_frames = GetValue<int>(v, key);
-    } else if (key == "motion_fallback") {
-      ARTIS_THROW_CHECK(v.is_boolean(),
-                        "cnn_hands option \"motion_fallback\" must be a "
-                        "boolean, got "
-                            << v.dump());
-      o.motion_fallback = v.get<bool>();
-    } else if (key == "motion_width") {
-      o.motion_width = GetValue<int>(v, key);
-    } else if (key == "motion_threshold") {
-      o.motion_threshold = GetValue<int>(v, key);
-    } else if (key == "min_motion_fraction") {
-      o.min_motion_fraction = GetValue<float>(v, key);
-    } else if (key == "motion_quantile") {
-      o.motion_quantile = GetValue<float>(v, key);
-    } else {
-      cnn[key] = v;
-    }
-  }
-  HandFeatureOptions hand;
-  ApplyHandOptionsJson(tracker.dump(), &hand);
-  o.tracker = hand.tracker;
-  try {
-    deep::ApplyCnnOptionsJson(cnn.dump(), &o.cnn);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(
-        std::string("cnn_hands options: ") + e.what() +
-        " (or the tracker's palm_model, landmark_model, max_num_hands, "
-        "min_detection_confidence, min_tracking_confidence, "
-        "static_image_mode, threads, palm_tiles, palm_tile_overlap; or "
-        "box_scale, min_side, hold_frames, motion_fallback, motion_width, "
-        "motion_threshold, min_motion_fraction, motion_quantile)");
-  }
+  util::ApplyOptionsJsonText(json, &o, "cnn_hands options");
   ThrowIfInvalid(o, "cnn_hands options");
   return o;
 }
 
 std::string HandCropOptionsToJson(const HandCropOptions& o) {
-  Json j = Json::parse(deep::CnnOptionsToJson(o.cnn));
-  HandFeatureOptions hand;
-  hand.tracker = o.tracker;
-  const Json t = Json::parse(HandOptionsToJson(hand));
-  for (const auto& [key, v] : t.items())
-    if (TrackerKeys().count(key) != 0) j[key] = v;
-  j["box_scale"] = o.box_scale;
-  j["min_side"] = o.min_side;
-  j["hold_frames"] = o.hold_frames;
-  j["motion_fallback"] = o.motion_fallback;
-  j["motion_width"] = o.motion_width;
-  j["motion_threshold"] = o.motion_threshold;
-  j["min_motion_fraction"] = o.min_motion_fraction;
-  j["motion_quantile"] = o.motion_quantile;
-  return j.dump();
+  return util::OptionsToJson(o).dump();
 }
 
 void RegisterHandCropFeatures() {

@@ -3,32 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
-#include <nlohmann/json.hpp>
-#include <set>
 
 #include "artis/features/extractor.h"
 #include "artis/features/hofmbh_features.h"
 #include "artis/hands/hand_pose_features.h"
 #include "artis/hands/tracked_frame_extractor.h"
 #include "artis/util/check.h"
+#include "artis/util/options_json.h"
 
 namespace artis::hands {
 namespace {
-
-using Json = nlohmann::json;
-
-const std::set<std::string>& TrackerKeys() {
-  static const std::set<std::string> keys = {"palm_model",
-                                             "landmark_model",
-                                             "max_num_hands",
-                                             "min_detection_confidence",
-                                             "min_tracking_confidence",
-                                             "static_image_mode",
-                                             "threads",
-                                             "palm_tiles",
-                                             "palm_tile_overlap"};
-  return keys;
-}
 
 features::HofMbhOptions InnerMotionOptions(const HandMotionOptions& o) {
   features::HofMbhOptions m = o.motion;
@@ -184,68 +168,14 @@ void HandMotionDescriptor::Assemble(const std::array<bool, 2>& present,
 void HandMotionDescriptor::Reset() { motion_.Reset(); }
 
 HandMotionOptions HandMotionOptionsFromJson(const std::string& json) {
-  Json j;
-  try {
-    j = Json::parse(json.empty() ? "{}" : json);
-  } catch (const Json::exception& e) {
-    throw std::invalid_argument("hofmbh_hands options: malformed JSON " + json +
-                                ": " + e.what());
-  }
-  ARTIS_THROW_CHECK(
-      j.is_object(),
-      "hofmbh_hands options: expected a JSON object, got " << json);
   HandMotionOptions o;
-  Json tracker = Json::object(), motion = Json::object();
-  for (const auto& [key, v] : j.items()) {
-    if (TrackerKeys().count(key) != 0) {
-      tracker[key] = v;
-    } else if (key == "whole_frame") {
-      ARTIS_THROW_CHECK(v.is_boolean(),
-                        "hofmbh_hands option \"whole_frame\" must be a "
-                        "boolean, got "
-                            << v.dump());
-      o.whole_frame = v.get<bool>();
-    } else if (key == "box_scale") {
-      ARTIS_THROW_CHECK(v.is_number(),
-                        "hofmbh_hands option \"box_scale\" must be a number, "
-                        "got "
-                            << v.dump());
-      o.box_scale = v.get<float>();
-    } else if (key == "num_regions") {
-      throw std::invalid_argument(
-          "hofmbh_hands option \"num_regions\" is not settable (the regions "
-          "are the two hand slots and, with whole_frame, the frame)");
-    } else {
-      motion[key] = v;
-    }
-  }
-  HandFeatureOptions hand;
-  ApplyHandOptionsJson(tracker.dump(), &hand);
-  o.tracker = hand.tracker;
-  try {
-    o.motion = features::HofMbhOptionsFromJson(motion.dump());
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(
-        std::string("hofmbh_hands options: ") + e.what() +
-        " (or the tracker's palm_model, landmark_model, max_num_hands, "
-        "min_detection_confidence, min_tracking_confidence, "
-        "static_image_mode, threads; or whole_frame, box_scale)");
-  }
+  util::ApplyOptionsJsonText(json, &o, "hofmbh_hands options");
   ThrowIfInvalid(o, "hofmbh_hands options");
   return o;
 }
 
 std::string HandMotionOptionsToJson(const HandMotionOptions& o) {
-  Json j = Json::parse(features::HofMbhOptionsToJson(o.motion));
-  j.erase("num_regions");
-  HandFeatureOptions hand;
-  hand.tracker = o.tracker;
-  const Json t = Json::parse(HandOptionsToJson(hand));
-  for (const auto& [key, v] : t.items())
-    if (TrackerKeys().count(key) != 0) j[key] = v;
-  j["whole_frame"] = o.whole_frame;
-  j["box_scale"] = o.box_scale;
-  return j.dump();
+  return util::OptionsToJson(o).dump();
 }
 
 void RegisterHandMotionFeatures() {

@@ -27,6 +27,7 @@ bool PalmDecodingOptions::Check(std::string* why) const {
   ARTIS_CHECK_OPTION_GT(y_scale, 0.0f);
   ARTIS_CHECK_OPTION_GT(w_scale, 0.0f);
   ARTIS_CHECK_OPTION_GT(h_scale, 0.0f);
+  ARTIS_CHECK_OPTION_GT(score_clipping_thresh, 0.0f);
   ARTIS_CHECK_OPTION_GE(min_score_thresh, 0.0f);
   ARTIS_CHECK_OPTION_LE(min_score_thresh, 1.0f);
   ARTIS_CHECK_OPTION_GE(min_suppression_threshold, 0.0f);

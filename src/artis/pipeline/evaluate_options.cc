@@ -7,12 +7,14 @@
 #include "artis/deep/cnn_frame_features.h"
 #include "artis/hands/hand_pose_features.h"
 #include "artis/util/check.h"
+#include "artis/util/options_changed.h"
 #include "artis/util/options_json.h"
 
 namespace artis::pipeline {
 
 bool EvaluationFeatureOptions::Check(std::string* why) const {
-  return fhdof.Check(why) && seqslam.Check(why) && cnn.Check(why);
+  return fhdof.Check(why) && hofmbh.Check(why) && seqslam.Check(why) &&
+         cnn.Check(why) && hands.Check(why) && stack.Check(why);
 }
 
 bool EvaluateOptions::Check(std::string* why) const {
@@ -61,23 +63,43 @@ bool EvaluateOptions::Check(std::string* why) const {
   return true;
 }
 
+features::ExtractorOptions FeatureExtractorOptions(
+    const EvaluationFeatureOptions& features, const std::string& method) {
+  features::ExtractorOptions ext;
+  ext.method = method;
+  ext.fhdof = features.fhdof;
+  // The method, or a stack's block, may be a cnn or hands method
+  // (registration is idempotent and cheap).
+  deep::RegisterCnnFrameFeatures();
+  hands::RegisterHandFrameFeatures();
+  // The changed fields of the typed options of `m` ({} for a method
+  // without typed options here, and for fhdof, which is typed in ext).
+  auto changed = [&features](const std::string& m) {
+    if (m == "hofmbh") return util::ChangedOptionsJson(features.hofmbh);
+    if (m == "seqslam") return util::ChangedOptionsJson(features.seqslam);
+    if (m == "cnn") return util::ChangedOptionsJson(features.cnn);
+    if (m == "hands") return util::ChangedOptionsJson(features.hands);
+    return nlohmann::json::object();
+  };
+  nlohmann::json j = nlohmann::json::object();
+  if (method == "stack") {
+    j = util::ChangedOptionsJson(features.stack);
+    for (const std::string& block : features.stack.methods) {
+      nlohmann::json b = changed(block);
+      if (!b.empty()) j[block] = std::move(b);
+    }
+  } else {
+    j = changed(method);
+  }
+  ext.method_options_json = j.dump();
+  return ext;
+}
+
 features::ExtractorOptions ExtractorOptionsFor(const EvaluateOptions& options,
                                                const std::string& method) {
-  features::ExtractorOptions ext;
-  ext.method =
-      matching::FeatureMethodFor(matching::MatchMethodFromString(method));
-  ext.fhdof = options.features.fhdof;
-  // A stack's blocks may be cnn or hands features.
-  if (ext.method == "cnn" || ext.method == "stack")
-    deep::RegisterCnnFrameFeatures();
-  if (ext.method == "hands" || ext.method == "stack")
-    hands::RegisterHandFrameFeatures();
-  if (ext.method == "seqslam")
-    ext.method_options_json =
-        util::OptionsToJson(options.features.seqslam).dump();
-  if (ext.method == "cnn")
-    ext.method_options_json = deep::CnnOptionsToJson(options.features.cnn);
-  return ext;
+  return FeatureExtractorOptions(
+      options.features,
+      matching::FeatureMethodFor(matching::MatchMethodFromString(method)));
 }
 
 std::string CacheDirOf(const EvaluateOptions& options) {
