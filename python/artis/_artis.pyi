@@ -477,6 +477,22 @@ class CnnFeatureOptions:
     def convolution(self, arg1: typing.Any) -> None:
         ...
     @property
+    def extra_layer(self) -> typing.Any:
+        """
+        a second layer of the same forward pass, pooled on extra_pool_grids and appended (each part L2-normalised, weight 1/2); empty: none
+        """
+    @extra_layer.setter
+    def extra_layer(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def extra_pool_grids(self) -> typing.Any:
+        """
+        pooling grids of extra_layer (e.g. [2]: 2 x 2 cells); with extra_layer
+        """
+    @extra_pool_grids.setter
+    def extra_pool_grids(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def frame_stride(self) -> typing.Any:
         """
         run the network on every k-th frame of a sequence and hold the last descriptor in between (1 = every frame)

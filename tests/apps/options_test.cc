@@ -151,7 +151,7 @@ TEST(Options, EveryFieldRoundTripsThroughJsonYamlAndFlags) {
   EXPECT_EQ(
       CheckStruct<features::SeqslamDescriptorOptions>("features.seqslam."), 7);
   EXPECT_EQ(CheckStruct<tracking::StepTrackerOptions>("track."), 39);
-  EXPECT_EQ(CheckStruct<deep::CnnFeatureOptions>("features.cnn."), 21);
+  EXPECT_EQ(CheckStruct<deep::CnnFeatureOptions>("features.cnn."), 23);
   EXPECT_GT(CheckStruct<online::OnlineRecognizerOptions>("online."), 150);
   EXPECT_EQ(CheckStruct<hands::HandFeatureOptions>("features.hands."), 10);
   EXPECT_EQ(CheckStruct<io::VideoSourceOptions>("video."), 7);
@@ -163,10 +163,10 @@ TEST(Options, EveryFieldRoundTripsThroughJsonYamlAndFlags) {
             2);
   EXPECT_EQ(CheckStruct<eval::CalibrationOptions>("eval.calibration."), 2);
   // 8 own fields, 9 of the evaluation, 7 video, 2 pipeline, the features
-  // (27 fhdof + 7 seqslam + 21 cnn) and the matcher's.
+  // (27 fhdof + 7 seqslam + 23 cnn) and the matcher's.
   const int eval_fields = CheckStruct<pipeline::EvaluateOptions>("eval.");
   EXPECT_EQ(eval_fields,
-            8 + 9 + 7 + 2 + 27 + 7 + 21 +
+            8 + 9 + 7 + 2 + 27 + 7 + 23 +
                 static_cast<int>(
                     util::OptionLeaves<matching::MatcherOptions>().size()));
 }

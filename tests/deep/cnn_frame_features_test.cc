@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -132,6 +133,80 @@ TEST(CnnFrameFeatures, GridPoolingOfTheMapUnderTheGlobalPool) {
   EXPECT_NEAR(f[6], 30, 1e-3);  // top-right: R
   EXPECT_NEAR(f[7], 20, 1e-3);  // G
   EXPECT_NEAR(f[8], 10, 1e-3);  // B
+}
+
+// extra_layer: a second layer of the same forward pass, pooled and appended,
+// each part L2-normalised with weight 1/2. On the identity-map net the output
+// layer (the global pool) gives the frame's mean colour and the extra layer
+// "map" on a 2 x 2 grid each quadrant's colour, worked by hand below; a
+// batch of two frames keeps the rows apart.
+TEST(CnnFrameFeatures, ExtraLayerAppendsItsPooledMapAtHalfWeight) {
+  RegisterCnnFrameFeatures();
+  features::ExtractorOptions options;
+  options.method = "cnn";
+  options.method_options_json =
+      R"({"model_path": ")" + WriteIdentityMapNet(test::TempDir()) +
+      R"(", "mean": 0, "std": 1, "center_crop": false, "extra_layer": "map",
+          "extra_pool_grids": [2], "pool_cell_l2": false})";
+  auto extractor = features::FrameFeatureExtractor::Create(options);
+  ASSERT_EQ(extractor->dim(), 3 + 3 * 4);  // the pool, then 2 x 2 cells
+  // Grey BGR 100 with the top-right quadrant BGR (10, 20, 30), as above.
+  cv::Mat frame(224, 224, CV_8UC3, cv::Scalar::all(100));
+  frame(cv::Rect(112, 0, 112, 112)).setTo(cv::Scalar(10, 20, 30));
+  const Eigen::RowVectorXf f = extractor->Push(frame);
+  // Output layer, RGB: (82.5, 80, 77.5), norm sqrt(19256.5) = 138.768...
+  const double main_norm = std::sqrt(82.5 * 82.5 + 80 * 80 + 77.5 * 77.5);
+  const double h = std::sqrt(0.5);
+  EXPECT_NEAR(f[0], h * 82.5 / main_norm, 1e-5);
+  EXPECT_NEAR(f[1], h * 80.0 / main_norm, 1e-5);
+  EXPECT_NEAR(f[2], h * 77.5 / main_norm, 1e-5);
+  // Extra layer: cells 0, 2, 3 grey (100, 100, 100), cell 1 RGB (30, 20,
+  // 10); norm sqrt(9 * 100^2 + 30^2 + 20^2 + 10^2) = sqrt(91400).
+  const double extra_norm = std::sqrt(91400.0);
+  for (const int cell : {0, 2, 3}) {
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(f[3 + 3 * cell + c], h * 100 / extra_norm, 1e-5) << cell;
+  }
+  EXPECT_NEAR(f[6], h * 30 / extra_norm, 1e-5);
+  EXPECT_NEAR(f[7], h * 20 / extra_norm, 1e-5);
+  EXPECT_NEAR(f[8], h * 10 / extra_norm, 1e-5);
+  EXPECT_NEAR(f.head(3).norm(), h, 1e-5);
+  EXPECT_NEAR(f.tail(12).norm(), h, 1e-5);
+
+  // The same in one batch of two frames (the second all grey: every value
+  // of each part equal).
+  CnnFeatureOptions o;
+  ApplyCnnOptionsJson(options.method_options_json, &o);
+  CnnFeatureExtractor net(o);
+  Descriptors rows;
+  net.ExtractBatch({frame, cv::Mat(224, 224, CV_8UC3, cv::Scalar::all(100))},
+                   &rows);
+  ASSERT_EQ(rows.rows(), 2);
+  for (int k = 0; k < 15; ++k) EXPECT_NEAR(rows(0, k), f[k], 1e-6) << k;
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(rows(1, k), h / std::sqrt(3.0), 1e-5) << k;
+  for (int k = 3; k < 15; ++k)
+    EXPECT_NEAR(rows(1, k), h / std::sqrt(12.0), 1e-5) << k;
+
+  // Bad values name the field; an unknown layer names the option.
+  std::string why;
+  o.extra_pool_grids = {};
+  EXPECT_FALSE(o.Check(&why));
+  EXPECT_NE(why.find("extra_pool_grids"), std::string::npos) << why;
+  o.extra_pool_grids = {2, 0};
+  why.clear();
+  EXPECT_FALSE(o.Check(&why));
+  EXPECT_NE(why.find("extra_pool_grids"), std::string::npos) << why;
+  o.extra_pool_grids = {2};
+  o.extra_layer = "mapp";
+  try {
+    CnnFeatureExtractor bad(o);
+    FAIL() << "an unknown extra_layer was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("extra_layer = \"mapp\""),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(CnnFrameFeatures, PipelineEqualsBatchedExtraction) {

@@ -128,6 +128,19 @@ struct CnnFeatureOptions {
   /// L2-normalise each cell (then scale by 1/sqrt(cells)). Only with
   /// pool_grids.
   bool pool_cell_l2 = true;
+  /// A second layer of the same forward pass appended to the descriptor
+  /// (multi-layer features; empty = none, the default). Its C x H x W map is
+  /// pooled on extra_pool_grids (with pool_p, pool_power, pool_cell_l2); the
+  /// output layer's part and this part are then each L2-normalised and
+  /// scaled by 1/sqrt(2), so that each counts half of the block's cosine.
+  /// E.g. "/_blocks.4/Add" (Lite0's 40 x 28 x 28 map, early edges and
+  /// textures; docs/FEATURES.md, "Stack weights, hand-crop grids, b4 and
+  /// temporal context"). Names as output_layer. The network runs once: an
+  /// earlier layer than output_layer costs only its pooling.
+  std::string extra_layer;
+  /// Grids of the extra_layer's pooling (as pool_grids; not empty). Only
+  /// with extra_layer.
+  std::vector<int> extra_pool_grids = {2};
 
   /// The one description of every field (util/options_visit.h).
   template <class V>
@@ -204,6 +217,15 @@ struct CnnFeatureOptions {
     v.Field("pool_cell_l2",
             &CnnFeatureOptions::pool_cell_l2,
             "L2-normalise each cell (each counts equally); with pool_grids");
+    v.Field("extra_layer",
+            &CnnFeatureOptions::extra_layer,
+            "a second layer of the same forward pass, pooled on "
+            "extra_pool_grids and appended (each part L2-normalised, "
+            "weight 1/2); empty: none");
+    v.Field("extra_pool_grids",
+            &CnnFeatureOptions::extra_pool_grids,
+            "pooling grids of extra_layer (e.g. [2]: 2 x 2 cells); with "
+            "extra_layer");
   }
 
   /// Preset for the embedded EfficientNet-Lite0 (= the defaults).

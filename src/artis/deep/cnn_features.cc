@@ -231,6 +231,16 @@ bool CnnFeatureOptions::Check(std::string* why) const {
     ARTIS_CHECK_OPTION(
         g >= 1 && g <= 64, g, "(in pool_grids) must be in [1, 64]");
   }
+  if (!extra_layer.empty()) {
+    ARTIS_CHECK_OPTION(!extra_pool_grids.empty(),
+                       extra_pool_grids.size(),
+                       "must be >= 1 (extra_pool_grids may not be empty "
+                       "when extra_layer is set)");
+  }
+  for (const int g : extra_pool_grids) {
+    ARTIS_CHECK_OPTION(
+        g >= 1 && g <= 64, g, "(in extra_pool_grids) must be in [1, 64]");
+  }
   ARTIS_CHECK_OPTION(std::isfinite(pool_p) && pool_p >= 1.0,
                      pool_p,
                      "must be finite and >= 1");
@@ -392,6 +402,29 @@ cv::dnn::Net LoadNet(const CnnFeatureOptions& options,
   return net;
 }
 
+// The cv::dnn name of the layer `requested` (option `field`) of the network
+// with layer `names` (OpenCV's ONNX importer prefixes named nodes with
+// "onnx_node!"); throws std::invalid_argument listing layers that exist.
+std::string ResolveLayer(const std::vector<std::string>& names,
+                         const std::string& requested,
+                         const char* field,
+                         const std::string& model_path) {
+  auto has = [&](const std::string& name) {
+    return std::find(names.begin(), names.end(), name) != names.end();
+  };
+  std::string layer = requested;
+  for (const char* prefix : {"onnx_node!", "onnx_node_output_0!"}) {
+    if (!has(layer) && has(prefix + layer)) layer = prefix + layer;
+  }
+  if (!has(layer)) {
+    throw std::invalid_argument(std::string("CnnFeatureOptions.") + field +
+                                " = \"" + requested + "\" is not a layer of " +
+                                model_path + "; it has " +
+                                SummariseLayers(names, requested));
+  }
+  return layer;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------
@@ -408,6 +441,12 @@ struct CnnFeatureExtractor::Impl {
   bool pooled = false;
   FeatureMapPooling pooling;
   int map_channels = 0, map_height = 0, map_width = 0;
+  // The extra layer (extra_layer non-empty): its resolved name, its map's
+  // shape and pooling, and the floats of the output layer's part.
+  std::string extra;
+  FeatureMapPooling extra_pooling;
+  int extra_channels = 0, extra_height = 0, extra_width = 0;
+  int main_dim = 0;
 
   void MakeBlob(const std::vector<cv::Mat>& frames, size_t begin, size_t end) {
     blob = MakeInputBlob(options, frames, begin, end);
@@ -421,14 +460,60 @@ struct CnnFeatureExtractor::Impl {
 
   // Forward on the current blob; copies one row per frame into out.
   void ForwardInto(float* out, int n) {
-    cv::Mat result;
+    std::vector<cv::Mat> results;
     try {
-      result = Forward(layer);
+      net.setInput(blob);
+      if (extra.empty()) {
+        results.push_back(net.forward(layer));
+      } else {
+        net.forward(results, std::vector<cv::String>{layer, extra});
+      }
     } catch (const cv::Exception& e) {
       throw std::invalid_argument(
           "CnnFeatureExtractor: forward of " + model_path + " to layer \"" +
-          layer + "\" failed for input " + ShapeString(blob) + ": " + e.what());
+          layer + "\"" + (extra.empty() ? "" : " and \"" + extra + "\"") +
+          " failed for input " + ShapeString(blob) + ": " + e.what());
     }
+    if (extra.empty()) {
+      WritePart(results[0], n, out);
+      return;
+    }
+    WritePart(results[0], n, out);
+    const size_t map =
+        static_cast<size_t>(extra_channels) * extra_height * extra_width;
+    const cv::Mat& r = results[1];
+    ARTIS_THROW_CHECK(r.size[0] == n && r.total() == n * map,
+                      "CnnFeatureExtractor: extra_layer \""
+                          << extra << "\" gave shape " << ShapeString(r)
+                          << " for " << n << " frames; expected " << n << " x "
+                          << extra_channels << " x " << extra_height << " x "
+                          << extra_width);
+    cv::Mat flat = r.isContinuous() ? r : r.clone();
+    for (int i = 0; i < n; ++i) {
+      float* row = out + static_cast<size_t>(i) * dim;
+      PoolFeatureMap(flat.ptr<float>() + i * map,
+                     extra_channels,
+                     extra_height,
+                     extra_width,
+                     extra_pooling,
+                     row + main_dim);
+      // Each part L2-normalised, weight 1/2 (a zero part stays zero).
+      NormalizePart(row, main_dim);
+      NormalizePart(row + main_dim, dim - main_dim);
+    }
+  }
+
+  static void NormalizePart(float* x, int d) {
+    double ss = 0.0;
+    for (int k = 0; k < d; ++k) ss += static_cast<double>(x[k]) * x[k];
+    if (ss <= 0.0) return;
+    const double s = std::sqrt(0.5 / ss);
+    for (int k = 0; k < d; ++k) x[k] = static_cast<float>(x[k] * s);
+  }
+
+  // The output layer's part of n rows (main_dim floats each, row stride
+  // dim) from its forward result.
+  void WritePart(const cv::Mat& result, int n, float* out) {
     cv::Mat flat = result.isContinuous() ? result : result.clone();
     if (pooled) {
       const size_t map =
@@ -450,13 +535,15 @@ struct CnnFeatureExtractor::Impl {
       return;
     }
     ARTIS_THROW_CHECK(
-        result.size[0] == n && static_cast<int>(result.total()) == n * dim,
+        result.size[0] == n && static_cast<int>(result.total()) == n * main_dim,
         "CnnFeatureExtractor: layer \""
             << layer << "\" gave shape " << ShapeString(result) << " for " << n
-            << " frames; expected " << n << " x " << dim);
-    std::copy(flat.ptr<float>(),
-              flat.ptr<float>() + static_cast<size_t>(n) * dim,
-              out);
+            << " frames; expected " << n << " x " << main_dim);
+    for (int i = 0; i < n; ++i) {
+      std::copy(flat.ptr<float>() + static_cast<size_t>(i) * main_dim,
+                flat.ptr<float>() + static_cast<size_t>(i + 1) * main_dim,
+                out + static_cast<size_t>(i) * dim);
+    }
   }
 };
 
@@ -564,20 +651,8 @@ CnnFeatureExtractor::CnnFeatureExtractor(const CnnFeatureOptions& options)
       m.layer = inputs[0]->name;
     }
   } else {
-    m.layer = options.output_layer;
-    auto has = [&](const std::string& name) {
-      return std::find(names.begin(), names.end(), name) != names.end();
-    };
-    // OpenCV's ONNX importer prefixes named nodes with "onnx_node!".
-    for (const char* prefix : {"onnx_node!", "onnx_node_output_0!"}) {
-      if (!has(m.layer) && has(prefix + m.layer)) m.layer = prefix + m.layer;
-    }
-    if (!has(m.layer)) {
-      throw std::invalid_argument(
-          "CnnFeatureOptions.output_layer = \"" + options.output_layer +
-          "\" is not a layer of " + m.model_path + "; it has " +
-          SummariseLayers(names, options.output_layer));
-    }
+    m.layer =
+        ResolveLayer(names, options.output_layer, "output_layer", m.model_path);
   }
 
   cv::Mat out;
@@ -617,6 +692,37 @@ CnnFeatureExtractor::CnnFeatureExtractor(const CnnFeatureOptions& options)
                             << "least " << g << " x " << g << ", but layer \""
                             << m.layer << "\" gives " << ShapeString(out));
     }
+  }
+  m.main_dim = m.dim;
+  if (!options.extra_layer.empty()) {
+    m.extra =
+        ResolveLayer(names, options.extra_layer, "extra_layer", m.model_path);
+    cv::Mat e;
+    try {
+      e = m.Forward(m.extra);
+    } catch (const cv::Exception& ex) {
+      throw input_failure(ex);
+    }
+    ARTIS_THROW_CHECK(e.dims == 4 && e.size[0] == 1 && e.depth() == CV_32F,
+                      "CnnFeatureOptions.extra_layer = \""
+                          << options.extra_layer << "\" needs a float32 C x H "
+                          << "x W map, but layer \"" << m.extra << "\" of "
+                          << m.model_path << " gives " << ShapeString(e));
+    m.extra_pooling.grids = options.extra_pool_grids;
+    m.extra_pooling.p = options.pool_p;
+    m.extra_pooling.power = options.pool_power;
+    m.extra_pooling.cell_l2 = options.pool_cell_l2;
+    m.extra_channels = e.size[1];
+    m.extra_height = e.size[2];
+    m.extra_width = e.size[3];
+    for (const int g : options.extra_pool_grids) {
+      ARTIS_THROW_CHECK(g <= m.extra_height && g <= m.extra_width,
+                        "CnnFeatureOptions.extra_pool_grids: a "
+                            << g << " x " << g << " grid needs a map of at "
+                            << "least " << g << " x " << g << ", but layer \""
+                            << m.extra << "\" gives " << ShapeString(e));
+    }
+    m.dim = m.main_dim + m.extra_channels * PoolingCells(m.extra_pooling.grids);
   }
   blas_conv.reset();
   m.blas_layers = internal::CountBlasConvolutions(m.net);
