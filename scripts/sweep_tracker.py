@@ -91,7 +91,7 @@ def reliability(conf, ok, bins=10):
     return table, ece, float(hi.mean()), float(ok[hi].mean()) if hi.any() else float("nan")
 
 
-def evaluate(dataset, feat_dir, descriptor, overlay, cache, bins=10, keep_frames=False):
+def evaluate(dataset, feat_dir, descriptor, overlay, cache, bins=10, keep_frames=False, transform=None):
     actions, runs = load_runs(dataset)
     data = {}
     for r in runs:
@@ -109,6 +109,10 @@ def evaluate(dataset, feat_dir, descriptor, overlay, cache, bins=10, keep_frames
     for i, j in itertools.permutations(runs, 2):
         xr, blocks, lr, ar = data[i]
         xo, _, lo, ao = data[j]
+        if transform is not None:
+            # An experiment's map of both runs fitted on the reference and its
+            # labels alone (scripts/discriminative_probe.py).
+            xr, xo, blocks = transform(xr, blocks, lr, actions, xo)
         track = dict(overlay)
         em = dict(track.get("emission", {}))
         if len(blocks) > 1:
@@ -137,11 +141,19 @@ def evaluate(dataset, feat_dir, descriptor, overlay, cache, bins=10, keep_frames
         ann_lin = [int(succ[lin[t - 1]] == ao[t]) for t in trans]
         ann_rnd = [int(rng.integers(0, len(actions)) == ao[t]) for t in trans]
         nanmean = lambda v: float(np.mean(v)) if v else float("nan")  # noqa: E731
-        rows.append(
-            dict(ref=i, obs=j, online=online_acc, offline=offline_acc, linear=linear_acc,
-                 random=random_acc, next_announced=nanmean(ann), next_linear=nanmean(ann_lin),
-                 next_random=nanmean(ann_rnd), transitions=len(trans), announced=int(sum(ann)))
-        )
+        row = dict(ref=i, obs=j, online=online_acc, offline=offline_acc, linear=linear_acc,
+                   random=random_acc, next_announced=nanmean(ann), next_linear=nanmean(ann_lin),
+                   next_random=nanmean(ann_rnd), transitions=len(trans), announced=int(sum(ann)))
+        lag = int(track.get("fixed_lag", 0))
+        if lag > 0 and "lagged_action_id" in on:
+            # Fixed-lag output: the estimate of frame t - lag reported at
+            # frame t; scored on the frames that get one (all but the last
+            # `lag`), beside the causal filter on the same frames.
+            f = np.arange(n - lag)
+            sel = lab[f]
+            row["lagged"] = float(np.mean(on["lagged_action_id"][f + lag][sel] == ao[f][sel]))
+            row["online_same_frames"] = float(np.mean(cur[f][sel] == ao[f][sel]))
+        rows.append(row)
         if keep_frames:
             frames.append(dict(ref=i, obs=j, truth=ao, online={k: np.asarray(v) for k, v in on.items()},
                                trans=trans))
@@ -150,8 +162,9 @@ def evaluate(dataset, feat_dir, descriptor, overlay, cache, bins=10, keep_frames
     conf = np.concatenate(conf_all)
     ok = np.concatenate(ok_all)
     table, ece, frac_hi, right_hi = reliability(conf, ok, bins)
-    mean = {k: float(np.nanmean([r[k] for r in rows])) for k in
-            ("online", "offline", "linear", "random", "next_announced", "next_linear", "next_random")}
+    keys = ["online", "offline", "linear", "random", "next_announced", "next_linear", "next_random"]
+    keys += [k for k in ("lagged", "online_same_frames") if k in rows[0]]
+    mean = {k: float(np.nanmean([r[k] for r in rows])) for k in keys}
     # Pooled over transitions (every transition counts once).
     mean["next_pooled"] = float(sum(r["announced"] for r in rows) / max(1, sum(r["transitions"] for r in rows)))
     out = dict(descriptor=descriptor, overlay=overlay, pairs=len(rows), mean=mean, ece=ece,

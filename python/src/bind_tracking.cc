@@ -67,8 +67,8 @@ void BindTracking(py::module_& m) {
         const int n = static_cast<int>(r.online.size());
         const int a = static_cast<int>(actions.size());
         py::array_t<int> ref_frame(n), action(n), next(n), segment(n),
-            evidence(n);
-        py::array_t<double> margin(n);
+            evidence(n), lagged(n);
+        py::array_t<double> margin(n), lagged_p(n);
         py::array_t<double> conf(n), none(n), tempo(n), to_next(n);
         py::array_t<double> probs({n, a});
         auto rf = ref_frame.mutable_unchecked<1>();
@@ -82,6 +82,8 @@ void BindTracking(py::module_& m) {
         auto pr = probs.mutable_unchecked<2>();
         auto ev = evidence.mutable_unchecked<1>();
         auto mg = margin.mutable_unchecked<1>();
+        auto lg = lagged.mutable_unchecked<1>();
+        auto lp = lagged_p.mutable_unchecked<1>();
         for (int t = 0; t < n; ++t) {
           const auto& e = r.online[t];
           rf(t) = e.ref_frame;
@@ -94,6 +96,8 @@ void BindTracking(py::module_& m) {
           tn(t) = e.frames_to_next;
           ev(t) = e.evidence_action_id;
           mg(t) = e.evidence_margin;
+          lg(t) = e.lagged_action_id;
+          lp(t) = e.lagged_probability;
           for (int k = 0; k < a; ++k)
             pr(t, k) = k < static_cast<int>(e.action_probabilities.size())
                            ? e.action_probabilities[k]
@@ -111,6 +115,8 @@ void BindTracking(py::module_& m) {
         online["action_probabilities"] = probs;
         online["evidence_action_id"] = evidence;
         online["evidence_margin"] = margin;
+        online["lagged_action_id"] = lagged;
+        online["lagged_probability"] = lagged_p;
         py::dict out;
         out["matches"] = MatchesToNumpy(r.matches);
         out["posterior"] = ToNumpy(r.posterior);
@@ -137,7 +143,9 @@ score, ratio] on the off-line path, posterior (m, n) smoothed, none_posterior
 (1, n), online (the causal filter per frame: ref_frame, action_id,
 next_action_id, segment, confidence, none_probability, tempo,
 frames_to_next, action_probabilities (n, actions), evidence_action_id,
-evidence_margin), actions, options.
+evidence_margin, lagged_action_id and lagged_probability: with
+track.fixed_lag L > 0, entry t is frame t - L's smoothed action, -1 before),
+actions, options.
 Releases the GIL.)doc");
 }
 

@@ -150,7 +150,7 @@ TEST(Options, EveryFieldRoundTripsThroughJsonYamlAndFlags) {
   EXPECT_EQ(CheckStruct<features::HofMbhOptions>("features.hofmbh."), 22);
   EXPECT_EQ(
       CheckStruct<features::SeqslamDescriptorOptions>("features.seqslam."), 7);
-  EXPECT_EQ(CheckStruct<tracking::StepTrackerOptions>("track."), 39);
+  EXPECT_EQ(CheckStruct<tracking::StepTrackerOptions>("track."), 43);
   EXPECT_EQ(CheckStruct<deep::CnnFeatureOptions>("features.cnn."), 21);
   EXPECT_GT(CheckStruct<online::OnlineRecognizerOptions>("online."), 150);
   EXPECT_EQ(CheckStruct<hands::HandFeatureOptions>("features.hands."), 10);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <random>
 
 namespace artis::tracking {
@@ -204,6 +205,95 @@ TEST(FrameEmission, Float16ReferenceAgreesWithinItsRounding) {
           << "float16 storage rounds: the values cannot all agree exactly";
     }
   }
+}
+
+// Within-class whitening against brute force: the emission with `whiten`
+// a and the reference's classes equals the plain emission of the descriptors
+// mapped by A = (a S_w + (1 - a) tr(S_w)/d I)^(-1/2) (x - mu), S_w and mu
+// computed here from the block-normalised reference (blocks 5 + 3), with the
+// full rank (d = 8 < labelled frames) and with the rank cut to 2 (then A
+// keeps the 2 largest directions of S_w and the isotropic term elsewhere).
+TEST(FrameEmission, WhiteningEqualsTheMappedDescriptors) {
+  const int m = 30, d = 8;
+  Descriptors ref = Random(m, d, 7);
+  std::vector<int> classes(m);
+  for (int i = 0; i < m; ++i) classes[i] = i < 4 ? -1 : (i / 9) % 3;
+  const Descriptors obs = Random(12, d, 8);
+  for (int rank : {256, 2}) {
+    FrameEmissionOptions o;
+    o.blocks = {5, 3};
+    o.reference_precision = ReferencePrecision::kFloat32;
+    o.whiten = 0.7;
+    o.whiten_rank = rank;
+    FrameEmission whitened(ref, o, classes);
+    ASSERT_TRUE(whitened.whitened());
+    // Brute force.
+    auto block_norm = [](Eigen::RowVectorXd v) {
+      v.head(5).normalize();
+      v.tail(3).normalize();
+      return v;
+    };
+    Eigen::MatrixXd rb(m, d);
+    for (int i = 0; i < m; ++i)
+      rb.row(i) = block_norm(ref.row(i).cast<double>());
+    const Eigen::RowVectorXd mu = rb.colwise().mean();
+    Eigen::MatrixXd sw = Eigen::MatrixXd::Zero(d, d);
+    int n = 0;
+    for (int c = 0; c < 3; ++c) {
+      Eigen::RowVectorXd cm = Eigen::RowVectorXd::Zero(d);
+      int k = 0;
+      for (int i = 0; i < m; ++i)
+        if (classes[i] == c) cm += rb.row(i), ++k;
+      cm /= k;
+      for (int i = 0; i < m; ++i) {
+        if (classes[i] != c) continue;
+        const Eigen::RowVectorXd w = rb.row(i) - cm;
+        sw += w.transpose() * w;
+        ++n;
+      }
+    }
+    sw /= n;
+    const double tr = sw.trace();
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(sw);
+    const double iso = 0.3 * tr / d;
+    Eigen::MatrixXd a = Eigen::MatrixXd::Identity(d, d) / std::sqrt(iso);
+    for (int j = d - 1; j >= std::max(0, d - rank); --j) {
+      const Eigen::VectorXd u = es.eigenvectors().col(j);
+      a += (1.0 / std::sqrt(0.7 * es.eigenvalues()[j] + iso) -
+            1.0 / std::sqrt(iso)) *
+           u * u.transpose();
+    }
+    auto map = [&](const Eigen::RowVectorXf& x) {
+      const Eigen::RowVectorXd y =
+          (block_norm(x.cast<double>()) - mu) * a;  // a is symmetric
+      return Eigen::RowVectorXf(y.cast<float>());
+    };
+    Descriptors mapped_ref(m, d), mapped_obs(obs.rows(), d);
+    for (int i = 0; i < m; ++i) mapped_ref.row(i) = map(ref.row(i));
+    for (int t = 0; t < obs.rows(); ++t) mapped_obs.row(t) = map(obs.row(t));
+    FrameEmissionOptions plain = o;
+    plain.blocks.clear();
+    plain.whiten = 0.0;
+    FrameEmission want(mapped_ref, plain);
+    EXPECT_FALSE(want.whitened());
+    Eigen::VectorXf zg, zw;
+    for (int t = 0; t < obs.rows(); ++t) {
+      whitened.Score(obs.row(t), &zg);
+      want.Score(mapped_obs.row(t), &zw);
+      for (int i = 0; i < m; ++i)
+        ASSERT_NEAR(zg[i], zw[i], 2e-3) << "rank " << rank << " t " << t;
+    }
+  }
+  // Without classes, or with whiten 0, the plain emission.
+  FrameEmissionOptions o;
+  o.whiten = 0.5;
+  EXPECT_FALSE(FrameEmission(ref, o).whitened());
+  o.whiten = 0.0;
+  EXPECT_FALSE(FrameEmission(ref, o, classes).whitened());
+  o.whiten = 1.0;
+  std::string why;
+  EXPECT_FALSE(o.Check(&why));
+  EXPECT_NE(why.find("whiten"), std::string::npos) << why;
 }
 
 }  // namespace

@@ -467,6 +467,107 @@ TEST_F(StepTrackerTest, AgreementConfidenceByHand) {
   EXPECT_NEAR(after, before * std::pow(0.9, 20), 1e-9);
 }
 
+// Fixed lag L: the estimate reported at frame t for frame t - L is the
+// smoothed posterior given frames 0..t, i.e. TrackSequence's forward-backward
+// posterior over the prefix 0..t at its column t - L (the known answer), and
+// on the synthetic task it is right at least as often as the causal filter.
+TEST_F(StepTrackerTest, FixedLagEqualsTheSmoothedPosteriorOfThePrefix) {
+  const ObsRun run = MakeObservation(task, 0);
+  const int n = static_cast<int>(run.x.rows());
+  for (int lag : {1, 5, 12}) {
+    StepTrackerOptions o;
+    o.fixed_lag = lag;
+    StepTracker tracker(reference, labels, kSteps, o);
+    std::vector<StepEstimate> es;
+    for (int t = 0; t < n; ++t) es.push_back(tracker.Step(run.x.row(t)));
+    for (int t = 0; t < lag; ++t) EXPECT_EQ(es[t].lagged_frame, -1);
+    for (int t : {lag, lag + 3, 60, 130, n - 1}) {
+      ASSERT_EQ(es[t].lagged_frame, t - lag);
+      TrackResult r;
+      TrackSequence(reference, run.x.topRows(t + 1), labels, kSteps, o, &r);
+      const Eigen::VectorXf post = r.posterior.col(t - lag);
+      std::vector<double> p(kSteps, 0.0);
+      for (const io::Segment& s : labels.segments)
+        p[s.action_id] += post.segment(s.start, s.length()).sum();
+      const int best =
+          static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin());
+      EXPECT_EQ(es[t].lagged_action_id, best) << "lag " << lag << " t " << t;
+      EXPECT_NEAR(es[t].lagged_probability, p[best], 1e-4)
+          << "lag " << lag << " t " << t;
+    }
+    // The lag leaves the causal outputs as they are.
+    StepTracker plain(reference, labels, kSteps);
+    int lagged_ok = 0, online_ok = 0;
+    for (int t = 0; t < n; ++t) {
+      const StepEstimate e = plain.Step(run.x.row(t));
+      EXPECT_EQ(e.action_id, es[t].action_id);
+      EXPECT_EQ(e.ref_frame, es[t].ref_frame);
+      EXPECT_EQ(e.lagged_frame, -1);
+      if (t + lag < n) {
+        lagged_ok += es[t + lag].lagged_action_id == run.action[t];
+        online_ok += es[t].action_id == run.action[t];
+      }
+    }
+    EXPECT_GE(lagged_ok, online_ok) << "lag " << lag;
+    EXPECT_GE(static_cast<double>(lagged_ok) / (n - lag), 0.95)
+        << "lag " << lag;
+  }
+}
+
+// Segment exits by hand: reference segments [0, 1] and [4, 5] with a gap
+// 2..3; with segment_exit_landing 1 every forward move out of a segment (1 ->
+// 2, 3) and out of the gap into the next segment (3 -> 4, 2 -> 4, 5) keeps
+// no local weight; the moves inside a run keep theirs.
+TEST(StepTrackerSegmentExits, ByHand) {
+  Descriptors ref = Descriptors::Random(6, 4);
+  io::RunLabels lab;
+  lab.segments = {{"A", 0, 1, 0}, {"B", 4, 5, 1}};
+  StepTrackerOptions o;
+  o.segment_exit_landing = 1.0;
+  o.jump_uniform = 0.0;
+  StepTracker tracker(ref, lab, 2, o);
+  const Eigen::VectorXd zero_landing = Eigen::VectorXd::Zero(6);
+  const Eigen::MatrixXd t = tracker.transition().Dense(zero_landing);
+  EXPECT_GT(t(0, 1), 0.0);
+  EXPECT_EQ(t(1, 2), 0.0);
+  EXPECT_EQ(t(1, 3), 0.0);
+  EXPECT_GT(t(2, 3), 0.0);
+  EXPECT_EQ(t(2, 4), 0.0);
+  EXPECT_EQ(t(3, 4), 0.0);
+  EXPECT_EQ(t(3, 5), 0.0);
+  EXPECT_GT(t(4, 5), 0.0);
+  // Off: the same moves keep their local weight.
+  StepTracker plain(ref, lab, 2, StepTrackerOptions());
+  const Eigen::MatrixXd u = plain.transition().Dense(zero_landing);
+  EXPECT_GT(u(1, 2), 0.0);
+  EXPECT_GT(u(3, 4), 0.0);
+  EXPECT_NEAR(u(0, 1), t(0, 1), 1e-15);
+}
+
+// With every step end landing, the synthetic task (a moved block, a repeat,
+// a skip) is still followed: the person's order comes from the evidence and
+// the landing, not from the reference's order.
+TEST_F(StepTrackerTest, SegmentExitsFollowTheMovedBlock) {
+  const ObsRun run = MakeObservation(task, 0);
+  StepTrackerOptions o;
+  o.segment_exit_landing = 1.0;
+  StepTracker tracker(reference, labels, kSteps, o);
+  std::vector<int> got;
+  int ok = 0;
+  for (int t = 0; t < run.x.rows(); ++t) {
+    const StepEstimate e = tracker.Step(run.x.row(t));
+    got.push_back(e.ref_frame);
+    ok += e.action_id == run.action[t];
+  }
+  EXPECT_GE(PositionAccuracy(got, run, 5, 6), 0.9);
+  EXPECT_GE(static_cast<double>(ok) / run.x.rows(), 0.9);
+  TrackResult r;
+  TrackSequence(reference, run.x, labels, kSteps, o, &r);
+  got.clear();
+  for (const Match& m : r.matches) got.push_back(m.ref_frame);
+  EXPECT_GE(PositionAccuracy(got, run, 3, 0), 0.95);
+}
+
 TEST(StepTrackerOptions, CheckNamesTheField) {
   StepTrackerOptions o;
   o.emission.beta = 0.0;
@@ -508,6 +609,16 @@ TEST(StepTrackerOptions, CheckNamesTheField) {
   why.clear();
   EXPECT_FALSE(o.Check(&why));
   EXPECT_NE(why.find("agreement_frames"), std::string::npos) << why;
+  o = StepTrackerOptions();
+  o.segment_exit_landing = 1.5;
+  why.clear();
+  EXPECT_FALSE(o.Check(&why));
+  EXPECT_NE(why.find("segment_exit_landing"), std::string::npos) << why;
+  o = StepTrackerOptions();
+  o.fixed_lag = -1;
+  why.clear();
+  EXPECT_FALSE(o.Check(&why));
+  EXPECT_NE(why.find("fixed_lag"), std::string::npos) << why;
   EXPECT_EQ(NextRuleFromString("order_prior"), NextRule::kOrderPrior);
   EXPECT_EQ(ConfidenceModeFromString("posterior"), ConfidenceMode::kPosterior);
   EXPECT_EQ(OfflinePathFromString("posterior"), OfflinePath::kPosterior);

@@ -24,6 +24,15 @@
 //  6. optionally the mean of the last `smooth_window` frames' z (causal);
 // log-likelihood of position i = beta · z_i; the "none" state has the
 // constant beta · none_z (Drop-DTW's drop cost, in z units).
+//
+// Optionally (`whiten` > 0, with the reference's per-frame classes, i.e.
+// its step labels: one-shot, the reference alone), before step 2 every
+// block-normalised descriptor x is mapped to A (x - mu), mu the reference
+// mean and A = (whiten S_w + (1 - whiten) tr(S_w)/d I)^(-1/2), S_w the
+// scatter of the reference's labelled frames around their class mean
+// (shrinkage LDA's within-class whitening, after Ledoit & Wolf): the
+// directions along which one step's own frames vary are damped against the
+// rest; the mapped vector is then one block for steps 2-6.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -92,6 +101,13 @@ struct FrameEmissionOptions {
   /// on-line and off-line accuracy on every ordered pair of gestures and
   /// pskus (docs/TRACKER.md, "Speed"). float32: the exact values.
   ReferencePrecision reference_precision = ReferencePrecision::kFloat16;
+  /// Within-class whitening (see above): the weight of the reference's
+  /// within-class scatter against its mean variance, in [0, 1); 0 = off
+  /// (also without classes). Kept: the `whiten_rank` largest within-class
+  /// directions (O(d whiten_rank) per frame; the fit is a symmetric eigen
+  /// problem of size min(labelled frames, d), once).
+  double whiten = 0.0;
+  int whiten_rank = 256;
 
   /// The one description of every field (util/options_visit.h).
   template <class V>
@@ -133,6 +149,14 @@ struct FrameEmissionOptions {
             &FrameEmissionOptions::reference_precision,
             "storage of the normalised reference for the per-frame GEMV "
             "(float16: half the memory traffic)");
+    v.Field("whiten",
+            &FrameEmissionOptions::whiten,
+            "within-class whitening fitted on the labelled reference: weight "
+            "of its within-class scatter against the mean variance (0 = off)");
+    v.Field("whiten_rank",
+            &FrameEmissionOptions::whiten_rank,
+            "within-class whitening: the largest within-class directions "
+            "kept");
   }
 
   bool Check(std::string* why = nullptr) const;
@@ -141,9 +165,11 @@ struct FrameEmissionOptions {
 class FrameEmission {
  public:
   /// Precomputes the normalised reference and the hub terms (O(m^2 d) once,
-  /// blocked; O(m d) memory).
+  /// blocked; O(m d) memory). `classes`: per reference frame its class (the
+  /// step's action id, -1 unlabelled) for `whiten`; empty: no whitening.
   FrameEmission(const Descriptors& reference,
-                const FrameEmissionOptions& options);
+                const FrameEmissionOptions& options,
+                const std::vector<int>& classes = {});
 
   /// z (m values) of one observation descriptor; updates the causal window.
   void Score(const Eigen::Ref<const Eigen::RowVectorXf>& x, Eigen::VectorXf* z);
@@ -152,12 +178,18 @@ class FrameEmission {
 
   int reference_frames() const { return m_; }
   int dim() const { return d_; }
+  /// Whether the within-class whitening is on (whiten > 0 and classes).
+  bool whitened() const { return whiten_on_; }
   const Eigen::VectorXf& hubs() const { return hubs_; }
   const FrameEmissionOptions& options() const { return options_; }
 
  private:
   void Normalise(const Eigen::Ref<const Eigen::RowVectorXf>& x,
                  Eigen::RowVectorXf* out);
+  void FitWhitening(const Descriptors& normalised,
+                    const std::vector<int>& classes);
+  // x (block-normalised) -> A (x - mu), in place.
+  void Whiten(Eigen::Ref<Eigen::RowVectorXf> x) const;
 
   FrameEmissionOptions options_;
   int m_ = 0, d_ = 0;
@@ -169,8 +201,14 @@ class FrameEmission {
   Eigen::VectorXf hubs_;         // r_i (m)
   Eigen::VectorXf row_mean_, row_inv_sd_;  // kRow statistics (m)
   Eigen::MatrixXf ring_;                   // m x smooth_window
-  Eigen::RowVectorXf scratch_, obs_scratch_;
+  Eigen::RowVectorXf scratch_, obs_scratch_, raw_scratch_;
   int pushed_ = 0;
+  // Whitening: blocks_ = options.blocks, or one block once whitened.
+  std::vector<int> blocks_;
+  bool whiten_on_ = false;
+  Eigen::RowVectorXf whiten_mu_;
+  Eigen::MatrixXf whiten_u_;      // d x r
+  Eigen::RowVectorXf whiten_dc_;  // D_i / c - 1 (r)
 };
 
 }  // namespace artis::tracking

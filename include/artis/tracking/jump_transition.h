@@ -18,6 +18,13 @@
 //  * with `none_enter`: to "none" (Drop-DTW's drop, as a state).
 // From "none": stay with none_stay, else land with landing[j].
 //
+// Segment exits (SetSegmentExits, with reference labels): a local move from
+// s that runs past the last frame of s's labelled segment (into the next
+// reference segment, in the reference's order) lands with landing[j] for
+// the fraction `exit_landing` of its weight, and keeps 1 - exit_landing as
+// the local move: the person need not go on in the reference's order when a
+// step ends.
+//
 // Predict() computes pred = a^T T (forward filter), PredictTransposed()
 // b = T g (backward pass), PredictMax() the max-product (Viterbi) with the
 // argmax source. Dense() builds T itself, for tests on tiny cases.
@@ -99,14 +106,36 @@ class JumpTransition {
   /// The dense (m+1) x (m+1) matrix T(from, to), "none" last.
   Eigen::MatrixXd Dense(const Eigen::VectorXd& landing) const;
 
+  /// Segment exits: segment_end[s] = the last frame of position s's
+  /// labelled segment (-1: unlabelled, no exit); the forward moves from s
+  /// past it land with the fraction exit_landing in [0, 1] of their weight.
+  /// Afterwards every call takes alpha, g and landing of segment_end's size.
+  /// exit_landing 0 (or never calling this) = no exits.
+  void SetSegmentExits(const std::vector<int>& segment_end,
+                       double exit_landing);
+
   const TransitionParams& params() const { return params_; }
 
  private:
   TransitionParams params_;
   // Local weight of the moves from s that run past the last frame.
   double Overflow(int s, int m) const;
+  // Weight of the local move s -> s + k (s + k < m), exits applied.
+  double Local(int s, int k) const {
+    return cut_.empty() || k < cut_[s] ? w_[k] : w_[k] * (1.0 - exit_);
+  }
+  // Landing weight from s besides the jump: the moves past the last frame
+  // and the landed part of the segment exits.
+  double Lands(int s, int m) const {
+    return Overflow(s, m) + (exit_extra_.empty() ? 0.0 : exit_extra_[s]);
+  }
+  void CheckSize(int m) const;
 
   std::array<double, 4> w_;  // normalised local weights x (1 - jump - none)
+  double exit_ = 0.0;
+  std::vector<int> cut_;            // first k in 1..3 past the segment's end
+                                    // (4: none); empty without exits
+  std::vector<double> exit_extra_;  // landed exit weight per position
 };
 
 }  // namespace artis::tracking

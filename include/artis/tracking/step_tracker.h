@@ -159,6 +159,13 @@ struct StepTrackerOptions {
   /// (cyclic) is weighted jump_order_decay^(d - 1) besides its done weight;
   /// 1 = off (every pending start alike).
   double jump_order_decay = 1.0;
+  /// Segment exits (JumpTransition::SetSegmentExits, with reference
+  /// labels): the fraction of the forward moves past a labelled segment's
+  /// last frame (into the next reference segment) that lands with the
+  /// landing distribution instead: a step's end is where another person
+  /// leaves the reference's order. 0 = off (the reference order continues;
+  /// only `transition.jump` leaves it), 1 = every step end lands.
+  double segment_exit_landing = 0.0;
   /// A segment is done once its summed posterior reaches this fraction of
   /// its reference length.
   double done_fraction = 0.5;
@@ -190,6 +197,12 @@ struct StepTrackerOptions {
   double fps = 30.0;
   /// Off-line path.
   OfflinePath offline_path = OfflinePath::kViterbi;
+  /// Fixed-lag output (docs/TRACKER.md, "Fixed lag"): with L > 0 every
+  /// Step also reports the action of the frame L frames back, from the
+  /// posterior smoothed over the L frames since (a backward pass over the
+  /// last L frames' likelihoods: O(L m) per frame, O(L m) memory). 0 = off.
+  /// The current action is unchanged; the lagged one is a separate output.
+  int fixed_lag = 0;
 
   /// The one description of every field (util/options_visit.h).
   template <class V>
@@ -218,6 +231,10 @@ struct StepTrackerOptions {
             &StepTrackerOptions::jump_order_decay,
             "landing weight per reference segment between the current one and "
             "a jump's target (1 = off)");
+    v.Field("segment_exit_landing",
+            &StepTrackerOptions::segment_exit_landing,
+            "fraction of the moves past a reference segment's end that land "
+            "like a jump (0 = off: the reference order continues)");
     v.Field("done_fraction",
             &StepTrackerOptions::done_fraction,
             "a segment is done once its summed posterior reaches this x its "
@@ -261,6 +278,10 @@ struct StepTrackerOptions {
     v.Field("offline_path",
             &StepTrackerOptions::offline_path,
             "off-line path: Viterbi, smoothed posterior mode, or the filter");
+    v.Field("fixed_lag",
+            &StepTrackerOptions::fixed_lag,
+            "also report the action of the frame this many frames back, "
+            "smoothed over the frames since (0 = off)");
   }
 
   bool Check(std::string* why = nullptr) const;
@@ -296,6 +317,14 @@ struct StepEstimate {
   double tempo = 1.0;
   double frames_to_next = std::numeric_limits<double>::quiet_NaN();
   double seconds_to_next = std::numeric_limits<double>::quiet_NaN();
+  /// Fixed-lag output (options.fixed_lag = L > 0): the frame L frames back
+  /// (-1 for the first L frames), its action from the posterior given
+  /// every frame up to this one (-1: none yet; while "none" leads with
+  /// hold_on_none, the last lagged action) and that action's smoothed
+  /// posterior.
+  int lagged_frame = -1;
+  int lagged_action_id = -1;
+  double lagged_probability = 0.0;
 };
 
 class StepTracker {
@@ -324,6 +353,8 @@ class StepTracker {
   const std::vector<char>& done() const { return done_; }
   int reference_frames() const { return m_; }
   int dim() const { return emission_.dim(); }
+  /// The transition model (with the segment exits, if any).
+  const JumpTransition& transition() const { return transition_; }
   const StepTrackerOptions& options() const { return options_; }
 
  private:
@@ -331,6 +362,7 @@ class StepTracker {
   void PoolSegments();
   void Outputs(StepEstimate* e);
   void Evidence();
+  void Lagged(StepEstimate* e);
   int NextAction(const std::vector<double>& seg_mass,
                  int from,
                  bool revisit) const;
@@ -363,6 +395,13 @@ class StepTracker {
   bool revisit_ = false;
   int last_pos_ = -1;
   double tempo_ = 1.0;
+  // Fixed lag: the last L + 1 frames' filtered posteriors, likelihoods and
+  // the landings used into them (column = frame mod (L + 1)).
+  Eigen::MatrixXf lag_alpha_, lag_lik_;
+  std::vector<Eigen::VectorXd> lag_landing_;
+  Eigen::VectorXd lag_alpha_none_, lag_lik_none_;
+  Eigen::VectorXd lag_b_, lag_g_, lag_nb_;
+  int lagged_action_ = -1;
 };
 
 /// What TrackSequence found.

@@ -1,7 +1,9 @@
 #include "artis/tracking/frame_emission.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 
 #include "artis/util/check.h"
@@ -26,6 +28,9 @@ bool FrameEmissionOptions::Check(std::string* why) const {
   ARTIS_CHECK_OPTION_GE(smooth_window, 1);
   ARTIS_CHECK_OPTION_GT(beta, 0.0);
   ARTIS_CHECK_OPTION(std::isfinite(none_z), none_z, "(none_z) must be finite");
+  ARTIS_CHECK_OPTION_GE(whiten, 0.0);
+  ARTIS_CHECK_OPTION_LT(whiten, 1.0);
+  ARTIS_CHECK_OPTION_GE(whiten_rank, 1);
   return true;
 }
 
@@ -51,7 +56,8 @@ void NormaliseBlocks(const std::vector<int>& blocks,
 }  // namespace
 
 FrameEmission::FrameEmission(const Descriptors& reference,
-                             const FrameEmissionOptions& options)
+                             const FrameEmissionOptions& options,
+                             const std::vector<int>& classes)
     : options_(options) {
   ThrowIfInvalid(options_, "FrameEmissionOptions");
   ARTIS_THROW_CHECK(reference.rows() > 0 && reference.cols() > 0,
@@ -73,6 +79,22 @@ FrameEmission::FrameEmission(const Descriptors& reference,
   d_ = static_cast<int>(reference.cols());
   rows_ = reference;
   for (int i = 0; i < m; ++i) NormaliseBlocks(options_.blocks, rows_.row(i));
+  blocks_ = options_.blocks;
+  if (options_.whiten > 0.0 && !classes.empty()) {
+    ARTIS_THROW_CHECK(static_cast<int>(classes.size()) == m,
+                      "FrameEmission: " << classes.size()
+                                        << " frame classes for a reference of "
+                                        << m << " frames");
+    FitWhitening(rows_, classes);
+    if (whiten_on_) {
+      // The mapped descriptor is one block from here on.
+      blocks_.clear();
+      for (int i = 0; i < m; ++i) {
+        Whiten(rows_.row(i));
+        NormaliseBlocks(blocks_, rows_.row(i));
+      }
+    }
+  }
   mean_ = rows_.colwise().mean();
   if (!options_.centre) mean_.setZero();
   for (int i = 0; i < m; ++i) {
@@ -138,21 +160,98 @@ FrameEmission::FrameEmission(const Descriptors& reference,
   if (half) rows_ = Descriptors();  // the GEMV reads half_
 }
 
-void FrameEmission::Normalise(const Eigen::Ref<const Eigen::RowVectorXf>& x,
+void FrameEmission::FitWhitening(const Descriptors& normalised,
+                                 const std::vector<int>& classes) {
+  const int m = static_cast<int>(normalised.rows());
+  const int d = static_cast<int>(normalised.cols());
+  std::map<int, std::pair<Eigen::RowVectorXd, int>> sums;
+  for (int i = 0; i < m; ++i) {
+    if (classes[i] < 0) continue;
+    auto it = sums.find(classes[i]);
+    if (it == sums.end())
+      it = sums.emplace(classes[i],
+                        std::make_pair(Eigen::RowVectorXd::Zero(d), 0))
+               .first;
+    it->second.first += normalised.row(i).cast<double>();
+    ++it->second.second;
+  }
+  int n = 0;
+  for (const auto& kv : sums) n += kv.second.second;
+  if (n < 2) return;
+  // Rows of the labelled frames around their class mean (n x d).
+  Eigen::MatrixXd w(n, d);
+  int r = 0;
+  for (int i = 0; i < m; ++i) {
+    if (classes[i] < 0) continue;
+    const auto& kv = sums.at(classes[i]);
+    w.row(r++) = normalised.row(i).cast<double>() - kv.first / kv.second;
+  }
+  const double tr = w.squaredNorm() / n;  // trace of S_w = W^T W / n
+  if (!(tr > 0.0)) return;
+  // Eigenvectors of S_w from the smaller of the two Gram problems.
+  Eigen::VectorXd lambda;
+  Eigen::MatrixXd u;
+  if (n <= d) {
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(w * w.transpose() / n);
+    lambda = es.eigenvalues();
+    u = w.transpose() * es.eigenvectors();  // d x n, column j: sqrt(n l_j)
+    for (int j = 0; j < n; ++j)
+      u.col(j) /= std::sqrt(std::max(n * lambda[j], 1e-300));
+  } else {
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(w.transpose() * w / n);
+    lambda = es.eigenvalues();
+    u = es.eigenvectors();
+  }
+  // Largest first (the solver sorts increasingly), directions with weight.
+  std::vector<int> keep;
+  for (int j = static_cast<int>(lambda.size()) - 1; j >= 0; --j) {
+    if (static_cast<int>(keep.size()) >= options_.whiten_rank) break;
+    if (lambda[j] > 1e-9 * tr) keep.push_back(j);
+  }
+  const double a = options_.whiten;
+  const double iso = (1.0 - a) * tr / d;
+  // A = c I + U (D - c) U^T, c = iso^(-1/2), D_j = (a l_j + iso)^(-1/2);
+  // the scale c is dropped (the mapped vector is L2-normalised next).
+  whiten_mu_ = normalised.colwise().mean();
+  whiten_u_.resize(d, static_cast<int>(keep.size()));
+  whiten_dc_.resize(static_cast<int>(keep.size()));
+  for (size_t q = 0; q < keep.size(); ++q) {
+    whiten_u_.col(q) = u.col(keep[q]).cast<float>();
+    whiten_dc_[q] =
+        static_cast<float>(std::sqrt(iso / (a * lambda[keep[q]] + iso)) - 1.0);
+  }
+  whiten_on_ = true;
+}
+
+void FrameEmission::Whiten(Eigen::Ref<Eigen::RowVectorXf> x) const {
+  x -= whiten_mu_;
+  const Eigen::RowVectorXf p =
+      (x * whiten_u_).cwiseProduct(whiten_dc_);  // 1 x r
+  x.noalias() += p * whiten_u_.transpose();
+}
+
+void FrameEmission::Normalise(const Eigen::Ref<const Eigen::RowVectorXf>& in,
                               Eigen::RowVectorXf* out) {
+  // With whitening the descriptor is first mapped (one block afterwards).
+  raw_scratch_ = in;
+  if (whiten_on_) {
+    NormaliseBlocks(options_.blocks, raw_scratch_);
+    Whiten(raw_scratch_);
+  }
+  const Eigen::RowVectorXf& x = raw_scratch_;
   if (options_.obs_mean_frames > 0 && options_.centre) {
     // Causal running mean of the block-normalised observation, started
     // from the reference mean weighted as obs_mean_prior frames.
     Eigen::RowVectorXf& v = obs_scratch_;
     v = x;
-    NormaliseBlocks(options_.blocks, v);
+    NormaliseBlocks(blocks_, v);
     const double seen = options_.obs_mean_prior + pushed_ + 1.0;
     const double rate = std::max(
         1.0 / seen, 1.0 / static_cast<double>(options_.obs_mean_frames));
     obs_mean_ += static_cast<float>(rate) * (v - obs_mean_);
   }
   *out = x;
-  NormaliseBlocks(options_.blocks, *out);
+  NormaliseBlocks(blocks_, *out);
   *out -= options_.obs_mean_frames > 0 && options_.centre ? obs_mean_ : mean_;
   const float n = out->norm();
   if (n > 0.0f) *out /= n;

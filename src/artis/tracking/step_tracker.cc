@@ -23,6 +23,8 @@ bool StepTrackerOptions::Check(std::string* why) const {
   ARTIS_CHECK_OPTION_GE(jump_done_weight, 0.0);
   ARTIS_CHECK_OPTION_GE(jump_uniform, 0.0);
   ARTIS_CHECK_OPTION_LE(jump_uniform, 1.0);
+  ARTIS_CHECK_OPTION_GE(segment_exit_landing, 0.0);
+  ARTIS_CHECK_OPTION_LE(segment_exit_landing, 1.0);
   ARTIS_CHECK_OPTION_GT(done_fraction, 0.0);
   ARTIS_CHECK_OPTION_GE(hysteresis, 1);
   ARTIS_CHECK_OPTION_GE(next_hysteresis, 1);
@@ -39,15 +41,36 @@ bool StepTrackerOptions::Check(std::string* why) const {
   ARTIS_CHECK_OPTION_GT(min_tempo, 0.0);
   ARTIS_CHECK_OPTION_GE(max_tempo, min_tempo);
   ARTIS_CHECK_OPTION_GE(fps, 0.0);
+  ARTIS_CHECK_OPTION_GE(fixed_lag, 0);
   return true;
 }
+
+namespace {
+
+// Per reference frame the action id of its labelled segment (-1 elsewhere;
+// segments outside the reference are skipped here and rejected by the
+// constructor): the classes of the emission's whitening.
+std::vector<int> FrameClasses(const io::RunLabels& labels, int m) {
+  std::vector<int> c(std::max(m, 0), -1);
+  for (const io::Segment& s : labels.segments) {
+    for (int f = std::max(s.start, 0); f <= std::min(s.end, m - 1); ++f)
+      c[f] = s.action_id;
+  }
+  return c;
+}
+
+}  // namespace
 
 StepTracker::StepTracker(const Descriptors& reference,
                          const io::RunLabels& labels,
                          int num_actions,
                          const StepTrackerOptions& options)
     : options_(options),
-      emission_(reference, options.emission),
+      emission_(reference,
+                options.emission,
+                labels.segments.empty()
+                    ? std::vector<int>()
+                    : FrameClasses(labels, static_cast<int>(reference.rows()))),
       transition_(options.transition),
       labels_(labels),
       num_actions_(num_actions),
@@ -76,6 +99,23 @@ StepTracker::StepTracker(const Descriptors& reference,
     }
     labelled_total_ += s.length();
   }
+  if (options_.segment_exit_landing > 0.0 && !labels_.segments.empty()) {
+    // A labelled frame's run ends at its segment's last frame; an unlabelled
+    // one's just before the next labelled frame (a gap between two
+    // segments leads into the next one like the segment before it).
+    std::vector<int> end(m_, -1);
+    int next_labelled = -1;
+    for (int f = m_ - 1; f >= 0; --f) {
+      const int k = segment_of_frame_[f];
+      if (k >= 0) {
+        end[f] = labels_.segments[k].end;
+        next_labelled = f;
+      } else if (next_labelled >= 0) {
+        end[f] = next_labelled - 1;
+      }
+    }
+    transition_.SetSegmentExits(end, options_.segment_exit_landing);
+  }
   Reset();
 }
 
@@ -100,6 +140,15 @@ void StepTracker::Reset() {
   announce_candidate_ = -1;
   announce_count_ = 0;
   announce_revisit_ = false;
+  lagged_action_ = -1;
+  const int lag = options_.fixed_lag;
+  if (lag > 0) {
+    lag_alpha_.setZero(m_, lag + 1);
+    lag_lik_.setZero(m_, lag + 1);
+    lag_landing_.assign(lag + 1, Eigen::VectorXd::Zero(m_));
+    lag_alpha_none_.setZero(lag + 1);
+    lag_lik_none_.setZero(lag + 1);
+  }
 }
 
 void StepTracker::UpdateLanding() {
@@ -150,9 +199,19 @@ StepEstimate StepTracker::Step(
   const double beta = options_.emission.beta;
   const float zmax =
       std::max(z_.maxCoeff(), static_cast<float>(options_.emission.none_z));
-  for (int i = 0; i < m_; ++i)
-    alpha_[i] = pred_[i] * std::exp(beta * (z_[i] - zmax));
-  alpha_none_ = pred_none * std::exp(beta * (options_.emission.none_z - zmax));
+  const int lag = options_.fixed_lag;
+  const int col = lag > 0 ? frames_ % (lag + 1) : 0;
+  for (int i = 0; i < m_; ++i) {
+    const double lik = std::exp(beta * (z_[i] - zmax));
+    alpha_[i] = pred_[i] * lik;
+    if (lag > 0) lag_lik_(i, col) = static_cast<float>(lik);
+  }
+  const double lik_none = std::exp(beta * (options_.emission.none_z - zmax));
+  alpha_none_ = pred_none * lik_none;
+  if (lag > 0) {
+    lag_lik_none_[col] = lik_none;
+    lag_landing_[col] = landing_;  // the landing used into this frame
+  }
   double total = alpha_.sum() + alpha_none_;
   if (!(total > 0.0) || !std::isfinite(total)) {
     // Every state lost its mass (underflow): restart from the landing.
@@ -162,6 +221,10 @@ StepEstimate StepTracker::Step(
   }
   alpha_ /= total;
   alpha_none_ /= total;
+  if (lag > 0) {
+    lag_alpha_.col(col) = alpha_.cast<float>();
+    lag_alpha_none_[col] = alpha_none_;
+  }
   // Done set: posterior mass accumulated per segment.
   bool changed = false;
   for (int i = 0; i < m_; ++i) {
@@ -179,11 +242,54 @@ StepEstimate StepTracker::Step(
   e.frame = frames_;
   const int segment_before = current_;
   Outputs(&e);
+  if (lag > 0) Lagged(&e);
   if (changed ||
       (options_.jump_order_decay < 1.0 && current_ != segment_before))
     UpdateLanding();
   ++frames_;
   return e;
+}
+
+void StepTracker::Lagged(StepEstimate* e) {
+  const int lag = options_.fixed_lag;
+  if (frames_ < lag) return;
+  // beta_{t-L}: the backward recursion b_u = T_{u+1} (lik_{u+1} b_{u+1})
+  // from b_t = 1, with the landing used into each frame (TrackSequence's
+  // backward pass over the last L frames only), normalised per step.
+  lag_b_.setOnes(m_);
+  double b_none = 1.0, nb_none = 0.0;
+  for (int u = frames_; u > frames_ - lag; --u) {
+    const int c = u % (lag + 1);
+    lag_g_ = lag_lik_.col(c).cast<double>().cwiseProduct(lag_b_);
+    const double g_none = lag_lik_none_[c] * b_none;
+    transition_.PredictTransposed(
+        lag_g_, g_none, lag_landing_[c], &lag_nb_, &nb_none);
+    const double s = lag_nb_.sum() + nb_none;
+    lag_b_ = lag_nb_ / s;
+    b_none = nb_none / s;
+  }
+  const int c = (frames_ - lag) % (lag + 1);
+  e->lagged_frame = frames_ - lag;
+  std::vector<double> p(num_actions_, 0.0);
+  double total = lag_alpha_none_[c] * b_none;
+  const double p_none = total;
+  for (int i = 0; i < m_; ++i) {
+    const double v = lag_alpha_(i, c) * lag_b_[i];
+    total += v;
+    const int k = segment_of_frame_[i];
+    if (k >= 0) p[labels_.segments[k].action_id] += v;
+  }
+  if (!(total > 0.0) || num_actions_ == 0) {
+    e->lagged_action_id = lagged_action_;
+    return;
+  }
+  int best = -1;
+  for (int a = 0; a < num_actions_; ++a)
+    if (best < 0 || p[a] > p[best]) best = a;
+  const bool none_wins = p_none > p[best];
+  if (!(none_wins && options_.hold_on_none)) lagged_action_ = best;
+  e->lagged_action_id = lagged_action_;
+  e->lagged_probability = lagged_action_ >= 0 ? p[lagged_action_] / total : 0.0;
 }
 
 void StepTracker::PoolSegments() {
@@ -478,7 +584,7 @@ void TrackSequence(const Descriptors& reference,
     alpha.col(t) = tracker.posterior().cast<float>();
     alpha_none[t] = static_cast<float>(tracker.none_posterior());
   }
-  JumpTransition transition(options.transition);
+  const JumpTransition& transition = tracker.transition();
 
   // Backward: beta_t = T (lik_{t+1} * beta_{t+1}), normalised per frame.
   result->posterior.resize(m, n);
