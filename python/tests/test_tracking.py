@@ -34,6 +34,22 @@ def test_track_sequence_follows_swapped_steps():
     assert '"beta": 1.5' in r2["options"]
 
 
+def test_track_sequence_fixed_lag():
+    # Entry t of lagged_action_id is frame t - L's smoothed action (-1 for the
+    # first L frames); the causal outputs are those of the tracker without it.
+    ref, obs, truth, labels = _task()
+    lag = 4
+    r = artis.track_sequence(ref, obs, labels, ["A", "B"], '{"track": {"fixed_lag": 4}}')
+    on = r["online"]
+    assert (on["lagged_action_id"][:lag] == -1).all()
+    want = (truth >= 40).astype(int)
+    assert np.mean(on["lagged_action_id"][lag:] == want[:-lag]) >= 0.95
+    assert (on["lagged_probability"][lag:] > 0.5).all()
+    plain = artis.track_sequence(ref, obs, labels, ["A", "B"])
+    assert (plain["online"]["action_id"] == on["action_id"]).all()
+    assert (plain["online"]["lagged_action_id"] == -1).all()
+
+
 def test_online_recognizer_track():
     ref, obs, truth, labels = _task(1)
     rec = artis.OnlineRecognizer(ref, labels, ["A", "B"], method="track",
