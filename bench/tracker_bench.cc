@@ -95,11 +95,51 @@ int main(int argc, char** argv) {
   o.method = OnlineMethod::kTrack;
   const artis::ReferencePrecision default_precision =
       o.tracker.emission.reference_precision;
-  for (const artis::ReferencePrecision precision :
-       {artis::ReferencePrecision::kFloat32,
-        artis::ReferencePrecision::kFloat16}) {
+  // The two storages with the default tracker, then the float16 default with
+  // each of session 6's options (docs/TRACKER.md): whitening at rank 64 and
+  // 256, a 10-frame fixed lag, every segment exit landing.
+  struct Variant {
+    artis::ReferencePrecision precision;
+    const char* name;
+    double whiten;
+    int rank, lag;
+    double exits;
+  };
+  const Variant variants_step[] = {
+      {artis::ReferencePrecision::kFloat32, "", 0.0, 256, 0, 0.0},
+      {artis::ReferencePrecision::kFloat16, "", 0.0, 256, 0, 0.0},
+      {artis::ReferencePrecision::kFloat16,
+       " + whiten 0.05 rank 64",
+       0.05,
+       64,
+       0,
+       0.0},
+      {artis::ReferencePrecision::kFloat16,
+       " + whiten 0.05 rank 256",
+       0.05,
+       256,
+       0,
+       0.0},
+      {artis::ReferencePrecision::kFloat16,
+       " + fixed_lag 10",
+       0.0,
+       256,
+       10,
+       0.0},
+      {artis::ReferencePrecision::kFloat16,
+       " + segment_exit_landing 1",
+       0.0,
+       256,
+       0,
+       1.0}};
+  for (const Variant& v : variants_step) {
+    const artis::ReferencePrecision precision = v.precision;
     OnlineRecognizerOptions op = o;
     op.tracker.emission.reference_precision = precision;
+    op.tracker.emission.whiten = v.whiten;
+    op.tracker.emission.whiten_rank = v.rank;
+    op.tracker.fixed_lag = v.lag;
+    op.tracker.segment_exit_landing = v.exits;
     OnlineRecognizer r(ref, Labels(m, 40), {}, op);
     std::vector<double> cpu, wall;
     for (int t = 0; t < frames; ++t) {
@@ -110,13 +150,14 @@ int main(int argc, char** argv) {
     }
     const double p99 = Pct(cpu, 0.99);
     std::printf(
-        "track step, reference %d x %d stored as %s%s, %d frames: thread "
+        "track step, reference %d x %d stored as %s%s%s, %d frames: thread "
         "CPU p50 %.3f ms, p99 %.3f ms (goal p99 <= 2 ms: %s); wall p50 %.3f "
         "ms, p99 %.3f ms\n",
         m,
         d,
         artis::ReferencePrecisionToString(precision).c_str(),
         precision == default_precision ? " (the default)" : "",
+        v.name,
         frames,
         Pct(cpu, 0.5),
         p99,
