@@ -1394,6 +1394,22 @@ class FrameEmissionOptions:
     def smooth_window(self, arg1: typing.Any) -> None:
         ...
     @property
+    def whiten(self) -> typing.Any:
+        """
+        within-class whitening fitted on the labelled reference: weight of its within-class scatter against the mean variance (0 = off)
+        """
+    @whiten.setter
+    def whiten(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def whiten_rank(self) -> typing.Any:
+        """
+        within-class whitening: the largest within-class directions kept
+        """
+    @whiten_rank.setter
+    def whiten_rank(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def zscore(self) -> typing.Any:
         """
         z-scoring: over the frame's column, per reference row, none (column, row, none)
@@ -1576,6 +1592,14 @@ class StepTrackerOptions:
     def emission(self, arg1: FrameEmissionOptions) -> None:
         ...
     @property
+    def fixed_lag(self) -> typing.Any:
+        """
+        also report the action of the frame this many frames back, smoothed over the frames since (0 = off)
+        """
+    @fixed_lag.setter
+    def fixed_lag(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def fps(self) -> typing.Any:
         """
         observation frame rate for seconds
@@ -1678,6 +1702,14 @@ class StepTrackerOptions:
         """
     @offline_path.setter
     def offline_path(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def segment_exit_landing(self) -> typing.Any:
+        """
+        fraction of the moves past a reference segment's end that land like a jump (0 = off: the reference order continues)
+        """
+    @segment_exit_landing.setter
+    def segment_exit_landing(self, arg1: typing.Any) -> None:
         ...
     @property
     def segment_pool_frame_weight(self) -> typing.Any:
@@ -5172,7 +5204,9 @@ def track_sequence(reference: numpy.ndarray, observation: numpy.ndarray, ref_lab
     (1, n), online (the causal filter per frame: ref_frame, action_id,
     next_action_id, segment, confidence, none_probability, tempo,
     frames_to_next, action_probabilities (n, actions), evidence_action_id,
-    evidence_margin), actions, options.
+    evidence_margin, lagged_action_id and lagged_probability: with
+    track.fixed_lag L > 0, entry t is frame t - L's smoothed action, -1 before),
+    actions, options.
     Releases the GIL.
     """
 def write_labels(path: str, segments: list[tuple[str, int, int]]) -> None:
