@@ -139,6 +139,33 @@ std::string ShapeString(const cv::Mat& m) {
   return out;
 }
 
+// The pooling of a map on `grids` with the options' GeM / power / cell
+// normalisation (the output layer's and extra_layer's share them).
+FeatureMapPooling PoolingOf(const CnnFeatureOptions& options,
+                            const std::vector<int>& grids) {
+  FeatureMapPooling pooling;
+  pooling.grids = grids;
+  pooling.p = options.pool_p;
+  pooling.power = options.pool_power;
+  pooling.cell_l2 = options.pool_cell_l2;
+  return pooling;
+}
+
+// Every g x g grid of `field` fits the C x H x W map `map` of `layer`.
+void CheckGridsFit(const char* field,
+                   const std::vector<int>& grids,
+                   const cv::Mat& map,
+                   const std::string& layer) {
+  for (const int g : grids) {
+    ARTIS_THROW_CHECK(g <= map.size[2] && g <= map.size[3],
+                      "CnnFeatureOptions." << field << ": a " << g << " x " << g
+                                           << " grid needs a map of at "
+                                           << "least " << g << " x " << g
+                                           << ", but layer \"" << layer
+                                           << "\" gives " << ShapeString(map));
+  }
+}
+
 // 8-bit gray/BGR/BGRA -> 8-bit BGR (no copy for BGR input).
 cv::Mat ToBgr(const cv::Mat& frame, size_t index) {
   ARTIS_THROW_CHECK(!frame.empty(),
@@ -677,21 +704,12 @@ CnnFeatureExtractor::CnnFeatureExtractor(const CnnFeatureOptions& options)
             << m.layer << "\" of " << m.model_path << " gives "
             << ShapeString(out));
     m.pooled = true;
-    m.pooling.grids = options.pool_grids;
-    m.pooling.p = options.pool_p;
-    m.pooling.power = options.pool_power;
-    m.pooling.cell_l2 = options.pool_cell_l2;
+    m.pooling = PoolingOf(options, options.pool_grids);
     m.map_channels = out.size[1];
     m.map_height = out.size[2];
     m.map_width = out.size[3];
     m.dim = m.map_channels * PoolingCells(m.pooling.grids);
-    for (const int g : m.pooling.grids) {
-      ARTIS_THROW_CHECK(g <= m.map_height && g <= m.map_width,
-                        "CnnFeatureOptions.pool_grids: a "
-                            << g << " x " << g << " grid needs a map of at "
-                            << "least " << g << " x " << g << ", but layer \""
-                            << m.layer << "\" gives " << ShapeString(out));
-    }
+    CheckGridsFit("pool_grids", m.pooling.grids, out, m.layer);
   }
   m.main_dim = m.dim;
   if (!options.extra_layer.empty()) {
@@ -708,20 +726,11 @@ CnnFeatureExtractor::CnnFeatureExtractor(const CnnFeatureOptions& options)
                           << options.extra_layer << "\" needs a float32 C x H "
                           << "x W map, but layer \"" << m.extra << "\" of "
                           << m.model_path << " gives " << ShapeString(e));
-    m.extra_pooling.grids = options.extra_pool_grids;
-    m.extra_pooling.p = options.pool_p;
-    m.extra_pooling.power = options.pool_power;
-    m.extra_pooling.cell_l2 = options.pool_cell_l2;
+    m.extra_pooling = PoolingOf(options, options.extra_pool_grids);
     m.extra_channels = e.size[1];
     m.extra_height = e.size[2];
     m.extra_width = e.size[3];
-    for (const int g : options.extra_pool_grids) {
-      ARTIS_THROW_CHECK(g <= m.extra_height && g <= m.extra_width,
-                        "CnnFeatureOptions.extra_pool_grids: a "
-                            << g << " x " << g << " grid needs a map of at "
-                            << "least " << g << " x " << g << ", but layer \""
-                            << m.extra << "\" gives " << ShapeString(e));
-    }
+    CheckGridsFit("extra_pool_grids", m.extra_pooling.grids, e, m.extra);
     m.dim = m.main_dim + m.extra_channels * PoolingCells(m.extra_pooling.grids);
   }
   blas_conv.reset();
