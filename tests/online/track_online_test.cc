@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "artis/deep/cnn_features.h"
 #include "artis/deep/cnn_frame_features.h"
 #include "artis/features/feature_cache.h"
@@ -9,6 +11,7 @@
 #include "artis/matching/matcher_options_json.h"
 #include "artis/online/anticipation.h"
 #include "artis/online/online_recognizer.h"
+#include "artis/tracking/step_tracker.h"
 #include "artis/util/check.h"
 #include "synthetic_runs.h"
 #include "test_util/test_util.h"
@@ -77,6 +80,115 @@ TEST(OnlineTrack, FollowsAnotherOrderWithActionProbabilities) {
       EXPECT_EQ(e.action_probabilities[e.action_id], 1.0);
       EXPECT_EQ(sum, 1.0);
     }
+  }
+}
+
+// tracker.fixed_lag L carried through the on-line API: frame by frame the
+// estimate's lagged step is tracking::StepTracker's (same reference, labels
+// and options) — frame t − L (-1 for the first L frames), its action (index
+// and name) and smoothed probability, which at a few frames is checked
+// against TrackSequence's forward-backward posterior of the prefix (the known
+// answer of StepTrackerTest.FixedLagEqualsTheSmoothedPosteriorOfThePrefix);
+// the causal outputs are those without the lag. The paper's methods have no
+// lag (fixed_lag 0, lagged_frame -1) whatever tracker.fixed_lag says.
+TEST(OnlineTrack, FixedLagEqualsTheStepTrackersLaggedOutput) {
+  const auto models = test::MakeActions(5, 48, 30, 7);
+  const auto names = test::ActionNames(5);
+  const int kActions = static_cast<int>(names.size());
+  io::RunLabels ref_labels, obs_labels;
+  test::RunSpec ref;
+  ref.order = {0, 1, 2, 3, 4};
+  ref.lengths = {80, 100, 70, 90, 80};
+  ref.noise = 0.1f;
+  ref.seed = 11;
+  const Descriptors reference = test::MakeRun(models, ref, &ref_labels);
+  test::RunSpec obs;
+  obs.order = {0, 3, 1, 2, 4};
+  obs.lengths = {60, 110, 90, 60, 100};
+  obs.noise = 0.15f;
+  obs.warp = 1.2f;
+  obs.seed = 5;
+  const Descriptors observation = test::MakeRun(models, obs, &obs_labels);
+  const int n = static_cast<int>(observation.rows());
+  const std::vector<int> truth = obs_labels.FrameActions(n);
+
+  OnlineRecognizerOptions plain_options;
+  plain_options.method = OnlineMethod::kTrack;
+  OnlineRecognizer plain(reference, ref_labels, names, plain_options);
+  std::vector<Estimate> causal;
+  for (int t = 0; t < n; ++t) causal.push_back(plain.Push(observation.row(t)));
+  for (const Estimate& e : causal) {
+    EXPECT_EQ(e.fixed_lag, 0);
+    EXPECT_EQ(e.lagged_frame, -1);
+    EXPECT_EQ(e.lagged_action_id, -1);
+    EXPECT_EQ(e.lagged_action, "");
+  }
+
+  for (int lag : {1, 5, 12}) {
+    OnlineRecognizerOptions o = plain_options;
+    o.tracker.fixed_lag = lag;
+    OnlineRecognizer r(reference, ref_labels, names, o);
+    const io::RunLabels& labels = r.reference_labels();
+    tracking::StepTracker tracker(reference, labels, kActions, o.tracker);
+    std::vector<Estimate> es;
+    int lagged_ok = 0, causal_ok = 0;
+    for (int t = 0; t < n; ++t) {
+      const Estimate e = r.Push(observation.row(t));
+      const tracking::StepEstimate s = tracker.Step(observation.row(t));
+      ASSERT_EQ(e.fixed_lag, lag);
+      ASSERT_EQ(e.lagged_frame, s.lagged_frame) << "lag " << lag << " t " << t;
+      ASSERT_EQ(e.lagged_frame, t < lag ? -1 : t - lag);
+      ASSERT_EQ(e.lagged_action_id, s.lagged_action_id)
+          << "lag " << lag << " t " << t;
+      ASSERT_EQ(e.lagged_action,
+                s.lagged_action_id >= 0 ? names[s.lagged_action_id] : "");
+      ASSERT_EQ(e.lagged_probability, s.lagged_probability)
+          << "lag " << lag << " t " << t;
+      // The lag leaves the causal outputs as they are.
+      ASSERT_EQ(e.action_id, causal[t].action_id);
+      ASSERT_EQ(e.ref_frame, causal[t].ref_frame);
+      ASSERT_EQ(e.next_action_id, causal[t].next_action_id);
+      if (t >= lag) {
+        lagged_ok += e.lagged_action_id == truth[t - lag];
+        causal_ok += causal[t - lag].action_id == truth[t - lag];
+      }
+      es.push_back(e);
+    }
+    for (int t : {lag, lag + 3, 150, 300, n - 1}) {
+      tracking::TrackResult tr;
+      tracking::TrackSequence(reference,
+                              observation.topRows(t + 1),
+                              labels,
+                              kActions,
+                              o.tracker,
+                              &tr);
+      const Eigen::VectorXf post = tr.posterior.col(t - lag);
+      std::vector<double> p(kActions, 0.0);
+      for (const io::Segment& seg : labels.segments)
+        p[seg.action_id] += post.segment(seg.start, seg.length()).sum();
+      const int best =
+          static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin());
+      EXPECT_EQ(es[t].lagged_action_id, best) << "lag " << lag << " t " << t;
+      EXPECT_NEAR(es[t].lagged_probability, p[best], 1e-4)
+          << "lag " << lag << " t " << t;
+    }
+    EXPECT_GE(lagged_ok, causal_ok) << "lag " << lag;
+    EXPECT_GE(static_cast<double>(lagged_ok) / (n - lag), 0.9) << "lag " << lag;
+    // Reset starts the lag again.
+    r.Reset();
+    EXPECT_EQ(r.Push(observation.row(0)).lagged_frame, -1);
+  }
+
+  OnlineRecognizerOptions paper;
+  paper.method = OnlineMethod::kSeqslam;
+  paper.tracker.fixed_lag = 5;
+  OnlineRecognizer s(reference, ref_labels, names, paper);
+  for (int t = 0; t < n; ++t) {
+    const Estimate e = s.Push(observation.row(t));
+    ASSERT_EQ(e.fixed_lag, 0);
+    ASSERT_EQ(e.lagged_frame, -1);
+    ASSERT_EQ(e.lagged_action_id, -1);
+    ASSERT_EQ(e.lagged_probability, 0.0);
   }
 }
 

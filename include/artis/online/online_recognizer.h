@@ -45,6 +45,10 @@
 //    its posterior "done" set); confidence = the current action's
 //    posterior; the action options below (hysteresis_frames, visit_fraction,
 //    speed_window, ...) do not apply. Push(frame) uses `track_features`.
+//    With tracker.fixed_lag = L > 0 every estimate also carries the step of
+//    the frame L frames back, smoothed over the L frames since
+//    (Estimate::lagged_*; the current action is unchanged). The paper's
+//    methods have no lagged output (Estimate::fixed_lag = 0).
 //
 // From the matched reference frame to actions. The reference's labels are a
 // list of segments (reference order). Every frame:
@@ -351,6 +355,18 @@ struct Estimate {
   /// matchers give one-hot vectors at action_id (all zeros before the first
   /// action).
   std::vector<double> action_probabilities;
+  /// Fixed-lag output (kTrack with tracker.fixed_lag = L > 0; docs/ONLINE.md,
+  /// "Fixed lag"): the step of the frame L frames back, from the tracker's
+  /// posterior smoothed over the L frames since (tracking::StepEstimate's
+  /// lagged_*). fixed_lag = L (0: no lagged output — the option is 0, or
+  /// a paper method, which has no lag); lagged_frame = frame − L (-1 for the
+  /// first L frames and without a lag); the lagged action's index and name
+  /// (-1 / "" before the first) and its smoothed posterior (0 without).
+  int fixed_lag = 0;
+  int lagged_frame = -1;
+  int lagged_action_id = -1;
+  std::string lagged_action;
+  double lagged_probability = 0.0;
 };
 
 /// Sizes of the internal buffers (for tests: they stay constant).

@@ -14,6 +14,7 @@ TrackMatcher::TrackMatcher(const Descriptors& reference,
     : d_(static_cast<int>(reference.cols())),
       actions_(actions),
       min_confidence_(options.min_confidence),
+      fixed_lag_(options.tracker.fixed_lag),
       extractor_options_(options.track_features),
       tracker_(std::make_unique<tracking::StepTracker>(
           reference,
@@ -68,6 +69,12 @@ CausalMatch TrackMatcher::Push(const Eigen::Ref<const Eigen::RowVectorXf>& x,
   e->frames_to_next = s.frames_to_next;
   e->seconds_to_next = s.seconds_to_next;
   e->action_probabilities = s.action_probabilities;
+  e->fixed_lag = fixed_lag_;
+  e->lagged_frame = s.lagged_frame;
+  e->lagged_action_id = s.lagged_action_id;
+  e->lagged_action =
+      s.lagged_action_id >= 0 ? actions_[s.lagged_action_id] : std::string();
+  e->lagged_probability = s.lagged_probability;
   return r;
 }
 

@@ -32,6 +32,7 @@ class TrackMatcher : public CausalMatcher {
   int d_ = 0;
   std::vector<std::string> actions_;
   double min_confidence_ = 0.0;
+  int fixed_lag_ = 0;  // tracker.fixed_lag, reported in Estimate::fixed_lag
   features::ExtractorOptions extractor_options_;
   std::unique_ptr<features::FrameFeatureExtractor> extractor_;
   std::unique_ptr<tracking::StepTracker> tracker_;
