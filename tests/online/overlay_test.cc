@@ -80,5 +80,62 @@ TEST(OverlayRenderer, DrawsFramesAndTheMatchStrip) {
   EXPECT_THROW(OverlayRenderer({"A"}, labels, 100, o), std::invalid_argument);
 }
 
+// With a fixed lag (Estimate::fixed_lag L > 0) the picture has one more
+// text line, "step at t-L: ...", below the current action: the panels and the
+// current action's line are as without the lag, everything below is the same
+// picture one line (24 pixels at font scale 0.5) lower, and the line shows
+// the lagged step ("-" for the first L frames).
+TEST(OverlayRenderer, FixedLagAddsTheLaggedStepLine) {
+  io::RunLabels labels;
+  labels.segments = {{"A", 0, 49, 0}, {"B", 50, 99, 1}};
+  OverlayOptions o;
+  o.panel_height = 90;
+  o.history = 10;
+  OverlayRenderer plain({"A", "B"}, labels, 100, o);
+  OverlayRenderer with_lag({"A", "B"}, labels, 100, o);
+  OverlayRenderer before_lag({"A", "B"}, labels, 100, o);
+  const cv::Mat camera(90, 160, CV_8UC3, cv::Scalar(10, 200, 30));
+  const cv::Mat reference(90, 160, CV_8UC3, cv::Scalar(200, 20, 120));
+  Estimate e;
+  e.ref_frame = 75;
+  e.action = "B";
+  e.action_id = 1;
+  e.next_action = "A";
+  e.next_action_id = 0;
+  e.progress = 0.75;
+  e.seconds_to_next = 1.5;
+  cv::Mat a, b, c;
+  for (int t = 0; t < 12; ++t) {
+    e.frame = t;
+    a = plain.Render(camera, reference, e);
+    Estimate l = e;
+    l.fixed_lag = 10;
+    Estimate early = l;  // the first L frames: no lagged step yet
+    l.lagged_frame = t - 10;
+    l.lagged_action = "A";
+    l.lagged_action_id = 0;
+    l.lagged_probability = 0.93;
+    b = with_lag.Render(camera, reference, l);
+    c = before_lag.Render(camera, reference, early);
+  }
+  constexpr int kLine = 24;
+  const int h = o.panel_height;
+  ASSERT_EQ(b.cols, a.cols);
+  ASSERT_EQ(b.rows, a.rows + kLine);
+  ASSERT_EQ(c.size(), b.size());
+  // Panels and the current action's line: unchanged.
+  const cv::Rect top(0, 0, a.cols, h + kLine + 4);
+  EXPECT_EQ(cv::norm(a(top), b(top), cv::NORM_INF), 0.0);
+  // Next action, progress bar and strip: one line lower.
+  const int below = h + kLine + 6;
+  const cv::Rect rest_a(0, below, a.cols, a.rows - below);
+  const cv::Rect rest_b(0, below + kLine, a.cols, a.rows - below);
+  EXPECT_EQ(cv::norm(a(rest_a), b(rest_b), cv::NORM_INF), 0.0);
+  // The lagged line itself: the step shown differs from "-".
+  const cv::Rect lag_line(0, h + kLine + 4, a.cols, kLine);
+  EXPECT_GT(cv::norm(b(lag_line), c(lag_line), cv::NORM_L1), 0.0);
+  EXPECT_EQ(cv::norm(b(rest_b), c(rest_b), cv::NORM_INF), 0.0);
+}
+
 }  // namespace
 }  // namespace artis::online

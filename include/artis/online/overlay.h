@@ -4,7 +4,10 @@
 //  * the camera frame (left) beside the matched reference frame (right; a
 //    grey panel before the first match or without a reference video),
 //  * the current and the next action, progress (a bar) and time to next,
-//    confidence and the frame's stamp,
+//    confidence and the frame's stamp; with a fixed lag (Estimate::fixed_lag
+//    L > 0, method track) a line "step at t-L: <action>   p <probability>"
+//    below the current action: the step of the frame L frames back, smoothed
+//    ("-" for the first L frames),
 //  * a strip of the recent matches: matched reference frame (y) over the last
 //    `history` frames (x), each dot in its reference segment's action colour,
 //    above a band of the current action per frame (the one-hot posterior of
@@ -58,7 +61,8 @@ class OverlayRenderer {
                   const OverlayOptions& options = {});
 
   /// Adds `estimate` to the history and draws the picture (8-bit BGR; its
-  /// size depends only on the frame's aspect ratio and the options).
+  /// size depends only on the frame's aspect ratio, the options and whether
+  /// estimate.fixed_lag > 0, which adds one text line: constant over a run).
   /// `frame`: the camera frame (BGR or gray); `reference_frame`: the matched
   /// reference frame (may be empty).
   cv::Mat Render(const cv::Mat& frame,

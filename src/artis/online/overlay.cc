@@ -133,7 +133,9 @@ cv::Mat OverlayRenderer::Render(const cv::Mat& frame,
                                             h / frame.rows)));
   const double fs = options_.font_scale;
   const int line = static_cast<int>(std::lround(40 * fs)) + 4;
-  const int text_height = 3 * line + 14;
+  // One more text line for the lagged step (tracker.fixed_lag L > 0).
+  const bool lagged = e.fixed_lag > 0;
+  const int text_height = (lagged ? 4 : 3) * line + 14;
   const int width = 2 * w;
   const int height = h + text_height + options_.strip_height + 18;
   cv::Mat canvas(height, width, CV_8UC3, kBackground);
@@ -180,6 +182,25 @@ cv::Mat OverlayRenderer::Render(const cv::Mat& frame,
         fs,
         ActionColor(e.action_id),
         e.announced ? 2 : 1);
+  if (lagged) {
+    // The step L frames back, smoothed over the L frames since.
+    y += line;
+    std::snprintf(buf, sizeof(buf), "step at t-%d:", e.fixed_lag);
+    Label(&canvas, buf, cv::Point(8, y), fs, kDim);
+    int baseline = 0;
+    const int label_width =
+        cv::getTextSize(buf, cv::FONT_HERSHEY_SIMPLEX, fs, 1, &baseline).width;
+    std::string step = "-";
+    if (e.lagged_frame >= 0 && !e.lagged_action.empty()) {
+      std::snprintf(buf, sizeof(buf), "   p %.2f", e.lagged_probability);
+      step = e.lagged_action + buf;
+    }
+    Label(&canvas,
+          step,
+          cv::Point(8 + label_width + static_cast<int>(10 * fs / 0.5), y),
+          fs,
+          ActionColor(e.lagged_action_id));
+  }
   y += line;
   const std::string next = e.next_action.empty() ? "-" : e.next_action;
   Label(&canvas, "next:", cv::Point(8, y), fs, kDim);
