@@ -1,5 +1,5 @@
 // artis_online REFERENCE --ref-labels L.csv [--actions actions.txt]
-//              --source VIDEO|DEVICE [--method fhdof|tpdf|seqslam]
+//              --source VIDEO|DEVICE [--method fhdof|tpdf|seqslam|track]
 //              [--realtime] [--obs-labels L.csv]
 //
 // Recognises the current and the next action frame by frame against a
@@ -20,6 +20,11 @@
 // frame with the time it was read (seconds since the start); latency_ms is
 // the time from the frame being read (released, in real time) to its
 // estimate.
+//
+// --track.fixed_lag L (method track) adds to every estimate line the step
+// of the frame L frames back, smoothed over the L frames since (fields
+// fixed_lag, lagged_frame, lagged_action, lagged_action_id,
+// lagged_probability; -1 / "" before L frames and for the paper's methods).
 //
 // --overlay out.mp4 writes the live overlay (online/overlay.h) of every
 // processed frame (H.264, else MPEG-4 Part 2, in mp4 at the source's fps);
@@ -345,6 +350,11 @@ int RunOnline(int argc, char** argv) {
       j["frames_to_next"] = Number(e.frames_to_next);
       j["seconds_to_next"] = Number(e.seconds_to_next);
       j["action_probabilities"] = e.action_probabilities;
+      j["fixed_lag"] = e.fixed_lag;
+      j["lagged_frame"] = e.lagged_frame;
+      j["lagged_action"] = e.lagged_action;
+      j["lagged_action_id"] = e.lagged_action_id;
+      j["lagged_probability"] = Number(e.lagged_probability);
       j["latency_ms"] = Number(latency);
       j["compute_ms"] = Number(e.latency_ms);
       out.Write(j);

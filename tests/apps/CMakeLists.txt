@@ -14,6 +14,17 @@ add_test(NAME apps/match_cli
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/match_cli_test.cmake)
 set_tests_properties(apps/match_cli PROPERTIES FIXTURES_REQUIRED apps_data)
 
+# artis_online --track.fixed_lag: the lagged step's fields on every estimate
+# line (docs/ONLINE.md, "Fixed lag"), none without the flag or for a paper
+# method, an error line for a negative lag.
+if(TARGET artis_online_app)
+  add_test(NAME apps/online_fixed_lag
+           COMMAND ${CMAKE_COMMAND}
+                   -DONLINE=$<TARGET_FILE:artis_online_app>
+                   -DDATA=${PROJECT_SOURCE_DIR}/data/demo/kallax
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/online_fixed_lag_test.cmake)
+endif()
+
 # artis_eval on its own tiny dataset (2 runs of lack_side): outputs, summary
 # values, idempotent reruns, config file, bad inputs.
 add_test(NAME apps/eval_app
