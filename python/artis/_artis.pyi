@@ -4174,7 +4174,10 @@ class OnlineRecognizer:
     ref_labels: a label CSV path or a list of (action, start, end).
     actions: the task's action list (empty: from the labels).
     method: "fhdof", "seqslam", "tpdf" or "track" (the step tracker, recommended;
-      its options as options_json='{"track": {"emission": {"beta": 0.5}}}').
+      its options as options_json='{"track": {"emission": {"beta": 0.5}}}';
+      '{"track": {"fixed_lag": 10}}' adds the step of the frame 10 frames back,
+      smoothed over the frames since, to every estimate: lagged_frame,
+      lagged_action, lagged_action_id, lagged_probability).
     options: hysteresis_frames, min_confidence, next_action_rule
       ("first_pending" | "reference_successor"), speed_window, fps, num_threads,
       reference_precision ("float32" | "float16"), ds, vmin, vmax, vstep, rwindow,
@@ -4191,7 +4194,7 @@ class OnlineRecognizer:
         """
     def push(self, frame_or_descriptor: numpy.ndarray, stamp: float | None = None) -> dict:
         """
-        Feed the next frame (uint8 image) or descriptor (1-D), with its capture time in seconds (stamp; None: frames / fps); returns the estimate as a dict (frame, stamp, ref_frame, score, confidence, announced, action, next_action, progress, speed, frames_to_next, seconds_to_next, action_probabilities, latency_ms, ...). Releases the GIL.
+        Feed the next frame (uint8 image) or descriptor (1-D), with its capture time in seconds (stamp; None: frames / fps); returns the estimate as a dict (frame, stamp, ref_frame, score, confidence, announced, action, next_action, progress, speed, frames_to_next, seconds_to_next, action_probabilities, latency_ms, fixed_lag, lagged_frame, lagged_action, lagged_action_id, lagged_probability (track.fixed_lag L > 0: the step of frame - L, smoothed; -1 / '' before L frames and for the paper's methods), ...). Releases the GIL.
         """
     def reset(self) -> None:
         """

@@ -38,6 +38,11 @@ py::dict EstimateToDict(const Estimate& e) {
   d["latency_ms"] = e.latency_ms;
   d["stamp"] = e.stamp;
   d["action_probabilities"] = e.action_probabilities;
+  d["fixed_lag"] = e.fixed_lag;
+  d["lagged_frame"] = e.lagged_frame;
+  d["lagged_action"] = e.lagged_action;
+  d["lagged_action_id"] = e.lagged_action_id;
+  d["lagged_probability"] = e.lagged_probability;
   return d;
 }
 
@@ -67,6 +72,11 @@ Estimate EstimateFromDict(const py::dict& d) {
   get("latency_ms", &e.latency_ms);
   get("stamp", &e.stamp);
   get("action_probabilities", &e.action_probabilities);
+  get("fixed_lag", &e.fixed_lag);
+  get("lagged_frame", &e.lagged_frame);
+  get("lagged_action", &e.lagged_action);
+  get("lagged_action_id", &e.lagged_action_id);
+  get("lagged_probability", &e.lagged_probability);
   return e;
 }
 
@@ -197,7 +207,10 @@ reference_features: (n, d) array of the reference run's frame descriptors,
 ref_labels: a label CSV path or a list of (action, start, end).
 actions: the task's action list (empty: from the labels).
 method: "fhdof", "seqslam", "tpdf" or "track" (the step tracker, recommended;
-  its options as options_json='{"track": {"emission": {"beta": 0.5}}}').
+  its options as options_json='{"track": {"emission": {"beta": 0.5}}}';
+  '{"track": {"fixed_lag": 10}}' adds the step of the frame 10 frames back,
+  smoothed over the frames since, to every estimate: lagged_frame,
+  lagged_action, lagged_action_id, lagged_probability).
 options: hysteresis_frames, min_confidence, next_action_rule
   ("first_pending" | "reference_successor"), speed_window, fps, num_threads,
   reference_precision ("float32" | "float16"), ds, vmin, vmax, vstep, rwindow,
@@ -267,8 +280,11 @@ options: hysteresis_frames, min_confidence, next_action_rule
           "capture time in seconds (stamp; None: frames / fps); returns the "
           "estimate as a dict (frame, stamp, ref_frame, score, confidence, "
           "announced, action, next_action, progress, speed, frames_to_next, "
-          "seconds_to_next, action_probabilities, latency_ms, ...). Releases "
-          "the GIL.")
+          "seconds_to_next, action_probabilities, latency_ms, fixed_lag, "
+          "lagged_frame, lagged_action, lagged_action_id, lagged_probability "
+          "(track.fixed_lag L > 0: the step of frame - L, smoothed; -1 / '' "
+          "before L frames and for the paper's methods), ...). Releases the "
+          "GIL.")
       .def(
           "latest",
           [](const OnlineRecognizer& r) { return EstimateToDict(r.Latest()); },

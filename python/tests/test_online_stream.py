@@ -70,6 +70,37 @@ def test_every_line_of_a_run_validates(app):
     assert any(o["action"] == "use screwdriver" for o in objects[:-1])
 
 
+def test_track_fixed_lag_lines_validate_and_equal_the_library(app):
+    # --track.fixed_lag L: every estimate line carries the step of frame - L
+    # (-1 / "" before); the lines validate and equal, frame by frame, the
+    # Python recogniser's on the same frames and stamps (model-free seqslam
+    # features, so no CNN model is needed).
+    import numpy as np
+
+    import artis
+
+    lag = 5
+    run = subprocess.run(demo_args(app, "--track.fixed_lag", str(lag),
+                                   "--online.track_features.method", "seqslam",
+                                   method="track"),
+                         capture_output=True, text=True, check=True)
+    objects = validate(run.stdout.splitlines())
+    summary, lines = objects[-1], objects[:-1]
+    assert summary["method"] == "track" and len(lines) == 334
+    options = artis.OnlineRecognizerOptions.from_dict(
+        {"method": "track", "tracker": {"fixed_lag": lag}, "track_features": {"method": "seqslam"}})
+    rec = artis.OnlineRecognizer(str(DEMO / "run00.mp4"), str(DEMO / "run00.csv"),
+                                 summary["actions"], "track", options=options, fps=30.0)
+    for k, (frame, line) in enumerate(zip(artis.VideoSource(str(DEMO / "run01.mp4")), lines)):
+        e = rec.push(np.asarray(frame), k / 30.0)
+        assert line["fixed_lag"] == lag
+        assert line["lagged_frame"] == (k - lag if k >= lag else -1)
+        for key in ("lagged_frame", "lagged_action", "lagged_action_id", "action", "ref_frame"):
+            assert line[key] == e[key], (k, key)
+        assert line["lagged_probability"] == pytest.approx(e["lagged_probability"], abs=1e-12)
+    assert sum(line["lagged_action"] != "" for line in lines) >= 334 - lag
+
+
 def test_error_line(app, tmp_path):
     run = subprocess.run([app, str(DEMO / "run00.mp4"), "--ref-labels", str(DEMO / "run00.csv"),
                           "--source", str(tmp_path / "missing.mp4")],

@@ -61,3 +61,39 @@ def test_online_recognizer_track():
         ok += e["action"] == ("B" if truth[t] >= 40 else "A")
     assert ok >= 0.85 * len(obs)
     assert artis.feature_method_for("track") == "stack"
+
+
+def test_online_recognizer_fixed_lag():
+    # track.fixed_lag through the on-line recogniser: frame by frame the
+    # lagged step of push() is the tracker's (track_sequence's online
+    # arrays, the same StepTracker run): frame t - L, its action and smoothed
+    # probability; -1 / "" for the first L frames and without the lag.
+    ref, obs, truth, labels = _task()
+    lag = 4
+    opts = '{"track": {"fixed_lag": 4}}'
+    want = artis.track_sequence(ref, obs, labels, ["A", "B"], opts)["online"]
+    rec = artis.OnlineRecognizer(ref, labels, ["A", "B"], method="track", options_json=opts)
+    plain = artis.OnlineRecognizer(ref, labels, ["A", "B"], method="track")
+    renderer = artis.OverlayRenderer(rec)
+    plain_renderer = artis.OverlayRenderer(plain)
+    frame = np.full((90, 160, 3), 100, np.uint8)
+    for t in range(len(obs)):
+        e = rec.push(obs[t])
+        p = plain.push(obs[t])
+        assert e["fixed_lag"] == lag and p["fixed_lag"] == 0
+        assert e["lagged_frame"] == (t - lag if t >= lag else -1)
+        assert e["lagged_action_id"] == want["lagged_action_id"][t]
+        assert e["lagged_probability"] == want["lagged_probability"][t]
+        assert e["lagged_action"] == ("AB"[e["lagged_action_id"]] if e["lagged_action_id"] >= 0
+                                      else "")
+        assert e["action_id"] == p["action_id"]  # the causal step is unchanged
+        assert (p["lagged_frame"], p["lagged_action_id"], p["lagged_action"]) == (-1, -1, "")
+    assert np.mean(want["lagged_action_id"][lag:] == (truth >= 40)[:-lag]) >= 0.95
+    # The overlay adds the "step at t-L" line (one line, 24 pixels) with the lag.
+    with_lag = artis.render_overlay(frame, None, e, renderer)
+    without = artis.render_overlay(frame, None, p, plain_renderer)
+    assert with_lag.shape[0] == without.shape[0] + 24
+    # The paper's methods have no lag whatever the tracker's option says.
+    fhdof = artis.OnlineRecognizer(ref, labels, ["A", "B"], method="fhdof", options_json=opts)
+    e = [fhdof.push(x) for x in obs][-1]
+    assert (e["fixed_lag"], e["lagged_frame"], e["lagged_action_id"]) == (0, -1, -1)
