@@ -234,6 +234,10 @@ def main() -> int:
             "confidence": same(j["confidence"], m.confidence, 1e-5),
             "action_probabilities": list(j["action_probabilities"]) ==
             [float(p) for p in m.action_probabilities],
+            "lagged": (j["fixed_lag"], j["lagged_frame"], j["lagged_action"],
+                       j["lagged_action_id"]) ==
+            (m.fixed_lag, m.lagged_frame, m.lagged_action, m.lagged_action_id) and
+            same(j["lagged_probability"], m.lagged_probability),
         }
         bad = [k for k, ok in checks.items() if not ok]
         if bad:

@@ -27,5 +27,14 @@ float64 frames_to_next
 float64 seconds_to_next
 # Per action (index as in ~actions): probability of being the current action.
 float32[] action_probabilities
+# Fixed lag (~method track with ~track/fixed_lag L > 0): the step of the frame L frames back,
+# smoothed over the L frames since. fixed_lag = L (0: no lagged output, also for the paper's
+# methods); lagged_frame = frame - L (-1 for the first L frames and without a lag); the lagged
+# action's name and index ("" / -1 before the first) and its smoothed probability (0 without).
+int32 fixed_lag
+int32 lagged_frame
+string lagged_action
+int32 lagged_action_id
+float64 lagged_probability
 # Time from receiving the image to this estimate (ms).
 float64 latency_ms

@@ -10,6 +10,8 @@
   <arg name="fps" default="30"/>
   <arg name="ref_video" default=""/>
   <arg name="queue_size" default="1"/>
+  <!-- method track: also the step fixed_lag frames back, smoothed (0: off) -->
+  <arg name="fixed_lag" default="0"/>
   <node pkg="artis_ros" type="artis_ros" name="artis" output="screen">
     <remap from="image" to="$(arg image)"/>
     <param name="reference" value="$(arg reference)"/>
@@ -19,6 +21,7 @@
     <param name="fps" value="$(arg fps)"/>
     <param name="ref_video" value="$(arg ref_video)"/>
     <param name="queue_size" value="$(arg queue_size)"/>
+    <param name="track/fixed_lag" value="$(arg fixed_lag)"/>
     <param name="hysteresis" value="5"/>
     <param name="min_confidence" value="0.0"/>
     <param name="next_rule" value="first_pending"/>

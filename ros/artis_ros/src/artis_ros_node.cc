@@ -11,7 +11,9 @@
 // Parameters (private; the names of artis_online's flags): reference (video,
 // image folder, clip list or HDF5 feature file; required), ref_labels
 // (required), actions, method (fhdof), hysteresis, min_confidence,
-// next_rule, ds, window, fps (of the camera; 0: 30), threads, ref_video (for
+// next_rule, ds, window, fps (of the camera; 0: 30), threads, track/fixed_lag
+// (--track.fixed_lag: with method track, each estimate also carries the step
+// of the frame that many frames back, smoothed), ref_video (for
 // the overlay; default: reference unless it is a feature file),
 // overlay_height, queue_size (1: the newest image, a robot's choice; more to
 // process every image of a recording).
@@ -73,6 +75,8 @@ class ArtisNode {
     const double fps = Param(pnh_, "fps", 0.0);
     o.fps = fps > 0.0 ? fps : 30.0;
     o.num_threads = Param(pnh_, "threads", o.num_threads);
+    // artis_online's --track.fixed_lag (the lagged step of method track).
+    o.tracker.fixed_lag = Param(pnh_, "track/fixed_lag", o.tracker.fixed_lag);
 
     std::vector<std::string> actions;
     if (!actions_path.empty())
@@ -158,6 +162,11 @@ class ArtisNode {
     msg.seconds_to_next = e.seconds_to_next;
     msg.action_probabilities.assign(e.action_probabilities.begin(),
                                     e.action_probabilities.end());
+    msg.fixed_lag = e.fixed_lag;
+    msg.lagged_frame = e.lagged_frame;
+    msg.lagged_action = e.lagged_action;
+    msg.lagged_action_id = e.lagged_action_id;
+    msg.lagged_probability = e.lagged_probability;
     msg.latency_ms = std::chrono::duration<double, std::milli>(
                          std::chrono::steady_clock::now() - received)
                          .count();
