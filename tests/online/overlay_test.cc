@@ -104,7 +104,9 @@ TEST(OverlayRenderer, FixedLagAddsTheLaggedStepLine) {
   e.next_action_id = 0;
   e.progress = 0.75;
   e.seconds_to_next = 1.5;
-  cv::Mat a, b, c;
+  cv::Mat a, b, c, other_name, other_p;
+  OverlayRenderer name_renderer({"A", "B"}, labels, 100, o);
+  OverlayRenderer p_renderer({"A", "B"}, labels, 100, o);
   for (int t = 0; t < 12; ++t) {
     e.frame = t;
     a = plain.Render(camera, reference, e);
@@ -117,6 +119,13 @@ TEST(OverlayRenderer, FixedLagAddsTheLaggedStepLine) {
     l.lagged_probability = 0.93;
     b = with_lag.Render(camera, reference, l);
     c = before_lag.Render(camera, reference, early);
+    // The same action id (colour) under another name, another probability.
+    Estimate n = l;
+    n.lagged_action = "AAAA";
+    other_name = name_renderer.Render(camera, reference, n);
+    Estimate q = l;
+    q.lagged_probability = 0.51;
+    other_p = p_renderer.Render(camera, reference, q);
   }
   constexpr int kLine = 24;
   const int h = o.panel_height;
@@ -131,10 +140,16 @@ TEST(OverlayRenderer, FixedLagAddsTheLaggedStepLine) {
   const cv::Rect rest_a(0, below, a.cols, a.rows - below);
   const cv::Rect rest_b(0, below + kLine, a.cols, a.rows - below);
   EXPECT_EQ(cv::norm(a(rest_a), b(rest_b), cv::NORM_INF), 0.0);
-  // The lagged line itself: the step shown differs from "-".
+  // The lagged line itself shows the step ("-" before), its name and its
+  // probability; nothing else changes with them.
   const cv::Rect lag_line(0, h + kLine + 4, a.cols, kLine);
   EXPECT_GT(cv::norm(b(lag_line), c(lag_line), cv::NORM_L1), 0.0);
-  EXPECT_EQ(cv::norm(b(rest_b), c(rest_b), cv::NORM_INF), 0.0);
+  EXPECT_GT(cv::norm(b(lag_line), other_name(lag_line), cv::NORM_L1), 0.0);
+  EXPECT_GT(cv::norm(b(lag_line), other_p(lag_line), cv::NORM_L1), 0.0);
+  for (const cv::Mat& m : {c, other_name, other_p}) {
+    EXPECT_EQ(cv::norm(b(top), m(top), cv::NORM_INF), 0.0);
+    EXPECT_EQ(cv::norm(b(rest_b), m(rest_b), cv::NORM_INF), 0.0);
+  }
 }
 
 }  // namespace
