@@ -232,8 +232,12 @@ def main() -> int:
             "progress": same(j["progress"], m.progress),
             "seconds_to_next": same(j["seconds_to_next"], m.seconds_to_next),
             "confidence": same(j["confidence"], m.confidence, 1e-5),
-            "action_probabilities": list(j["action_probabilities"]) ==
-            [float(p) for p in m.action_probabilities],
+            # float32 in the message (the tracker's posteriors are not the
+            # paper's methods' exact 0/1): equal to float32 precision.
+            "action_probabilities": len(j["action_probabilities"]) ==
+            len(m.action_probabilities) and all(
+                same(a, float(b)) for a, b in zip(j["action_probabilities"],
+                                                  m.action_probabilities)),
             "lagged": (j["fixed_lag"], j["lagged_frame"], j["lagged_action"],
                        j["lagged_action_id"]) ==
             (m.fixed_lag, m.lagged_frame, m.lagged_action, m.lagged_action_id) and
