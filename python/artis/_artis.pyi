@@ -1410,6 +1410,14 @@ class FrameEmissionOptions:
     def whiten_rank(self, arg1: typing.Any) -> None:
         ...
     @property
+    def whiten_target(self) -> typing.Any:
+        """
+        within-class whitening applied to: all (every z), segments (the tracker's segment pooling only; the frame term stays plain) (all, segments)
+        """
+    @whiten_target.setter
+    def whiten_target(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def zscore(self) -> typing.Any:
         """
         z-scoring: over the frame's column, per reference row, none (column, row, none)

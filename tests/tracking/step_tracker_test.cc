@@ -319,6 +319,89 @@ TEST_F(StepTrackerTest, SegmentEvidenceIsAddedPerSegment) {
   }
 }
 
+// emission.whiten with whiten_target "segments": the segment pooling (and
+// the frame's evidence) reads the z of the whitened emission, the frame term
+// stays the plain one. Against two FrameEmissions built here: the plain one
+// (whiten 0) and the whitened one (target all, the reference's classes; its
+// equality with the brute-force mapped descriptors is FrameEmission's
+// WhiteningEqualsTheMappedDescriptors): z'_i = f z_plain_i + w (P_k -
+// max_j P_j) with P_k the top-fraction mean of segment k's WHITENED z;
+// unlabelled frames keep z_plain; the evidence action is argmax P.
+TEST_F(StepTrackerTest, SegmentWhiteningPoolsTheWhitenedZOnly) {
+  io::RunLabels lab = labels;
+  lab.segments[0].start = 5;  // frames 0-4 unlabelled
+  const int m = static_cast<int>(reference.rows());
+  std::vector<int> classes(m, -1);
+  for (const io::Segment& s : lab.segments)
+    for (int f = s.start; f <= s.end; ++f) classes[f] = s.action_id;
+  StepTrackerOptions o;
+  o.emission.reference_precision = ReferencePrecision::kFloat32;
+  o.emission.whiten = 0.3;
+  o.emission.whiten_rank = 8;
+  o.emission.whiten_target = WhitenTarget::kSegments;
+  o.segment_pool_weight = 2.0;
+  o.segment_pool_frame_weight = 0.5;
+  o.segment_pool_top = 0.25;
+  StepTracker tracker(reference, lab, kSteps, o);
+  ASSERT_TRUE(tracker.segment_whitened());
+  FrameEmissionOptions plain_options = o.emission;
+  plain_options.whiten = 0.0;
+  FrameEmission plain(reference, plain_options);
+  FrameEmissionOptions white_options = o.emission;
+  white_options.whiten_target = WhitenTarget::kAll;
+  FrameEmission white(reference, white_options, classes);
+  ASSERT_TRUE(white.whitened());
+  // A standalone emission with target "segments" is the plain one.
+  FrameEmission alone(reference, o.emission, classes);
+  EXPECT_FALSE(alone.whitened());
+  const ObsRun run = MakeObservation(task, 0);
+  Eigen::VectorXf zp, zw, za;
+  double differs = 0.0;
+  for (int t = 0; t < 60; t += 1) {
+    const StepEstimate e = tracker.Step(run.x.row(t));
+    plain.Score(run.x.row(t), &zp);
+    white.Score(run.x.row(t), &zw);
+    alone.Score(run.x.row(t), &za);
+    ASSERT_EQ(tracker.segment_z().size(), m);
+    for (int i = 0; i < m; ++i) {
+      ASSERT_NEAR(tracker.segment_z()[i], zw[i], 1e-4) << t << " " << i;
+      ASSERT_NEAR(za[i], zp[i], 1e-5) << t << " " << i;
+      differs = std::max(differs, static_cast<double>(std::abs(zw[i] - zp[i])));
+    }
+    std::vector<float> p;
+    for (const io::Segment& s : lab.segments) {
+      std::vector<float> v(zw.data() + s.start, zw.data() + s.end + 1);
+      std::sort(v.rbegin(), v.rend());
+      const int top =
+          std::max(1, static_cast<int>(std::lround(0.25 * v.size())));
+      float sum = 0.0f;
+      for (int q = 0; q < top; ++q) sum += v[q];
+      p.push_back(sum / top);
+    }
+    const int best =
+        static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin());
+    for (int f = 0; f < 5; ++f)
+      ASSERT_NEAR(tracker.z()[f], zp[f], 1e-5) << t << " " << f;
+    for (size_t k = 0; k < lab.segments.size(); ++k) {
+      const io::Segment& s = lab.segments[k];
+      for (int f = s.start; f <= s.end; ++f)
+        ASSERT_NEAR(
+            tracker.z()[f], 0.5f * zp[f] + 2.0f * (p[k] - p[best]), 2e-4)
+            << t << " " << f;
+    }
+    // One segment per action: the evidence is the best pooled segment's.
+    EXPECT_EQ(e.evidence_action_id, lab.segments[best].action_id) << t;
+  }
+  // The whitening does change the z (else the test shows nothing).
+  EXPECT_GT(differs, 0.1);
+  // whiten 0 with target "segments", or no labels: no second emission.
+  StepTrackerOptions off = o;
+  off.emission.whiten = 0.0;
+  EXPECT_FALSE(StepTracker(reference, lab, kSteps, off).segment_whitened());
+  EXPECT_FALSE(
+      StepTracker(reference, io::RunLabels(), kSteps, o).segment_whitened());
+}
+
 // The reference's own rows of the given steps, one whole segment after the
 // other (exact matches: the tracker's state is certain at each stint's end);
 // returns the estimate on the last frame of each stint.

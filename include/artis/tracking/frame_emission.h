@@ -33,6 +33,12 @@
 // (shrinkage LDA's within-class whitening, after Ledoit & Wolf): the
 // directions along which one step's own frames vary are damped against the
 // rest; the mapped vector is then one block for steps 2-6.
+//
+// `whiten_target` says where the whitened z go: kAll (the default) scores
+// every use of z on the mapped descriptors; kSegments keeps this emission
+// plain (the frame term, which places the position inside a step) and has
+// the step tracker score its segment pooling (the step) on a second,
+// whitened emission: a second GEMV per frame (StepTracker, docs/TRACKER.md).
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -57,6 +63,17 @@ inline ZScore ZScoreFromString(const std::string& name) {
   return util::EnumFromString<ZScore>(name, "z-scoring");
 }
 inline std::string ZScoreToString(ZScore z) { return util::EnumToString(z); }
+
+/// Which z the within-class whitening feeds (`whiten` > 0): every use
+/// (kAll), or the step tracker's segment pooling only (kSegments; the frame
+/// term stays plain).
+enum class WhitenTarget { kAll, kSegments };
+/// The one name table of WhitenTarget (util/enum_names.h).
+inline constexpr util::EnumName<WhitenTarget> kWhitenTargetNames[] = {
+    {WhitenTarget::kAll, "all"}, {WhitenTarget::kSegments, "segments"}};
+constexpr util::EnumNameTable<WhitenTarget> EnumNames(WhitenTarget) {
+  return kWhitenTargetNames;
+}
 
 struct FrameEmissionOptions {
   /// Sizes of the concatenated descriptor blocks, L2-normalised each
@@ -108,6 +125,12 @@ struct FrameEmissionOptions {
   /// problem of size min(labelled frames, d), once).
   double whiten = 0.0;
   int whiten_rank = 256;
+  /// Where the whitened z go: kAll (default, session 6's option) every use
+  /// of z; kSegments only the step tracker's segment pooling and frame
+  /// evidence (a second, whitened emission), the frame term (the position
+  /// inside a step) stays plain. A FrameEmission with kSegments alone is the
+  /// plain emission.
+  WhitenTarget whiten_target = WhitenTarget::kAll;
 
   /// The one description of every field (util/options_visit.h).
   template <class V>
@@ -157,6 +180,10 @@ struct FrameEmissionOptions {
             &FrameEmissionOptions::whiten_rank,
             "within-class whitening: the largest within-class directions "
             "kept");
+    v.Field("whiten_target",
+            &FrameEmissionOptions::whiten_target,
+            "within-class whitening applied to: all (every z), segments (the "
+            "tracker's segment pooling only; the frame term stays plain)");
   }
 
   bool Check(std::string* why = nullptr) const;
@@ -178,7 +205,8 @@ class FrameEmission {
 
   int reference_frames() const { return m_; }
   int dim() const { return d_; }
-  /// Whether the within-class whitening is on (whiten > 0 and classes).
+  /// Whether the within-class whitening is on (whiten > 0, classes and
+  /// whiten_target kAll).
   bool whitened() const { return whiten_on_; }
   const Eigen::VectorXf& hubs() const { return hubs_; }
   const FrameEmissionOptions& options() const { return options_; }

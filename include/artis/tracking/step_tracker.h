@@ -10,7 +10,9 @@
 //
 // Per frame (O(m d) for the similarity GEMV + O(m) for the filter):
 //  1. z = FrameEmission::Score(x); likelihood e_i = exp(beta z_i), "none"
-//     exp(beta none_z);
+//     exp(beta none_z); with emission.whiten > 0 and whiten_target
+//     kSegments the segment pooling and the frame's evidence read the z of a
+//     second, whitened emission (a second GEMV), z stays the plain one;
 //  2. predict with JumpTransition (stay / advance 1..3, a jump to the
 //     landing distribution, enter / leave "none"), multiply, normalise: the
 //     filtered posterior alpha over positions and none;
@@ -43,6 +45,7 @@
 
 #include <Eigen/Core>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -347,8 +350,14 @@ class StepTracker {
   double none_posterior() const { return alpha_none_; }
   /// The landing distribution used for the next frame.
   const Eigen::VectorXd& landing() const { return landing_; }
-  /// Last frame's z (m).
+  /// Last frame's z (m; after the segment pooling).
   const Eigen::VectorXf& z() const { return z_; }
+  /// Whether the segment pooling reads a second, whitened emission
+  /// (emission.whiten > 0, whiten_target kSegments, labels).
+  bool segment_whitened() const { return segment_emission_.has_value(); }
+  /// Last frame's z of the whitened emission that the segment pooling reads
+  /// (m; empty without segment_whitened()).
+  const Eigen::VectorXf& segment_z() const { return zs_; }
   /// Done bit per reference segment.
   const std::vector<char>& done() const { return done_; }
   int reference_frames() const { return m_; }
@@ -369,6 +378,8 @@ class StepTracker {
 
   StepTrackerOptions options_;
   FrameEmission emission_;
+  // whiten_target kSegments: the whitened emission of the segment pooling.
+  std::optional<FrameEmission> segment_emission_;
   JumpTransition transition_;
   io::RunLabels labels_;
   int num_actions_ = 0;
@@ -386,6 +397,7 @@ class StepTracker {
   Eigen::VectorXd alpha_, pred_, landing_;
   double alpha_none_ = 0.0;
   Eigen::VectorXf z_;
+  Eigen::VectorXf zs_;  // the segment emission's z (segment_whitened())
   std::vector<double> mass_;
   std::vector<char> done_;
   int frames_ = 0;

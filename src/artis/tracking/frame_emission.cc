@@ -80,7 +80,8 @@ FrameEmission::FrameEmission(const Descriptors& reference,
   rows_ = reference;
   for (int i = 0; i < m; ++i) NormaliseBlocks(options_.blocks, rows_.row(i));
   blocks_ = options_.blocks;
-  if (options_.whiten > 0.0 && !classes.empty()) {
+  if (options_.whiten > 0.0 && !classes.empty() &&
+      options_.whiten_target == WhitenTarget::kAll) {
     ARTIS_THROW_CHECK(static_cast<int>(classes.size()) == m,
                       "FrameEmission: " << classes.size()
                                         << " frame classes for a reference of "
