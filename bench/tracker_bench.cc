@@ -97,13 +97,15 @@ int main(int argc, char** argv) {
       o.tracker.emission.reference_precision;
   // The two storages with the default tracker, then the float16 default with
   // each of session 6's options (docs/TRACKER.md): whitening at rank 64 and
-  // 256, a 10-frame fixed lag, every segment exit landing.
+  // 256, a 10-frame fixed lag, every segment exit landing; session 7's
+  // whitening of the segment pooling only (a second emission: two GEMVs).
   struct Variant {
     artis::ReferencePrecision precision;
     const char* name;
     double whiten;
     int rank, lag;
     double exits;
+    artis::tracking::WhitenTarget target = artis::tracking::WhitenTarget::kAll;
   };
   const Variant variants_step[] = {
       {artis::ReferencePrecision::kFloat32, "", 0.0, 256, 0, 0.0},
@@ -120,6 +122,13 @@ int main(int argc, char** argv) {
        256,
        0,
        0.0},
+      {artis::ReferencePrecision::kFloat16,
+       " + whiten 0.05 rank 64, whiten_target segments",
+       0.05,
+       64,
+       0,
+       0.0,
+       artis::tracking::WhitenTarget::kSegments},
       {artis::ReferencePrecision::kFloat16,
        " + fixed_lag 10",
        0.0,
@@ -138,6 +147,7 @@ int main(int argc, char** argv) {
     op.tracker.emission.reference_precision = precision;
     op.tracker.emission.whiten = v.whiten;
     op.tracker.emission.whiten_rank = v.rank;
+    op.tracker.emission.whiten_target = v.target;
     op.tracker.fixed_lag = v.lag;
     op.tracker.segment_exit_landing = v.exits;
     OnlineRecognizer r(ref, Labels(m, 40), {}, op);
