@@ -4,6 +4,11 @@
 #   bash scripts/run_sanitizers.sh asan   # build-asan: clang, ASan+UBSan, C++ tests
 #   bash scripts/run_sanitizers.sh fuzz   # libFuzzer targets of build-asan, bounded runs
 #   bash scripts/run_sanitizers.sh tsan   # build-tsan: GCC, TSan, the threaded tests
+#   bash scripts/run_sanitizers.sh build  # configure and build both trees, run nothing
+#
+# scripts/run_tests.sh starts `build` in the background (at nice 10) while the
+# main build's tests run, most of which leave a core idle; asan / fuzz / tsan
+# then find their trees built (ninja has nothing left to do).
 #
 # Each tree is a build directory of its own beside build/ (ARTIS_ASAN_DIR,
 # ARTIS_TSAN_DIR override), configured on first use, built with ccache, with
@@ -56,19 +61,26 @@ asan_configure() {
   fi
 }
 
-run_asan() {
+asan_build() {
   asan_configure
   step "build $ASAN_DIR"
   timed "asan build" cmake --build "$ASAN_DIR" -j "$JOBS"
+}
+
+run_asan() {
+  asan_build
   step "C++ tests under ASan+UBSan"
   # OpenMP / OpenBLAS pools: 2 threads keep the threaded paths while bounding
   # the memory of the shadow stacks.
   # The FHDOF cases of the demo known-answer tests extract SURF features of
   # two whole videos at the paper's 960x540 (2-3 min each in Release); they
-  # run in the main build only. Their SeqSLAM cases run here.
+  # run in the main build only. Their SeqSLAM cases run here. The
+  # rendered-video tracker known answers (tracking/synth_video: 50 s each in
+  # Release, 3 min each here, a third of this stage; their code is the
+  # renderer, FHDOF and the tracker, which the other cases here cover) run in the main build only too.
   ARTIS_NO_SHARED=1 OMP_NUM_THREADS=2 OPENBLAS_NUM_THREADS=2 \
     timed "asan ctest" ctest --test-dir "$ASAN_DIR" --output-on-failure -j "$JOBS" \
-    --timeout 900 -E "${ARTIS_ASAN_EXCLUDE:-demo_known_answer\..*/fhdof}"
+    --timeout 900 -E "${ARTIS_ASAN_EXCLUDE:-demo_known_answer\..*/fhdof|^tracking/synth_video\.}"
 }
 
 run_fuzz() {
@@ -91,8 +103,11 @@ run_fuzz() {
   timed "fuzz build" cmake --build "$ASAN_DIR" -j "$JOBS" --target "${names[@]}"
   local work="$ASAN_DIR/fuzz-work" status=0
   mkdir -p "$work"
-  for t in "${targets[@]}"; do
-    step "fuzz $t for ${FUZZ_SECONDS} s"
+  # Each target is one single-threaded process: JOBS of them run at a time
+  # (the same inputs as one after another: each has its own seed, corpus and
+  # time budget), and each one's result is reported in the targets' order.
+  fuzz_one() {  # fuzz_one TARGET: one bounded run, its log in $work/TARGET.log
+    local t=$1
     # corpus/<t> (committed seeds) is read; new inputs go to the scratch
     # corpus $work/<t>; a crash, leak, timeout or out-of-memory writes
     # $work/<t>-crash-* (etc.) and exits non-zero.
@@ -101,16 +116,31 @@ run_fuzz() {
     # no per-malloc limit there, the RSS limit stays.
     local malloc_limit=2048
     if [[ $t == feature_file ]]; then malloc_limit=1048576; fi
-    if ! timed "fuzz $t" "$ASAN_DIR/tests/fuzz/fuzz_$t" "$work/$t" "$ROOT/tests/fuzz/corpus/$t" \
-        -max_total_time="$FUZZ_SECONDS" -seed="${ARTIS_FUZZ_SEED:-1}" -timeout=20 -rss_limit_mb=2560 -malloc_limit_mb=$malloc_limit \
-        -max_len=16384 -print_final_stats=1 -artifact_prefix="$work/$t-" \
-        >"$work/$t.log" 2>&1; then
-      tail -60 "$work/$t.log"
-      echo "FUZZ FAILURE in $t: reproduce with $ASAN_DIR/tests/fuzz/fuzz_$t $work/$t-*"
-      status=1
-    else
-      grep -E '^(stat::number_of_executed_units|stat::new_units_added|Done )' "$work/$t.log" || true
-    fi
+    timed "fuzz $t" with_log "$work/$t.log" "$ASAN_DIR/tests/fuzz/fuzz_$t" "$work/$t" "$ROOT/tests/fuzz/corpus/$t" \
+      -max_total_time="$FUZZ_SECONDS" -seed="${ARTIS_FUZZ_SEED:-1}" -timeout=20 -rss_limit_mb=2560 -malloc_limit_mb=$malloc_limit \
+      -max_len=16384 -print_final_stats=1 -artifact_prefix="$work/$t-"
+  }
+  with_log() { "${@:2}" >"$1" 2>&1; }  # with_log LOG CMD...: CMD's output into LOG
+  local i j
+  for ((i = 0; i < ${#targets[@]}; i += JOBS)); do
+    local batch=("${targets[@]:i:JOBS}") pids=()
+    step "fuzz ${batch[*]} for ${FUZZ_SECONDS} s each"
+    for t in "${batch[@]}"; do
+      fuzz_one "$t" >"$work/$t.time" &
+      pids+=($!)
+    done
+    for j in "${!batch[@]}"; do
+      t=${batch[$j]}
+      if ! wait "${pids[$j]}"; then
+        cat "$work/$t.time"
+        tail -60 "$work/$t.log"
+        echo "FUZZ FAILURE in $t: reproduce with $ASAN_DIR/tests/fuzz/fuzz_$t $work/$t-*"
+        status=1
+      else
+        cat "$work/$t.time"
+        grep -E '^(stat::number_of_executed_units|stat::new_units_added|Done )' "$work/$t.log" || true
+      fi
+    done
   done
   return $status
 }
@@ -131,6 +161,7 @@ run_tsan() {
   fi
   step "build $TSAN_DIR (${tests[*]})"
   timed "tsan build" cmake --build "$TSAN_DIR" -j "$JOBS" --target "${tests[@]}"
+  if [[ "${1:-}" == build-only ]]; then return 0; fi
   step "threaded tests under TSan"
   # second_deadlock_stack: both stacks of a lock-order report. The
   # suppressions (tests/sanitizers/tsan.supp) cover the uninstrumented
@@ -154,5 +185,6 @@ case "${1:-}" in
   asan) run_asan ;;
   fuzz) run_fuzz ;;
   tsan) run_tsan ;;
-  *) echo "usage: $0 asan|fuzz|tsan" >&2; exit 2 ;;
+  build) asan_build && run_tsan build-only ;;
+  *) echo "usage: $0 asan|fuzz|tsan|build" >&2; exit 2 ;;
 esac

@@ -5,7 +5,10 @@
 # and the threaded tests under TSan (build-tsan), and a bounded run of every
 # fuzz target (scripts/run_sanitizers.sh; docs/TESTING.md). Run after
 # scripts/setup.sh. ARTIS_SANITIZERS=0 leaves out the sanitizer and fuzz
-# stages (a quick local run); CI runs everything.
+# stages (a quick local run); CI runs everything. The sanitizer trees are
+# built in the background (nice 10) while the main build's tests run: ctest
+# and pytest leave much of the two cores idle, and the sanitizer build is the
+# longest single part of a clean run.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
@@ -16,6 +19,22 @@ step() { printf '\n\033[1m==== %s\033[0m (at %d s)\n' "$*" "$SECONDS"; }
 
 step "clang-format check"
 if bash scripts/format.sh --check; then echo "format OK"; else status=1; fi
+
+SAN_BUILD_PID=""
+SAN_BUILD_LOG="$BUILD_DIR/sanitizer-build.log"
+if [[ "${ARTIS_SANITIZERS:-1}" != 0 ]]; then
+  step "building the sanitizer trees in the background (log: $SAN_BUILD_LOG)"
+  nice -n 10 bash scripts/run_sanitizers.sh build >"$SAN_BUILD_LOG" 2>&1 &
+  SAN_BUILD_PID=$!
+  # An interrupted or failed run stops the background build (its whole tree:
+  # bash, cmake, ninja, the compilers) too.
+  kill_tree() {
+    local child
+    for child in $(pgrep -P "$1" || true); do kill_tree "$child"; done
+    kill "$1" 2>/dev/null || true
+  }
+  trap 'if [[ -n "$SAN_BUILD_PID" ]]; then kill_tree "$SAN_BUILD_PID"; fi' EXIT
+fi
 
 step "C++ tests (ctest)"
 ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" || status=1
@@ -30,6 +49,16 @@ step "pip install ./python into a scratch venv"
 bash scripts/test_pip_install.sh || status=1
 
 if [[ "${ARTIS_SANITIZERS:-1}" != 0 ]]; then
+  step "waiting for the sanitizer trees' build"
+  if wait "$SAN_BUILD_PID"; then
+    grep -a '^\[sanitizers\]' "$SAN_BUILD_LOG" || true
+  else
+    tail -80 "$SAN_BUILD_LOG"
+    echo "sanitizer build failed (log: $SAN_BUILD_LOG)"
+    status=1
+  fi
+  SAN_BUILD_PID=""
+
   step "C++ tests under ASan+UBSan (build-asan)"
   bash scripts/run_sanitizers.sh asan || status=1
 

@@ -10,9 +10,24 @@ VENV="$BUILD_DIR/pip-venv"
 if [[ ! -x "$VENV/bin/python" ]]; then
   /usr/bin/python3 -m venv "$VENV"
 fi
-# ccache makes a repeated install quick: the wheel is built in a fixed folder
-# (build-dir) so that its paths, and so ccache's hashes, are the same every
-# time and in every clone (CCACHE_BASEDIR, scripts/setup.sh).
+# ccache makes the install quick: the wheel is built in a fixed folder beside
+# the main build (build-pip, as deep below the checkout as build/), with the
+# main build's flags (-Werror, scripts/setup.sh), so that the library's
+# compile commands relative to the checkout (CCACHE_BASEDIR) are the main
+# build's and its objects come from the cache; only the bindings compile
+# (the isolated build environment brings its own pybind11).
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$ROOT}" CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"
+PIP_BUILD_DIR="${ARTIS_PIP_BUILD_DIR:-$ROOT/build-pip}"
+# The main build's compilers by the same names: ccache hashes the compiler's
+# name, and scikit-build-core would otherwise take Python's (sysconfig's
+# x86_64-linux-gnu-g++, the same binary under another name).
+COMPILER_DEFINES=()
+for lang in C CXX; do
+  compiler="$(sed -n "s/^CMAKE_${lang}_COMPILER:FILEPATH=//p" "$BUILD_DIR/CMakeCache.txt" 2>/dev/null || true)"
+  if [[ -n "$compiler" ]]; then
+    COMPILER_DEFINES+=("--config-settings=cmake.define.CMAKE_${lang}_COMPILER=$compiler")
+  fi
+done
 LOG="$BUILD_DIR/pip-install.log"
 # First time: with the runtime dependencies; later: rebuild ARTiS only.
 if (cd / && "$VENV/bin/python" -c "import artis") 2>/dev/null; then
@@ -23,7 +38,8 @@ fi
 if ! CMAKE_CXX_COMPILER_LAUNCHER=ccache CMAKE_C_COMPILER_LAUNCHER=ccache \
   CMAKE_BUILD_PARALLEL_LEVEL="${ARTIS_JOBS:-$(nproc)}" \
   "$VENV/bin/pip" install -q --disable-pip-version-check "${PIP_ARGS[@]}" \
-  --config-settings=build-dir="$BUILD_DIR/pip-build" \
+  --config-settings=build-dir="$PIP_BUILD_DIR" \
+  --config-settings=cmake.define.ARTIS_WERROR=ON "${COMPILER_DEFINES[@]}" \
   "$ROOT/python" >"$LOG" 2>&1; then
   cat "$LOG" >&2
   echo "pip install ./python failed (log: $LOG)" >&2
