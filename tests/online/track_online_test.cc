@@ -19,27 +19,43 @@
 namespace artis::online {
 namespace {
 
-// OnlineMethod::kTrack delegates to tracking::StepTracker: on a run with the
-// steps in another order it reports the true current action on most frames,
-// with one probability per action; the paper's methods report one-hot
-// probabilities at their current action.
-TEST(OnlineTrack, FollowsAnotherOrderWithActionProbabilities) {
+// Five synthetic actions; the observation (another speed, more noise) does
+// step 3 between steps 0 and 1.
+struct MovedStepTask {
+  std::vector<std::string> names;
+  Descriptors reference;
+  io::RunLabels ref_labels;
+  Descriptors observation;
+  io::RunLabels obs_labels;
+};
+
+MovedStepTask MakeMovedStepTask() {
   const auto models = test::MakeActions(5, 48, 30, 7);
-  const auto names = test::ActionNames(5);
-  io::RunLabels ref_labels, obs_labels;
+  MovedStepTask task;
+  task.names = test::ActionNames(5);
   test::RunSpec ref;
   ref.order = {0, 1, 2, 3, 4};
   ref.lengths = {80, 100, 70, 90, 80};
   ref.noise = 0.1f;
   ref.seed = 11;
-  const Descriptors reference = test::MakeRun(models, ref, &ref_labels);
+  task.reference = test::MakeRun(models, ref, &task.ref_labels);
   test::RunSpec obs;
   obs.order = {0, 3, 1, 2, 4};
   obs.lengths = {60, 110, 90, 60, 100};
   obs.noise = 0.15f;
   obs.warp = 1.2f;
   obs.seed = 5;
-  const Descriptors observation = test::MakeRun(models, obs, &obs_labels);
+  task.observation = test::MakeRun(models, obs, &task.obs_labels);
+  return task;
+}
+
+// OnlineMethod::kTrack delegates to tracking::StepTracker: on a run with the
+// steps in another order it reports the true current action on most frames,
+// with one probability per action; the paper's methods report one-hot
+// probabilities at their current action.
+TEST(OnlineTrack, FollowsAnotherOrderWithActionProbabilities) {
+  const MovedStepTask task = MakeMovedStepTask();
+  const auto& [names, reference, ref_labels, observation, obs_labels] = task;
   const std::vector<int> truth = obs_labels.FrameActions(observation.rows());
 
   OnlineRecognizerOptions o;
@@ -92,23 +108,9 @@ TEST(OnlineTrack, FollowsAnotherOrderWithActionProbabilities) {
 // the causal outputs are those without the lag. The paper's methods have no
 // lag (fixed_lag 0, lagged_frame -1) whatever tracker.fixed_lag says.
 TEST(OnlineTrack, FixedLagEqualsTheStepTrackersLaggedOutput) {
-  const auto models = test::MakeActions(5, 48, 30, 7);
-  const auto names = test::ActionNames(5);
+  const MovedStepTask task = MakeMovedStepTask();
+  const auto& [names, reference, ref_labels, observation, obs_labels] = task;
   const int kActions = static_cast<int>(names.size());
-  io::RunLabels ref_labels, obs_labels;
-  test::RunSpec ref;
-  ref.order = {0, 1, 2, 3, 4};
-  ref.lengths = {80, 100, 70, 90, 80};
-  ref.noise = 0.1f;
-  ref.seed = 11;
-  const Descriptors reference = test::MakeRun(models, ref, &ref_labels);
-  test::RunSpec obs;
-  obs.order = {0, 3, 1, 2, 4};
-  obs.lengths = {60, 110, 90, 60, 100};
-  obs.noise = 0.15f;
-  obs.warp = 1.2f;
-  obs.seed = 5;
-  const Descriptors observation = test::MakeRun(models, obs, &obs_labels);
   const int n = static_cast<int>(observation.rows());
   const std::vector<int> truth = obs_labels.FrameActions(n);
 
