@@ -682,12 +682,15 @@ CnnFeatureExtractor::CnnFeatureExtractor(const CnnFeatureOptions& options)
         ResolveLayer(names, options.output_layer, "output_layer", m.model_path);
   }
 
-  cv::Mat out;
-  try {
-    out = m.Forward(m.layer);
-  } catch (const cv::Exception& e) {
-    throw input_failure(e);
-  }
+  // A forward pass to a layer; OpenCV's errors become input_failure's.
+  const auto forward = [&](const std::string& layer) {
+    try {
+      return m.Forward(layer);
+    } catch (const cv::Exception& e) {
+      throw input_failure(e);
+    }
+  };
+  const cv::Mat out = forward(m.layer);
   ARTIS_THROW_CHECK(out.dims >= 1 && out.size[0] == 1 && out.total() > 0,
                     "CnnFeatureExtractor: layer \""
                         << m.layer << "\" of " << m.model_path
@@ -715,12 +718,7 @@ CnnFeatureExtractor::CnnFeatureExtractor(const CnnFeatureOptions& options)
   if (!options.extra_layer.empty()) {
     m.extra =
         ResolveLayer(names, options.extra_layer, "extra_layer", m.model_path);
-    cv::Mat e;
-    try {
-      e = m.Forward(m.extra);
-    } catch (const cv::Exception& ex) {
-      throw input_failure(ex);
-    }
+    const cv::Mat e = forward(m.extra);
     ARTIS_THROW_CHECK(e.dims == 4 && e.size[0] == 1 && e.depth() == CV_32F,
                       "CnnFeatureOptions.extra_layer = \""
                           << options.extra_layer << "\" needs a float32 C x H "
