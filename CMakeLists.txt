@@ -43,6 +43,36 @@ if(ARTIS_ARCH)
   add_compile_options(-march=${ARTIS_ARCH})
 endif()
 
+# Linker (-fuse-ld=). GNU ld (bfd) spent about a quarter of a clean build
+# linking the ~300 test, app and benchmark targets; LLVM's lld (Debian package
+# lld, installed by scripts/setup.sh) links the same binaries about 8x faster
+# (docs/TESTING.md). Only for this project's own targets: nothing of it is
+# exported to find_package(artis) users.
+set(ARTIS_LINKER "auto" CACHE STRING
+    "Linker for -fuse-ld=: auto (lld where the compiler accepts it, else the compiler's default), default, or a name (lld, mold, gold, bfd)")
+if(ARTIS_MASTER_PROJECT AND NOT ARTIS_LINKER STREQUAL "default")
+  include(CheckLinkerFlag)
+  if(ARTIS_LINKER STREQUAL "auto")
+    check_linker_flag(CXX "-fuse-ld=lld" ARTIS_HAVE_LINKER_lld)
+    if(ARTIS_HAVE_LINKER_lld)
+      set(_artis_linker lld)
+    endif()
+  else()
+    check_linker_flag(CXX "-fuse-ld=${ARTIS_LINKER}" ARTIS_HAVE_LINKER_${ARTIS_LINKER})
+    if(NOT ARTIS_HAVE_LINKER_${ARTIS_LINKER})
+      message(FATAL_ERROR "ARTIS_LINKER=${ARTIS_LINKER}: ${CMAKE_CXX_COMPILER} does not accept "
+                          "-fuse-ld=${ARTIS_LINKER} (install that linker, or set ARTIS_LINKER=default)")
+    endif()
+    set(_artis_linker ${ARTIS_LINKER})
+  endif()
+  if(_artis_linker)
+    add_link_options(-fuse-ld=${_artis_linker})
+    message(STATUS "ARTiS: linking with -fuse-ld=${_artis_linker}")
+  else()
+    message(STATUS "ARTiS: lld not found, linking with the compiler's default linker")
+  endif()
+endif()
+
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

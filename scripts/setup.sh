@@ -20,7 +20,7 @@ log() { printf '\033[1m[setup]\033[0m %s\n' "$*" >&2; }
 
 # ---- 1. Debian packages -----------------------------------------------------
 APT_PACKAGES=(
-  build-essential cmake ninja-build ccache pkg-config git procps
+  build-essential cmake ninja-build ccache pkg-config git procps lld
   libopencv-dev libeigen3-dev libceres-dev libhdf5-dev libopenblas-dev
   pybind11-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
