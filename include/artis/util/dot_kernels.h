@@ -29,6 +29,25 @@ void DotRowsF16(const uint16_t* R,
                 int row_end,
                 float* y);
 
+/// Two products in one pass over the rows (the reference is read once, the
+/// step is bound by that traffic): y[i] = R_i · x and y2[i] = R_i · x2.
+void DotRowsF32x2(const float* R,
+                  int d,
+                  const float* x,
+                  const float* x2,
+                  int row_begin,
+                  int row_end,
+                  float* y,
+                  float* y2);
+void DotRowsF16x2(const uint16_t* R,
+                  int d,
+                  const float* x,
+                  const float* x2,
+                  int row_begin,
+                  int row_end,
+                  float* y,
+                  float* y2);
+
 /// y[i] = sum_k |R[i * d + k] - x[k]|, rows [row_begin, row_end) (SAD).
 void SadRowsF32(const float* R,
                 int d,

@@ -168,6 +168,123 @@ __attribute__((target("avx2,fma,f16c"))) void DotRowsF16Simd(
   for (; i < r1; ++i) y[i] = DotRowF16(R + static_cast<int64_t>(i) * d, d, x);
 }
 
+// Two rows against two vectors per iteration, each row element loaded and
+// converted once; every (row, vector) sum keeps the one-row order above (two
+// accumulators over alternate 8-blocks, then the tail), so y equals
+// DotRows*(x) and y2 DotRows*(x2) bit for bit.
+template <class Load>
+__attribute__((target("avx2,fma,f16c"))) inline void Dot2Rows(Load load,
+                                                              int d,
+                                                              const float* x,
+                                                              const float* x2,
+                                                              int i,
+                                                              float* y,
+                                                              float* y2) {
+  const int d8 = d / 8 * 8;
+  __m256 p0 = _mm256_setzero_ps(), p1 = _mm256_setzero_ps();  // row 0, x
+  __m256 q0 = _mm256_setzero_ps(), q1 = _mm256_setzero_ps();  // row 0, x2
+  __m256 r0 = _mm256_setzero_ps(), r1 = _mm256_setzero_ps();  // row 1, x
+  __m256 s0 = _mm256_setzero_ps(), s1 = _mm256_setzero_ps();  // row 1, x2
+  int k = 0;
+  for (; k + 16 <= d8; k += 16) {
+    const __m256 u0 = _mm256_loadu_ps(x + k), u1 = _mm256_loadu_ps(x + k + 8);
+    const __m256 v0 = _mm256_loadu_ps(x2 + k), v1 = _mm256_loadu_ps(x2 + k + 8);
+    const __m256 a0 = load(0, k), a1 = load(0, k + 8);
+    const __m256 b0 = load(1, k), b1 = load(1, k + 8);
+    p0 = _mm256_fmadd_ps(a0, u0, p0);
+    p1 = _mm256_fmadd_ps(a1, u1, p1);
+    q0 = _mm256_fmadd_ps(a0, v0, q0);
+    q1 = _mm256_fmadd_ps(a1, v1, q1);
+    r0 = _mm256_fmadd_ps(b0, u0, r0);
+    r1 = _mm256_fmadd_ps(b1, u1, r1);
+    s0 = _mm256_fmadd_ps(b0, v0, s0);
+    s1 = _mm256_fmadd_ps(b1, v1, s1);
+  }
+  for (; k < d8; k += 8) {
+    const __m256 u0 = _mm256_loadu_ps(x + k), v0 = _mm256_loadu_ps(x2 + k);
+    const __m256 a0 = load(0, k), b0 = load(1, k);
+    p0 = _mm256_fmadd_ps(a0, u0, p0);
+    q0 = _mm256_fmadd_ps(a0, v0, q0);
+    r0 = _mm256_fmadd_ps(b0, u0, r0);
+    s0 = _mm256_fmadd_ps(b0, v0, s0);
+  }
+  float sp = HSum(_mm256_add_ps(p0, p1)), sq = HSum(_mm256_add_ps(q0, q1));
+  float sr = HSum(_mm256_add_ps(r0, r1)), ss = HSum(_mm256_add_ps(s0, s1));
+  for (; k < d; ++k) {
+    const float a = load.scalar(0, k), b = load.scalar(1, k);
+    sp += a * x[k];
+    sq += a * x2[k];
+    sr += b * x[k];
+    ss += b * x2[k];
+  }
+  y[i] = sp;
+  y2[i] = sq;
+  y[i + 1] = sr;
+  y2[i + 1] = ss;
+}
+
+struct LoadF32Rows {
+  const float* p;
+  int d;
+  __attribute__((target("avx2,fma,f16c"))) __m256 operator()(int r,
+                                                             int k) const {
+    return _mm256_loadu_ps(p + static_cast<int64_t>(r) * d + k);
+  }
+  float scalar(int r, int k) const {
+    return p[static_cast<int64_t>(r) * d + k];
+  }
+};
+
+struct LoadF16Rows {
+  const uint16_t* p;
+  int d;
+  __attribute__((target("avx2,fma,f16c"))) __m256 operator()(int r,
+                                                             int k) const {
+    return LoadHalf8(p + static_cast<int64_t>(r) * d + k);
+  }
+  float scalar(int r, int k) const {
+    return FromHalf(p[static_cast<int64_t>(r) * d + k]);
+  }
+};
+
+__attribute__((target("avx2,fma,f16c"))) void DotRowsF32x2Simd(const float* R,
+                                                               int d,
+                                                               const float* x,
+                                                               const float* x2,
+                                                               int r0,
+                                                               int r1,
+                                                               float* y,
+                                                               float* y2) {
+  int i = r0;
+  for (; i + 2 <= r1; i += 2)
+    Dot2Rows(
+        LoadF32Rows{R + static_cast<int64_t>(i) * d, d}, d, x, x2, i, y, y2);
+  if (i < r1) {
+    DotRowsF32Simd(R, d, x, i, r1, y);
+    DotRowsF32Simd(R, d, x2, i, r1, y2);
+  }
+}
+
+__attribute__((target("avx2,fma,f16c"))) void DotRowsF16x2Simd(
+    const uint16_t* R,
+    int d,
+    const float* x,
+    const float* x2,
+    int r0,
+    int r1,
+    float* y,
+    float* y2) {
+  int i = r0;
+  for (; i + 2 <= r1; i += 2)
+    Dot2Rows(
+        LoadF16Rows{R + static_cast<int64_t>(i) * d, d}, d, x, x2, i, y, y2);
+  if (i < r1) {
+    const uint16_t* row = R + static_cast<int64_t>(i) * d;
+    y[i] = DotRowF16(row, d, x);
+    y2[i] = DotRowF16(row, d, x2);
+  }
+}
+
 __attribute__((target("avx2,fma"))) void SadRowsF32Simd(
     const float* R, int d, const float* x, int r0, int r1, float* y) {
   const int d8 = d / 8 * 8;
@@ -256,6 +373,47 @@ void DotRowsF16(const uint16_t* R,
     float s = 0.0f;
     for (int k = 0; k < d; ++k) s += FromHalf(row[k]) * x[k];
     y[i] = s;
+  }
+}
+
+void DotRowsF32x2(const float* R,
+                  int d,
+                  const float* x,
+                  const float* x2,
+                  int row_begin,
+                  int row_end,
+                  float* y,
+                  float* y2) {
+  if (HaveSimdKernels()) {
+    DotRowsF32x2Simd(R, d, x, x2, row_begin, row_end, y, y2);
+    return;
+  }
+  DotRowsF32(R, d, x, row_begin, row_end, y);
+  DotRowsF32(R, d, x2, row_begin, row_end, y2);
+}
+
+void DotRowsF16x2(const uint16_t* R,
+                  int d,
+                  const float* x,
+                  const float* x2,
+                  int row_begin,
+                  int row_end,
+                  float* y,
+                  float* y2) {
+  if (HaveSimdKernels()) {
+    DotRowsF16x2Simd(R, d, x, x2, row_begin, row_end, y, y2);
+    return;
+  }
+  for (int i = row_begin; i < row_end; ++i) {
+    const uint16_t* row = R + static_cast<int64_t>(i) * d;
+    float s = 0.0f, s2 = 0.0f;
+    for (int k = 0; k < d; ++k) {
+      const float r = FromHalf(row[k]);
+      s += r * x[k];
+      s2 += r * x2[k];
+    }
+    y[i] = s;
+    y2[i] = s2;
   }
 }
 
