@@ -98,7 +98,8 @@ int main(int argc, char** argv) {
   // The two storages with the default tracker, then the float16 default with
   // each of session 6's options (docs/TRACKER.md): whitening at rank 64 and
   // 256, a 10-frame fixed lag, every segment exit landing; session 7's
-  // whitening of the segment pooling only (a second emission: two GEMVs).
+  // whitening of the segment pooling only (session 8: one pass over the
+  // reference for both z, plus an m x rank product).
   struct Variant {
     artis::ReferencePrecision precision;
     const char* name;
@@ -126,6 +127,13 @@ int main(int argc, char** argv) {
        " + whiten 0.05 rank 64, whiten_target segments",
        0.05,
        64,
+       0,
+       0.0,
+       artis::tracking::WhitenTarget::kSegments},
+      {artis::ReferencePrecision::kFloat16,
+       " + whiten 0.03 rank 256, whiten_target segments",
+       0.03,
+       256,
        0,
        0.0,
        artis::tracking::WhitenTarget::kSegments},

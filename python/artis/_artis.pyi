@@ -1412,7 +1412,7 @@ class FrameEmissionOptions:
     @property
     def whiten_target(self) -> typing.Any:
         """
-        within-class whitening applied to: all (every z), segments (the tracker's segment pooling only; the frame term stays plain) (all, segments)
+        within-class whitening applied to: segments (the tracker's segment pooling only; the frame term stays plain), all (every z) (all, segments)
         """
     @whiten_target.setter
     def whiten_target(self, arg1: typing.Any) -> None:

@@ -225,8 +225,22 @@ TEST(FrameEmission, WhiteningEqualsTheMappedDescriptors) {
     o.reference_precision = ReferencePrecision::kFloat32;
     o.whiten = 0.7;
     o.whiten_rank = rank;
+    o.whiten_target = WhitenTarget::kAll;
     FrameEmission whitened(ref, o, classes);
     ASSERT_TRUE(whitened.whitened());
+    // Target segments (the default): z is the plain emission's, whitened_z
+    // the mapped one, derived from the plain rows in one pass (float32 and
+    // the float16 reference).
+    FrameEmissionOptions so = o;
+    so.whiten_target = WhitenTarget::kSegments;
+    FrameEmission segments(ref, so, classes);
+    so.reference_precision = ReferencePrecision::kFloat16;
+    FrameEmission segments16(ref, so, classes);
+    ASSERT_TRUE(segments.segments_whitened());
+    ASSERT_FALSE(segments.whitened());
+    FrameEmissionOptions po = o;
+    po.whiten = 0.0;
+    FrameEmission plain_emission(ref, po);
     // Brute force.
     auto block_norm = [](Eigen::RowVectorXd v) {
       v.head(5).normalize();
@@ -276,20 +290,32 @@ TEST(FrameEmission, WhiteningEqualsTheMappedDescriptors) {
     plain.whiten = 0.0;
     FrameEmission want(mapped_ref, plain);
     EXPECT_FALSE(want.whitened());
-    Eigen::VectorXf zg, zw;
+    Eigen::VectorXf zg, zw, zs, zs16, zp;
     for (int t = 0; t < obs.rows(); ++t) {
       whitened.Score(obs.row(t), &zg);
       want.Score(mapped_obs.row(t), &zw);
-      for (int i = 0; i < m; ++i)
+      segments.Score(obs.row(t), &zs);
+      segments16.Score(obs.row(t), &zs16);
+      plain_emission.Score(obs.row(t), &zp);
+      for (int i = 0; i < m; ++i) {
         ASSERT_NEAR(zg[i], zw[i], 2e-3) << "rank " << rank << " t " << t;
+        ASSERT_NEAR(zs[i], zp[i], 1e-5) << "rank " << rank << " t " << t;
+        ASSERT_NEAR(segments.whitened_z()[i], zw[i], 2e-3)
+            << "rank " << rank << " t " << t;
+        ASSERT_NEAR(segments16.whitened_z()[i], zw[i], 1e-2)
+            << "rank " << rank << " t " << t;
+      }
     }
   }
   // Without classes, or with whiten 0, the plain emission.
   FrameEmissionOptions o;
   o.whiten = 0.5;
   EXPECT_FALSE(FrameEmission(ref, o).whitened());
+  EXPECT_FALSE(FrameEmission(ref, o).segments_whitened());
+  EXPECT_TRUE(FrameEmission(ref, o).whitened_z().size() == 0);
   o.whiten = 0.0;
   EXPECT_FALSE(FrameEmission(ref, o, classes).whitened());
+  EXPECT_FALSE(FrameEmission(ref, o, classes).segments_whitened());
   o.whiten = 1.0;
   std::string why;
   EXPECT_FALSE(o.Check(&why));

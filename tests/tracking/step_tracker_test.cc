@@ -286,11 +286,14 @@ TEST_F(StepTrackerTest, NextActionAndTimeToIt) {
 
 TEST_F(StepTrackerTest, SegmentEvidenceIsAddedPerSegment) {
   // z'_i = f z_i + w (P_k - max_j P_j), P_k = mean of the top fraction of
-  // segment k's frame z, against the same tracker without it.
+  // segment k's frame z, against the same tracker without it (the plain
+  // z pooled: whitening off; with it, SegmentWhiteningPoolsTheWhitenedZOnly).
   const ObsRun run = MakeObservation(task, 0);
   StepTrackerOptions plain;
   plain.segment_pool_weight = 0.0;
+  plain.emission.whiten = 0.0;
   StepTrackerOptions pooled;
+  pooled.emission.whiten = 0.0;
   pooled.segment_pool_weight = 2.0;
   pooled.segment_pool_frame_weight = 0.5;
   pooled.segment_pool_top = 0.25;
@@ -319,14 +322,16 @@ TEST_F(StepTrackerTest, SegmentEvidenceIsAddedPerSegment) {
   }
 }
 
-// emission.whiten with whiten_target "segments": the segment pooling (and
-// the frame's evidence) reads the z of the whitened emission, the frame term
-// stays the plain one. Against two FrameEmissions built here: the plain one
-// (whiten 0) and the whitened one (target all, the reference's classes; its
-// equality with the brute-force mapped descriptors is FrameEmission's
-// WhiteningEqualsTheMappedDescriptors): z'_i = f z_plain_i + w (P_k -
-// max_j P_j) with P_k the top-fraction mean of segment k's WHITENED z;
-// unlabelled frames keep z_plain; the evidence action is argmax P.
+// emission.whiten with whiten_target "segments": the segment pooling reads
+// the z of the whitened emission, the frame term stays the plain one.
+// Against two FrameEmissions built here: the plain one (whiten 0) and the
+// whitened one (target all, the reference's classes; its equality with the
+// brute-force mapped descriptors is FrameEmission's
+// WhiteningEqualsTheMappedDescriptors; the tracker's own emission computes
+// it from the plain rows in one pass, so this is also that derivation's
+// known answer): z'_i = f z_plain_i + w (P_k - max_j P_j) with P_k the
+// top-fraction mean of segment k's WHITENED z; unlabelled frames keep
+// z_plain; the frame's own evidence is the PLAIN z pooled the same way.
 TEST_F(StepTrackerTest, SegmentWhiteningPoolsTheWhitenedZOnly) {
   io::RunLabels lab = labels;
   lab.segments[0].start = 5;  // frames 0-4 unlabelled
@@ -351,12 +356,15 @@ TEST_F(StepTrackerTest, SegmentWhiteningPoolsTheWhitenedZOnly) {
   white_options.whiten_target = WhitenTarget::kAll;
   FrameEmission white(reference, white_options, classes);
   ASSERT_TRUE(white.whitened());
-  // A standalone emission with target "segments" is the plain one.
+  // A standalone emission with target "segments": its z is the plain one,
+  // its whitened_z the target-all emission's.
   FrameEmission alone(reference, o.emission, classes);
   EXPECT_FALSE(alone.whitened());
+  EXPECT_TRUE(alone.segments_whitened());
   const ObsRun run = MakeObservation(task, 0);
   Eigen::VectorXf zp, zw, za;
   double differs = 0.0;
+  int evidence_differs = 0;
   for (int t = 0; t < 60; t += 1) {
     const StepEstimate e = tracker.Step(run.x.row(t));
     plain.Score(run.x.row(t), &zp);
@@ -366,20 +374,28 @@ TEST_F(StepTrackerTest, SegmentWhiteningPoolsTheWhitenedZOnly) {
     for (int i = 0; i < m; ++i) {
       ASSERT_NEAR(tracker.segment_z()[i], zw[i], 1e-4) << t << " " << i;
       ASSERT_NEAR(za[i], zp[i], 1e-5) << t << " " << i;
+      ASSERT_NEAR(alone.whitened_z()[i], zw[i], 1e-4) << t << " " << i;
       differs = std::max(differs, static_cast<double>(std::abs(zw[i] - zp[i])));
     }
-    std::vector<float> p;
-    for (const io::Segment& s : lab.segments) {
-      std::vector<float> v(zw.data() + s.start, zw.data() + s.end + 1);
-      std::sort(v.rbegin(), v.rend());
-      const int top =
-          std::max(1, static_cast<int>(std::lround(0.25 * v.size())));
-      float sum = 0.0f;
-      for (int q = 0; q < top; ++q) sum += v[q];
-      p.push_back(sum / top);
-    }
+    const auto pool = [&](const Eigen::VectorXf& zz) {
+      std::vector<float> p;
+      for (const io::Segment& s : lab.segments) {
+        std::vector<float> v(zz.data() + s.start, zz.data() + s.end + 1);
+        std::sort(v.rbegin(), v.rend());
+        const int top =
+            std::max(1, static_cast<int>(std::lround(0.25 * v.size())));
+        float sum = 0.0f;
+        for (int q = 0; q < top; ++q) sum += v[q];
+        p.push_back(sum / top);
+      }
+      return p;
+    };
+    const std::vector<float> p = pool(zw), plain_p = pool(zp);
     const int best =
         static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin());
+    const int plain_best = static_cast<int>(
+        std::max_element(plain_p.begin(), plain_p.end()) - plain_p.begin());
+    evidence_differs += best != plain_best;
     for (int f = 0; f < 5; ++f)
       ASSERT_NEAR(tracker.z()[f], zp[f], 1e-5) << t << " " << f;
     for (size_t k = 0; k < lab.segments.size(); ++k) {
@@ -389,11 +405,14 @@ TEST_F(StepTrackerTest, SegmentWhiteningPoolsTheWhitenedZOnly) {
             tracker.z()[f], 0.5f * zp[f] + 2.0f * (p[k] - p[best]), 2e-4)
             << t << " " << f;
     }
-    // One segment per action: the evidence is the best pooled segment's.
-    EXPECT_EQ(e.evidence_action_id, lab.segments[best].action_id) << t;
+    // One segment per action: the evidence is the best plain pooled
+    // segment's.
+    EXPECT_EQ(e.evidence_action_id, lab.segments[plain_best].action_id) << t;
   }
-  // The whitening does change the z (else the test shows nothing).
+  // The whitening does change the z (else the test shows nothing), and on
+  // some frames which segment pools best.
   EXPECT_GT(differs, 0.1);
+  EXPECT_GT(evidence_differs, 0);
   // whiten 0 with target "segments", or no labels: no second emission.
   StepTrackerOptions off = o;
   off.emission.whiten = 0.0;

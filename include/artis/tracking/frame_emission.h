@@ -25,20 +25,22 @@
 // log-likelihood of position i = beta · z_i; the "none" state has the
 // constant beta · none_z (Drop-DTW's drop cost, in z units).
 //
-// Optionally (`whiten` > 0, with the reference's per-frame classes, i.e.
-// its step labels: one-shot, the reference alone), before step 2 every
-// block-normalised descriptor x is mapped to A (x - mu), mu the reference
-// mean and A = (whiten S_w + (1 - whiten) tr(S_w)/d I)^(-1/2), S_w the
-// scatter of the reference's labelled frames around their class mean
-// (shrinkage LDA's within-class whitening, after Ledoit & Wolf): the
-// directions along which one step's own frames vary are damped against the
-// rest; the mapped vector is then one block for steps 2-6.
+// With `whiten` > 0 (default 0.03) and the reference's per-frame classes
+// (its step labels: one-shot, the reference alone), every block-normalised
+// descriptor x is also mapped to A (x - mu), mu the reference mean and
+// A = (whiten S_w + (1 - whiten) tr(S_w)/d I)^(-1/2), S_w the scatter of the
+// reference's labelled frames around their class mean (shrinkage LDA's
+// within-class whitening, after Ledoit & Wolf): the directions along which
+// one step's own frames vary are damped against the rest; the mapped vector
+// is one block for steps 2-6.
 //
-// `whiten_target` says where the whitened z go: kAll (the default) scores
-// every use of z on the mapped descriptors; kSegments keeps this emission
-// plain (the frame term, which places the position inside a step) and has
-// the step tracker score its segment pooling (the step) on a second,
-// whitened emission: a second GEMV per frame (StepTracker, docs/TRACKER.md).
+// `whiten_target` says where the whitened z go: kSegments (the default)
+// keeps z plain (the frame term, which places the position inside a step)
+// and gives the whitened z beside it (whitened_z(), the step tracker's
+// segment pooling: which step); the whitened rows are a per-row scale of the
+// plain rows plus a rank-`whiten_rank` term, so one pass over the stored
+// reference serves both (util/dot_kernels.h's two-vector kernels). kAll
+// scores every use of z on the mapped descriptors (docs/TRACKER.md).
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -122,15 +124,19 @@ struct FrameEmissionOptions {
   /// within-class scatter against its mean variance, in [0, 1); 0 = off
   /// (also without classes). Kept: the `whiten_rank` largest within-class
   /// directions (O(d whiten_rank) per frame; the fit is a symmetric eigen
-  /// problem of size min(labelled frames, d), once).
-  double whiten = 0.0;
+  /// problem of size min(labelled frames, d), once). 0.03 with target
+  /// kSegments (default since session 8): of the values {0.03, 0.05, 0.1,
+  /// 0.2} the one that keeps every rendered-video known answer
+  /// (tests/tracking/synth_video), and it wins held out both ways
+  /// (docs/TRACKER.md, session 8).
+  double whiten = 0.03;
   int whiten_rank = 256;
-  /// Where the whitened z go: kAll (default, session 6's option) every use
-  /// of z; kSegments only the step tracker's segment pooling and frame
-  /// evidence (a second, whitened emission), the frame term (the position
-  /// inside a step) stays plain. A FrameEmission with kSegments alone is the
-  /// plain emission.
-  WhitenTarget whiten_target = WhitenTarget::kAll;
+  /// Where the whitened z go: kSegments (the default) only the step
+  /// tracker's segment pooling (which step), the frame term (the position
+  /// inside a step, the "none" comparison, the frame's own evidence for the
+  /// confidence) stays plain; both z come from one pass over the stored
+  /// reference (whitened_z()). kAll (session 6's option): every use of z.
+  WhitenTarget whiten_target = WhitenTarget::kSegments;
 
   /// The one description of every field (util/options_visit.h).
   template <class V>
@@ -182,8 +188,8 @@ struct FrameEmissionOptions {
             "kept");
     v.Field("whiten_target",
             &FrameEmissionOptions::whiten_target,
-            "within-class whitening applied to: all (every z), segments (the "
-            "tracker's segment pooling only; the frame term stays plain)");
+            "within-class whitening applied to: segments (the tracker's "
+            "segment pooling only; the frame term stays plain), all (every z)");
   }
 
   bool Check(std::string* why = nullptr) const;
@@ -208,16 +214,44 @@ class FrameEmission {
   /// Whether the within-class whitening is on (whiten > 0, classes and
   /// whiten_target kAll).
   bool whitened() const { return whiten_on_; }
+  /// With whiten > 0, classes and whiten_target kSegments: Score also gives
+  /// the z of the whitened emission (the one target kAll would give, its own
+  /// hub, row and smoothing statistics) in whitened_z(), from the same pass
+  /// over the stored reference: the whitened rows are a per-row scale of the
+  /// plain rows plus a rank-`whiten_rank` term, so the step reads m x d
+  /// values once, plus m x rank (docs/TRACKER.md, "Speed").
+  bool segments_whitened() const { return segments_on_; }
+  /// The whitened z of the last Score (segments_whitened(); else empty).
+  const Eigen::VectorXf& whitened_z() const { return zw_; }
   const Eigen::VectorXf& hubs() const { return hubs_; }
   const FrameEmissionOptions& options() const { return options_; }
 
  private:
   void Normalise(const Eigen::Ref<const Eigen::RowVectorXf>& x,
                  Eigen::RowVectorXf* out);
-  void FitWhitening(const Descriptors& normalised,
+  // Fits A on the labelled rows; false where too few to fit.
+  bool FitWhitening(const Descriptors& normalised,
                     const std::vector<int>& classes);
   // x (block-normalised) -> A (x - mu), in place.
   void Whiten(Eigen::Ref<Eigen::RowVectorXf> x) const;
+  // Hub and kRow statistics of normalised, centred reference rows.
+  void ReferenceStatistics(const Descriptors& rows,
+                           Eigen::VectorXf* hubs,
+                           Eigen::VectorXf* row_mean,
+                           Eigen::VectorXf* row_inv_sd) const;
+  // Hub removal, z-scoring and the causal window, in place.
+  void PostProcess(const Eigen::VectorXf& hubs,
+                   const Eigen::VectorXf& row_mean,
+                   const Eigen::VectorXf& row_inv_sd,
+                   Eigen::MatrixXf* ring,
+                   Eigen::VectorXf* z) const;
+  // whiten_target kSegments: the coefficients of the whitened rows in terms
+  // of the plain ones (`plain_norms`: |x_i - mean| before normalisation).
+  void FitSegmentWhitening(const Descriptors& block_normalised,
+                           const Eigen::VectorXf& plain_norms);
+  // The whitened observation vector (as target kAll's Normalise).
+  void NormaliseWhitened(const Eigen::Ref<const Eigen::RowVectorXf>& in,
+                         Eigen::RowVectorXf* out);
 
   FrameEmissionOptions options_;
   int m_ = 0, d_ = 0;
@@ -237,6 +271,15 @@ class FrameEmission {
   Eigen::RowVectorXf whiten_mu_;
   Eigen::MatrixXf whiten_u_;      // d x r
   Eigen::RowVectorXf whiten_dc_;  // D_i / c - 1 (r)
+  // whiten_target kSegments: whitened row i . v = bn_i (plain row i . v) +
+  // b_i (delta . v) + qd_i . (U^T v) - c_i (white_mean . v).
+  bool segments_on_ = false;
+  Eigen::VectorXf seg_bn_, seg_b_, seg_c_;
+  Eigen::MatrixXf seg_qd_;  // m x r
+  Eigen::RowVectorXf seg_delta_, white_mean_, white_obs_mean_;
+  Eigen::VectorXf white_hubs_, white_row_mean_, white_row_inv_sd_, zw_, zp2_;
+  Eigen::MatrixXf white_ring_;
+  Eigen::RowVectorXf white_scratch_, white_raw_;
 };
 
 }  // namespace artis::tracking

@@ -11,8 +11,9 @@
 // Per frame (O(m d) for the similarity GEMV + O(m) for the filter):
 //  1. z = FrameEmission::Score(x); likelihood e_i = exp(beta z_i), "none"
 //     exp(beta none_z); with emission.whiten > 0 and whiten_target
-//     kSegments the segment pooling and the frame's evidence read the z of a
-//     second, whitened emission (a second GEMV), z stays the plain one;
+//     kSegments (the defaults, with reference labels) the segment pooling
+//     reads the whitened z (FrameEmission::whitened_z, the same pass over
+//     the reference), z and the frame's own evidence stay plain;
 //  2. predict with JumpTransition (stay / advance 1..3, a jump to the
 //     landing distribution, enter / leave "none"), multiply, normalise: the
 //     filtered posterior alpha over positions and none;
@@ -352,12 +353,12 @@ class StepTracker {
   const Eigen::VectorXd& landing() const { return landing_; }
   /// Last frame's z (m; after the segment pooling).
   const Eigen::VectorXf& z() const { return z_; }
-  /// Whether the segment pooling reads a second, whitened emission
-  /// (emission.whiten > 0, whiten_target kSegments, labels).
-  bool segment_whitened() const { return segment_emission_.has_value(); }
-  /// Last frame's z of the whitened emission that the segment pooling reads
-  /// (m; empty without segment_whitened()).
-  const Eigen::VectorXf& segment_z() const { return zs_; }
+  /// Whether the segment pooling reads the whitened z (emission.whiten > 0,
+  /// whiten_target kSegments, labels; FrameEmission::segments_whitened).
+  bool segment_whitened() const { return emission_.segments_whitened(); }
+  /// Last frame's whitened z that the segment pooling reads (m; empty
+  /// without segment_whitened()).
+  const Eigen::VectorXf& segment_z() const { return emission_.whitened_z(); }
   /// Done bit per reference segment.
   const std::vector<char>& done() const { return done_; }
   int reference_frames() const { return m_; }
@@ -368,6 +369,8 @@ class StepTracker {
 
  private:
   void UpdateLanding();
+  // Top-fraction mean of z over each labelled segment.
+  void PoolInto(const Eigen::VectorXf& z, std::vector<float>* out);
   void PoolSegments();
   void Outputs(StepEstimate* e);
   void Evidence();
@@ -378,8 +381,6 @@ class StepTracker {
 
   StepTrackerOptions options_;
   FrameEmission emission_;
-  // whiten_target kSegments: the whitened emission of the segment pooling.
-  std::optional<FrameEmission> segment_emission_;
   JumpTransition transition_;
   io::RunLabels labels_;
   int num_actions_ = 0;
@@ -387,6 +388,9 @@ class StepTracker {
   std::vector<int> segment_of_frame_;
   int labelled_total_ = 0;
   std::vector<float> pool_scratch_, pooled_;
+  // segment_whitened(): the plain z pooled the same way, the frame's own
+  // evidence (the agreement confidence's check).
+  std::vector<float> evidence_pooled_;
   std::vector<float> evidence_;  // per action, this frame
   int evidence_action_ = -1;
   double evidence_margin_ = 0.0;
@@ -397,7 +401,6 @@ class StepTracker {
   Eigen::VectorXd alpha_, pred_, landing_;
   double alpha_none_ = 0.0;
   Eigen::VectorXf z_;
-  Eigen::VectorXf zs_;  // the segment emission's z (segment_whitened())
   std::vector<double> mass_;
   std::vector<char> done_;
   int frames_ = 0;

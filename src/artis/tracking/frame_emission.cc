@@ -80,13 +80,20 @@ FrameEmission::FrameEmission(const Descriptors& reference,
   rows_ = reference;
   for (int i = 0; i < m; ++i) NormaliseBlocks(options_.blocks, rows_.row(i));
   blocks_ = options_.blocks;
-  if (options_.whiten > 0.0 && !classes.empty() &&
-      options_.whiten_target == WhitenTarget::kAll) {
+  // whiten_target kSegments: the block-normalised rows, for the whitened
+  // rows' coefficients once the plain ones are known.
+  Descriptors block_normalised;
+  if (options_.whiten > 0.0 && !classes.empty()) {
     ARTIS_THROW_CHECK(static_cast<int>(classes.size()) == m,
                       "FrameEmission: " << classes.size()
                                         << " frame classes for a reference of "
                                         << m << " frames");
-    FitWhitening(rows_, classes);
+    const bool fitted = FitWhitening(rows_, classes);
+    if (fitted && options_.whiten_target == WhitenTarget::kSegments) {
+      segments_on_ = true;
+      block_normalised = rows_;
+    }
+    whiten_on_ = fitted && options_.whiten_target == WhitenTarget::kAll;
     if (whiten_on_) {
       // The mapped descriptor is one block from here on.
       blocks_.clear();
@@ -98,9 +105,11 @@ FrameEmission::FrameEmission(const Descriptors& reference,
   }
   mean_ = rows_.colwise().mean();
   if (!options_.centre) mean_.setZero();
+  Eigen::VectorXf plain_norms(m);
   for (int i = 0; i < m; ++i) {
     rows_.row(i) -= mean_;
     const float n = rows_.row(i).norm();
+    plain_norms[i] = n;
     if (n > 0.0f) rows_.row(i) /= n;
   }
   const bool half =
@@ -111,9 +120,21 @@ FrameEmission::FrameEmission(const Descriptors& reference,
     util::FloatToHalf(rows_.data(), rows_.size(), half_.data());
     util::HalfToFloat(half_.data(), rows_.size(), rows_.data());
   }
-  hubs_.setZero(m);
-  row_mean_.setZero(m);
-  row_inv_sd_.setOnes(m);
+  ReferenceStatistics(rows_, &hubs_, &row_mean_, &row_inv_sd_);
+  if (segments_on_) FitSegmentWhitening(block_normalised, plain_norms);
+  ring_.setZero(m, options_.smooth_window);
+  obs_mean_ = mean_;
+  if (half) rows_ = Descriptors();  // the GEMV reads half_
+}
+
+void FrameEmission::ReferenceStatistics(const Descriptors& rows,
+                                        Eigen::VectorXf* hubs,
+                                        Eigen::VectorXf* row_mean,
+                                        Eigen::VectorXf* row_inv_sd) const {
+  const int m = static_cast<int>(rows.rows());
+  hubs->setZero(m);
+  row_mean->setZero(m);
+  row_inv_sd->setOnes(m);
   const bool row_stats = options_.zscore == ZScore::kRow;
   if (options_.hub_k > 0 || row_stats) {
     // Blocks of reference rows against all rows: O(m^2 d) once, O(B m)
@@ -123,7 +144,7 @@ FrameEmission::FrameEmission(const Descriptors& reference,
     for (int r0 = 0; r0 < m; r0 += block) {
       const int rn = std::min(block, m - r0);
       const Eigen::MatrixXf s =
-          rows_.middleRows(r0, rn) * rows_.transpose();  // rn x m
+          rows.middleRows(r0, rn) * rows.transpose();  // rn x m
       for (int r = 0; r < rn; ++r) {
         const int i = r0 + r;
         candidates.clear();
@@ -141,8 +162,8 @@ FrameEmission::FrameEmission(const Descriptors& reference,
           const double n = static_cast<double>(candidates.size());
           const double mean = sum / n;
           const double var = std::max((sq - n * mean * mean) / (n - 1), 1e-12);
-          row_mean_[i] = static_cast<float>(mean);
-          row_inv_sd_[i] = static_cast<float>(1.0 / std::sqrt(var));
+          (*row_mean)[i] = static_cast<float>(mean);
+          (*row_inv_sd)[i] = static_cast<float>(1.0 / std::sqrt(var));
         }
         if (options_.hub_k == 0) continue;
         const size_t k = std::min<size_t>(options_.hub_k, candidates.size());
@@ -152,16 +173,13 @@ FrameEmission::FrameEmission(const Descriptors& reference,
                          std::greater<float>());
         float sum = 0.0f;
         for (size_t q = 0; q < k; ++q) sum += candidates[q];
-        hubs_[i] = sum / static_cast<float>(k);
+        (*hubs)[i] = sum / static_cast<float>(k);
       }
     }
   }
-  ring_.setZero(m, options_.smooth_window);
-  obs_mean_ = mean_;
-  if (half) rows_ = Descriptors();  // the GEMV reads half_
 }
 
-void FrameEmission::FitWhitening(const Descriptors& normalised,
+bool FrameEmission::FitWhitening(const Descriptors& normalised,
                                  const std::vector<int>& classes) {
   const int m = static_cast<int>(normalised.rows());
   const int d = static_cast<int>(normalised.cols());
@@ -178,7 +196,7 @@ void FrameEmission::FitWhitening(const Descriptors& normalised,
   }
   int n = 0;
   for (const auto& kv : sums) n += kv.second.second;
-  if (n < 2) return;
+  if (n < 2) return false;
   // Rows of the labelled frames around their class mean (n x d).
   Eigen::MatrixXd w(n, d);
   int r = 0;
@@ -188,7 +206,7 @@ void FrameEmission::FitWhitening(const Descriptors& normalised,
     w.row(r++) = normalised.row(i).cast<double>() - kv.first / kv.second;
   }
   const double tr = w.squaredNorm() / n;  // trace of S_w = W^T W / n
-  if (!(tr > 0.0)) return;
+  if (!(tr > 0.0)) return false;
   // Eigenvectors of S_w from the smaller of the two Gram problems.
   Eigen::VectorXd lambda;
   Eigen::MatrixXd u;
@@ -221,7 +239,50 @@ void FrameEmission::FitWhitening(const Descriptors& normalised,
     whiten_dc_[q] =
         static_cast<float>(std::sqrt(iso / (a * lambda[keep[q]] + iso)) - 1.0);
   }
-  whiten_on_ = true;
+  return true;
+}
+
+void FrameEmission::FitSegmentWhitening(const Descriptors& block_normalised,
+                                        const Eigen::VectorXf& plain_norms) {
+  // The whitened rows as target kAll builds them: w_i = (y_i / |y_i| -
+  // mean) / N_i, y_i = A (x_i - mu_w) = (x_i - mu_w) + U (dc o q_i), q_i =
+  // U^T (x_i - mu_w). With x_i - mu_w = n_i p_i + delta (p_i the plain row,
+  // n_i its norm before normalisation, delta = plain mean - mu_w):
+  // w_i . v = (n_i p_i . v + delta . v + (dc o q_i) . U^T v) / (|y_i| N_i)
+  //           - mean . v / N_i.
+  const int m = m_;
+  Descriptors w = block_normalised;
+  Eigen::VectorXf ny(m), nw(m);
+  for (int i = 0; i < m; ++i) {
+    Whiten(w.row(i));
+    ny[i] = w.row(i).norm();
+    if (ny[i] > 0.0f) w.row(i) /= ny[i];
+  }
+  white_mean_ = w.colwise().mean();
+  if (!options_.centre) white_mean_.setZero();
+  for (int i = 0; i < m; ++i) {
+    w.row(i) -= white_mean_;
+    nw[i] = w.row(i).norm();
+    if (nw[i] > 0.0f) w.row(i) /= nw[i];
+  }
+  ReferenceStatistics(w, &white_hubs_, &white_row_mean_, &white_row_inv_sd_);
+  seg_delta_ = mean_ - whiten_mu_;
+  const Eigen::MatrixXf q =
+      (block_normalised.rowwise() - whiten_mu_) * whiten_u_;  // m x r
+  seg_bn_.resize(m);
+  seg_b_.resize(m);
+  seg_c_.resize(m);
+  seg_qd_.resize(m, whiten_u_.cols());
+  for (int i = 0; i < m; ++i) {
+    const float inv_w = nw[i] > 0.0f ? 1.0f / nw[i] : 0.0f;
+    const float b = ny[i] > 0.0f ? inv_w / ny[i] : 0.0f;
+    seg_b_[i] = b;
+    seg_bn_[i] = plain_norms[i] * b;
+    seg_c_[i] = inv_w;
+    seg_qd_.row(i) = q.row(i).cwiseProduct(whiten_dc_) * b;
+  }
+  white_ring_.setZero(m, options_.smooth_window);
+  white_obs_mean_ = white_mean_;
 }
 
 void FrameEmission::Whiten(Eigen::Ref<Eigen::RowVectorXf> x) const {
@@ -258,29 +319,43 @@ void FrameEmission::Normalise(const Eigen::Ref<const Eigen::RowVectorXf>& in,
   if (n > 0.0f) *out /= n;
 }
 
-void FrameEmission::Score(const Eigen::Ref<const Eigen::RowVectorXf>& x,
-                          Eigen::VectorXf* z) {
-  ARTIS_THROW_CHECK(x.size() == d_,
-                    "FrameEmission: descriptor has "
-                        << x.size() << " values, the reference " << d_);
-  Normalise(x, &scratch_);
-  const int m = reference_frames();
-  if (!half_.empty()) {
-    z->resize(m);
-    util::DotRowsF16(half_.data(), d_, scratch_.data(), 0, m, z->data());
-  } else {
-    z->noalias() = rows_ * scratch_.transpose();
+void FrameEmission::NormaliseWhitened(
+    const Eigen::Ref<const Eigen::RowVectorXf>& in, Eigen::RowVectorXf* out) {
+  // As Normalise with target kAll: block-normalised, mapped, one block.
+  white_raw_ = in;
+  NormaliseBlocks(options_.blocks, white_raw_);
+  Whiten(white_raw_);
+  const float n = white_raw_.norm();
+  if (n > 0.0f) white_raw_ /= n;
+  const bool running = options_.obs_mean_frames > 0 && options_.centre;
+  if (running) {
+    const double seen = options_.obs_mean_prior + pushed_ + 1.0;
+    const double rate = std::max(
+        1.0 / seen, 1.0 / static_cast<double>(options_.obs_mean_frames));
+    white_obs_mean_ +=
+        static_cast<float>(rate) * (white_raw_ - white_obs_mean_);
   }
+  *out = white_raw_ - (running ? white_obs_mean_ : white_mean_);
+  const float no = out->norm();
+  if (no > 0.0f) *out /= no;
+}
+
+void FrameEmission::PostProcess(const Eigen::VectorXf& hubs,
+                                const Eigen::VectorXf& row_mean,
+                                const Eigen::VectorXf& row_inv_sd,
+                                Eigen::MatrixXf* ring,
+                                Eigen::VectorXf* z) const {
+  const int m = reference_frames();
   if (options_.zscore == ZScore::kRow) {
     // Against the reference frame's own distribution (the hub term is its
     // top of that distribution: with kRow, hub removal is the shift of the
     // row mean towards it).
     if (options_.hub_k > 0 && options_.hub_weight > 0.0) {
-      *z -= static_cast<float>(options_.hub_weight) * (hubs_ - row_mean_);
+      *z -= static_cast<float>(options_.hub_weight) * (hubs - row_mean);
     }
-    *z = (z->array() - row_mean_.array()) * row_inv_sd_.array();
+    *z = (z->array() - row_mean.array()) * row_inv_sd.array();
   } else if (options_.hub_k > 0 && options_.hub_weight > 0.0) {
-    *z -= static_cast<float>(options_.hub_weight) * hubs_;
+    *z -= static_cast<float>(options_.hub_weight) * hubs;
   }
   if (options_.zscore == ZScore::kColumn && m > 1) {
     const float mean = z->mean();
@@ -290,18 +365,69 @@ void FrameEmission::Score(const Eigen::Ref<const Eigen::RowVectorXf>& x,
   }
   const int w = options_.smooth_window;
   if (w > 1) {
-    ring_.col(pushed_ % w) = *z;
+    ring->col(pushed_ % w) = *z;
     const int n = std::min(pushed_ + 1, w);
     z->setZero();
-    for (int k = 0; k < n; ++k) *z += ring_.col(k);
+    for (int k = 0; k < n; ++k) *z += ring->col(k);
     *z /= static_cast<float>(n);
   }
+}
+
+void FrameEmission::Score(const Eigen::Ref<const Eigen::RowVectorXf>& x,
+                          Eigen::VectorXf* z) {
+  ARTIS_THROW_CHECK(x.size() == d_,
+                    "FrameEmission: descriptor has "
+                        << x.size() << " values, the reference " << d_);
+  Normalise(x, &scratch_);
+  const int m = reference_frames();
+  z->resize(m);
+  if (segments_on_) {
+    // One pass over the stored rows for both vectors (the plain and the
+    // whitened observation), then the whitened rows' coefficients.
+    NormaliseWhitened(x, &white_scratch_);
+    zp2_.resize(m);
+    if (!half_.empty()) {
+      util::DotRowsF16x2(half_.data(),
+                         d_,
+                         scratch_.data(),
+                         white_scratch_.data(),
+                         0,
+                         m,
+                         z->data(),
+                         zp2_.data());
+    } else {
+      util::DotRowsF32x2(rows_.data(),
+                         d_,
+                         scratch_.data(),
+                         white_scratch_.data(),
+                         0,
+                         m,
+                         z->data(),
+                         zp2_.data());
+    }
+    const Eigen::VectorXf u = (white_scratch_ * whiten_u_).transpose();
+    const float dv = seg_delta_.dot(white_scratch_);
+    const float mv = white_mean_.dot(white_scratch_);
+    zw_ = seg_bn_.cwiseProduct(zp2_) + seg_b_ * dv - seg_c_ * mv;
+    zw_.noalias() += seg_qd_ * u;
+    PostProcess(
+        white_hubs_, white_row_mean_, white_row_inv_sd_, &white_ring_, &zw_);
+  } else if (!half_.empty()) {
+    util::DotRowsF16(half_.data(), d_, scratch_.data(), 0, m, z->data());
+  } else {
+    z->noalias() = rows_ * scratch_.transpose();
+  }
+  PostProcess(hubs_, row_mean_, row_inv_sd_, &ring_, z);
   ++pushed_;
 }
 
 void FrameEmission::Reset() {
   obs_mean_ = mean_;
   ring_.setZero();
+  if (segments_on_) {
+    white_obs_mean_ = white_mean_;
+    white_ring_.setZero();
+  }
   pushed_ = 0;
 }
 

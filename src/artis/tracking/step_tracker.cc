@@ -78,17 +78,6 @@ StepTracker::StepTracker(const Descriptors& reference,
   ThrowIfInvalid(options_, "StepTrackerOptions");
   ARTIS_THROW_CHECK(num_actions_ >= 0,
                     "StepTracker: num_actions = " << num_actions_);
-  if (options_.emission.whiten > 0.0 &&
-      options_.emission.whiten_target == WhitenTarget::kSegments &&
-      !labels_.segments.empty()) {
-    // The step's evidence on the whitened descriptors, the frame term (the
-    // position) on the plain ones: a second emission, whitened everywhere.
-    FrameEmissionOptions whitened = options_.emission;
-    whitened.whiten_target = WhitenTarget::kAll;
-    segment_emission_.emplace(reference, whitened, FrameClasses(labels_, m_));
-    // Too few labelled frames to fit: both would be the plain emission.
-    if (!segment_emission_->whitened()) segment_emission_.reset();
-  }
   segment_of_frame_.assign(m_, -1);
   labelled_total_ = 0;
   for (size_t k = 0; k < labels_.segments.size(); ++k) {
@@ -132,7 +121,6 @@ StepTracker::StepTracker(const Descriptors& reference,
 
 void StepTracker::Reset() {
   emission_.Reset();
-  if (segment_emission_) segment_emission_->Reset();
   mass_.assign(labels_.segments.size(), 0.0);
   done_.assign(labels_.segments.size(), 0);
   UpdateLanding();
@@ -198,7 +186,6 @@ StepEstimate StepTracker::Step(
   ARTIS_THROW_CHECK(AllFinite(descriptor),
                     "StepTracker::Step: descriptor holds NaN or infinity");
   emission_.Score(descriptor, &z_);
-  if (segment_emission_) segment_emission_->Score(descriptor, &zs_);
   PoolSegments();
   Evidence();
   double pred_none = 0.0;
@@ -305,20 +292,12 @@ void StepTracker::Lagged(StepEstimate* e) {
   e->lagged_probability = lagged_action_ >= 0 ? p[lagged_action_] / total : 0.0;
 }
 
-void StepTracker::PoolSegments() {
-  const double w = options_.segment_pool_weight;
-  if (!(w > 0.0) || labels_.segments.empty()) return;
-  // P_k per segment, then f z_i + w (P_k - max_j P_j): the best segment's
-  // frames keep their z against "none" and the unlabelled frames, the other
-  // segments lose in proportion to how much worse their pooled evidence is.
-  // The pooled z: the whitened emission's with whiten_target kSegments.
-  const Eigen::VectorXf& zp = segment_emission_ ? zs_ : z_;
-  pooled_.resize(labels_.segments.size());
-  float best = -std::numeric_limits<float>::infinity();
+void StepTracker::PoolInto(const Eigen::VectorXf& z, std::vector<float>* out) {
+  out->resize(labels_.segments.size());
   for (size_t k = 0; k < labels_.segments.size(); ++k) {
     const io::Segment& s = labels_.segments[k];
     const int len = s.length();
-    pool_scratch_.assign(zp.data() + s.start, zp.data() + s.end + 1);
+    pool_scratch_.assign(z.data() + s.start, z.data() + s.end + 1);
     const int top = std::clamp(
         static_cast<int>(std::lround(options_.segment_pool_top * len)), 1, len);
     std::nth_element(pool_scratch_.begin(),
@@ -327,9 +306,22 @@ void StepTracker::PoolSegments() {
                      std::greater<float>());
     double sum = 0.0;
     for (int q = 0; q < top; ++q) sum += pool_scratch_[q];
-    pooled_[k] = static_cast<float>(sum / top);
-    best = std::max(best, pooled_[k]);
+    (*out)[k] = static_cast<float>(sum / top);
   }
+}
+
+void StepTracker::PoolSegments() {
+  const double w = options_.segment_pool_weight;
+  if (!(w > 0.0) || labels_.segments.empty()) return;
+  // P_k per segment, then f z_i + w (P_k - max_j P_j): the best segment's
+  // frames keep their z against "none" and the unlabelled frames, the other
+  // segments lose in proportion to how much worse their pooled evidence is.
+  // With whiten_target kSegments P_k pools the whitened z, and the plain z
+  // pooled the same way is the frame's own evidence (Evidence()).
+  const bool white = emission_.segments_whitened();
+  PoolInto(white ? emission_.whitened_z() : z_, &pooled_);
+  if (white) PoolInto(z_, &evidence_pooled_);
+  const float best = *std::max_element(pooled_.begin(), pooled_.end());
   const float keep = static_cast<float>(options_.segment_pool_frame_weight);
   const float wf = static_cast<float>(w);
   for (size_t k = 0; k < labels_.segments.size(); ++k) {
@@ -343,14 +335,18 @@ void StepTracker::Evidence() {
   evidence_action_ = -1;
   evidence_margin_ = 0.0;
   if (num_actions_ == 0 || labels_.segments.empty()) return;
+  // The plain emission's evidence: the segment pooling's (with
+  // whiten_target kSegments the plain z pooled beside the whitened), else
+  // the best frame's z of each segment.
   const bool pooled = options_.segment_pool_weight > 0.0 &&
                       pooled_.size() == labels_.segments.size();
-  const Eigen::VectorXf& zp = segment_emission_ ? zs_ : z_;
+  const std::vector<float>& pool =
+      emission_.segments_whitened() ? evidence_pooled_ : pooled_;
   evidence_.assign(num_actions_, -std::numeric_limits<float>::infinity());
   for (size_t k = 0; k < labels_.segments.size(); ++k) {
     const io::Segment& s = labels_.segments[k];
     const float p =
-        pooled ? pooled_[k] : zp.segment(s.start, s.length()).maxCoeff();
+        pooled ? pool[k] : z_.segment(s.start, s.length()).maxCoeff();
     evidence_[s.action_id] = std::max(evidence_[s.action_id], p);
   }
   float best = -std::numeric_limits<float>::infinity(), second = best;
