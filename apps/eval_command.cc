@@ -76,7 +76,8 @@ int RunEval(int argc, char** argv) {
         "Also run each pair through the on-line recognizer and report its "
         "anticipation metrics (current-action accuracy, next action announced "
         "before each transition, frames early) in pairs.csv (= --eval.online "
-        "true)");
+        "true); with --track.fixed_lag L > 0 also the track method's lagged "
+        "step (online_lagged_accuracy)");
     app.add_option("--seqslam-features",
                    seqslam_features,
                    "SeqSLAM descriptor options as a JSON object, over "
@@ -170,7 +171,7 @@ int RunEval(int argc, char** argv) {
     for (const auto& s : report.summaries) {
       std::printf(
           "  %-16s %-8s P %.3f  R %.3f  F1 %.3f  (%d pairs)  frame F1 %.3f  "
-          "step accuracy %.3f  next announced %.3f\n",
+          "step accuracy %.3f  next announced %.3f",
           s.task.c_str(),
           s.method.c_str(),
           s.coverage.at_fixed.precision,
@@ -180,6 +181,15 @@ int RunEval(int argc, char** argv) {
           s.frame_f1,
           s.steps.accuracy,
           s.next_announced_rate);
+      // The fixed-lag output (--track.fixed_lag L > 0 with --online; only
+      // then, so a run without one prints the lines of before).
+      if (s.fixed_lag > 0) {
+        std::printf("  on-line %.3f  lagged (L %d) %.3f",
+                    s.online_current_accuracy,
+                    s.fixed_lag,
+                    s.online_lagged_accuracy);
+      }
+      std::printf("\n");
     }
     return 0;
   });

@@ -44,6 +44,19 @@ struct MethodSummary {
   double online_current_accuracy = 0.0;
   double online_next_announced_rate = 0.0;
   eval::CalibrationResult online_calibration;
+  /// The on-line recognizer's fixed-lag output (method track with
+  /// matcher.track.fixed_lag L > 0 and EvaluateOptions::online;
+  /// docs/ONLINE.md, "Fixed lag"): fixed_lag = L of its pairs (0: no lagged
+  /// output -- L = 0, a paper method, a baseline or no on-line run; the
+  /// fields below are then unset). Scored, like the causal step, against the
+  /// observation's labels, on the labelled frames that get a lagged step (all
+  /// but the last L of each run): the lagged step's accuracy, the causal
+  /// current step's accuracy on the same frames, and the calibration of
+  /// lagged_probability (pooled counts; NaN without frames).
+  int fixed_lag = 0;
+  double online_lagged_accuracy = 0.0;
+  double online_lagged_causal_accuracy = 0.0;
+  eval::CalibrationResult online_lagged_calibration;
   /// Per-class scores pooled over the pairs.
   std::vector<eval::PooledClassScore> classes;
 };

@@ -114,6 +114,10 @@ EvaluationPlan MakeEvaluationPlan(const EvaluateOptions& options) {
     for (const std::string& method : options.methods) {
       const features::ExtractorOptions& ext = extractors.at(method);
       const std::string matcher_key = MatcherKeyJson(options.matcher, method);
+      const bool lagged = options.online &&
+                          matching::MatchMethodFromString(method) ==
+                              matching::MatchMethod::kTrack &&
+                          options.matcher.track.fixed_lag > 0;
       const fs::path dir = fs::path(options.out_dir) / task.name / method;
       fs::create_directories(dir);
       std::vector<std::string> cache_path(n);
@@ -141,7 +145,10 @@ EvaluationPlan MakeEvaluationPlan(const EvaluateOptions& options) {
             std::to_string(kPairFormat) + "\n" + cache_path[i] + "\n" +
             cache_path[j] + "\n" + matcher_key + "\n" + coverage_key + "\n" +
             run_key[i] + "\n" + run_key[j] + "\n" + std::to_string(i == 0) +
-            std::to_string(j == 0) + (options.online ? "\nonline" : "")));
+            std::to_string(j == 0) + (options.online ? "\nonline" : "") +
+            // The fixed-lag metrics (pair_task.cc; a stored pair of before
+            // has none): only lagged runs change key, the others are reused.
+            (lagged ? "\nfixed_lag" : "")));
         PairResult stored;
         if (fs::exists(t.json_path) &&
             PairResultFromJson(ReadFileToString(t.json_path), t.key, &stored)) {

@@ -30,6 +30,26 @@ std::string OnlineField(const nlohmann::json& online, const char* name) {
   return Fmt(online[name].get<double>(), 4);
 }
 
+// The fixed-lag output's lag of a pair's on-line run (0: none).
+int FixedLagOf(const nlohmann::json& online) {
+  return online.is_object() ? online.value("fixed_lag", 0) : 0;
+}
+
+// Whether any pair / summary of the report has a fixed-lag output: only then
+// do the tables get its columns (docs/EVALUATION.md, "Fixed lag"), so that a
+// run without one writes the tables of before, byte for byte.
+bool PairsHaveLag(const EvaluationReport& report) {
+  for (const PairResult& r : report.pairs)
+    if (FixedLagOf(internal::OnlineJson(r.online_json)) > 0) return true;
+  return false;
+}
+
+bool SummariesHaveLag(const EvaluationReport& report) {
+  for (const MethodSummary& s : report.summaries)
+    if (s.fixed_lag > 0) return true;
+  return false;
+}
+
 }  // namespace
 
 EvaluationReport ReduceEvaluation(const EvaluationPlan& plan,
@@ -210,7 +230,13 @@ std::string PairsCsv(const EvaluationReport& report) {
          "ref_frames,obs_frames,seconds,online_current_accuracy,"
          "online_anticipation_rate,online_mean_frames_early,seed,"
          "step_accuracy,tracked_accuracy,next_announced_rate,transitions,"
-         "online_high_conf_share,online_high_conf_accuracy\n";
+         "online_high_conf_share,online_high_conf_accuracy";
+  const bool lag_columns = PairsHaveLag(report);
+  if (lag_columns) {
+    csv << ",fixed_lag,online_lagged_accuracy,online_lagged_causal_accuracy,"
+           "online_lagged_high_conf_share,online_lagged_high_conf_accuracy";
+  }
+  csv << "\n";
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const PairResult& rr : report.pairs) {
     const PairResult* r = &rr;
@@ -253,6 +279,19 @@ std::string PairsCsv(const EvaluationReport& report) {
     } else {
       csv << ",";
     }
+    if (lag_columns) {
+      // Empty cells: no lagged output (no lag, a paper method, a baseline).
+      if (FixedLagOf(online) > 0 && online.contains("lagged_calibration")) {
+        const eval::CalibrationResult c =
+            internal::CalibrationFromJson(online.at("lagged_calibration"));
+        csv << "," << FixedLagOf(online) << ","
+            << OnlineField(online, "lagged_accuracy") << ","
+            << OnlineField(online, "lagged_causal_accuracy") << ","
+            << Fmt(c.high_share, 4) << "," << Fmt(c.high_accuracy, 4);
+      } else {
+        csv << ",,,,,";
+      }
+    }
     csv << "\n";
   }
   return csv.str();
@@ -264,7 +303,14 @@ std::string SummaryCsv(const EvaluationReport& report) {
          "frame_recall,frame_f1,step_accuracy,tracked_accuracy,"
          "next_announced_rate,transitions,online_current_accuracy,"
          "online_next_announced_rate,online_high_conf_share,"
-         "online_high_conf_accuracy,online_ece\n";
+         "online_high_conf_accuracy,online_ece";
+  const bool lag_columns = SummariesHaveLag(report);
+  if (lag_columns) {
+    sum << ",fixed_lag,online_lagged_accuracy,online_lagged_causal_accuracy,"
+           "online_lagged_high_conf_share,online_lagged_high_conf_accuracy,"
+           "online_lagged_ece";
+  }
+  sum << "\n";
   for (const auto& s : report.summaries) {
     sum << CsvField(s.task) << "," << CsvField(s.method) << ","
         << Fmt(s.coverage.at_fixed.precision, 4) << ","
@@ -282,6 +328,18 @@ std::string SummaryCsv(const EvaluationReport& report) {
           << Fmt(c.expected_calibration_error, 4);
     } else {
       sum << ",,,,";
+    }
+    if (lag_columns) {
+      // Empty cells: no lagged output (no lag, a paper method, a baseline).
+      if (s.fixed_lag > 0) {
+        const auto& c = s.online_lagged_calibration;
+        sum << "," << s.fixed_lag << "," << Fmt(s.online_lagged_accuracy, 4)
+            << "," << Fmt(s.online_lagged_causal_accuracy, 4) << ","
+            << Fmt(c.high_share, 4) << "," << Fmt(c.high_accuracy, 4) << ","
+            << Fmt(c.expected_calibration_error, 4);
+      } else {
+        sum << ",,,,,,";
+      }
     }
     sum << "\n";
   }
@@ -435,6 +493,46 @@ std::string SummaryMarkdown(const EvaluationReport& report,
         }
       }
       md << "\n";
+    }
+  }
+  if (SummariesHaveLag(report)) {
+    // Every method and baseline, so that the lagged step stands beside the
+    // trivial baselines (which, off-line, have no lag: their step accuracy
+    // is over the whole run, seen at once).
+    md << "\n## Fixed-lag output (on-line, pooled over pairs)\n\n"
+          "Lagged: the on-line step tracker's step of frame t - L, reported "
+          "at frame t from its posterior smoothed over the L frames since "
+          "(method track, track.fixed_lag L > 0; docs/ONLINE.md, \"Fixed "
+          "lag\"), scored on the labelled frames that get one (all but the "
+          "last L of each run); causal: the current step on the same "
+          "frames. The paper's methods and the baselines have no lag (–); "
+          "their off-line step accuracy, over every labelled frame, is the "
+          "comparison. conf >= "
+       << Fmt(options.calibration.high_confidence, 2)
+       << " and ECE: of the lagged step's smoothed probability.\n\n"
+          "| task | method | step accuracy | on-line current accuracy | L | "
+          "lagged accuracy | causal, same frames | conf >= "
+       << Fmt(options.calibration.high_confidence, 2)
+       << " share | right among them | ECE |\n"
+          "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const auto& t : tasks) {
+      for (const auto& m : methods) {
+        const auto* s = find(t, m);
+        if (!s) continue;
+        md << "| " << t << " | " << m << " | " << Fmt(s->steps.accuracy)
+           << " | " << (s->has_online ? Fmt(s->online_current_accuracy) : "–")
+           << " |";
+        if (s->fixed_lag > 0) {
+          const auto& c = s->online_lagged_calibration;
+          md << " " << s->fixed_lag << " | " << Fmt(s->online_lagged_accuracy)
+             << " | " << Fmt(s->online_lagged_causal_accuracy) << " | "
+             << Fmt(c.high_share) << " | "
+             << (c.high_frames > 0 ? Fmt(c.high_accuracy) : "n/a") << " | "
+             << Fmt(c.expected_calibration_error) << " |\n";
+        } else {
+          md << " – | – | – | – | – | – |\n";
+        }
+      }
     }
   }
   md << "\n## Per class (pooled over pairs): frame accuracy / F1 / "

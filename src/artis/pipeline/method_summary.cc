@@ -48,6 +48,7 @@ MethodSummary SummarizePairs(const std::string& task,
   int64_t tracked_labelled = 0, tracked_correct = 0;
   int64_t online_labelled = 0, online_correct = 0, online_transitions = 0,
           online_anticipated = 0;
+  int64_t lagged_labelled = 0, lagged_correct = 0, lagged_causal = 0;
   for (const PairResult* r : records) {
     steps.push_back(r->steps);
     s.steps.labelled_frames += r->steps.labelled_frames;
@@ -68,6 +69,16 @@ MethodSummary SummarizePairs(const std::string& task,
       if (online.contains("calibration"))
         s.online_calibration.Add(
             internal::CalibrationFromJson(online.at("calibration")));
+      // The fixed-lag output, where the run had one (pair_task.cc).
+      if (online.value("fixed_lag", 0) > 0) {
+        s.fixed_lag = std::max(s.fixed_lag, online.value("fixed_lag", 0));
+        lagged_labelled += online.value("lagged_labelled_frames", 0);
+        lagged_correct += online.value("lagged_correct_frames", 0);
+        lagged_causal += online.value("lagged_causal_correct_frames", 0);
+        if (online.contains("lagged_calibration"))
+          s.online_lagged_calibration.Add(
+              internal::CalibrationFromJson(online.at("lagged_calibration")));
+      }
     }
   }
   s.steps.accuracy =
@@ -83,6 +94,10 @@ MethodSummary SummarizePairs(const std::string& task,
   s.online_next_announced_rate =
       online_transitions > 0 ? double(online_anticipated) / online_transitions
                              : nan;
+  s.online_lagged_accuracy =
+      lagged_labelled > 0 ? double(lagged_correct) / lagged_labelled : nan;
+  s.online_lagged_causal_accuracy =
+      lagged_labelled > 0 ? double(lagged_causal) / lagged_labelled : nan;
   s.classes = eval::PoolClassScores(steps);
   s.frame_precision = evaluated > 0 ? double(correct) / evaluated : 0.0;
   s.frame_recall = recall_frames > 0 ? double(recalled) / recall_frames : 0.0;

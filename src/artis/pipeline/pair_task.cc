@@ -1,5 +1,6 @@
 #include "artis/pipeline/pair_task.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -55,6 +56,58 @@ void RenderPairFigure(const std::string& path,
       vis::RenderMatchPlot(
           by_frame ? matrix : none, r.matches, ref_labels, obs_labels, plot));
 }
+
+// The lagged steps of an on-line run, by the frame they are about
+// (Estimate::lagged_frame).
+struct LaggedSteps {
+  explicit LaggedSteps(size_t frames)
+      : action(frames), probability(frames, 0.0), has(frames, false) {}
+
+  void Add(const online::Estimate& e) {
+    fixed_lag = std::max(fixed_lag, e.fixed_lag);
+    if (e.lagged_frame < 0 || e.lagged_frame >= static_cast<int>(has.size()))
+      return;
+    action[e.lagged_frame] = e.lagged_action;
+    probability[e.lagged_frame] = e.lagged_probability;
+    has[e.lagged_frame] = true;
+  }
+
+  // Adds fixed_lag and the lagged_* metrics to the pair's on-line JSON
+  // (docs/EVALUATION.md, "Fixed lag"): over the labelled frames that got a
+  // lagged step, the lagged step's accuracy, the causal step's
+  // (`causal_right`: ActionCorrectness of the current actions) on the same
+  // frames, and the calibration of the lagged probability.
+  void AddToJson(const std::vector<int>& causal_right,
+                 const io::RunLabels& labels,
+                 const eval::CalibrationOptions& calibration,
+                 json* online) const {
+    std::vector<int> right = eval::ActionCorrectness(action, labels);
+    int frames = 0, correct = 0, causal = 0;
+    for (size_t f = 0; f < right.size(); ++f) {
+      if (!has[f]) right[f] = -1;  // No lagged step (the last L frames).
+      if (right[f] < 0) continue;
+      ++frames;
+      correct += right[f];
+      causal += causal_right[f] == 1 ? 1 : 0;
+    }
+    const auto ratio = [frames](int k) -> json {
+      return frames > 0 ? json(static_cast<double>(k) / frames) : json();
+    };
+    (*online)["fixed_lag"] = fixed_lag;
+    (*online)["lagged_labelled_frames"] = frames;
+    (*online)["lagged_correct_frames"] = correct;
+    (*online)["lagged_accuracy"] = ratio(correct);
+    (*online)["lagged_causal_correct_frames"] = causal;
+    (*online)["lagged_causal_accuracy"] = ratio(causal);
+    (*online)["lagged_calibration"] = internal::CalibrationToJson(
+        eval::EvaluateCalibration(probability, right, calibration));
+  }
+
+  int fixed_lag = 0;
+  std::vector<std::string> action;
+  std::vector<double> probability;
+  std::vector<bool> has;
+};
 
 }  // namespace
 
@@ -138,17 +191,24 @@ PairResult RunPairTask(const PairTask& task, const EvaluateOptions& options) {
     online::AnticipationEvaluator anticipation(obs_labels);
     std::vector<double> confidence;
     std::vector<std::string> current;
+    // The fixed-lag output (method track with track.fixed_lag > 0), by the
+    // frame it is about: frame f's lagged step arrives with frame f + L.
+    const size_t n = static_cast<size_t>(obs.rows());
+    LaggedSteps lagged(n);
     for (Eigen::Index f = 0; f < obs.rows(); ++f) {
       const online::Estimate e = recognizer.Push(obs.row(f));
       anticipation.Add(e);
       confidence.push_back(e.confidence);
       current.push_back(e.action);
+      lagged.Add(e);
     }
     json online = json::parse(anticipation.Finish().ToJson());
+    const std::vector<int> right = eval::ActionCorrectness(current, obs_labels);
     online["calibration"] = internal::CalibrationToJson(
-        eval::EvaluateCalibration(confidence,
-                                  eval::ActionCorrectness(current, obs_labels),
-                                  options.calibration));
+        eval::EvaluateCalibration(confidence, right, options.calibration));
+    // Only with a lag: a run without one keeps the keys of before.
+    if (lagged.fixed_lag > 0)
+      lagged.AddToJson(right, obs_labels, options.calibration, &online);
     rec.online_json = online.dump();
   }
   fs::create_directories(fs::path(task.json_path).parent_path());
