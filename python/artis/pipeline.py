@@ -30,6 +30,9 @@ except ImportError:  # pragma: no cover - exercised where pandas is absent
     _pd = None
 
 _TABLES = ("summary", "pairs", "classes")
+# The feature methods whose options feature_options_json may set (the
+# EvaluateOptions groups features.<method>; "stack": the track matcher's).
+_FEATURE_OPTIONS = ("seqslam", "cnn", "hofmbh", "hands", "stack")
 
 
 def _options(settings: Mapping[str, Any]) -> "_artis.EvaluateOptions":
@@ -105,6 +108,13 @@ def evaluate_dataset(
     pandas.DataFrame (numpy structured array without pandas).
 
     Options left at None keep artis_eval's defaults (EvaluateOptions).
+    ``feature_options_json``: per feature method (seqslam, cnn, hofmbh,
+    hands, stack) its options as JSON text or a dict, e.g. ``{"stack":
+    {"methods": ["seqslam"]}}`` for the track matcher. With ``online=True``
+    and ``matcher_json='{"track": {"fixed_lag": L}}'``, L > 0, the summary
+    and pairs tables gain the track method's fixed-lag columns
+    (``fixed_lag``, ``online_lagged_accuracy``, ...; docs/EVALUATION.md,
+    "Fixed lag"); without a lag they are absent.
     ``out_dir`` None: a new temporary folder. ``client``: a
     ``dask.distributed.Client``; the extraction and pair tasks then run on
     its workers. The report (counts, out_dir) is in ``result.attrs`` for a
@@ -135,9 +145,9 @@ def evaluate_dataset(
     if matcher_json is not None:
         settings["matcher"] = json.loads(matcher_json)
     for method, text in (feature_options_json or {}).items():
-        if method not in ("seqslam", "cnn"):
+        if method not in _FEATURE_OPTIONS:
             raise ValueError(
-                f"feature_options_json: '{method}' takes no options here (seqslam, cnn; "
+                f"feature_options_json: '{method}' takes no options here ({', '.join(_FEATURE_OPTIONS)}; "
                 "FHDOF: features.fhdof of EvaluateOptions)")
         settings[f"features.{method}"] = json.loads(text) if isinstance(text, str) else dict(text)
     options = _options(settings)

@@ -142,3 +142,45 @@ def test_dask_local_cluster_gives_the_serial_summary(serial, tmp_path):
     pairs = table_from_csv((plan_out / "pairs.csv").read_text())
     expected_pairs = table_from_csv((EXPECTED / "pairs.csv").read_text())
     _same(pairs, expected_pairs, skip=("seconds",))
+
+
+def test_fixed_lag_columns_known_answer(tmp_path):
+    """track.fixed_lag L > 0 with online=True: the summary gains fixed_lag and
+    online_lagged_accuracy (the track row: the pooled counts of its pairs'
+    JSON files; the baselines: NaN, no lag); L = 0 gives the columns of
+    before, and the same values in them (the current step is the same)."""
+    import json
+
+    tiny = dict(size=(160, 90), min_step_frames=24, max_step_frames=40)
+    ds = artis.generate_task(task="kallax", runs=2, seed=0, out_dir=str(tmp_path / "data"), **tiny)
+    args = dict(methods=["track"], online=True, figures=0, cache_dir=str(tmp_path / "cache"),
+                feature_options_json={"stack": {"methods": ["seqslam"]}}, as_pandas=False)
+    out = tmp_path / "lag"
+    lag = artis.evaluate_dataset(ds["dir"], out_dir=str(out), matcher_json='{"track": {"fixed_lag": 5}}', **args)
+    names, rows = _rows(lag)
+    by = {r[names.index("method")]: r for r in rows}
+    assert set(by) == {"track", "linear", "random"}
+    assert by["track"][names.index("fixed_lag")] == 5
+    labelled = correct = 0
+    for path in sorted((out / "kallax" / "track").glob("*.json")):
+        online = json.loads(path.read_text())["online"]
+        assert online["fixed_lag"] == 5
+        labelled += online["lagged_labelled_frames"]
+        correct += online["lagged_correct_frames"]
+    assert labelled > 200
+    assert by["track"][names.index("online_lagged_accuracy")] == pytest.approx(correct / labelled, abs=5e-5)
+    for baseline in ("linear", "random"):
+        assert math.isnan(by[baseline][names.index("fixed_lag")])
+        assert math.isnan(by[baseline][names.index("online_lagged_accuracy")])
+    record = json.loads((out / "summary.json").read_text())
+    track = next(r for r in record["summary"] if r["method"] == "track")
+    assert track["fixed_lag"] == 5
+    assert next(r for r in record["summary"] if r["method"] == "linear")["fixed_lag"] is None
+
+    none = artis.evaluate_dataset(ds["dir"], out_dir=str(tmp_path / "none"), **args)
+    none_names, none_rows = _rows(none)
+    assert not any("lag" in n for n in none_names)
+    assert none_names == names[: len(none_names)] and len(names) - len(none_names) == 6
+    for r, s in zip(rows, none_rows):
+        for a, b in zip(r[: len(s)], s):
+            assert (isinstance(a, float) and math.isnan(a) and math.isnan(b)) or a == b
