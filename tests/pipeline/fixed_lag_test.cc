@@ -110,10 +110,11 @@ Counts CountByHand(const EvaluateOptions& options, int ref, int obs) {
       features::LoadOrExtractFeatures(ds.runs[obs].video, ext, cache);
   matching::MatcherOptions matcher = options.matcher;
   matcher.method = matching::MatchMethod::kTrack;
-  online::OnlineRecognizer recognizer(r,
-                                      ds.runs[ref].labels,
-                                      ds.actions,
-                                      online::OnlineOptionsFromMatcher(matcher));
+  online::OnlineRecognizer recognizer(
+      r,
+      ds.runs[ref].labels,
+      ds.actions,
+      online::OnlineOptionsFromMatcher(matcher));
   // The generator's label of every observation frame ("" = idle).
   std::vector<std::string> truth(o.rows());
   for (const io::Segment& seg : ds.runs[obs].labels.segments)

@@ -125,7 +125,9 @@ struct EvaluateOptions {
   bool progress = true;
   /// Also run every pair through the on-line recognizer (causal, frame by
   /// frame; online/online_recognizer.h with the matcher's options) and record
-  /// its anticipation metrics (online/anticipation.h) in pairs.csv.
+  /// its anticipation metrics (online/anticipation.h) in pairs.csv; with
+  /// matcher.track.fixed_lag > 0 also the track method's lagged step
+  /// (docs/EVALUATION.md, "Fixed lag").
   bool online = false;
 
   bool Check(std::string* why = nullptr) const;

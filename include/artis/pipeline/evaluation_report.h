@@ -8,7 +8,9 @@
 //                        baseline: one per seed)
 //   OUT/summary.csv      task,method,precision,recall,f1,pairs (pooled
 //                        TP/FP/FN at the fixed threshold), then the frame,
-//                        step, next-step and on-line columns (see
+//                        step, next-step and on-line columns, and only
+//                        when a method has a fixed-lag output its
+//                        fixed_lag, online_lagged_* columns (see
 //                        docs/EVALUATION.md)
 //   OUT/classes.csv      per task, method and action: the per-class scores
 //   OUT/summary.md       the same as Markdown tables

@@ -35,8 +35,9 @@ struct PairResult {
   double seconds = 0.0;
   Matches matches;
   /// On-line anticipation metrics (EvaluateOptions::online) as a JSON object
-  /// (online::AnticipationReport::ToJson plus "calibration"); empty when not
-  /// run.
+  /// (online::AnticipationReport::ToJson plus "calibration", and with a
+  /// fixed-lag output "fixed_lag" and the "lagged_*" counts, accuracies and
+  /// calibration: docs/EVALUATION.md, "Fixed lag"); empty when not run.
   std::string online_json;
   /// The random baseline's seed (baselines are not stored).
   bool has_seed = false;
