@@ -2926,6 +2926,14 @@ class HandCropOptions:
     def cnn(self, arg1: CnnFeatureOptions) -> None:
         ...
     @property
+    def descriptor_flags(self) -> typing.Any:
+        """
+        the descriptor starts with the 3 flags (left, right, crop source / 3); false: the crop's CNN feature alone
+        """
+    @descriptor_flags.setter
+    def descriptor_flags(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def hold_frames(self) -> typing.Any:
         """
         frames a lost hands' crop is held before the motion region (0 = never)

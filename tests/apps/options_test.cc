@@ -162,8 +162,8 @@ TEST(Options, EveryFieldRoundTripsThroughJsonYamlAndFlags) {
   // The tracker's 15 fields (MediaPipe's constants included) + 1 pose.
   EXPECT_EQ(CheckStruct<hands::HandFeatureOptions>("features.hands."), 16);
   EXPECT_EQ(CheckStruct<hands::HandTrackerOptions>("tracker."), 15);
-  // cnn_hands: the tracker's 15, the CNN's 23 under "cnn", 8 of its own.
-  EXPECT_EQ(CheckStruct<hands::HandCropOptions>("cnn_hands."), 15 + 23 + 8);
+  // cnn_hands: the tracker's 15, the CNN's 23 under "cnn", 9 of its own.
+  EXPECT_EQ(CheckStruct<hands::HandCropOptions>("cnn_hands."), 15 + 23 + 9);
   // hofmbh_hands: the tracker's 15, hofmbh's 22, 2 of its own.
   EXPECT_EQ(CheckStruct<hands::HandMotionOptions>("hofmbh_hands."),
             15 + 22 + 2);

@@ -344,6 +344,51 @@ TEST(HandCrop, RegisteredMethodOnAClip) {
   }
 }
 
+// descriptor_flags false leaves the three flag values out: on the same clip
+// frames the descriptor is the default descriptor's last CNN-dim values (the
+// crop's CNN feature), the tracker and the crop choice unchanged.
+TEST(HandCrop, WithoutFlagsIsTheDefaultsCnnPart) {
+  REQUIRE_MODELS();
+  ARTIS_REQUIRE_SHARED(box, "data/video-samples/box.mp4");
+  RegisterHandFrameFeatures();
+  features::ExtractorOptions with;
+  with.method = "cnn_hands";
+  features::ExtractorOptions without = with;
+  without.method_options_json = R"({"descriptor_flags": false})";
+  auto a = features::FrameFeatureExtractor::Create(with);
+  auto b = features::FrameFeatureExtractor::Create(without);
+  ASSERT_EQ(a->dim(), 3 + 1280);
+  ASSERT_EQ(b->dim(), 1280);
+  EXPECT_EQ(HandCropDimension(1280, false), 1280);
+  EXPECT_EQ(HandCropDimension(1280), 3 + 1280);
+  // The option is in the stored options and round-trips.
+  EXPECT_NE(b->OptionsJson().find("\"descriptor_flags\":false"),
+            std::string::npos)
+      << b->OptionsJson();
+  EXPECT_FALSE(HandCropOptionsFromJson(b->OptionsJson()).descriptor_flags);
+  EXPECT_TRUE(HandCropOptions().descriptor_flags);
+  EXPECT_THROW(HandCropOptionsFromJson(R"({"descriptor_flags": 0})"),
+               std::invalid_argument);
+  auto source = io::VideoSource::Open(box);
+  cv::Mat frame;
+  int with_hand = 0;
+  for (int i = 0; i <= 38 && source->Read(&frame); ++i) {
+    const Eigen::RowVectorXf d = a->Push(frame);
+    const Eigen::RowVectorXf e = b->Push(frame);
+    ASSERT_EQ(e.size(), 1280);
+    with_hand += d[0] + d[1] > 0.0f ? 1 : 0;
+    double norm = 0;
+    for (int k = 0; k < 1280; ++k) {
+      ASSERT_NEAR(e[k], d[3 + k], 1e-6f) << "frame " << i << " value " << k;
+      norm += static_cast<double>(e[k]) * e[k];
+    }
+    EXPECT_GT(norm, 0.0) << "frame " << i;
+  }
+  // Frames with a hand (flags set) were among them: the flags were not all
+  // zero, so leaving them out changed the layout, not only the dimension.
+  EXPECT_GT(with_hand, 0);
+}
+
 // Both tracked methods share one Prepare/PushPrepared skeleton
 // (tracked_frame_extractor.h): the frame and a side image, and a refusal that
 // names the method when the layout is wrong.

@@ -12,6 +12,8 @@
 // Layout: [0] a left hand, [1] a right hand found in this frame (1 / 0;
 // AssignHandSlots), [2] where the crop came from (HandCropSource / 3), then
 // the CNN feature of the crop (1280 floats by default): dim() = 3 + CNN dim.
+// With descriptor_flags false the three flag values are left out: the CNN
+// feature of the crop alone, dim() = CNN dim.
 //
 // Streams: holds the previous frame's small gray image (for the motion
 // region) and the last hands' crop box, never a video's frames.
@@ -58,6 +60,11 @@ struct HandCropOptions {
   /// The motion region: the quantiles (motion_quantile, 1 - motion_quantile)
   /// of the moving pixels' x and y.
   float motion_quantile = 0.05f;
+  /// The descriptor starts with the three flag values (left, right, crop
+  /// source / 3; the default layout); false: the crop's CNN feature alone
+  /// (as a `stack` block beside cnn + hofmbh, the flags' 0 / 1 steps weigh
+  /// like a second descriptor, docs/HANDS.md).
+  bool descriptor_flags = true;
 
   bool Check(std::string* why = nullptr) const;
 
@@ -99,11 +106,18 @@ struct HandCropOptions {
             &T::motion_quantile,
             "the motion region: quantiles (q, 1 - q) of the moving pixels' x "
             "and y");
+    v.Field("descriptor_flags",
+            &T::descriptor_flags,
+            "the descriptor starts with the 3 flags (left, right, crop "
+            "source / 3); false: the crop's CNN feature alone");
   }
 };
 
-/// Floats of the descriptor for a CNN of `cnn_dim` floats.
-inline int HandCropDimension(int cnn_dim) { return 3 + cnn_dim; }
+/// Floats of the descriptor for a CNN of `cnn_dim` floats (with the three
+/// flag values or without, HandCropOptions::descriptor_flags).
+inline int HandCropDimension(int cnn_dim, bool flags = true) {
+  return (flags ? 3 : 0) + cnn_dim;
+}
 
 /// The square crop (pixels, inside the frame) around `box`: centred on it,
 /// side = max(box's long side, min_side * shorter frame side), at most the
@@ -154,8 +168,8 @@ class HandCropSelector {
 /// landmark_model, max_num_hands, ...), the "cnn" method's keys under "cnn"
 /// ({"cnn": {"output_layer": ...}} or "cnn.output_layer") and box_scale,
 /// min_side, hold_frames, motion_fallback, motion_width, motion_threshold,
-/// min_motion_fraction, motion_quantile. Throws std::invalid_argument on
-/// unknown keys (naming the nearest) and bad values.
+/// min_motion_fraction, motion_quantile, descriptor_flags. Throws
+/// std::invalid_argument on unknown keys (naming the nearest) and bad values.
 HandCropOptions HandCropOptionsFromJson(const std::string& json);
 std::string HandCropOptionsToJson(const HandCropOptions& options);
 

@@ -24,7 +24,9 @@ class HandCropFrameExtractor : public internal::TrackedFrameExtractor {
         cnn_(options.cnn),
         selector_(options) {}
 
-  int dim() const override { return HandCropDimension(cnn_.dim()); }
+  int dim() const override {
+    return HandCropDimension(cnn_.dim(), options_.descriptor_flags);
+  }
   std::string OptionsJson() const override {
     return HandCropOptionsToJson(options_);
   }
@@ -41,6 +43,10 @@ class HandCropFrameExtractor : public internal::TrackedFrameExtractor {
     const std::array<int, 2> slot = AssignHandSlots(hands);
     HandCropSource source = HandCropSource::kFrame;
     const cv::Rect crop = selector_.Next(hands, frame.size(), side, &source);
+    if (!options_.descriptor_flags) {
+      cnn_.Extract(frame(crop).clone(), out);
+      return;
+    }
     out[0] = slot[0] >= 0 ? 1.0f : 0.0f;
     out[1] = slot[1] >= 0 ? 1.0f : 0.0f;
     out[2] = static_cast<float>(source) / 3.0f;
