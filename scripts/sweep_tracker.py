@@ -13,7 +13,10 @@ beside a linear time warp (obs frame j -> ref frame j (m-1)/(n-1)) and a
 random alignment (uniform reference frame per observation frame, seed 0).
 
 Descriptors: one feature method or a concatenation "cnn+fhdof" (each block
-L2-normalised by the tracker, emission.blocks). Variants of the emission are
+L2-normalised by the tracker, emission.blocks); with block weights
+("cnn+hofmbh+hofmbh_hands:0.5", 1 where omitted) the blocks are composed as
+the `stack` method stores them and the tracker gets no emission.blocks. A
+"method" is the file suffix: <feat_dir>/<run>.<method>.h5. Variants of the emission are
 given as JSON overlays of the matcher options' "track" group.
 
     PYTHONPATH=build/python .venv/bin/python scripts/sweep_tracker.py \
@@ -57,14 +60,42 @@ def load_runs(dataset: pathlib.Path):
     return actions, runs
 
 
+def block_spec(descriptor):
+    """'cnn+hofmbh+cnn_hands_noflags:0.5' -> [('cnn', None), ('hofmbh', None),
+    ('cnn_hands_noflags', 0.5)] (None: no weight given)."""
+    out = []
+    for part in descriptor.split("+"):
+        name, _, w = part.partition(":")
+        out.append((name, float(w) if w else None))
+    return out
+
+
 def features(feat_dir, run, descriptor):
+    """The descriptor of one run and its block sizes for emission.blocks.
+
+    Without weights the blocks are concatenated as stored and the tracker
+    L2-normalises each (emission.blocks). With a weight on any block
+    ("cnn+hofmbh+hofmbh_hands:0.5"; weight 1 where omitted) the blocks are
+    composed as the `stack` method stores them (features/stacked_features.h):
+    block b becomes sqrt(w_b / W) x_b / |x_b| (a zero block stays zero), and
+    no emission.blocks are given (as on stored `stack` features)."""
+    spec = block_spec(descriptor)
     blocks, parts = [], []
-    for method in descriptor.split("+"):
+    for method, _ in spec:
         x = np.asarray(h5py.File(feat_dir / f"{run}.{method}.h5", "r")["features"], dtype=np.float32)
         parts.append(x)
         blocks.append(x.shape[1])
     n = min(p.shape[0] for p in parts)
-    return np.hstack([p[:n] for p in parts]), blocks
+    if all(w is None for _, w in spec):
+        return np.hstack([p[:n] for p in parts]), blocks
+    ws = [1.0 if w is None else w for _, w in spec]
+    wsum = sum(ws)
+    out = []
+    for p, w in zip(parts, ws):
+        p = p[:n].astype(np.float64)
+        norm = np.linalg.norm(p, axis=1, keepdims=True)
+        out.append(np.sqrt(w / wsum) * np.where(norm > 0, p / np.maximum(norm, 1e-30), 0.0))
+    return np.hstack(out).astype(np.float32), []
 
 
 def successor_actions(labels, actions, m):
