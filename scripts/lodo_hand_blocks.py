@@ -26,6 +26,8 @@ overlay.
 
     PYTHONPATH=build/python .venv/bin/python scripts/lodo_hand_blocks.py \\
         --feat /work/feat --out out/lodo_hand_blocks.json
+    # another family, e.g. the flag-free crop on a 2 x 2 grid:
+    ... --hands cnn+hofmbh+cnn_hands_noflags_g2:0.5 cnn+hofmbh+cnn_hands_noflags_g2:1
 """
 
 from __future__ import annotations
@@ -106,7 +108,10 @@ def main():
     ap.add_argument("--pskus", type=pathlib.Path, default=pathlib.Path("/work/shared/data/pskus"))
     ap.add_argument("--gestures", type=pathlib.Path, default=pathlib.Path("/work/feat/datasets/gestures"))
     ap.add_argument("--out", type=pathlib.Path, required=True)
+    ap.add_argument("--hands", nargs="+", default=HANDS,
+                    help="the hand variants (descriptors with block weights); default: the four above")
     a = ap.parse_args()
+    HANDS[:] = a.hands
     datasets = {"gestures": a.gestures, "pskus": a.pskus}
     res = {}
     for ds, path in datasets.items():
