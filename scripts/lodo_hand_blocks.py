@@ -33,7 +33,6 @@ overlay.
 from __future__ import annotations
 
 import argparse
-import itertools
 import json
 import pathlib
 import sys
@@ -42,30 +41,19 @@ import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import sweep_tracker  # noqa: E402
+from measure_step_features import run_bootstrap  # noqa: E402
 
 DEFAULT = "cnn:1+hofmbh:1"
 HANDS = ["cnn+hofmbh+hofmbh_hands:0.5", "cnn+hofmbh+hofmbh_hands:1",
          "cnn+hofmbh+cnn_hands_noflags:0.5", "cnn+hofmbh+cnn_hands_noflags:1"]
-WHITEN = {"emission": {"whiten": 0.05}}
-# Emission overlays: none, whiten 0.05 (the brief's; target "all", the
-# default target) and whiten 0.05 with target "segments" (docs/TRACKER.md's
-# option chosen both ways in session 7), suffixes of the variant names.
-OVERLAYS = {"": {}, " whiten 0.05": WHITEN,
+WHITEN = {"emission": {"whiten": 0.05, "whiten_target": "all"}}
+# Emission overlays: none (whitening off, the tracker's default when these
+# figures were taken; since session 8 the default whitens the segment
+# evidence, 0.03), whiten 0.05 target "all" and whiten 0.05 with target
+# "segments" (docs/TRACKER.md's option chosen both ways in session 7),
+# suffixes of the variant names. Explicit, so the figures reproduce.
+OVERLAYS = {"": {"emission": {"whiten": 0.0}}, " whiten 0.05": WHITEN,
             " whiten 0.05 segments": {"emission": {"whiten": 0.05, "whiten_target": "segments"}}}
-
-
-def run_bootstrap(diff, n_runs, reps=2000, seed=0):
-    """95 % interval of the mean paired difference when the runs (not the
-    pairs) are resampled with replacement: pair (i, j) counts c_i c_j times."""
-    pairs = list(itertools.permutations(range(n_runs), 2))
-    rng = np.random.default_rng(seed)
-    means = []
-    for _ in range(reps):
-        c = np.bincount(rng.integers(0, n_runs, n_runs), minlength=n_runs)
-        w = np.array([c[i] * c[j] for i, j in pairs], dtype=float)
-        if w.sum() > 0:
-            means.append(float((w * diff).sum() / w.sum()))
-    return np.percentile(means, [2.5, 97.5])
 
 
 def summary(r):

@@ -17,9 +17,21 @@ namespace {
 TEST(DotKernels, TwoVectorsWorkedByHand) {
   // 3 rows of 5 values (small integers: every sum is exact in float and
   // half), x = (1, 2, 3, 4, 5), x2 = (1, 0, -1, 0, 2).
-  const std::vector<float> r = {1, 0, 0, 0, 0,  //
-                                1, 1, 1, 1, 1,  //
-                                2, -1, 0, 3, 1};
+  const std::vector<float> r = {1,
+                                0,
+                                0,
+                                0,
+                                0,  //
+                                1,
+                                1,
+                                1,
+                                1,
+                                1,  //
+                                2,
+                                -1,
+                                0,
+                                3,
+                                1};
   const std::vector<float> x = {1, 2, 3, 4, 5}, x2 = {1, 0, -1, 0, 2};
   std::vector<float> y(3), y2(3);
   DotRowsF32x2(r.data(), 5, x.data(), x2.data(), 0, 3, y.data(), y2.data());
@@ -63,7 +75,8 @@ TEST(DotKernels, TwoVectorsEqualTwoPassesBitForBit) {
     HalfToFloat(h.data(), static_cast<int64_t>(h.size()), hf.data());
     for (int i = 0; i < m; ++i) {
       double s = 0.0;
-      for (int k = 0; k < d; ++k) s += static_cast<double>(hf[i * d + k]) * x[k];
+      for (int k = 0; k < d; ++k)
+        s += static_cast<double>(hf[i * d + k]) * x[k];
       EXPECT_NEAR(a2[i], s, 1e-3) << d << " " << i;
     }
   }

@@ -247,41 +247,25 @@ struct LoadF16Rows {
   }
 };
 
-__attribute__((target("avx2,fma,f16c"))) void DotRowsF32x2Simd(const float* R,
-                                                               int d,
-                                                               const float* x,
-                                                               const float* x2,
-                                                               int r0,
-                                                               int r1,
-                                                               float* y,
-                                                               float* y2) {
-  int i = r0;
-  for (; i + 2 <= r1; i += 2)
-    Dot2Rows(
-        LoadF32Rows{R + static_cast<int64_t>(i) * d, d}, d, x, x2, i, y, y2);
-  if (i < r1) {
-    DotRowsF32Simd(R, d, x, i, r1, y);
-    DotRowsF32Simd(R, d, x2, i, r1, y2);
-  }
-}
-
-__attribute__((target("avx2,fma,f16c"))) void DotRowsF16x2Simd(
-    const uint16_t* R,
+// Pairs of rows through Dot2Rows; an odd last row through `one_vector`
+// (the one-vector kernel, the same order).
+template <class Load, class T, class OneVector>
+__attribute__((target("avx2,fma,f16c"))) void DotRowsX2Simd(
+    const T* R,
     int d,
     const float* x,
     const float* x2,
     int r0,
     int r1,
     float* y,
-    float* y2) {
+    float* y2,
+    OneVector one_vector) {
   int i = r0;
   for (; i + 2 <= r1; i += 2)
-    Dot2Rows(
-        LoadF16Rows{R + static_cast<int64_t>(i) * d, d}, d, x, x2, i, y, y2);
+    Dot2Rows(Load{R + static_cast<int64_t>(i) * d, d}, d, x, x2, i, y, y2);
   if (i < r1) {
-    const uint16_t* row = R + static_cast<int64_t>(i) * d;
-    y[i] = DotRowF16(row, d, x);
-    y2[i] = DotRowF16(row, d, x2);
+    one_vector(R, d, x, i, r1, y);
+    one_vector(R, d, x2, i, r1, y2);
   }
 }
 
@@ -385,7 +369,8 @@ void DotRowsF32x2(const float* R,
                   float* y,
                   float* y2) {
   if (HaveSimdKernels()) {
-    DotRowsF32x2Simd(R, d, x, x2, row_begin, row_end, y, y2);
+    DotRowsX2Simd<LoadF32Rows>(
+        R, d, x, x2, row_begin, row_end, y, y2, DotRowsF32Simd);
     return;
   }
   DotRowsF32(R, d, x, row_begin, row_end, y);
@@ -401,7 +386,8 @@ void DotRowsF16x2(const uint16_t* R,
                   float* y,
                   float* y2) {
   if (HaveSimdKernels()) {
-    DotRowsF16x2Simd(R, d, x, x2, row_begin, row_end, y, y2);
+    DotRowsX2Simd<LoadF16Rows>(
+        R, d, x, x2, row_begin, row_end, y, y2, DotRowsF16Simd);
     return;
   }
   for (int i = row_begin; i < row_end; ++i) {
