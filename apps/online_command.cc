@@ -24,7 +24,8 @@
 // --track.fixed_lag L (method track) adds to every estimate line the step
 // of the frame L frames back, smoothed over the L frames since (fields
 // fixed_lag, lagged_frame, lagged_action, lagged_action_id,
-// lagged_probability; -1 / "" before L frames and for the paper's methods).
+// lagged_probability, lagged_confidence; -1 / "" / 0 before L frames and for
+// the paper's methods).
 //
 // --overlay out.mp4 writes the live overlay (online/overlay.h) of every
 // processed frame (H.264, else MPEG-4 Part 2, in mp4 at the source's fps);
@@ -355,6 +356,7 @@ int RunOnline(int argc, char** argv) {
       j["lagged_action"] = e.lagged_action;
       j["lagged_action_id"] = e.lagged_action_id;
       j["lagged_probability"] = Number(e.lagged_probability);
+      j["lagged_confidence"] = Number(e.lagged_confidence);
       j["latency_ms"] = Number(latency);
       j["compute_ms"] = Number(e.latency_ms);
       out.Write(j);

@@ -4193,7 +4193,7 @@ class OnlineRecognizer:
       its options as options_json='{"track": {"emission": {"beta": 0.5}}}';
       '{"track": {"fixed_lag": 10}}' adds the step of the frame 10 frames back,
       smoothed over the frames since, to every estimate: lagged_frame,
-      lagged_action, lagged_action_id, lagged_probability).
+      lagged_action, lagged_action_id, lagged_probability, lagged_confidence).
     options: hysteresis_frames, min_confidence, next_action_rule
       ("first_pending" | "reference_successor"), speed_window, fps, num_threads,
       reference_precision ("float32" | "float16"), ds, vmin, vmax, vstep, rwindow,
@@ -4210,7 +4210,7 @@ class OnlineRecognizer:
         """
     def push(self, frame_or_descriptor: numpy.ndarray, stamp: float | None = None) -> dict:
         """
-        Feed the next frame (uint8 image) or descriptor (1-D), with its capture time in seconds (stamp; None: frames / fps); returns the estimate as a dict (frame, stamp, ref_frame, score, confidence, announced, action, next_action, progress, speed, frames_to_next, seconds_to_next, action_probabilities, latency_ms, fixed_lag, lagged_frame, lagged_action, lagged_action_id, lagged_probability (track.fixed_lag L > 0: the step of frame - L, smoothed; -1 / '' before L frames and for the paper's methods), ...). Releases the GIL.
+        Feed the next frame (uint8 image) or descriptor (1-D), with its capture time in seconds (stamp; None: frames / fps); returns the estimate as a dict (frame, stamp, ref_frame, score, confidence, announced, action, next_action, progress, speed, frames_to_next, seconds_to_next, action_probabilities, latency_ms, fixed_lag, lagged_frame, lagged_action, lagged_action_id, lagged_probability, lagged_confidence (track.fixed_lag L > 0: the step of frame - L, smoothed; -1 / '' before L frames and for the paper's methods), ...). Releases the GIL.
         """
     def reset(self) -> None:
         """
@@ -5223,8 +5223,10 @@ def track_sequence(reference: numpy.ndarray, observation: numpy.ndarray, ref_lab
     (1, n), online (the causal filter per frame: ref_frame, action_id,
     next_action_id, segment, confidence, none_probability, tempo,
     frames_to_next, action_probabilities (n, actions), evidence_action_id,
-    evidence_margin, lagged_action_id and lagged_probability: with
-    track.fixed_lag L > 0, entry t is frame t - L's smoothed action, -1 before),
+    evidence_margin, lagged_action_id, lagged_probability and
+    lagged_confidence: with track.fixed_lag L > 0, entry t is frame t - L's
+    smoothed action, its posterior and that times frame t's confidence factor,
+    -1 / 0 before),
     actions, options.
     Releases the GIL.
     """

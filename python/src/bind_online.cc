@@ -43,6 +43,7 @@ py::dict EstimateToDict(const Estimate& e) {
   d["lagged_action"] = e.lagged_action;
   d["lagged_action_id"] = e.lagged_action_id;
   d["lagged_probability"] = e.lagged_probability;
+  d["lagged_confidence"] = e.lagged_confidence;
   return d;
 }
 
@@ -77,6 +78,7 @@ Estimate EstimateFromDict(const py::dict& d) {
   get("lagged_action", &e.lagged_action);
   get("lagged_action_id", &e.lagged_action_id);
   get("lagged_probability", &e.lagged_probability);
+  get("lagged_confidence", &e.lagged_confidence);
   return e;
 }
 
@@ -210,7 +212,7 @@ method: "fhdof", "seqslam", "tpdf" or "track" (the step tracker, recommended;
   its options as options_json='{"track": {"emission": {"beta": 0.5}}}';
   '{"track": {"fixed_lag": 10}}' adds the step of the frame 10 frames back,
   smoothed over the frames since, to every estimate: lagged_frame,
-  lagged_action, lagged_action_id, lagged_probability).
+  lagged_action, lagged_action_id, lagged_probability, lagged_confidence).
 options: hysteresis_frames, min_confidence, next_action_rule
   ("first_pending" | "reference_successor"), speed_window, fps, num_threads,
   reference_precision ("float32" | "float16"), ds, vmin, vmax, vstep, rwindow,
@@ -281,8 +283,9 @@ options: hysteresis_frames, min_confidence, next_action_rule
           "estimate as a dict (frame, stamp, ref_frame, score, confidence, "
           "announced, action, next_action, progress, speed, frames_to_next, "
           "seconds_to_next, action_probabilities, latency_ms, fixed_lag, "
-          "lagged_frame, lagged_action, lagged_action_id, lagged_probability "
-          "(track.fixed_lag L > 0: the step of frame - L, smoothed; -1 / '' "
+          "lagged_frame, lagged_action, lagged_action_id, lagged_probability, "
+          "lagged_confidence (track.fixed_lag L > 0: the step of frame - L, "
+          "smoothed; -1 / '' "
           "before L frames and for the paper's methods), ...). Releases the "
           "GIL.")
       .def(

@@ -68,7 +68,7 @@ void BindTracking(py::module_& m) {
         const int a = static_cast<int>(actions.size());
         py::array_t<int> ref_frame(n), action(n), next(n), segment(n),
             evidence(n), lagged(n);
-        py::array_t<double> margin(n), lagged_p(n);
+        py::array_t<double> margin(n), lagged_p(n), lagged_c(n);
         py::array_t<double> conf(n), none(n), tempo(n), to_next(n);
         py::array_t<double> probs({n, a});
         auto rf = ref_frame.mutable_unchecked<1>();
@@ -84,6 +84,7 @@ void BindTracking(py::module_& m) {
         auto mg = margin.mutable_unchecked<1>();
         auto lg = lagged.mutable_unchecked<1>();
         auto lp = lagged_p.mutable_unchecked<1>();
+        auto lc = lagged_c.mutable_unchecked<1>();
         for (int t = 0; t < n; ++t) {
           const auto& e = r.online[t];
           rf(t) = e.ref_frame;
@@ -98,6 +99,7 @@ void BindTracking(py::module_& m) {
           mg(t) = e.evidence_margin;
           lg(t) = e.lagged_action_id;
           lp(t) = e.lagged_probability;
+          lc(t) = e.lagged_confidence;
           for (int k = 0; k < a; ++k)
             pr(t, k) = k < static_cast<int>(e.action_probabilities.size())
                            ? e.action_probabilities[k]
@@ -117,6 +119,7 @@ void BindTracking(py::module_& m) {
         online["evidence_margin"] = margin;
         online["lagged_action_id"] = lagged;
         online["lagged_probability"] = lagged_p;
+        online["lagged_confidence"] = lagged_c;
         py::dict out;
         out["matches"] = MatchesToNumpy(r.matches);
         out["posterior"] = ToNumpy(r.posterior);
@@ -143,8 +146,10 @@ score, ratio] on the off-line path, posterior (m, n) smoothed, none_posterior
 (1, n), online (the causal filter per frame: ref_frame, action_id,
 next_action_id, segment, confidence, none_probability, tempo,
 frames_to_next, action_probabilities (n, actions), evidence_action_id,
-evidence_margin, lagged_action_id and lagged_probability: with
-track.fixed_lag L > 0, entry t is frame t - L's smoothed action, -1 before),
+evidence_margin, lagged_action_id, lagged_probability and
+lagged_confidence: with track.fixed_lag L > 0, entry t is frame t - L's
+smoothed action, its posterior and that times frame t's confidence factor,
+-1 / 0 before),
 actions, options.
 Releases the GIL.)doc");
 }

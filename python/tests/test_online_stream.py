@@ -98,6 +98,8 @@ def test_track_fixed_lag_lines_validate_and_equal_the_library(app):
         for key in ("lagged_frame", "lagged_action", "lagged_action_id", "action", "ref_frame"):
             assert line[key] == e[key], (k, key)
         assert line["lagged_probability"] == pytest.approx(e["lagged_probability"], abs=1e-12)
+        assert line["lagged_confidence"] == pytest.approx(e["lagged_confidence"], abs=1e-12)
+        assert 0.0 <= line["lagged_confidence"] <= line["lagged_probability"]
     assert sum(line["lagged_action"] != "" for line in lines) >= 334 - lag
 
 

@@ -48,6 +48,29 @@ def test_track_sequence_fixed_lag():
     plain = artis.track_sequence(ref, obs, labels, ["A", "B"])
     assert (plain["online"]["action_id"] == on["action_id"]).all()
     assert (plain["online"]["lagged_action_id"] == -1).all()
+    assert (plain["online"]["lagged_confidence"] == 0).all()
+
+
+def test_track_sequence_lagged_confidence():
+    # lagged_confidence = lagged_probability x the factor of frame t's
+    # confidence: confidence / posterior of the current action (confidence
+    # "agreement", the default: the running agreement); with "posterior" the
+    # lagged probability itself; 0 for the first L frames.
+    ref, obs, truth, labels = _task()
+    lag = 4
+    on = artis.track_sequence(ref, obs, labels, ["A", "B"], '{"track": {"fixed_lag": 4}}')["online"]
+    assert (on["lagged_confidence"][:lag] == 0).all()
+    t = np.arange(lag, len(obs))
+    assert (on["action_id"][t] >= 0).all()
+    posterior = on["action_probabilities"][t, on["action_id"][t]]
+    factor = on["confidence"][t] / posterior
+    np.testing.assert_allclose(on["lagged_confidence"][t], on["lagged_probability"][t] * factor,
+                               rtol=1e-12, atol=1e-15)
+    assert factor.min() < 0.9  # the agreement starts at 0.5: not trivially 1
+    post = artis.track_sequence(ref, obs, labels, ["A", "B"],
+                                '{"track": {"fixed_lag": 4, "confidence": "posterior"}}')["online"]
+    assert (post["lagged_confidence"] == post["lagged_probability"]).all()
+    assert (post["lagged_probability"] == on["lagged_probability"]).all()
 
 
 def test_online_recognizer_track():
@@ -84,10 +107,12 @@ def test_online_recognizer_fixed_lag():
         assert e["lagged_frame"] == (t - lag if t >= lag else -1)
         assert e["lagged_action_id"] == want["lagged_action_id"][t]
         assert e["lagged_probability"] == want["lagged_probability"][t]
+        assert e["lagged_confidence"] == want["lagged_confidence"][t]
         assert e["lagged_action"] == ("AB"[e["lagged_action_id"]] if e["lagged_action_id"] >= 0
                                       else "")
         assert e["action_id"] == p["action_id"]  # the causal step is unchanged
         assert (p["lagged_frame"], p["lagged_action_id"], p["lagged_action"]) == (-1, -1, "")
+        assert p["lagged_confidence"] == 0.0
     assert np.mean(want["lagged_action_id"][lag:] == (truth >= 40)[:-lag]) >= 0.95
     # The overlay adds the "step at t-L" line (one line, 24 pixels) with the lag.
     with_lag = artis.render_overlay(frame, None, e, renderer)

@@ -1,9 +1,10 @@
 # artis_online --track.fixed_lag L (docs/ONLINE.md, "Fixed lag"): every
 # estimate line carries fixed_lag, lagged_frame, lagged_action,
-# lagged_action_id and lagged_probability; lagged_frame = frame - L from
+# lagged_action_id, lagged_probability and lagged_confidence; lagged_frame = frame - L from
 # frame L on (-1 before), the lagged action is a name of the summary's
-# actions with its id and a probability in [0, 1]. Without the flag, and for
-# a paper method with it, the fields say "no lag" (0, -1, "", -1, 0). A
+# actions with its id, a probability in [0, 1] and a confidence in
+# [0, probability]. Without the flag, and for a paper method with it, the
+# fields say "no lag" (0, -1, "", -1, 0, 0). A
 # negative L is an error line and exit 2. On the demo task with the
 # model-free seqslam features (1 s a run).
 cmake_policy(VERSION 3.22)  # CMP0054: quoted strings are not variables
@@ -42,7 +43,8 @@ function(check_lines lag what)
       continue()
     endif()
     math(EXPR estimates "${estimates} + 1")
-    foreach(key fixed_lag lagged_frame lagged_action lagged_action_id lagged_probability)
+    foreach(key fixed_lag lagged_frame lagged_action lagged_action_id lagged_probability
+                lagged_confidence)
       string(JSON value ERROR_VARIABLE missing GET "${line}" ${key})
       if(missing)
         message(FATAL_ERROR "${what}: no ${key} in ${line}")
@@ -74,11 +76,15 @@ function(check_lines lag what)
         message(FATAL_ERROR "${what}: frame ${frame}: lagged_probability "
                             "${lagged_probability}")
       endif()
+      if(lagged_confidence LESS 0 OR lagged_confidence GREATER lagged_probability)
+        message(FATAL_ERROR "${what}: frame ${frame}: lagged_confidence "
+                            "${lagged_confidence} (probability ${lagged_probability})")
+      endif()
       math(EXPR with "${with} + 1")
     elseif(NOT lagged_action STREQUAL "" OR NOT lagged_action_id EQUAL -1 OR
-           NOT lagged_probability EQUAL 0)
+           NOT lagged_probability EQUAL 0 OR NOT lagged_confidence EQUAL 0)
       message(FATAL_ERROR "${what}: frame ${frame}: no lagged action but '${lagged_action}' "
-                          "${lagged_action_id} ${lagged_probability}")
+                          "${lagged_action_id} ${lagged_probability} ${lagged_confidence}")
     endif()
   endforeach()
   string(JSON processed GET "${summary}" processed)

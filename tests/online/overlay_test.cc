@@ -84,7 +84,8 @@ TEST(OverlayRenderer, DrawsFramesAndTheMatchStrip) {
 // text line, "step at t-L: ...", below the current action: the panels and the
 // current action's line are as without the lag, everything below is the same
 // picture one line (24 pixels at font scale 0.5) lower, and the line shows
-// the lagged step ("-" for the first L frames).
+// the lagged step ("-" for the first L frames) with its probability and
+// confidence.
 TEST(OverlayRenderer, FixedLagAddsTheLaggedStepLine) {
   io::RunLabels labels;
   labels.segments = {{"A", 0, 49, 0}, {"B", 50, 99, 1}};
@@ -104,9 +105,10 @@ TEST(OverlayRenderer, FixedLagAddsTheLaggedStepLine) {
   e.next_action_id = 0;
   e.progress = 0.75;
   e.seconds_to_next = 1.5;
-  cv::Mat a, b, c, other_name, other_p;
+  cv::Mat a, b, c, other_name, other_p, other_conf;
   OverlayRenderer name_renderer({"A", "B"}, labels, 100, o);
   OverlayRenderer p_renderer({"A", "B"}, labels, 100, o);
+  OverlayRenderer conf_renderer({"A", "B"}, labels, 100, o);
   for (int t = 0; t < 12; ++t) {
     e.frame = t;
     a = plain.Render(camera, reference, e);
@@ -117,6 +119,7 @@ TEST(OverlayRenderer, FixedLagAddsTheLaggedStepLine) {
     l.lagged_action = "A";
     l.lagged_action_id = 0;
     l.lagged_probability = 0.93;
+    l.lagged_confidence = 0.62;
     b = with_lag.Render(camera, reference, l);
     c = before_lag.Render(camera, reference, early);
     // The same action id (colour) under another name, another probability.
@@ -126,6 +129,9 @@ TEST(OverlayRenderer, FixedLagAddsTheLaggedStepLine) {
     Estimate q = l;
     q.lagged_probability = 0.51;
     other_p = p_renderer.Render(camera, reference, q);
+    Estimate k = l;
+    k.lagged_confidence = 0.17;
+    other_conf = conf_renderer.Render(camera, reference, k);
   }
   constexpr int kLine = 24;
   const int h = o.panel_height;
@@ -141,12 +147,13 @@ TEST(OverlayRenderer, FixedLagAddsTheLaggedStepLine) {
   const cv::Rect rest_b(0, below + kLine, a.cols, a.rows - below);
   EXPECT_EQ(cv::norm(a(rest_a), b(rest_b), cv::NORM_INF), 0.0);
   // The lagged line itself shows the step ("-" before), its name and its
-  // probability; nothing else changes with them.
+  // probability and confidence; nothing else changes with them.
   const cv::Rect lag_line(0, h + kLine + 4, a.cols, kLine);
   EXPECT_GT(cv::norm(b(lag_line), c(lag_line), cv::NORM_L1), 0.0);
   EXPECT_GT(cv::norm(b(lag_line), other_name(lag_line), cv::NORM_L1), 0.0);
   EXPECT_GT(cv::norm(b(lag_line), other_p(lag_line), cv::NORM_L1), 0.0);
-  for (const cv::Mat& m : {c, other_name, other_p}) {
+  EXPECT_GT(cv::norm(b(lag_line), other_conf(lag_line), cv::NORM_L1), 0.0);
+  for (const cv::Mat& m : {c, other_name, other_p, other_conf}) {
     EXPECT_EQ(cv::norm(b(top), m(top), cv::NORM_INF), 0.0);
     EXPECT_EQ(cv::norm(b(rest_b), m(rest_b), cv::NORM_INF), 0.0);
   }

@@ -102,7 +102,8 @@ TEST(OnlineTrack, FollowsAnotherOrderWithActionProbabilities) {
 // tracker.fixed_lag L carried through the on-line API: frame by frame the
 // estimate's lagged step is tracking::StepTracker's (same reference, labels
 // and options) — frame t − L (-1 for the first L frames), its action (index
-// and name) and smoothed probability, which at a few frames is checked
+// and name), smoothed probability and confidence (the probability times the
+// factor of the frame's confidence), the probability at a few frames checked
 // against TrackSequence's forward-backward posterior of the prefix (the known
 // answer of StepTrackerTest.FixedLagEqualsTheSmoothedPosteriorOfThePrefix);
 // the causal outputs are those without the lag. The paper's methods have no
@@ -124,6 +125,7 @@ TEST(OnlineTrack, FixedLagEqualsTheStepTrackersLaggedOutput) {
     EXPECT_EQ(e.lagged_frame, -1);
     EXPECT_EQ(e.lagged_action_id, -1);
     EXPECT_EQ(e.lagged_action, "");
+    EXPECT_EQ(e.lagged_confidence, 0.0);
   }
 
   for (int lag : {1, 5, 12}) {
@@ -146,6 +148,16 @@ TEST(OnlineTrack, FixedLagEqualsTheStepTrackersLaggedOutput) {
                 s.lagged_action_id >= 0 ? names[s.lagged_action_id] : "");
       ASSERT_EQ(e.lagged_probability, s.lagged_probability)
           << "lag " << lag << " t " << t;
+      ASSERT_EQ(e.lagged_confidence, s.lagged_confidence)
+          << "lag " << lag << " t " << t;
+      if (e.lagged_action_id >= 0 && e.action_id >= 0 &&
+          e.action_probabilities[e.action_id] > 0.0) {
+        ASSERT_NEAR(e.lagged_confidence,
+                    e.lagged_probability * e.confidence /
+                        e.action_probabilities[e.action_id],
+                    1e-6)  // Estimate::confidence is a float
+            << "lag " << lag << " t " << t;
+      }
       // The lag leaves the causal outputs as they are.
       ASSERT_EQ(e.action_id, causal[t].action_id);
       ASSERT_EQ(e.ref_frame, causal[t].ref_frame);
@@ -191,6 +203,7 @@ TEST(OnlineTrack, FixedLagEqualsTheStepTrackersLaggedOutput) {
     ASSERT_EQ(e.lagged_frame, -1);
     ASSERT_EQ(e.lagged_action_id, -1);
     ASSERT_EQ(e.lagged_probability, 0.0);
+    ASSERT_EQ(e.lagged_confidence, 0.0);
   }
 }
 

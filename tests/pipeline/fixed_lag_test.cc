@@ -7,9 +7,11 @@
 // pooled) equals the one counted here frame by frame from the on-line
 // recognizer's Estimate::lagged_frame / lagged_action on the same features
 // against the generator's labels, and the causal step on the same frames
-// likewise. L = 0 (and a paper method, and the baselines) has no lagged
-// output: its tables are those of before (no fixed-lag column at all), and
-// the L > 0 summary less its appended columns is the L = 0 summary byte for
+// likewise; the lagged calibration is that of Estimate::lagged_confidence on
+// those frames (its sum and its frames >= 0.9, counted here), not of
+// lagged_probability. L = 0 (and a paper method, and the baselines) has no
+// lagged output: its tables are those of before (no fixed-lag column at all),
+// and the L > 0 summary less its appended columns is the L = 0 summary byte for
 // byte (the current step does not depend on the lag).
 #include <gtest/gtest.h>
 
@@ -93,6 +95,10 @@ std::string DropLastColumns(const std::string& csv, int k) {
 
 struct Counts {
   int frames = 0, lagged_correct = 0, causal_correct = 0;
+  // The lagged confidence over the counted frames: its sum, the frames at
+  // or above 0.9 and the right ones among them; the lagged probability's sum.
+  double confidence_sum = 0.0, probability_sum = 0.0;
+  int high_frames = 0, high_right = 0;
 };
 
 // By hand: the pair's on-line run frame by frame on the features the
@@ -133,6 +139,12 @@ Counts CountByHand(const EvaluateOptions& options, int ref, int obs) {
     ++c.frames;
     c.lagged_correct += e.lagged_action == label ? 1 : 0;
     c.causal_correct += current[e.lagged_frame] == label ? 1 : 0;
+    c.confidence_sum += e.lagged_confidence;
+    c.probability_sum += e.lagged_probability;
+    if (e.lagged_confidence >= 0.9) {
+      ++c.high_frames;
+      c.high_right += e.lagged_action == label ? 1 : 0;
+    }
   }
   return c;
 }
@@ -172,6 +184,17 @@ TEST(EvaluateFixedLag, LaggedAccuracyEqualsTheEstimatesFrameByFrame) {
               c.frames);
     EXPECT_EQ(online.at("lagged_calibration").at("right").get<int>(),
               c.lagged_correct);
+    // ... of lagged_confidence (the default confidence mode, agreement).
+    // (bins: [lower, upper, frames, right, confidence sum].)
+    const json& cal = online.at("lagged_calibration");
+    double sum = 0.0;
+    for (const json& b : cal.at("bins")) sum += b.at(4).get<double>();
+    EXPECT_NEAR(sum, c.confidence_sum, 1e-9 * c.frames);
+    EXPECT_EQ(cal.at("high_confidence").get<double>(), 0.9);
+    EXPECT_EQ(cal.at("high_frames").get<int>(), c.high_frames);
+    EXPECT_EQ(cal.at("high_right").get<int>(), c.high_right);
+    // The agreement factor is below 1 on this run: not the probability's.
+    EXPECT_LT(c.confidence_sum, c.probability_sum - 1.0);
     pooled.frames += c.frames;
     pooled.lagged_correct += c.lagged_correct;
     pooled.causal_correct += c.causal_correct;

@@ -241,7 +241,8 @@ def main() -> int:
             "lagged": (j["fixed_lag"], j["lagged_frame"], j["lagged_action"],
                        j["lagged_action_id"]) ==
             (m.fixed_lag, m.lagged_frame, m.lagged_action, m.lagged_action_id) and
-            same(j["lagged_probability"], m.lagged_probability),
+            same(j["lagged_probability"], m.lagged_probability) and
+            same(j["lagged_confidence"], m.lagged_confidence),
         }
         bad = [k for k, ok in checks.items() if not ok]
         if bad:

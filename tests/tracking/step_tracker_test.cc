@@ -616,6 +616,66 @@ TEST_F(StepTrackerTest, FixedLagEqualsTheSmoothedPosteriorOfThePrefix) {
   }
 }
 
+// lagged_confidence is lagged_probability times the factor of the same
+// frame's confidence: with kAgreement the running agreement (recomputed here
+// from the estimates: a_0 = 0.5, a += ([evidence == action] - a) /
+// agreement_frames on frames with both), so lagged_confidence /
+// lagged_probability == confidence / posterior of the current action; with
+// kPosterior the lagged probability itself; 0 without a lagged step.
+TEST_F(StepTrackerTest, LaggedConfidenceIsTheLaggedPosteriorTimesTheFactor) {
+  const ObsRun run = MakeObservation(task, 0);
+  const int n = static_cast<int>(run.x.rows());
+  constexpr int kLag = 7;
+  StepTrackerOptions o;
+  o.fixed_lag = kLag;
+  o.agreement_frames = 10.0;
+  ASSERT_EQ(o.confidence, ConfidenceMode::kAgreement);  // the default
+  StepTrackerOptions p = o;
+  p.confidence = ConfidenceMode::kPosterior;
+  StepTracker agree(reference, labels, kSteps, o);
+  StepTracker post(reference, labels, kSteps, p);
+  double a = 0.5, lowest = 1.0;
+  int checked = 0;
+  for (int t = 0; t < n; ++t) {
+    const StepEstimate e = agree.Step(run.x.row(t));
+    const StepEstimate q = post.Step(run.x.row(t));
+    if (e.action_id >= 0 && e.evidence_action_id >= 0)
+      a += ((e.evidence_action_id == e.action_id ? 1.0 : 0.0) - a) / 10.0;
+    if (t < kLag) {
+      ASSERT_EQ(e.lagged_frame, -1);
+      EXPECT_EQ(e.lagged_confidence, 0.0) << t;
+      EXPECT_EQ(q.lagged_confidence, 0.0) << t;
+      continue;
+    }
+    ASSERT_GE(e.lagged_action_id, 0) << t;
+    // kPosterior: exactly the lagged probability.
+    EXPECT_EQ(q.lagged_confidence, q.lagged_probability) << t;
+    // kAgreement: the lagged probability times the running agreement ...
+    EXPECT_NEAR(e.lagged_confidence, e.lagged_probability * a, 1e-12) << t;
+    // ... which is the factor of this frame's confidence.
+    ASSERT_GE(e.action_id, 0) << t;
+    const double posterior = e.action_probabilities[e.action_id];
+    ASSERT_GT(posterior, 0.0) << t;
+    EXPECT_NEAR(e.lagged_confidence,
+                e.lagged_probability * (e.confidence / posterior),
+                1e-12)
+        << t;
+    // The mode changes only the confidences, not the lagged step.
+    EXPECT_EQ(e.lagged_action_id, q.lagged_action_id) << t;
+    EXPECT_EQ(e.lagged_probability, q.lagged_probability) << t;
+    EXPECT_LE(e.lagged_confidence, e.lagged_probability) << t;
+    lowest = std::min(lowest, e.lagged_confidence / e.lagged_probability);
+    ++checked;
+  }
+  EXPECT_EQ(checked, n - kLag);
+  // The factor is not trivially 1 on this run (it starts at 0.5).
+  EXPECT_LT(lowest, 0.9);
+  // Without a lag: no lagged confidence.
+  StepTracker plain(reference, labels, kSteps);
+  for (int t = 0; t < 20; ++t)
+    EXPECT_EQ(plain.Step(run.x.row(t)).lagged_confidence, 0.0);
+}
+
 // Segment exits by hand: reference segments [0, 1] and [4, 5] with a gap
 // 2..3; with segment_exit_landing 1 every forward move out of a segment (1 ->
 // 2, 3) and out of the gap into the next segment (3 -> 4, 2 -> 4, 5) keeps

@@ -361,12 +361,15 @@ struct Estimate {
   /// lagged_*). fixed_lag = L (0: no lagged output — the option is 0, or
   /// a paper method, which has no lag); lagged_frame = frame − L (-1 for the
   /// first L frames and without a lag); the lagged action's index and name
-  /// (-1 / "" before the first) and its smoothed posterior (0 without).
+  /// (-1 / "" before the first) and its smoothed posterior (0 without);
+  /// lagged_confidence: what a robot should act on, the smoothed posterior
+  /// times the factor of this frame's confidence (StepEstimate's).
   int fixed_lag = 0;
   int lagged_frame = -1;
   int lagged_action_id = -1;
   std::string lagged_action;
   double lagged_probability = 0.0;
+  double lagged_confidence = 0.0;
 };
 
 /// Sizes of the internal buffers (for tests: they stay constant).

@@ -52,7 +52,7 @@ struct MethodSummary {
   /// observation's labels, on the labelled frames that get a lagged step (all
   /// but the last L of each run): the lagged step's accuracy, the causal
   /// current step's accuracy on the same frames, and the calibration of
-  /// lagged_probability (pooled counts; NaN without frames).
+  /// lagged_confidence (pooled counts; NaN without frames).
   int fixed_lag = 0;
   double online_lagged_accuracy = 0.0;
   double online_lagged_causal_accuracy = 0.0;

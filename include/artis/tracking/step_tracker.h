@@ -325,10 +325,13 @@ struct StepEstimate {
   /// (-1 for the first L frames), its action from the posterior given
   /// every frame up to this one (-1: none yet; while "none" leads with
   /// hold_on_none, the last lagged action) and that action's smoothed
-  /// posterior.
+  /// posterior; lagged_confidence: what a robot should act on, that
+  /// posterior times this frame's confidence factor (kAgreement: the running
+  /// agreement that multiplies `confidence`; kPosterior: 1), 0 without one.
   int lagged_frame = -1;
   int lagged_action_id = -1;
   double lagged_probability = 0.0;
+  double lagged_confidence = 0.0;
 };
 
 class StepTracker {
@@ -375,6 +378,11 @@ class StepTracker {
   void Outputs(StepEstimate* e);
   void Evidence();
   void Lagged(StepEstimate* e);
+  // The factor a frame's confidence is its action's posterior times
+  // (ConfidenceMode; the lagged confidence reuses it).
+  double ConfidenceFactor() const {
+    return options_.confidence == ConfidenceMode::kAgreement ? agreement_ : 1.0;
+  }
   int NextAction(const std::vector<double>& seg_mass,
                  int from,
                  bool revisit) const;

@@ -31,10 +31,13 @@ float32[] action_probabilities
 # smoothed over the L frames since. fixed_lag = L (0: no lagged output, also for the paper's
 # methods); lagged_frame = frame - L (-1 for the first L frames and without a lag); the lagged
 # action's name and index ("" / -1 before the first) and its smoothed probability (0 without).
+# lagged_confidence: what a robot should act on, lagged_probability times the factor of this
+# frame's confidence (the tracker's confidence mode, default agreement: the running agreement).
 int32 fixed_lag
 int32 lagged_frame
 string lagged_action
 int32 lagged_action_id
 float64 lagged_probability
+float64 lagged_confidence
 # Time from receiving the image to this estimate (ms).
 float64 latency_ms

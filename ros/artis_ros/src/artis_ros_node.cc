@@ -167,6 +167,7 @@ class ArtisNode {
     msg.lagged_action = e.lagged_action;
     msg.lagged_action_id = e.lagged_action_id;
     msg.lagged_probability = e.lagged_probability;
+    msg.lagged_confidence = e.lagged_confidence;
     msg.latency_ms = std::chrono::duration<double, std::milli>(
                          std::chrono::steady_clock::now() - received)
                          .count();

@@ -192,7 +192,11 @@ cv::Mat OverlayRenderer::Render(const cv::Mat& frame,
         cv::getTextSize(buf, cv::FONT_HERSHEY_SIMPLEX, fs, 1, &baseline).width;
     std::string step = "-";
     if (e.lagged_frame >= 0 && !e.lagged_action.empty()) {
-      std::snprintf(buf, sizeof(buf), "   p %.2f", e.lagged_probability);
+      std::snprintf(buf,
+                    sizeof(buf),
+                    "   p %.2f  conf %.2f",
+                    e.lagged_probability,
+                    e.lagged_confidence);
       step = e.lagged_action + buf;
     }
     Label(&canvas,

@@ -75,6 +75,7 @@ CausalMatch TrackMatcher::Push(const Eigen::Ref<const Eigen::RowVectorXf>& x,
   e->lagged_action =
       s.lagged_action_id >= 0 ? actions_[s.lagged_action_id] : std::string();
   e->lagged_probability = s.lagged_probability;
+  e->lagged_confidence = s.lagged_confidence;
   return r;
 }
 

@@ -147,8 +147,9 @@ EvaluationPlan MakeEvaluationPlan(const EvaluateOptions& options) {
             run_key[i] + "\n" + run_key[j] + "\n" + std::to_string(i == 0) +
             std::to_string(j == 0) + (options.online ? "\nonline" : "") +
             // The fixed-lag metrics (pair_task.cc; a stored pair of before
-            // has none): only lagged runs change key, the others are reused.
-            (lagged ? "\nfixed_lag" : "")));
+            // has none, or the calibration of lagged_probability): only
+            // lagged runs change key, the others are reused.
+            (lagged ? "\nfixed_lag\nlagged_confidence" : "")));
         PairResult stored;
         if (fs::exists(t.json_path) &&
             PairResultFromJson(ReadFileToString(t.json_path), t.key, &stored)) {

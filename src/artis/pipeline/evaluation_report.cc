@@ -509,7 +509,9 @@ std::string SummaryMarkdown(const EvaluationReport& report,
           "their off-line step accuracy, over every labelled frame, is the "
           "comparison. conf >= "
        << Fmt(options.calibration.high_confidence, 2)
-       << " and ECE: of the lagged step's smoothed probability.\n\n"
+       << " and ECE: of the lagged step's confidence (lagged_confidence: "
+          "its smoothed probability times the factor of the frame's "
+          "confidence).\n\n"
           "| task | method | step accuracy | on-line current accuracy | L | "
           "lagged accuracy | causal, same frames | conf >= "
        << Fmt(options.calibration.high_confidence, 2)

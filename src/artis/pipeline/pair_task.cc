@@ -61,14 +61,14 @@ void RenderPairFigure(const std::string& path,
 // (Estimate::lagged_frame).
 struct LaggedSteps {
   explicit LaggedSteps(size_t frames)
-      : action(frames), probability(frames, 0.0), has(frames, false) {}
+      : action(frames), confidence(frames, 0.0), has(frames, false) {}
 
   void Add(const online::Estimate& e) {
     fixed_lag = std::max(fixed_lag, e.fixed_lag);
     if (e.lagged_frame < 0 || e.lagged_frame >= static_cast<int>(has.size()))
       return;
     action[e.lagged_frame] = e.lagged_action;
-    probability[e.lagged_frame] = e.lagged_probability;
+    confidence[e.lagged_frame] = e.lagged_confidence;
     has[e.lagged_frame] = true;
   }
 
@@ -76,7 +76,9 @@ struct LaggedSteps {
   // (docs/EVALUATION.md, "Fixed lag"): over the labelled frames that got a
   // lagged step, the lagged step's accuracy, the causal step's
   // (`causal_right`: ActionCorrectness of the current actions) on the same
-  // frames, and the calibration of the lagged probability.
+  // frames, and the calibration of the lagged confidence (lagged_confidence:
+  // the smoothed posterior times the factor of the frame's confidence, what a
+  // robot acts on; the smoothed posterior alone is over-confident).
   void AddToJson(const std::vector<int>& causal_right,
                  const io::RunLabels& labels,
                  const eval::CalibrationOptions& calibration,
@@ -100,12 +102,12 @@ struct LaggedSteps {
     (*online)["lagged_causal_correct_frames"] = causal;
     (*online)["lagged_causal_accuracy"] = ratio(causal);
     (*online)["lagged_calibration"] = internal::CalibrationToJson(
-        eval::EvaluateCalibration(probability, right, calibration));
+        eval::EvaluateCalibration(confidence, right, calibration));
   }
 
   int fixed_lag = 0;
   std::vector<std::string> action;
-  std::vector<double> probability;
+  std::vector<double> confidence;
   std::vector<bool> has;
 };
 

@@ -290,6 +290,8 @@ void StepTracker::Lagged(StepEstimate* e) {
   if (!(none_wins && options_.hold_on_none)) lagged_action_ = best;
   e->lagged_action_id = lagged_action_;
   e->lagged_probability = lagged_action_ >= 0 ? p[lagged_action_] / total : 0.0;
+  // Outputs() ran first: the factor of this frame's confidence.
+  e->lagged_confidence = e->lagged_probability * ConfidenceFactor();
 }
 
 void StepTracker::PoolInto(const Eigen::VectorXf& z, std::vector<float>* out) {
@@ -505,8 +507,7 @@ void StepTracker::Outputs(StepEstimate* e) {
   }
   e->confidence =
       current_action_ >= 0 ? e->action_probabilities[current_action_] : 0.0;
-  if (options_.confidence == ConfidenceMode::kAgreement)
-    e->confidence *= agreement_;
+  e->confidence *= ConfidenceFactor();
 
   e->evidence_action_id = evidence_action_;
   e->evidence_margin = evidence_margin_;
