@@ -46,7 +46,6 @@
 
 #include <Eigen/Core>
 #include <limits>
-#include <optional>
 #include <string>
 #include <vector>
 
