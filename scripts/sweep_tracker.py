@@ -24,7 +24,10 @@ given as JSON overlays of the matcher options' "track" group.
         --descriptors cnn fhdof cnn+fhdof --out out/sweep_pskus.json
 
 Writes one JSON with per-variant means and a reliability table (confidence
-bins vs accuracy of the on-line current action).
+bins vs accuracy of the on-line current action); with `fixed_lag` in the
+overlay also the lagged step's accuracy and the calibration of its
+`lagged_confidence` (lagged_ece, lagged_frames_conf_ge_0_9,
+lagged_accuracy_conf_ge_0_9, lagged_reliability).
 """
 
 from __future__ import annotations
@@ -136,6 +139,7 @@ def evaluate(dataset, feat_dir, descriptor, overlay, cache, bins=10, keep_frames
     rng = np.random.default_rng(0)
     rows = []
     conf_all, ok_all = [], []
+    lag_conf_all, lag_ok_all = [], []
     frames = []
     for i, j in itertools.permutations(runs, 2):
         xr, blocks, lr, ar = data[i]
@@ -184,6 +188,9 @@ def evaluate(dataset, feat_dir, descriptor, overlay, cache, bins=10, keep_frames
             sel = lab[f]
             row["lagged"] = float(np.mean(on["lagged_action_id"][f + lag][sel] == ao[f][sel]))
             row["online_same_frames"] = float(np.mean(cur[f][sel] == ao[f][sel]))
+            if "lagged_confidence" in on:
+                lag_conf_all.append(np.asarray(on["lagged_confidence"])[f + lag][sel])
+                lag_ok_all.append(on["lagged_action_id"][f + lag][sel] == ao[f][sel])
         rows.append(row)
         if keep_frames:
             frames.append(dict(ref=i, obs=j, truth=ao, online={k: np.asarray(v) for k, v in on.items()},
@@ -200,6 +207,12 @@ def evaluate(dataset, feat_dir, descriptor, overlay, cache, bins=10, keep_frames
     mean["next_pooled"] = float(sum(r["announced"] for r in rows) / max(1, sum(r["transitions"] for r in rows)))
     out = dict(descriptor=descriptor, overlay=overlay, pairs=len(rows), mean=mean, ece=ece,
                frames_conf_ge_0_9=frac_hi, accuracy_conf_ge_0_9=right_hi, reliability=table, rows=rows)
+    if lag_conf_all:
+        # The lagged step's calibration (lagged_confidence, the value to act
+        # on), pooled over the frames that get a lagged estimate.
+        lt, le, lf, lr = reliability(np.concatenate(lag_conf_all), np.concatenate(lag_ok_all), bins)
+        out.update(lagged_ece=le, lagged_frames_conf_ge_0_9=lf, lagged_accuracy_conf_ge_0_9=lr,
+                   lagged_reliability=lt)
     if keep_frames:
         out["frames"] = frames
     return out
@@ -226,7 +239,9 @@ def main():
             print(f"{d:20s} {name:24s} online {mm['online']:.3f} offline {mm['offline']:.3f} "
                   f"next {mm['next_announced']:.3f} (linear {mm['next_linear']:.3f}, random {mm['next_random']:.3f}) linear {mm['linear']:.3f} random {mm['random']:.3f} "
                   f"ece {r['ece']:.3f} conf>=0.9: {r['frames_conf_ge_0_9']:.2f} of frames, "
-                  f"{r['accuracy_conf_ge_0_9']:.3f} right", flush=True)
+                  f"{r['accuracy_conf_ge_0_9']:.3f} right"
+                  + (f"; lagged {mm['lagged']:.3f}, lagged_confidence>=0.9: {r['lagged_frames_conf_ge_0_9']:.2f} of frames, "
+                     f"{r['lagged_accuracy_conf_ge_0_9']:.3f} right" if "lagged_ece" in r else ""), flush=True)
     a.out.parent.mkdir(parents=True, exist_ok=True)
     a.out.write_text(json.dumps(results, indent=1))
 

@@ -1354,6 +1354,14 @@ class FrameEmissionOptions:
     def hub_weight(self, arg1: typing.Any) -> None:
         ...
     @property
+    def impute_blocks(self) -> typing.Any:
+        """
+        sizes of stored blocks (summing to d; empty = off) that may be missing: an all-zero block is replaced by its mean over the frames that have it (reference; observation: causal running mean)
+        """
+    @impute_blocks.setter
+    def impute_blocks(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def none_z(self) -> typing.Any:
         """
         constant z of the none state (drop cost)

@@ -322,5 +322,118 @@ TEST(FrameEmission, WhiteningEqualsTheMappedDescriptors) {
   EXPECT_NE(why.find("whiten"), std::string::npos) << why;
 }
 
+// impute_blocks: a missing (all-zero) block is its mean substituted by hand:
+// the reference's over the rows that have it, the observation's running mean
+// of its frames that have it (the centring's schedule: prior 10 frames,
+// rate 1 / (10 + present frames seen)). Both emissions, plain and whitened.
+TEST(FrameEmission, MissingBlocksEqualTheirMeansSubstituted) {
+  const int m = 10, d = 7;  // blocks 4 + 3
+  Descriptors ref = Random(m, d, 21);
+  ref.row(2).tail(3).setZero();
+  ref.row(5).tail(3).setZero();
+  Descriptors obs = Random(4, d, 22);
+  obs.row(1).tail(3).setZero();
+  obs.row(3).tail(3).setZero();
+  const std::vector<int> classes = {0, 0, 0, 1, 1, 1, 2, 2, 2, 2};
+  FrameEmissionOptions o;
+  o.reference_precision = ReferencePrecision::kFloat32;
+  o.whiten = 0.5;  // target segments: whitened_z too
+  FrameEmissionOptions io = o;
+  io.impute_blocks = {4, 3};
+  FrameEmission imputed(ref, io, classes);
+  ASSERT_TRUE(imputed.segments_whitened());
+
+  // Element by element (GCC 12's -Warray-bounds misreads the vectorised
+  // 3-float expressions here).
+  Descriptors ref_filled = ref, obs_filled = obs;
+  for (int j = 4; j < d; ++j) {
+    float mean = 0.0f;
+    for (int i = 0; i < m; ++i)
+      if (i != 2 && i != 5) mean += ref(i, j);
+    mean /= 8.0f;
+    ref_filled(2, j) = ref_filled(5, j) = mean;
+    float run = mean;
+    run += (obs(0, j) - run) / 11.0f;
+    obs_filled(1, j) = run;
+    run += (obs(2, j) - run) / 12.0f;
+    obs_filled(3, j) = run;
+  }
+  FrameEmission by_hand(ref_filled, o, classes);
+
+  for (int pass = 0; pass < 2; ++pass) {  // the second after Reset
+    for (int t = 0; t < obs.rows(); ++t) {
+      Eigen::VectorXf za, zb;
+      imputed.Score(obs.row(t), &za);
+      by_hand.Score(obs_filled.row(t), &zb);
+      for (int i = 0; i < m; ++i) {
+        EXPECT_NEAR(za[i], zb[i], 1e-5) << "frame " << t << " row " << i;
+        EXPECT_NEAR(imputed.whitened_z()[i], by_hand.whitened_z()[i], 1e-5)
+            << "frame " << t << " row " << i;
+      }
+    }
+    imputed.Reset();
+    by_hand.Reset();
+  }
+}
+
+// Without missing blocks impute_blocks changes nothing.
+TEST(FrameEmission, ImputeBlocksWithoutMissingBlocksChangesNothing) {
+  const Descriptors ref = Random(9, 6, 23), obs = Random(5, 6, 24);
+  FrameEmissionOptions o;
+  FrameEmissionOptions io = o;
+  io.impute_blocks = {2, 4};
+  FrameEmission a(ref, o), b(ref, io);
+  for (int t = 0; t < obs.rows(); ++t) {
+    Eigen::VectorXf za, zb;
+    a.Score(obs.row(t), &za);
+    b.Score(obs.row(t), &zb);
+    for (int i = 0; i < za.size(); ++i) EXPECT_EQ(za[i], zb[i]);
+  }
+}
+
+// The failure impute_blocks removes: an observation frame that misses a
+// block is pulled towards the reference frames that miss it too (their
+// centred zero blocks agree). Reference frame i: first block the unit
+// vector e_i, second block the same vector c where present (frames 5-9),
+// missing on frames 0-4. The observation's first block says frame 7 (0.6)
+// over frame 2 (0.4); its second block is missing. Imputed, every second
+// block is c and centres to zero: frame 7.
+TEST(FrameEmission, MissingBlockDoesNotPullTowardsFramesMissingItToo) {
+  const int m = 10, d = 14;  // blocks 10 + 4
+  Descriptors ref = Descriptors::Zero(m, d);
+  for (int i = 0; i < m; ++i) {
+    ref(i, i) = 1.0f;
+    if (i >= 5) ref.row(i).tail(4) << 0.5f, 0.5f, 0.5f, 0.5f;
+  }
+  Eigen::RowVectorXf x = Eigen::RowVectorXf::Zero(d);
+  x(7) = 0.6f;
+  x(2) = 0.4f;
+  FrameEmissionOptions o;
+  o.reference_precision = ReferencePrecision::kFloat32;
+  o.obs_mean_frames = 0;  // centred on the reference mean
+  o.blocks = {10, 4};
+  FrameEmissionOptions io = o;
+  io.impute_blocks = {10, 4};
+  FrameEmission plain(ref, o), imputed(ref, io);
+  Eigen::VectorXf zp, zi;
+  plain.Score(x, &zp);
+  imputed.Score(x, &zi);
+  Eigen::Index best_plain = 0, best_imputed = 0;
+  zp.maxCoeff(&best_plain);
+  zi.maxCoeff(&best_imputed);
+  EXPECT_EQ(best_plain, 2) << "the zero block pulls without imputing";
+  EXPECT_EQ(best_imputed, 7);
+}
+
+TEST(FrameEmission, ImputeBlocksAreChecked) {
+  FrameEmissionOptions o;
+  o.impute_blocks = {3, 0};
+  std::string why;
+  EXPECT_FALSE(o.Check(&why));
+  EXPECT_NE(why.find("impute_block_size"), std::string::npos) << why;
+  o.impute_blocks = {3, 2};
+  EXPECT_THROW(FrameEmission(Random(4, 6, 26), o), std::exception);
+}
+
 }  // namespace
 }  // namespace artis::tracking

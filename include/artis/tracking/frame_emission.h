@@ -137,6 +137,20 @@ struct FrameEmissionOptions {
   /// confidence) stays plain; both z come from one pass over the stored
   /// reference (whitened_z()). kAll (session 6's option): every use of z.
   WhitenTarget whiten_target = WhitenTarget::kSegments;
+  /// Missing blocks (empty = off, the default): sizes of consecutive blocks
+  /// of the descriptor as stored (summing to d; independent of `blocks`). A
+  /// block whose values are all zero in a frame is missing there (for
+  /// example a `hofmbh_hands` slot where no hand was found) and is replaced
+  /// by that block's mean over the frames that have it, before anything
+  /// else: for reference frames the reference's mean; for observation
+  /// frames a causal running mean of the observation's frames that have it,
+  /// started from the reference's counted as `obs_mean_prior` frames and
+  /// forgetting with `obs_mean_frames` (0: the reference's mean throughout).
+  /// After the centring such a block adds next to nothing to the
+  /// similarity, instead of the pull of a zero vector towards the frames
+  /// that also miss it. Measured with hand blocks (docs/HANDS.md, session
+  /// 9); off by default because the default features have no such block.
+  std::vector<int> impute_blocks;
 
   /// The one description of every field (util/options_visit.h).
   template <class V>
@@ -190,6 +204,12 @@ struct FrameEmissionOptions {
             &FrameEmissionOptions::whiten_target,
             "within-class whitening applied to: segments (the tracker's "
             "segment pooling only; the frame term stays plain), all (every z)");
+    v.Field("impute_blocks",
+            &FrameEmissionOptions::impute_blocks,
+            "sizes of stored blocks (summing to d; empty = off) that may be "
+            "missing: an all-zero block is replaced by its mean over the "
+            "frames that have it (reference; observation: causal running "
+            "mean)");
   }
 
   bool Check(std::string* why = nullptr) const;
@@ -249,6 +269,9 @@ class FrameEmission {
   // of the plain ones (`plain_norms`: |x_i - mean| before normalisation).
   void FitSegmentWhitening(const Descriptors& block_normalised,
                            const Eigen::VectorXf& plain_norms);
+  // impute_blocks: fills the missing blocks of x in place and updates the
+  // running means of the present ones (observation frames).
+  void ImputeObservation(Eigen::RowVectorXf* x);
   // The whitened observation vector (as target kAll's Normalise).
   void NormaliseWhitened(const Eigen::Ref<const Eigen::RowVectorXf>& in,
                          Eigen::RowVectorXf* out);
@@ -280,6 +303,10 @@ class FrameEmission {
   Eigen::VectorXf white_hubs_, white_row_mean_, white_row_inv_sd_, zw_, zp2_;
   Eigen::MatrixXf white_ring_;
   Eigen::RowVectorXf white_scratch_, white_raw_;
+  // impute_blocks: the reference's block means over the frames that have
+  // each block, the observation's running ones and their frame counts.
+  Eigen::RowVectorXf impute_ref_mean_, impute_obs_mean_, impute_scratch_;
+  std::vector<double> impute_seen_;
 };
 
 }  // namespace artis::tracking

@@ -31,6 +31,10 @@ bool FrameEmissionOptions::Check(std::string* why) const {
   ARTIS_CHECK_OPTION_GE(whiten, 0.0);
   ARTIS_CHECK_OPTION_LT(whiten, 1.0);
   ARTIS_CHECK_OPTION_GE(whiten_rank, 1);
+  for (int b : impute_blocks) {
+    const int impute_block_size = b;
+    ARTIS_CHECK_OPTION_GT(impute_block_size, 0);
+  }
   return true;
 }
 
@@ -74,10 +78,44 @@ FrameEmission::FrameEmission(const Descriptors& reference,
                           << sum << " values, the descriptors have "
                           << reference.cols());
   }
+  if (!options_.impute_blocks.empty()) {
+    const int sum = std::accumulate(
+        options_.impute_blocks.begin(), options_.impute_blocks.end(), 0);
+    ARTIS_THROW_CHECK(sum == reference.cols(),
+                      "FrameEmission: impute_blocks sum to "
+                          << sum << " values, the descriptors have "
+                          << reference.cols());
+  }
   const int m = static_cast<int>(reference.rows());
   m_ = m;
   d_ = static_cast<int>(reference.cols());
   rows_ = reference;
+  if (!options_.impute_blocks.empty()) {
+    // Missing (all-zero) blocks of the reference take the block's mean over
+    // the rows that have it; a block missing everywhere stays zero.
+    impute_ref_mean_.setZero(d_);
+    Eigen::Index start = 0;
+    for (int b : options_.impute_blocks) {
+      std::vector<int> missing;
+      int present = 0;
+      for (int i = 0; i < m; ++i) {
+        if (rows_.row(i).segment(start, b).cwiseAbs().maxCoeff() > 0.0f) {
+          impute_ref_mean_.segment(start, b) += rows_.row(i).segment(start, b);
+          ++present;
+        } else {
+          missing.push_back(i);
+        }
+      }
+      if (present > 0) {
+        impute_ref_mean_.segment(start, b) /= static_cast<float>(present);
+        for (int i : missing)
+          rows_.row(i).segment(start, b) = impute_ref_mean_.segment(start, b);
+      }
+      start += b;
+    }
+    impute_obs_mean_ = impute_ref_mean_;
+    impute_seen_.assign(options_.impute_blocks.size(), options_.obs_mean_prior);
+  }
   for (int i = 0; i < m; ++i) NormaliseBlocks(options_.blocks, rows_.row(i));
   blocks_ = options_.blocks;
   // whiten_target kSegments: the block-normalised rows, for the whitened
@@ -319,6 +357,26 @@ void FrameEmission::Normalise(const Eigen::Ref<const Eigen::RowVectorXf>& in,
   if (n > 0.0f) *out /= n;
 }
 
+void FrameEmission::ImputeObservation(Eigen::RowVectorXf* x) {
+  Eigen::Index start = 0;
+  for (size_t k = 0; k < options_.impute_blocks.size(); ++k) {
+    const int b = options_.impute_blocks[k];
+    auto seg = x->segment(start, b);
+    auto mean = impute_obs_mean_.segment(start, b);
+    if (seg.cwiseAbs().maxCoeff() == 0.0f) {
+      seg = mean;
+    } else if (options_.obs_mean_frames > 0) {
+      // The schedule of the observation centring, over present frames.
+      impute_seen_[k] += 1.0;
+      const double rate =
+          std::max(1.0 / impute_seen_[k],
+                   1.0 / static_cast<double>(options_.obs_mean_frames));
+      mean += static_cast<float>(rate) * (seg - mean);
+    }
+    start += b;
+  }
+}
+
 void FrameEmission::NormaliseWhitened(
     const Eigen::Ref<const Eigen::RowVectorXf>& in, Eigen::RowVectorXf* out) {
   // As Normalise with target kAll: block-normalised, mapped, one block.
@@ -378,13 +436,21 @@ void FrameEmission::Score(const Eigen::Ref<const Eigen::RowVectorXf>& x,
   ARTIS_THROW_CHECK(x.size() == d_,
                     "FrameEmission: descriptor has "
                         << x.size() << " values, the reference " << d_);
-  Normalise(x, &scratch_);
+  const bool impute = !options_.impute_blocks.empty();
+  if (impute) {
+    impute_scratch_ = x;
+    ImputeObservation(&impute_scratch_);
+  }
+  // x is contiguous (Ref's default inner stride 1).
+  const Eigen::Map<const Eigen::RowVectorXf> xi(
+      impute ? impute_scratch_.data() : x.data(), d_);
+  Normalise(xi, &scratch_);
   const int m = reference_frames();
   z->resize(m);
   if (segments_on_) {
     // One pass over the stored rows for both vectors (the plain and the
     // whitened observation), then the whitened rows' coefficients.
-    NormaliseWhitened(x, &white_scratch_);
+    NormaliseWhitened(xi, &white_scratch_);
     zp2_.resize(m);
     if (!half_.empty()) {
       util::DotRowsF16x2(half_.data(),
@@ -423,6 +489,10 @@ void FrameEmission::Score(const Eigen::Ref<const Eigen::RowVectorXf>& x,
 
 void FrameEmission::Reset() {
   obs_mean_ = mean_;
+  if (!options_.impute_blocks.empty()) {
+    impute_obs_mean_ = impute_ref_mean_;
+    impute_seen_.assign(options_.impute_blocks.size(), options_.obs_mean_prior);
+  }
   ring_.setZero();
   if (segments_on_) {
     white_obs_mean_ = white_mean_;
