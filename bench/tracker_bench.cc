@@ -11,7 +11,9 @@
 // [feature_options_json ...] (each merged into the end-to-end features'
 // options and measured in turn, e.g. '{}' for the defaults,
 // '{"hofmbh": {"flow_width": 160}}' or '{"cnn": {"frame_stride": 2}}' for the
-// default stack; none: the defaults only). The step is measured with the
+// default stack, '{"methods": "cnn,hofmbh,hands", "weights": [1, 1, 0.5]}'
+// with a hand block (on the noise frames the palm detector finds no hand
+// and runs on every frame: the worst case); none: the defaults only). The step is measured with the
 // reference stored as float32 and as float16
 // (FrameEmissionOptions::reference_precision). Thread CPU times for the step;
 // end to end the process CPU time (all threads: the CNN may use several) and
@@ -29,6 +31,7 @@
 #include <vector>
 
 #include "artis/deep/cnn_frame_features.h"
+#include "artis/hands/hand_pose_features.h"
 #include "artis/online/online_recognizer.h"
 #include "artis/util/reference_precision.h"
 
@@ -86,6 +89,8 @@ Descriptors Random(int n, int d, unsigned seed) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The hand methods too (hands, hofmbh_hands, cnn_hands as stack blocks).
+  artis::hands::RegisterHandFrameFeatures();
   const int frames = argc > 1 ? std::atoi(argv[1]) : 500;
   const int e2e_frames = argc > 2 ? std::atoi(argv[2]) : 30;
   const int m = 4000, d = argc > 3 ? std::atoi(argv[3]) : 1580;
