@@ -13,8 +13,8 @@
 // '{"hofmbh": {"flow_width": 160}}' or '{"cnn": {"frame_stride": 2}}' for the
 // default stack, '{"methods": "cnn,hofmbh,hands", "weights": [1, 1, 0.5]}'
 // with a hand block (on the noise frames the palm detector finds no hand
-// and runs on every frame: the worst case); none: the defaults only). The step is measured with the
-// reference stored as float32 and as float16
+// and runs on every frame: the worst case); none: the defaults only). The step
+// is measured with the reference stored as float32 and as float16
 // (FrameEmissionOptions::reference_precision). Thread CPU times for the step;
 // end to end the process CPU time (all threads: the CNN may use several) and
 // the wall time: on a shared machine wall times include waiting for a core,
