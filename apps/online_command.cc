@@ -55,6 +55,7 @@
 #include <vector>
 
 #include "app_util.h"
+#include "artis/features/stacked_features.h"
 #include "artis/io/labels.h"
 #include "artis/io/video_source.h"
 #include "artis/online/anticipation.h"
@@ -216,6 +217,17 @@ int RunOnline(int argc, char** argv) {
     // The tracker's options by the matcher's names (--track.emission.beta).
     MatcherFlags track_flags;
     track_flags.Add(&app, {"track"});
+    // The track method's stack by artis_match's names (--features.stack.*,
+    // --stack-methods, --stack-weights): merged into
+    // --online.track_features.method_options_json.
+    features::StackOptions stack;
+    const auto stack_flags = util::AddOptionFlags(
+        &app,
+        &stack,
+        "features.stack.",
+        "Features: the track method's stack (as artis_match)",
+        {},
+        {{"methods", "--stack-methods"}, {"weights", "--stack-weights"}});
     // Every other option of the recognizer by its path
     // (--online.hysteresis_frames, --online.search.ds, ...; the flags above
     // are shorthands for some of them).
@@ -245,6 +257,11 @@ int RunOnline(int argc, char** argv) {
 #endif
     }
     options.method = online::OnlineMethodFromString(method);
+    if (const nlohmann::json given = util::GivenOptionsJson(stack_flags, stack);
+        !given.empty()) {
+      features::MergeStackOptionsJson(
+          given.dump(), &options.track_features, "--features.stack.*");
+    }
     track_flags.Apply();
     options.tracker = track_flags.options.track;
     if (ds_flag->count() > 0) options.seqslam.search.ds = options.search.ds;

@@ -64,6 +64,23 @@ expect 0 "" "$bin/artis_online" ds/kallax/run00.mp4 --ref-labels ds/kallax/run00
 [ ! -s err.log ] || fail "artis_online --quiet printed on stderr: $(cat err.log)"
 [ "$(wc -l < out.log)" = 1 ] && grep -q '"type": *"summary"' out.log \
   || fail "artis_online --quiet: want only the summary line, got: $(head -c 300 out.log)"
+# artis_online takes the track method's stack by artis_match's names
+# (--features.stack.*): the same estimates as the JSON form (seqslam, the
+# cheap block), an unknown method in the flag refused (so the flag reaches
+# the extractor), and the flag refused for track features that are no stack.
+steps() { grep -o '"ref_frame": *-\?[0-9]*\|"action_id": *-\?[0-9]*' out.log; }
+online_track() {
+  expect "$1" "$2" "$bin/artis_online" ds/kallax/run00.mp4 --ref-labels ds/kallax/run00.csv \
+    --source ds/kallax/run01.mp4 --method track "${@:3}"
+}
+online_track 0 "" --features.stack.methods seqslam
+steps > alias.txt
+online_track 0 "" --online.track_features.method_options_json '{"methods": ["seqslam"]}'
+steps > json.txt
+[ -s alias.txt ] && cmp -s alias.txt json.txt \
+  || fail "artis_online --features.stack.methods seqslam differs from the JSON form"
+online_track 2 "no_such_method" --features.stack.methods no_such_method
+online_track 2 "not stack" --online.track_features.method cnn --stack-weights 1
 # Without --quiet the same runs say what they did.
 expect 0 "" "$bin/artis_eval" ds --methods seqslam --figures 0 --out res --no-progress
 grep -q "reused 2 pairs" out.log || fail "artis_eval printed no summary: $(cat out.log)"

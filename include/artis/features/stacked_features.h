@@ -63,6 +63,17 @@ struct StackOptions {
 StackOptions StackOptionsFromJson(const std::string& json,
                                   const ExtractorOptions& outer);
 
+/// Sets the keys of the JSON object `given` (e.g. {"methods": "cnn,hofmbh,
+/// hands", "weights": [1, 1, 0.5]}: artis_match's --features.stack.*) in the
+/// "stack" method's options JSON of `options`, over what it holds; the
+/// other keys stay. For the front ends whose stack is an ExtractorOptions
+/// (artis_online's track features, the ROS node). Throws
+/// std::invalid_argument naming `what` when `options` is not "stack" or the
+/// result is not valid stack options.
+void MergeStackOptionsJson(const std::string& given,
+                           ExtractorOptions* options,
+                           const std::string& what);
+
 /// Scales `x` (dim floats) to sqrt(weight) * x / |x|_2 in place (`weight`
 /// already normalised); a zero vector stays zero.
 void NormalizeBlock(double weight, int dim, float* x);

@@ -22,6 +22,11 @@
     <param name="ref_video" value="$(arg ref_video)"/>
     <param name="queue_size" value="$(arg queue_size)"/>
     <param name="track/fixed_lag" value="$(arg fixed_lag)"/>
+    <!-- Any other option of the step tracker by its name under track/
+         (artis_online's - -track.* flags), e.g.
+         <rosparam ns="track">{confidence: agreement, emission: {beta: 0.5}}</rosparam>
+         and the track method's stack (artis_match's - -features.stack.*):
+         <rosparam ns="features/stack">{methods: "cnn,hofmbh,hands", weights: [1, 1, 0.5]}</rosparam> -->
     <param name="hysteresis" value="5"/>
     <param name="min_confidence" value="0.0"/>
     <param name="next_rule" value="first_pending"/>

@@ -11,9 +11,14 @@
 // Parameters (private; the names of artis_online's flags): reference (video,
 // image folder, clip list or HDF5 feature file; required), ref_labels
 // (required), actions, method (fhdof), hysteresis, min_confidence,
-// next_rule, ds, window, fps (of the camera; 0: 30), threads, track/fixed_lag
-// (--track.fixed_lag: with method track, each estimate also carries the step
-// of the frame that many frames back, smoothed), ref_video (for
+// next_rule, ds, window, fps (of the camera; 0: 30), threads, track/...
+// (every option of the step tracker, method track, by artis_online's
+// --track.* names: track/fixed_lag for --track.fixed_lag (each estimate also
+// carries the step of the frame that many frames back, smoothed),
+// track/confidence, track/emission/beta, track/emission/impute_blocks (a
+// list, or "1280,300" as on the command line), ...), features/stack/methods
+// and features/stack/weights (the track method's stack, as artis_match's
+// --features.stack.*: "cnn,hofmbh,hands" or a list), ref_video (for
 // the overlay; default: reference unless it is a feature file),
 // overlay_height, queue_size (1: the newest image, a robot's choice; more to
 // process every image of a recording).
@@ -24,15 +29,20 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "artis/features/stacked_features.h"
 #include "artis/io/labels.h"
 #include "artis/online/online_recognizer.h"
 #include "artis/online/overlay.h"
+#include "artis/util/options_json.h"
+#include "artis/util/options_yaml.h"
 #include "artis_msgs/Actions.h"
 #include "artis_msgs/Estimate.h"
 
@@ -43,6 +53,53 @@ T Param(const ros::NodeHandle& nh, const std::string& name, const T& fallback) {
   T value = fallback;
   nh.param(name, value, fallback);
   return value;
+}
+
+// A parameter tree (XmlRpc) as JSON: structs as objects, arrays, scalars.
+nlohmann::json ParamJson(XmlRpc::XmlRpcValue v, const std::string& name) {
+  switch (v.getType()) {
+    case XmlRpc::XmlRpcValue::TypeBoolean:
+      return static_cast<bool>(v);
+    case XmlRpc::XmlRpcValue::TypeInt:
+      return static_cast<int>(v);
+    case XmlRpc::XmlRpcValue::TypeDouble:
+      return static_cast<double>(v);
+    case XmlRpc::XmlRpcValue::TypeString:
+      return static_cast<std::string>(v);
+    case XmlRpc::XmlRpcValue::TypeArray: {
+      nlohmann::json a = nlohmann::json::array();
+      for (int i = 0; i < v.size(); ++i) a.push_back(ParamJson(v[i], name));
+      return a;
+    }
+    case XmlRpc::XmlRpcValue::TypeStruct: {
+      nlohmann::json o = nlohmann::json::object();
+      for (auto it = v.begin(); it != v.end(); ++it)
+        o[it->first] = ParamJson(it->second, name + "/" + it->first);
+      return o;
+    }
+    default:
+      throw std::invalid_argument("artis_ros: the parameter ~" + name +
+                                  " has a type options cannot take");
+  }
+}
+
+// The options under the parameter namespace ~name, by their option names
+// (nested: ~track/emission/beta); text values as a flag gives them. Throws
+// naming the parameter on an unknown key or a bad value.
+template <class T>
+void ApplyParamTree(const ros::NodeHandle& nh,
+                    const std::string& name,
+                    T* options) {
+  XmlRpc::XmlRpcValue tree;
+  if (!nh.getParam(name, tree)) return;
+  const nlohmann::json j = ParamJson(tree, name);
+  if (!j.is_object()) {
+    throw std::invalid_argument("artis_ros: ~" + name +
+                                " must be a namespace of parameters, got " +
+                                j.dump());
+  }
+  artis::util::ApplyOptionsJson(
+      artis::util::internal::TypeYamlScalars<T>(j, ""), options, "~" + name);
 }
 
 std::string RequiredParam(const ros::NodeHandle& nh, const std::string& name) {
@@ -75,8 +132,19 @@ class ArtisNode {
     const double fps = Param(pnh_, "fps", 0.0);
     o.fps = fps > 0.0 ? fps : 30.0;
     o.num_threads = Param(pnh_, "threads", o.num_threads);
-    // artis_online's --track.fixed_lag (the lagged step of method track).
-    o.tracker.fixed_lag = Param(pnh_, "track/fixed_lag", o.tracker.fixed_lag);
+    // The tracker's options by artis_online's --track.* names
+    // (~track/fixed_lag, ~track/emission/beta, ...).
+    ApplyParamTree(pnh_, "track", &o.tracker);
+    // The track method's stack by artis_match's --features.stack.* names.
+    XmlRpc::XmlRpcValue stack;
+    if (pnh_.getParam("features/stack", stack)) {
+      // Checked as the stack's options JSON (methods, weights, a block's
+      // options by its method's name).
+      artis::features::MergeStackOptionsJson(
+          ParamJson(stack, "features/stack").dump(),
+          &o.track_features,
+          "~features/stack");
+    }
 
     std::vector<std::string> actions;
     if (!actions_path.empty())
@@ -202,6 +270,9 @@ int main(int argc, char** argv) {
     ArtisNode node{ros::NodeHandle(), ros::NodeHandle("~")};
     ros::spin();
   } catch (const std::exception& e) {
+    // On stderr itself too: rosconsole printed nothing here (a missing
+    // ~reference, an unknown ~track/ key) on Debian 12's ROS.
+    std::fprintf(stderr, "artis_ros: error: %s\n", e.what());
     ROS_FATAL("%s", e.what());
     return 1;
   }

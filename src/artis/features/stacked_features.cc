@@ -215,6 +215,29 @@ StackOptions StackOptionsFromJson(const std::string& text,
   return o;
 }
 
+void MergeStackOptionsJson(const std::string& given,
+                           ExtractorOptions* options,
+                           const std::string& what) {
+  ARTIS_THROW_CHECK(
+      options->method == "stack",
+      what << ": the features are '" << options->method << "', not stack");
+  Json g, j;
+  try {
+    g = Json::parse(given.empty() ? std::string("{}") : given);
+    j = Json::parse(options->method_options_json.empty()
+                        ? std::string("{}")
+                        : options->method_options_json);
+  } catch (const Json::parse_error& e) {
+    throw std::invalid_argument(what + ": not valid JSON: " + e.what());
+  }
+  ARTIS_THROW_CHECK(
+      g.is_object() && j.is_object(),
+      what << ": stack options must be a JSON object, got " << g.dump());
+  for (auto it = g.begin(); it != g.end(); ++it) j[it.key()] = it.value();
+  StackOptionsFromJson(j.dump(), *options);  // throws naming the bad key
+  options->method_options_json = j.dump();
+}
+
 void NormalizeBlock(double weight, int dim, float* x) {
   double ss = 0.0;
   for (int i = 0; i < dim; ++i) ss += static_cast<double>(x[i]) * x[i];
