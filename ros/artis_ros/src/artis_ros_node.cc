@@ -83,6 +83,22 @@ nlohmann::json ParamJson(XmlRpc::XmlRpcValue v, const std::string& name) {
   }
 }
 
+// The parameter namespace ~name as a JSON object; false where it is not set.
+// Throws naming it where it is a single value.
+bool ParamTree(const ros::NodeHandle& nh,
+               const std::string& name,
+               nlohmann::json* j) {
+  XmlRpc::XmlRpcValue tree;
+  if (!nh.getParam(name, tree)) return false;
+  *j = ParamJson(tree, name);
+  if (!j->is_object()) {
+    throw std::invalid_argument("artis_ros: ~" + name +
+                                " must be a namespace of parameters, got " +
+                                j->dump());
+  }
+  return true;
+}
+
 // The options under the parameter namespace ~name, by their option names
 // (nested: ~track/emission/beta); text values as a flag gives them. Throws
 // naming the parameter on an unknown key or a bad value.
@@ -90,14 +106,8 @@ template <class T>
 void ApplyParamTree(const ros::NodeHandle& nh,
                     const std::string& name,
                     T* options) {
-  XmlRpc::XmlRpcValue tree;
-  if (!nh.getParam(name, tree)) return;
-  const nlohmann::json j = ParamJson(tree, name);
-  if (!j.is_object()) {
-    throw std::invalid_argument("artis_ros: ~" + name +
-                                " must be a namespace of parameters, got " +
-                                j.dump());
-  }
+  nlohmann::json j;
+  if (!ParamTree(nh, name, &j)) return;
   artis::util::ApplyOptionsJson(
       artis::util::internal::TypeYamlScalars<T>(j, ""), options, "~" + name);
 }
@@ -136,14 +146,11 @@ class ArtisNode {
     // (~track/fixed_lag, ~track/emission/beta, ...).
     ApplyParamTree(pnh_, "track", &o.tracker);
     // The track method's stack by artis_match's --features.stack.* names.
-    XmlRpc::XmlRpcValue stack;
-    if (pnh_.getParam("features/stack", stack)) {
+    if (nlohmann::json stack; ParamTree(pnh_, "features/stack", &stack)) {
       // Checked as the stack's options JSON (methods, weights, a block's
       // options by its method's name).
       artis::features::MergeStackOptionsJson(
-          ParamJson(stack, "features/stack").dump(),
-          &o.track_features,
-          "~features/stack");
+          stack.dump(), &o.track_features, "~features/stack");
     }
 
     std::vector<std::string> actions;
