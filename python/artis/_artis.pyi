@@ -1584,6 +1584,14 @@ class StepTrackerOptions:
     def agreement_frames(self, arg1: typing.Any) -> None:
         ...
     @property
+    def announce_in_gaps(self) -> typing.Any:
+        """
+        while the reference's unlabelled frames before a segment lead, hold the current action and announce that segment's
+        """
+    @announce_in_gaps.setter
+    def announce_in_gaps(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def confidence(self) -> typing.Any:
         """
         confidence: the action posterior, or it times the running agreement of the frame's own evidence with the current action (posterior, agreement)
@@ -2686,6 +2694,14 @@ class HandFeatureOptions:
         """
     @association_iou.setter
     def association_iou(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def frame_stride(self) -> typing.Any:
+        """
+        hand tracker on every k-th frame, the last descriptor held in between (1 = every frame)
+        """
+    @frame_stride.setter
+    def frame_stride(self, arg1: typing.Any) -> None:
         ...
     @property
     def landmark_model(self) -> typing.Any:

@@ -156,11 +156,12 @@ TEST(Options, EveryFieldRoundTripsThroughJsonYamlAndFlags) {
   EXPECT_EQ(CheckStruct<features::HofMbhOptions>("features.hofmbh."), 22);
   EXPECT_EQ(
       CheckStruct<features::SeqslamDescriptorOptions>("features.seqslam."), 7);
-  EXPECT_EQ(CheckStruct<tracking::StepTrackerOptions>("track."), 45);
+  EXPECT_EQ(CheckStruct<tracking::StepTrackerOptions>("track."), 46);
   EXPECT_EQ(CheckStruct<deep::CnnFeatureOptions>("features.cnn."), 23);
   EXPECT_GT(CheckStruct<online::OnlineRecognizerOptions>("online."), 150);
-  // The tracker's 15 fields (MediaPipe's constants included) + 1 pose.
-  EXPECT_EQ(CheckStruct<hands::HandFeatureOptions>("features.hands."), 16);
+  // The tracker's 15 fields (MediaPipe's constants included) + 1 pose + the
+  // frame stride.
+  EXPECT_EQ(CheckStruct<hands::HandFeatureOptions>("features.hands."), 17);
   EXPECT_EQ(CheckStruct<hands::HandTrackerOptions>("tracker."), 15);
   // cnn_hands: the tracker's 15, the CNN's 23 under "cnn", 9 of its own.
   EXPECT_EQ(CheckStruct<hands::HandCropOptions>("cnn_hands."), 15 + 23 + 9);
@@ -178,13 +179,13 @@ TEST(Options, EveryFieldRoundTripsThroughJsonYamlAndFlags) {
             2);
   EXPECT_EQ(CheckStruct<eval::CalibrationOptions>("eval.calibration."), 2);
   EXPECT_EQ(CheckStruct<pipeline::EvaluationFeatureOptions>("features."),
-            27 + 22 + 7 + 23 + 16 + 2);
+            27 + 22 + 7 + 23 + 17 + 2);
   // 8 own fields, 9 of the evaluation, 7 video, 2 pipeline, the features
-  // (27 fhdof + 22 hofmbh + 7 seqslam + 23 cnn + 16 hands + 2 stack) and the
+  // (27 fhdof + 22 hofmbh + 7 seqslam + 23 cnn + 17 hands + 2 stack) and the
   // matcher's.
   const int eval_fields = CheckStruct<pipeline::EvaluateOptions>("eval.");
   EXPECT_EQ(eval_fields,
-            8 + 9 + 7 + 2 + 27 + 22 + 7 + 23 + 16 + 2 +
+            8 + 9 + 7 + 2 + 27 + 22 + 7 + 23 + 17 + 2 +
                 static_cast<int>(
                     util::OptionLeaves<matching::MatcherOptions>().size()));
 }

@@ -143,6 +143,24 @@ TEST(HandPose, DescriptorNoHandVelocityAndPair) {
   EXPECT_NEAR(pair[5], 0.0f, 1e-6);
 }
 
+TEST(HandPose, VelocityPerVideoFrameWhenPushedEveryKthFrame) {
+  // Pushed every 3rd frame (the hands method's frame_stride 3): the window
+  // of 2 frames spans ceil(2 / 3) = 1 push, i.e. 3 frames, and the velocity
+  // stays per video frame: +10 px a frame = 0.1 image widths a frame.
+  HandPoseDescriptor desc({}, 3);
+  std::vector<float> out(kHandPoseDim);
+  std::array<cv::Point3f, 21> l = RandomHand(2);
+  for (auto& p : l) p = cv::Point3f(p.x * 10, p.y * 10, p.z * 10);
+  l[9] = {0, -10, 0};
+  for (int push = 0; push < 3; ++push) {
+    std::array<cv::Point3f, 21> m = l;
+    for (auto& p : m) p.x += 10.0f * (3 * push) + 20.0f;
+    desc.Push({MakeHand(m, true, 0.9f)}, {100, 80}, out.data());
+    EXPECT_NEAR(out[kSlotDim + 61], push == 0 ? 0.0f : 0.1f, 1e-6) << push;
+  }
+  EXPECT_THROW(HandPoseDescriptor({}, 0), std::invalid_argument);
+}
+
 TEST(HandFeatures, OptionsJson) {
   HandFeatureOptions o;
   ApplyHandOptionsJson(
@@ -163,6 +181,12 @@ TEST(HandFeatures, OptionsJson) {
   std::string why;
   EXPECT_FALSE(o.Check(&why));
   EXPECT_NE(why.find("velocity_window"), std::string::npos) << why;
+  HandFeatureOptions stride;
+  ApplyHandOptionsJson(R"({"frame_stride": 2})", &stride);
+  EXPECT_EQ(stride.frame_stride, 2);
+  stride.frame_stride = 0;
+  EXPECT_FALSE(stride.Check(&why));
+  EXPECT_NE(why.find("frame_stride"), std::string::npos) << why;
 }
 
 TEST(HandFeatures, RegisteredMethodOnAClip) {
@@ -193,6 +217,29 @@ TEST(HandFeatures, RegisteredMethodOnAClip) {
     d = extractor->Push(frame);
   EXPECT_EQ(d[0] + d[kSlotDim], 1.0f);
   EXPECT_EQ(d[2 * kSlotDim], 0.0f);
+
+  // frame_stride 2: the tracker on even frames, odd frames repeat the row
+  // before them; the first frame (the same tracker state, a fresh start)
+  // equals the stride-1 row.
+  options.method_options_json = R"({"frame_stride": 2})";
+  auto strided = features::FrameFeatureExtractor::Create(options);
+  extractor->Reset();
+  source = io::VideoSource::Open(box);
+  Eigen::RowVectorXf previous;
+  int hand_rows = 0;
+  for (int i = 0; i <= 38 && source->Read(&frame); ++i) {
+    const Eigen::RowVectorXf every = extractor->Push(frame);
+    const Eigen::RowVectorXf s = strided->Push(frame);
+    if (i == 0) {
+      EXPECT_EQ(s, every);
+    }
+    if (i % 2 == 1) {
+      EXPECT_EQ(s, previous) << "frame " << i;
+    }
+    hand_rows += s[0] + s[kSlotDim] > 0 ? 1 : 0;
+    previous = s;
+  }
+  EXPECT_GT(hand_rows, 0);  // the hand is found by the strided tracker too
 }
 
 }  // namespace

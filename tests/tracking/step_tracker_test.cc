@@ -284,6 +284,70 @@ TEST_F(StepTrackerTest, NextActionAndTimeToIt) {
   EXPECT_GT(es.back().confidence, 0.9);
 }
 
+// The reference's labels with the last kGap frames of every step left
+// unlabelled: the gap before the next step, as annotators leave the frames
+// between two steps.
+constexpr int kGap = 8;
+io::RunLabels GappyLabels(const io::RunLabels& labels) {
+  io::RunLabels out = labels;
+  for (auto& s : out.segments) s.end -= kGap;
+  return out;
+}
+
+TEST_F(StepTrackerTest, BetweenStepsHoldsTheStepAndAnnouncesTheOneAfterTheGap) {
+  // Observation (the reference's own rows): A's labelled frames, then the
+  // gap before D (the unlabelled tail of C), then D. In the gap the person
+  // is between steps: with announce_in_gaps the current step stays A and D,
+  // the step after that gap, is announced, the time to it counting down to
+  // the gap's end. after_current alone would name B (the first pending
+  // step after A), and without the option the current step leaves A in the
+  // gap: the option changes both.
+  const io::RunLabels gappy = GappyLabels(labels);
+  std::vector<int> rows, gap_rows;
+  for (int f = RefStart(0); f <= gappy.segments[0].end; ++f) rows.push_back(f);
+  for (int f = gappy.segments[2].end + 1; f < RefStart(3); ++f) {
+    rows.push_back(f);
+    gap_rows.push_back(static_cast<int>(rows.size()) - 1);
+  }
+  for (int f = RefStart(3); f <= gappy.segments[3].end; ++f) rows.push_back(f);
+  for (const bool on : {true, false}) {
+    StepTrackerOptions o;
+    o.announce_in_gaps = on;
+    StepTracker tracker(reference, gappy, kSteps, o);
+    std::vector<StepEstimate> es;
+    for (int f : rows) es.push_back(tracker.Step(reference.row(f)));
+    // The last gap frame (the frame before D starts), and D's middle.
+    const StepEstimate& before = es[gap_rows.back()];
+    const StepEstimate& mid = es[gap_rows.back() + kRefLength[3] / 2];
+    EXPECT_EQ(mid.action_id, 3) << on;
+    if (on) {
+      // Once the filter has reached the gap (4 frames), it leads.
+      for (size_t i = 4; i < gap_rows.size(); ++i) {
+        const StepEstimate& e = es[gap_rows[i]];
+        EXPECT_EQ(e.action_id, 0) << i;
+        EXPECT_EQ(e.next_action_id, 3) << i;
+        const double left = static_cast<double>(gap_rows.size() - i);
+        EXPECT_NEAR(e.frames_to_next, left, 1.5) << i;
+      }
+    } else {
+      EXPECT_NE(before.action_id, 0);
+    }
+  }
+  // Labels without gaps: the option changes nothing.
+  const ObsRun run = MakeObservation(task, 20);
+  StepTrackerOptions on, off;
+  on.announce_in_gaps = true;
+  off.announce_in_gaps = false;
+  StepTracker a(reference, labels, kSteps, on),
+      b(reference, labels, kSteps, off);
+  for (int t = 0; t < run.x.rows(); ++t) {
+    const StepEstimate ea = a.Step(run.x.row(t)), eb = b.Step(run.x.row(t));
+    ASSERT_EQ(ea.action_id, eb.action_id) << t;
+    ASSERT_EQ(ea.next_action_id, eb.next_action_id) << t;
+    ASSERT_EQ(ea.confidence, eb.confidence) << t;
+  }
+}
+
 TEST_F(StepTrackerTest, SegmentEvidenceIsAddedPerSegment) {
   // z'_i = f z_i + w (P_k - max_j P_j), P_k = mean of the top fraction of
   // segment k's frame z, against the same tracker without it (the plain

@@ -58,7 +58,12 @@ std::array<int, 2> AssignHandSlots(const std::vector<Hand>& hands);
 /// Streaming descriptor: call Push() once per frame with that frame's hands.
 class HandPoseDescriptor {
  public:
-  explicit HandPoseDescriptor(const HandPoseOptions& options = {});
+  /// frames_per_push: video frames between two Push() calls (the hands
+  /// method's frame_stride); the velocity window then spans
+  /// ceil(velocity_window / frames_per_push) pushes and velocities stay per
+  /// video frame.
+  explicit HandPoseDescriptor(const HandPoseOptions& options = {},
+                              int frames_per_push = 1);
   /// Writes kHandPoseDim floats.
   void Push(const std::vector<Hand>& hands, cv::Size image, float* out);
   void Reset();
@@ -69,12 +74,20 @@ class HandPoseDescriptor {
     float x = 0, y = 0, angle = 0;
   };
   HandPoseOptions options_;
+  int frames_per_push_ = 1;
+  int window_pushes_ = 1;  // pushes the velocity window spans
   std::deque<std::array<SlotState, 2>> history_;
 };
 
 struct HandFeatureOptions {
   HandTrackerOptions tracker;
   HandPoseOptions pose;
+  /// Runs the hand tracker on frames 0, k, 2k, ... of a sequence (k =
+  /// frame_stride) and repeats the last descriptor on the frames in between:
+  /// causal, k times less hand work; tracking then bridges k frames. 1 =
+  /// every frame (the default). A departure for speed, like the cnn method's
+  /// frame_stride (docs/HANDS.md, "Speed").
+  int frame_stride = 1;
 
   bool Check(std::string* why = nullptr) const;
 
@@ -87,6 +100,10 @@ struct HandFeatureOptions {
             util::Member(&HandFeatureOptions::pose,
                          &HandPoseOptions::velocity_window),
             "frames between the two samples of a velocity");
+    v.Field("frame_stride",
+            &HandFeatureOptions::frame_stride,
+            "hand tracker on every k-th frame, the last descriptor held in "
+            "between (1 = every frame)");
   }
 };
 

@@ -176,6 +176,17 @@ struct StepTrackerOptions {
   int hysteresis = 1;
   /// While "none" dominates, keep reporting the last action.
   bool hold_on_none = true;
+  /// Between steps (with reference labels that leave frames unlabelled
+  /// between segments): while the unlabelled reference frames before one
+  /// segment (the gap after the previous segment) hold more posterior than
+  /// any action, the person is between two steps: the current action is
+  /// held and the next action announced is that segment's (unless it is the
+  /// current one); frames_to_next counts to the segment's start. Off (the
+  /// default, the tracker of sessions 1-9): the action posterior's argmax
+  /// switches as soon as a step leads, and the next action follows it, so a
+  /// step recognised during the gap before it is announced only as current
+  /// (docs/TRACKER.md, "Between steps").
+  bool announce_in_gaps = true;
   /// Next action (see NextRule); next_order_decay: kOrderPrior's weight
   /// per reference segment between the current one and a candidate.
   /// Default kAfterCurrent: better than kFirstPending on both real datasets
@@ -248,6 +259,10 @@ struct StepTrackerOptions {
     v.Field("hold_on_none",
             &StepTrackerOptions::hold_on_none,
             "keep the last action while none leads");
+    v.Field("announce_in_gaps",
+            &StepTrackerOptions::announce_in_gaps,
+            "while the reference's unlabelled frames before a segment lead, "
+            "hold the current action and announce that segment's");
     v.Field("next_rule",
             &StepTrackerOptions::next_rule,
             "next action: first pending, first pending after the current "
@@ -393,6 +408,10 @@ class StepTracker {
   int num_actions_ = 0;
   int m_ = 0;
   std::vector<int> segment_of_frame_;
+  // Per reference frame: the segment whose gap holds it (an unlabelled
+  // frame before that segment's start and after the previous one's end),
+  // -1 for labelled frames and frames after the last segment.
+  std::vector<int> gap_of_frame_;
   int labelled_total_ = 0;
   std::vector<float> pool_scratch_, pooled_;
   // segment_whitened(): the plain z pooled the same way, the frame's own

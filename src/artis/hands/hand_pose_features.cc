@@ -32,7 +32,9 @@ float HandSize(const std::array<cv::Point3f, 21>& l) {
 class HandFrameFeatureExtractor : public features::FrameFeatureExtractor {
  public:
   explicit HandFrameFeatureExtractor(const HandFeatureOptions& options)
-      : options_(options), tracker_(options.tracker), pose_(options.pose) {}
+      : options_(options),
+        tracker_(options.tracker),
+        pose_(options.pose, options.frame_stride) {}
 
   int dim() const override { return kHandPoseDim; }
   std::string method() const override { return "hands"; }
@@ -44,17 +46,29 @@ class HandFrameFeatureExtractor : public features::FrameFeatureExtractor {
     ARTIS_THROW_CHECK(prepared.images.size() == 1,
                       "hands: PushPrepared needs a frame from Prepare()");
     const cv::Mat& frame = prepared.images[0];
-    pose_.Push(tracker_.Track(frame), frame.size(), out);
+    // frame_stride: the tracker on frames 0, k, 2k, ...; the last descriptor
+    // held in between.
+    const int stride = options_.frame_stride;
+    if (stride > 1 && frame_ % stride != 0) {
+      std::copy(held_.begin(), held_.end(), out);
+    } else {
+      pose_.Push(tracker_.Track(frame), frame.size(), out);
+      if (stride > 1) held_.assign(out, out + kHandPoseDim);
+    }
+    ++frame_;
   }
   void Reset() override {
     tracker_.Reset();
     pose_.Reset();
+    frame_ = 0;
   }
 
  private:
   HandFeatureOptions options_;
   HandTracker tracker_;
   HandPoseDescriptor pose_;
+  int64_t frame_ = 0;        // frames pushed since Reset()
+  std::vector<float> held_;  // the last computed descriptor (frame_stride)
 };
 
 }  // namespace
@@ -65,6 +79,7 @@ bool HandPoseOptions::Check(std::string* why) const {
 }
 
 bool HandFeatureOptions::Check(std::string* why) const {
+  ARTIS_CHECK_OPTION_GE(frame_stride, 1);
   return tracker.Check(why) && pose.Check(why);
 }
 
@@ -117,9 +132,15 @@ std::array<int, 2> AssignHandSlots(const std::vector<Hand>& hands) {
   return slot;
 }
 
-HandPoseDescriptor::HandPoseDescriptor(const HandPoseOptions& options)
-    : options_(options) {
+HandPoseDescriptor::HandPoseDescriptor(const HandPoseOptions& options,
+                                       int frames_per_push)
+    : options_(options), frames_per_push_(frames_per_push) {
   ThrowIfInvalid(options_, "HandPoseOptions");
+  ARTIS_THROW_CHECK(frames_per_push_ >= 1,
+                    "HandPoseDescriptor: frames_per_push must be >= 1, is "
+                        << frames_per_push_);
+  window_pushes_ =
+      (options_.velocity_window + frames_per_push_ - 1) / frames_per_push_;
 }
 
 void HandPoseDescriptor::Reset() { history_.clear(); }
@@ -132,8 +153,8 @@ void HandPoseDescriptor::Push(const std::vector<Hand>& hands,
   const float iw = static_cast<float>(std::max(image.width, 1));
   std::array<SlotState, 2> state{};
   const std::array<SlotState, 2>* past =
-      static_cast<int>(history_.size()) >= options_.velocity_window
-          ? &history_[history_.size() - options_.velocity_window]
+      static_cast<int>(history_.size()) >= window_pushes_
+          ? &history_[history_.size() - window_pushes_]
           : nullptr;
   for (int s = 0; s < 2; ++s) {
     if (slot[s] < 0) continue;
@@ -149,7 +170,8 @@ void HandPoseDescriptor::Push(const std::vector<Hand>& hands,
     o[60] = std::log(std::max(HandSize(l), 1e-3f) / iw);
     state[s] = {true, o[58], o[59], angle};
     if (past != nullptr && (*past)[s].present) {
-      const float w = static_cast<float>(options_.velocity_window);
+      // Video frames the window spans (velocity_window with stride 1).
+      const float w = static_cast<float>(window_pushes_ * frames_per_push_);
       o[61] = (state[s].x - (*past)[s].x) / w;
       o[62] = (state[s].y - (*past)[s].y) / w;
       o[63] = WrapAngle(state[s].angle - (*past)[s].angle) / w;
@@ -169,7 +191,7 @@ void HandPoseDescriptor::Push(const std::vector<Hand>& hands,
     p[5] = std::sin(d);
   }
   history_.push_back(state);
-  while (static_cast<int>(history_.size()) > options_.velocity_window) {
+  while (static_cast<int>(history_.size()) > window_pushes_) {
     history_.pop_front();
   }
 }

@@ -99,6 +99,20 @@ StepTracker::StepTracker(const Descriptors& reference,
     }
     labelled_total_ += s.length();
   }
+  // The gap before each segment: unlabelled frames up to its start, back to
+  // the previous labelled frame.
+  gap_of_frame_.assign(m_, -1);
+  {
+    int next_segment = -1;
+    for (int f = m_ - 1; f >= 0; --f) {
+      const int k = segment_of_frame_[f];
+      if (k >= 0) {
+        next_segment = k;
+      } else {
+        gap_of_frame_[f] = next_segment;
+      }
+    }
+  }
   if (options_.segment_exit_landing > 0.0 && !labels_.segments.empty()) {
     // A labelled frame's run ends at its segment's last frame; an unlabelled
     // one's just before the next labelled frame (a gap between two
@@ -425,9 +439,20 @@ void StepTracker::Outputs(StepEstimate* e) {
   e->none_probability = alpha_none_;
   e->action_probabilities.assign(num_actions_, 0.0);
   std::vector<double> seg_mass(labels_.segments.size(), 0.0);
+  // announce_in_gaps: each gap's mass and its mass times the frames left to
+  // the gap's end (for the expected time to the next step).
+  const size_t num_gaps =
+      options_.announce_in_gaps ? labels_.segments.size() : 0;
+  std::vector<double> gap_mass(num_gaps, 0.0), gap_left(num_gaps, 0.0);
   for (int i = 0; i < m_; ++i) {
     const int k = segment_of_frame_[i];
-    if (k >= 0) seg_mass[k] += alpha_[i];
+    if (k >= 0) {
+      seg_mass[k] += alpha_[i];
+    } else if (num_gaps > 0 && gap_of_frame_[i] >= 0) {
+      const int g = gap_of_frame_[i];
+      gap_mass[g] += alpha_[i];
+      gap_left[g] += alpha_[i] * (labels_.segments[g].start - i);
+    }
   }
   for (size_t k = 0; k < seg_mass.size(); ++k)
     e->action_probabilities[labels_.segments[k].action_id] += seg_mass[k];
@@ -440,6 +465,14 @@ void StepTracker::Outputs(StepEstimate* e) {
     }
   }
   const bool none_wins = alpha_none_ > best_p;
+  // announce_in_gaps: the most probable gap, when it leads every action and
+  // "none".
+  int gap = -1;
+  for (size_t k = 0; k < gap_mass.size(); ++k) {
+    if (gap_mass[k] > best_p && gap_mass[k] > alpha_none_ &&
+        (gap < 0 || gap_mass[k] > gap_mass[gap]))
+      gap = static_cast<int>(k);
+  }
   e->ref_frame = none_wins && alpha_none_ > alpha_[pos] ? kNoMatch : pos;
   if (none_wins && num_actions_ == 0) e->ref_frame = kNoMatch;
   e->score = z_.size() > 0 ? z_[pos] : std::numeric_limits<float>::quiet_NaN();
@@ -459,7 +492,7 @@ void StepTracker::Outputs(StepEstimate* e) {
   if (num_actions_ == 0 || labels_.segments.empty()) return;
 
   // Current action with hysteresis.
-  if (!(none_wins && options_.hold_on_none) && best_action >= 0) {
+  if (!(none_wins && options_.hold_on_none) && gap < 0 && best_action >= 0) {
     if (best_action != current_action_) {
       if (best_action == candidate_) {
         ++candidate_count_;
@@ -500,7 +533,9 @@ void StepTracker::Outputs(StepEstimate* e) {
   }
   e->action_id = current_action_;
   e->segment = current_;
-  if (current_action_ >= 0 && evidence_action_ >= 0) {
+  // Between steps (a gap leads) the held action is not the evidence's: the
+  // agreement is not updated there.
+  if (current_action_ >= 0 && evidence_action_ >= 0 && gap < 0) {
     agreement_ +=
         ((evidence_action_ == current_action_ ? 1.0 : 0.0) - agreement_) /
         options_.agreement_frames;
@@ -552,6 +587,14 @@ void StepTracker::Outputs(StepEstimate* e) {
                   static_cast<double>(done_frames) / labelled_total_, 0.0, 1.0)
             : 0.0;
     e->frames_to_next = (s.end - at + 1) / tempo_;
+  }
+  // Between steps (announce_in_gaps): the step after the leading gap comes
+  // next, unless the tracker already reports it.
+  if (gap >= 0 && labels_.segments[gap].action_id != current_action_) {
+    e->next_action_id = labels_.segments[gap].action_id;
+    e->frames_to_next = gap_left[gap] / gap_mass[gap] / tempo_;
+  }
+  if (current_ >= 0 || gap >= 0) {
     e->seconds_to_next = options_.fps > 0.0
                              ? e->frames_to_next / options_.fps
                              : std::numeric_limits<double>::quiet_NaN();
