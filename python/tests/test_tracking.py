@@ -34,6 +34,29 @@ def test_track_sequence_follows_swapped_steps():
     assert '"beta": 1.5' in r2["options"]
 
 
+def test_track_sequence_between_steps():
+    # Labels leave reference frames 30-39 unlabelled: the gap before B. The
+    # reference played back: on the gap's frames the current step is held at
+    # A, B is announced and the time to it counts down within the gap
+    # (announce_in_gaps, the default). Without the rule the current step
+    # turns to B before B starts, and the time to next counts A's 30 frames.
+    ref, _, _, _ = _task()
+    labels = [("A", 0, 29), ("B", 40, 79)]
+    on = artis.track_sequence(ref, ref, labels, ["A", "B"])["online"]
+    off = artis.track_sequence(ref, ref, labels, ["A", "B"],
+                               '{"track": {"announce_in_gaps": false}}')["online"]
+    gap = np.arange(30, 40)
+    assert (on["action_id"][gap] == 0).all()
+    assert (on["next_action_id"][gap] == 1).all()
+    ftn = on["frames_to_next"][gap]
+    assert (ftn > 0).all() and (ftn <= 10).all() and (np.diff(ftn) < 0).all()
+    assert (off["action_id"][gap] == 1).any()
+    assert (off["frames_to_next"][30:35] > 20).all()
+    # Inside the steps both agree.
+    assert (on["action_id"][45:] == 1).all() and (off["action_id"][45:] == 1).all()
+    assert (on["action_id"][5:30] == off["action_id"][5:30]).all()
+
+
 def test_track_sequence_fixed_lag():
     # Entry t of lagged_action_id is frame t - L's smoothed action (-1 for the
     # first L frames); the causal outputs are those of the tracker without it.
