@@ -171,6 +171,10 @@ int RunMatch(int argc, char** argv) {
             : feature_method;
     features.Apply();
     artis::ThrowIfInvalid(matcher.options, "matcher options");
+    // The hand methods' slots, where the features have them.
+    if (matcher.options.method == matching::MatchMethod::kTrack)
+      matching::ImputeBlocksFromFeatures(features.options,
+                                         &matcher.options.track);
 
     // Labels are read (and validated) before the long work starts.
     io::RunLabels ref_labels, obs_labels;

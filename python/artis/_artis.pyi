@@ -1362,6 +1362,14 @@ class FrameEmissionOptions:
     def impute_blocks(self, arg1: typing.Any) -> None:
         ...
     @property
+    def impute_from_features(self) -> typing.Any:
+        """
+        where impute_blocks is empty, the feature method's own blocks that can be missing (the hand methods' slots)
+        """
+    @impute_from_features.setter
+    def impute_from_features(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def none_z(self) -> typing.Any:
         """
         constant z of the none state (drop cost)

@@ -156,7 +156,7 @@ TEST(Options, EveryFieldRoundTripsThroughJsonYamlAndFlags) {
   EXPECT_EQ(CheckStruct<features::HofMbhOptions>("features.hofmbh."), 22);
   EXPECT_EQ(
       CheckStruct<features::SeqslamDescriptorOptions>("features.seqslam."), 7);
-  EXPECT_EQ(CheckStruct<tracking::StepTrackerOptions>("track."), 46);
+  EXPECT_EQ(CheckStruct<tracking::StepTrackerOptions>("track."), 47);
   EXPECT_EQ(CheckStruct<deep::CnnFeatureOptions>("features.cnn."), 23);
   EXPECT_GT(CheckStruct<online::OnlineRecognizerOptions>("online."), 150);
   // The tracker's 15 fields (MediaPipe's constants included) + 1 pose + the

@@ -8,6 +8,7 @@
 #include "artis/deep/cnn_features.h"
 #include "artis/features/extractor.h"
 #include "artis/io/video_source.h"
+#include "artis/matching/matcher.h"
 #include "artis/util/check.h"
 #include "test_util/test_util.h"
 
@@ -240,6 +241,60 @@ TEST(HandFeatures, RegisteredMethodOnAClip) {
     previous = s;
   }
   EXPECT_GT(hand_rows, 0);  // the hand is found by the strided tracker too
+}
+
+TEST(HandFeatures, MissingBlocksOfTheHandMethodsAndTheirStacks) {
+  try {
+    ResolveHandModelPath("palm_detection_full.onnx");
+    ResolveHandModelPath("hand_landmark_lite.onnx");
+  } catch (const IoError&) {
+    GTEST_SKIP() << "hand models absent in " << deep::ModelDir();
+  }
+  RegisterHandFrameFeatures();
+  features::ExtractorOptions hands;
+  hands.method = "hands";
+  EXPECT_EQ(features::MissingBlocksOf(hands),
+            (std::vector<int>{kSlotDim, kSlotDim, kPairDim}));
+  // hofmbh_hands: two slots of presence + the region's histograms.
+  features::ExtractorOptions motion;
+  motion.method = "hofmbh_hands";
+  const std::vector<int> slots = features::MissingBlocksOf(motion);
+  ASSERT_EQ(slots.size(), 2u);
+  EXPECT_EQ(slots[0], slots[1]);
+  EXPECT_EQ(2 * slots[0],
+            features::FrameFeatureExtractor::Create(motion)->dim());
+  // In a stack, a block without missing parts is one part of its own size.
+  features::ExtractorOptions stack;
+  stack.method = "stack";
+  stack.method_options_json = R"({"methods": "seqslam,hands"})";
+  const int seqslam_dim = [] {
+    features::ExtractorOptions s;
+    s.method = "seqslam";
+    return features::FrameFeatureExtractor::Create(s)->dim();
+  }();
+  EXPECT_EQ(features::MissingBlocksOf(stack),
+            (std::vector<int>{seqslam_dim, kSlotDim, kSlotDim, kPairDim}));
+  // No hand method: nothing (and no extractor is created).
+  stack.method_options_json = R"({"methods": "seqslam,hofmbh"})";
+  EXPECT_TRUE(features::MissingBlocksOf(stack).empty());
+  features::ExtractorOptions plain;
+  plain.method = "seqslam";
+  EXPECT_TRUE(features::MissingBlocksOf(plain).empty());
+
+  // The tracker's impute_blocks from them: set where empty, kept where
+  // given, left empty with impute_from_features off.
+  stack.method_options_json = R"({"methods": "seqslam,hands"})";
+  tracking::StepTrackerOptions track;
+  matching::ImputeBlocksFromFeatures(stack, &track);
+  EXPECT_EQ(track.emission.impute_blocks,
+            (std::vector<int>{seqslam_dim, kSlotDim, kSlotDim, kPairDim}));
+  track.emission.impute_blocks = {seqslam_dim, 134};
+  matching::ImputeBlocksFromFeatures(stack, &track);
+  EXPECT_EQ(track.emission.impute_blocks, (std::vector<int>{seqslam_dim, 134}));
+  tracking::StepTrackerOptions off;
+  off.emission.impute_from_features = false;
+  matching::ImputeBlocksFromFeatures(stack, &off);
+  EXPECT_TRUE(off.emission.impute_blocks.empty());
 }
 
 }  // namespace

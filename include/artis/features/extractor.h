@@ -101,6 +101,11 @@ class FrameFeatureExtractor {
   /// Grid of grid-shaped descriptors (FHDOF: grid_cols x grid_rows, as
   /// width x height); 0 x 0 when the descriptor is not a grid.
   virtual cv::Size grid() const { return {0, 0}; }
+  /// Sizes of consecutive parts of the descriptor, summing to dim(), any of
+  /// which can be missing as a whole in a frame (all its values zero: a hand
+  /// slot with no hand); empty (the default) when no part can be missing.
+  /// The layout the tracker's emission.impute_blocks takes (docs/HANDS.md).
+  virtual std::vector<int> MissingBlocks() const { return {}; }
 
   /// Work that depends on one frame only (colour conversion, resizing), in a
   /// form PushPrepared() takes. Must be thread-safe: ExtractFeatures runs it on
@@ -137,6 +142,14 @@ using ExtractorFactory = std::function<std::unique_ptr<FrameFeatureExtractor>(
 void RegisterExtractor(const std::string& method, ExtractorFactory factory);
 /// Names of the registered methods, sorted.
 std::vector<std::string> RegisteredExtractors();
+/// Marks `method` as one whose extractor has MissingBlocks() (the hand
+/// methods), so that MissingBlocksOf() creates an extractor only for such
+/// methods. Thread-safe.
+void RegisterMissingBlocks(const std::string& method);
+/// MissingBlocks() of the extractor `options` describes. Creates it (models
+/// load) only when the method, or a block of a "stack", was marked with
+/// RegisterMissingBlocks(); {} for every other method.
+std::vector<int> MissingBlocksOf(const ExtractorOptions& options);
 
 /// Options of the streaming pipeline of ExtractFeatures.
 struct PipelineOptions {

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "artis/deep/rank_pooling.h"
+#include "artis/features/extractor.h"
 #include "artis/matching/seqslam_baseline.h"
 #include "artis/matching/seqslam_search.h"
 #include "artis/matching/temporal_consistency.h"
@@ -189,6 +190,14 @@ struct MatchResult {
 MatrixXf MatrixInFrames(const MatchResult& result,
                         int num_ref_frames,
                         int num_obs_frames);
+
+/// The tracker's missing blocks from its features: where
+/// track->emission.impute_blocks is empty and impute_from_features is set,
+/// they become features::MissingBlocksOf(features) (the hand methods'
+/// slots; nothing for the default features). The front ends that know the
+/// feature method call it: artis_match, artis_eval, OnlineRecognizer.
+void ImputeBlocksFromFeatures(const features::ExtractorOptions& features,
+                              tracking::StepTrackerOptions* track);
 
 /// Aligns `observation` with `reference` (frames x dims each, same dims).
 /// Throws std::invalid_argument on bad options, mismatched dimensions,

@@ -151,6 +151,14 @@ struct FrameEmissionOptions {
   /// that also miss it. Measured with hand blocks (docs/HANDS.md, session
   /// 9); off by default because the default features have no such block.
   std::vector<int> impute_blocks;
+  /// Where impute_blocks is empty, take the layout from the features
+  /// (features::MissingBlocksOf: the hand methods' slots, also as blocks of
+  /// a stack; nothing for the default features). Read by the callers that
+  /// know the feature method — artis_match, artis_eval, OnlineRecognizer
+  /// (artis_online, the ROS node) — not by FrameEmission itself; Python's
+  /// track_sequence gets descriptors only and takes impute_blocks as given.
+  /// Default true since session 10 (docs/HANDS.md).
+  bool impute_from_features = true;
 
   /// The one description of every field (util/options_visit.h).
   template <class V>
@@ -210,6 +218,10 @@ struct FrameEmissionOptions {
             "missing: an all-zero block is replaced by its mean over the "
             "frames that have it (reference; observation: causal running "
             "mean)");
+    v.Field("impute_from_features",
+            &FrameEmissionOptions::impute_from_features,
+            "where impute_blocks is empty, the feature method's own blocks "
+            "that can be missing (the hand methods' slots)");
   }
 
   bool Check(std::string* why = nullptr) const;

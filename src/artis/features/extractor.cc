@@ -9,6 +9,7 @@
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <thread>
 
 #include "artis/features/hofmbh_features.h"
@@ -141,6 +142,7 @@ class SeqslamFrameExtractor : public FrameFeatureExtractor {
 struct Registry {
   std::mutex mutex;
   std::map<std::string, ExtractorFactory> factories;
+  std::set<std::string> missing_blocks;  // RegisterMissingBlocks()
 };
 
 Registry& GetRegistry() {
@@ -241,6 +243,28 @@ void RegisterExtractor(const std::string& method, ExtractorFactory factory) {
   Registry& r = GetRegistry();
   std::lock_guard<std::mutex> lock(r.mutex);
   r.factories[method] = std::move(factory);
+}
+
+void RegisterMissingBlocks(const std::string& method) {
+  Registry& r = GetRegistry();
+  std::lock_guard<std::mutex> lock(r.mutex);
+  r.missing_blocks.insert(method);
+}
+
+std::vector<int> MissingBlocksOf(const ExtractorOptions& options) {
+  std::vector<std::string> methods = {options.method};
+  if (options.method == "stack")
+    methods =
+        StackOptionsFromJson(options.method_options_json, options).methods;
+  bool marked = false;
+  {
+    Registry& r = GetRegistry();
+    std::lock_guard<std::mutex> lock(r.mutex);
+    for (const std::string& m : methods)
+      marked |= r.missing_blocks.count(m) > 0;
+  }
+  if (!marked) return {};
+  return FrameFeatureExtractor::Create(options)->MissingBlocks();
 }
 
 std::vector<std::string> RegisteredExtractors() {

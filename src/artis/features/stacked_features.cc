@@ -31,6 +31,22 @@ class StackFrameExtractor : public FrameFeatureExtractor {
 
   int dim() const override { return dim_; }
   std::string method() const override { return "stack"; }
+  // A block's own missing parts, or the whole block as one part; empty when
+  // no block has any.
+  std::vector<int> MissingBlocks() const override {
+    std::vector<int> out;
+    bool any = false;
+    for (const auto& b : blocks_) {
+      const std::vector<int> parts = b->MissingBlocks();
+      any |= !parts.empty();
+      if (parts.empty()) {
+        out.push_back(b->dim());
+      } else {
+        out.insert(out.end(), parts.begin(), parts.end());
+      }
+    }
+    return any ? out : std::vector<int>();
+  }
   std::string OptionsJson() const override {
     Json j;
     j["methods"] = options_.methods;

@@ -31,6 +31,16 @@ class HandMotionFrameExtractor : public internal::TrackedFrameExtractor {
   std::string OptionsJson() const override {
     return HandMotionOptionsToJson(options_);
   }
+  // [whole frame,] left slot, right slot (presence + histograms, all zero
+  // without the hand).
+  std::vector<int> MissingBlocks() const override {
+    const int r = features::MotionRegionDimension(options_.motion.histograms);
+    std::vector<int> out;
+    if (options_.whole_frame) out.push_back(r);
+    out.push_back(1 + r);
+    out.push_back(1 + r);
+    return out;
+  }
 
  protected:
   // The side image: the flow's gray.
@@ -186,6 +196,7 @@ void RegisterHandMotionFeatures() {
           return std::make_unique<HandMotionFrameExtractor>(
               HandMotionOptionsFromJson(options.method_options_json));
         });
+    features::RegisterMissingBlocks("hofmbh_hands");
   });
 }
 

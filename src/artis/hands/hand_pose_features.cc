@@ -38,6 +38,10 @@ class HandFrameFeatureExtractor : public features::FrameFeatureExtractor {
 
   int dim() const override { return kHandPoseDim; }
   std::string method() const override { return "hands"; }
+  // Left slot, right slot, the pair block: each all zero without its hands.
+  std::vector<int> MissingBlocks() const override {
+    return {kSlotDim, kSlotDim, kPairDim};
+  }
   std::string OptionsJson() const override {
     return HandOptionsToJson(options_);
   }
@@ -219,6 +223,7 @@ void RegisterHandFrameFeatures() {
           ThrowIfInvalid(o, "hands options");
           return std::make_unique<HandFrameFeatureExtractor>(o);
         });
+    features::RegisterMissingBlocks("hands");
     // HOF/MBH in the hand regions (hand_motion_features.h).
     RegisterHandMotionFeatures();
     // CNN features of the hand region (hand_crop_features.h).

@@ -142,6 +142,15 @@ std::string MatchMethodDescription(MatchMethod method) {
   return "?";
 }
 
+void ImputeBlocksFromFeatures(const features::ExtractorOptions& features,
+                              tracking::StepTrackerOptions* track) {
+  ARTIS_THROW_CHECK(track != nullptr,
+                    "ImputeBlocksFromFeatures: track is null");
+  tracking::FrameEmissionOptions& e = track->emission;
+  if (e.impute_blocks.empty() && e.impute_from_features)
+    e.impute_blocks = features::MissingBlocksOf(features);
+}
+
 std::string FeatureMethodFor(MatchMethod method) {
   switch (method) {
     case MatchMethod::kFhdof:

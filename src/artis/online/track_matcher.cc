@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "artis/deep/cnn_frame_features.h"
+#include "artis/matching/matcher.h"
 #include "artis/util/check.h"
 
 namespace artis::online::internal {
@@ -20,8 +21,17 @@ TrackMatcher::TrackMatcher(const Descriptors& reference,
           reference,
           labels,
           static_cast<int>(actions.size()),
-          options.tracker)) {
+          TrackerOptions(options))) {
   TrackMatcher::Reset();
+}
+
+tracking::StepTrackerOptions TrackMatcher::TrackerOptions(
+    const OnlineRecognizerOptions& options) {
+  // The hand methods' slots, where the track features have them.
+  tracking::StepTrackerOptions o = options.tracker;
+  deep::RegisterCnnFrameFeatures();
+  matching::ImputeBlocksFromFeatures(options.track_features, &o);
+  return o;
 }
 
 void TrackMatcher::Reset() {

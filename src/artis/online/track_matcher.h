@@ -29,6 +29,11 @@ class TrackMatcher : public CausalMatcher {
   void AddBufferSizes(BufferSizes* /*sizes*/) const override {}
 
  private:
+  // options.tracker with the track features' missing blocks
+  // (matching::ImputeBlocksFromFeatures).
+  static tracking::StepTrackerOptions TrackerOptions(
+      const OnlineRecognizerOptions& options);
+
   int d_ = 0;
   std::vector<std::string> actions_;
   double min_confidence_ = 0.0;

@@ -158,6 +158,8 @@ PairResult RunPairTask(const PairTask& task, const EvaluateOptions& options) {
 
   matching::MatcherOptions matcher = options.matcher;
   matcher.method = matching::MatchMethodFromString(task.method);
+  if (matcher.method == matching::MatchMethod::kTrack)
+    matching::ImputeBlocksFromFeatures(ext, &matcher.track);
   const auto t0 = std::chrono::steady_clock::now();
   matching::MatchResult result;
   matching::MatchSequences(ref,
