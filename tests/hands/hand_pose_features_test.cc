@@ -190,13 +190,20 @@ TEST(HandFeatures, OptionsJson) {
   EXPECT_NE(why.find("frame_stride"), std::string::npos) << why;
 }
 
-TEST(HandFeatures, RegisteredMethodOnAClip) {
+// The models the hand methods load (exported by the set-up).
+bool HandModelsPresent() {
   try {
     ResolveHandModelPath("palm_detection_full.onnx");
     ResolveHandModelPath("hand_landmark_lite.onnx");
   } catch (const IoError&) {
-    GTEST_SKIP() << "hand models absent in " << deep::ModelDir();
+    return false;
   }
+  return true;
+}
+
+TEST(HandFeatures, RegisteredMethodOnAClip) {
+  if (!HandModelsPresent())
+    GTEST_SKIP() << "hand models absent in " << deep::ModelDir();
   ARTIS_REQUIRE_SHARED(box, "data/video-samples/box.mp4");
   RegisterHandFrameFeatures();
   RegisterHandFrameFeatures();  // idempotent
@@ -244,12 +251,8 @@ TEST(HandFeatures, RegisteredMethodOnAClip) {
 }
 
 TEST(HandFeatures, MissingBlocksOfTheHandMethodsAndTheirStacks) {
-  try {
-    ResolveHandModelPath("palm_detection_full.onnx");
-    ResolveHandModelPath("hand_landmark_lite.onnx");
-  } catch (const IoError&) {
+  if (!HandModelsPresent())
     GTEST_SKIP() << "hand models absent in " << deep::ModelDir();
-  }
   RegisterHandFrameFeatures();
   features::ExtractorOptions hands;
   hands.method = "hands";
